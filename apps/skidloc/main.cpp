@@ -1,0 +1,45 @@
+// skidloc: one program, one subcommand per job. Thin: parse, build, run, catch once here.
+
+#include "replay_command.h"
+#include "signals.h"
+
+#include <skidloc/io/errors.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#ifndef SKIDLOC_VERSION
+#define SKIDLOC_VERSION "unknown"
+#endif
+
+int main(int argc, char** argv)
+{
+	using namespace skidloc;
+	CLI::App app{
+		"skidloc: localization, slip estimation and slide alerts for skid-steered robots\n"
+		"(after Wang et al., \"Modeling and Motion Stability Analysis of Skid-Steered "
+		"Mobile Robots\")"};
+	app.set_version_flag("--version", std::string("skidloc ") + SKIDLOC_VERSION);
+	app.require_subcommand(1);
+	app::addReplayCommand(app);
+	app::installStopHandlers();
+
+	try
+	{
+		app.parse(argc, argv);
+	}
+	catch (const app::ExitCode& e)
+	{
+		return e.code;
+	}
+	catch (const CLI::ParseError& e)
+	{
+		return app.exit(e);
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << "skidloc: error: " << io::oneLine(e) << "\n";
+		return 1;
+	}
+	return 0;
+}

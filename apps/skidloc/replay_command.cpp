@@ -1,0 +1,74 @@
+// `skidloc replay`: arguments → PipelineConfig → runReplay() → exit code.
+
+#include "replay_command.h"
+
+#include "signals.h"
+
+#include <skidloc/io/errors.h>
+#include <skidloc/pipeline/plugins.h>
+#include <skidloc/pipeline/replay.h>
+
+#include <iostream>
+#include <memory>
+
+namespace skidloc::app
+{
+namespace
+{
+struct ReplayArgs
+{
+	std::string rawlog, config, out = "out", estimator, plugins;
+	bool quiet = false;
+};
+
+int runReplayCommand(const ReplayArgs& a)
+{
+	pipeline::loadPlugins(pipeline::splitList(a.plugins));
+
+	pipeline::ReplayOptions opt;
+	opt.rawlog = a.rawlog;
+	opt.config = pipeline::PipelineConfig::load(
+		a.config.empty() ? pipeline::defaultConfigPath() : a.config);
+	pipeline::loadPlugins(opt.config.plugins);
+	if (!a.estimator.empty()) opt.config.estimator_class = a.estimator;
+	opt.out_dir = a.out;
+	opt.progress = !a.quiet;
+
+	const auto res = pipeline::runReplay(opt, stopRequested());
+	if (!res.error.empty()) throw std::runtime_error(res.error);
+	if (!a.quiet)
+		std::cerr << "[replay] " << res.summary["poses_written"] << " poses, "
+				  << res.summary["skipped_total"] << " samples skipped"
+				  << (res.interrupted ? " (interrupted)" : "") << "; outputs in " << a.out
+				  << "/\n";
+	return 0;
+}
+}  // namespace
+
+void addReplayCommand(CLI::App& app)
+{
+	auto args = std::make_shared<ReplayArgs>();
+	auto* cmd = app.add_subcommand(
+		"replay",
+		"Run the estimation pipeline over an MRPT rawlog (streamed: any size, constant "
+		"memory).\nWrites OUT/trajectory.tum (TUM: t x y z qx qy qz qw, pose of the body "
+		"frame at G) and OUT/summary.json (counts, skips, timing).");
+	cmd->add_option("--rawlog", args->rawlog, "Input rawlog (.rawlog, plain or gzip)")
+		->required();
+	cmd->add_option(
+		"--config", args->config,
+		"Pipeline YAML (robot, estimator); default: config/skidloc.yaml of the source tree");
+	cmd->add_option("--out", args->out, "Output folder (created if missing)")
+		->capture_default_str();
+	cmd->add_option(
+		"--estimator", args->estimator,
+		"Estimator class name, overriding the config (e.g. skidloc::WheelOdometry)");
+	cmd->add_option(
+		"--plugins", args->plugins,
+		"Comma-separated shared libraries to load first (they may register estimators or "
+		"observation classes)");
+	cmd->add_flag("--quiet", args->quiet, "No progress or summary line on stderr");
+	cmd->callback([args]() { throw ExitCode{runReplayCommand(*args)}; });
+}
+
+}  // namespace skidloc::app

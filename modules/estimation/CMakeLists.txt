@@ -1,0 +1,5 @@
+skidloc_add_module(estimation
+  SOURCES
+    src/estimator_factory.cpp
+    src/wheel_odometry.cpp
+  DEPS skidloc::kinematics skidloc::io ${SKIDLOC_MRPT_CORE})

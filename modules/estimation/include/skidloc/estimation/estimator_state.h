@@ -1,0 +1,26 @@
+#pragma once
+// What every estimator reports at each step.
+
+#include <Eigen/Core>
+#include <limits>
+
+namespace skidloc::estimation
+{
+struct EstimatorState
+{
+	static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+	double t = 0;  ///< [s]
+	Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< of G in the world frame [m]
+	Eigen::Vector3d euler = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw [rad]
+	Eigen::Vector3d velocity_body = Eigen::Vector3d::Zero();  ///< of G in B [m/s]
+	double yaw_rate = 0;  ///< ψ̇ [rad/s]
+	/** Covariance of (x, y, z, roll, pitch, yaw). */
+	Eigen::Matrix<double, 6, 6> pose_cov = Eigen::Matrix<double, 6, 6>::Zero();
+	double slip_l = kNaN, slip_r = kNaN;  ///< λ_L, λ_R, eq. (2)
+	double gamma = kNaN;  ///< eq. (9)
+	double s_hat = kNaN;  ///< Ŝ(γ), eq. (10) [m]
+	double s_measured = kNaN;  ///< −v_Gy/ψ̇, eq. (3) [m]; NaN at small yaw rates
+};
+
+}  // namespace skidloc::estimation

@@ -1,0 +1,9 @@
+skidloc_add_module(io
+  SOURCES
+    src/errors.cpp
+    src/yaml_section.cpp
+    src/robot_config.cpp
+    src/atomic_file.cpp
+    src/rawlog_reader.cpp
+    src/tum_writer.cpp
+  DEPS skidloc::kinematics ${SKIDLOC_MRPT_CORE} ${SKIDLOC_MRPT_OBS})

@@ -1,0 +1,29 @@
+#pragma once
+// Error types that carry a one-line, user-facing message.
+
+#include <stdexcept>
+#include <string>
+
+namespace skidloc::io
+{
+/** A configuration file is unreadable or invalid. Message: "FILE: key 'a.b': what". */
+class ConfigError : public std::runtime_error
+{
+   public:
+	using std::runtime_error::runtime_error;
+};
+
+/** Input data (a rawlog) cannot be read. */
+class InputError : public std::runtime_error
+{
+   public:
+	using std::runtime_error::runtime_error;
+};
+
+/** Condenses an exception message to one line. MRPT exceptions carry a header, the
+ *  throwing source location and a call-stack backtrace; only the innermost "Message:" text
+ *  is kept. */
+std::string oneLine(const std::exception& e);
+std::string oneLine(const std::string& what);
+
+}  // namespace skidloc::io

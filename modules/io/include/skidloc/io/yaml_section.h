@@ -1,0 +1,63 @@
+#pragma once
+// Checked reading of one YAML map: every key read is typed and range-checked, and keys nobody
+// read are reported as unknown. Errors name the file, the key path and what is allowed.
+
+#include <skidloc/io/errors.h>
+
+#include <mrpt/containers/yaml.h>
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace skidloc::io
+{
+class YamlSection
+{
+   public:
+	/** `path` is the dotted key path of this map ("" for the document root). */
+	YamlSection(const mrpt::containers::yaml& node, std::string file, std::string path = "");
+
+	/** Parses a file and returns its root map. Throws ConfigError naming the file. */
+	static mrpt::containers::yaml parseFile(const std::string& file);
+
+	bool has(const std::string& key) const;
+
+	/** Required / optional numbers. `check` returns an error text ("must be > 0") or "". */
+	using Check = std::function<std::string(double)>;
+	double number(const std::string& key, const Check& check = {});
+	double number(const std::string& key, double default_value, const Check& check);
+	long integer(const std::string& key, const Check& check = {});
+	long integer(const std::string& key, long default_value, const Check& check);
+	std::string string(const std::string& key);
+	std::string string(const std::string& key, const std::string& default_value);
+	bool boolean(const std::string& key, bool default_value);
+
+	/** A nested map. */
+	YamlSection section(const std::string& key);
+	/** The raw node of a key (marks it as used); for values with their own schema. */
+	mrpt::containers::yaml node(const std::string& key);
+
+	/** Throws ConfigError if the map holds keys that were never read. */
+	void rejectUnknownKeys() const;
+
+	const std::string& file() const { return file_; }
+	std::string keyPath(const std::string& key) const;
+	[[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+	/** Common range checks. */
+	static Check positive();
+	static Check nonNegative();
+	static Check between(double lo, double hi);
+
+   private:
+	mrpt::containers::yaml node_;
+	std::string file_, path_;
+	std::set<std::string> used_;
+	mutable std::set<std::string> known_;  ///< every key asked for: the allowed ones
+
+	std::string scalarText(const std::string& key);
+};
+
+}  // namespace skidloc::io

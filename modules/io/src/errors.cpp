@@ -1,0 +1,30 @@
+#include <skidloc/io/errors.h>
+
+#include <sstream>
+
+namespace skidloc::io
+{
+std::string oneLine(const std::string& what)
+{
+	// MRPT: "==== MRPT exception ====\nMessage:  TEXT\nLocation: ...\nCall stack backtrace:..."
+	std::istringstream ss(what);
+	std::string line, message, first;
+	while (std::getline(ss, line))
+	{
+		if (first.empty() && !line.empty() && line.rfind("====", 0) != 0) first = line;
+		const auto p = line.find("Message:");
+		if (p != std::string::npos)
+		{
+			message = line.substr(p + 8);
+			const auto b = message.find_first_not_of(" \t");
+			message = b == std::string::npos ? std::string() : message.substr(b);
+		}
+	}
+	std::string out = !message.empty() ? message : first;
+	while (!out.empty() && (out.back() == ' ' || out.back() == '\r')) out.pop_back();
+	return out.empty() ? std::string("unknown error") : out;
+}
+
+std::string oneLine(const std::exception& e) { return oneLine(std::string(e.what())); }
+
+}  // namespace skidloc::io

@@ -1,0 +1,11 @@
+skidloc_add_module(pipeline
+  SOURCES
+    src/pipeline_config.cpp
+    src/observation_adapter.cpp
+    src/plugins.cpp
+    src/progress.cpp
+    src/replay.cpp
+  DEPS skidloc::io skidloc::estimation skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
+       ${SKIDLOC_MRPT_OBS})
+target_compile_definitions(skidloc_pipeline PRIVATE
+  SKIDLOC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/skidloc.yaml")

@@ -1,0 +1,33 @@
+#pragma once
+// `skidloc replay`: streams a rawlog through the estimator and writes the outputs.
+
+#include <skidloc/pipeline/pipeline_config.h>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <string>
+
+namespace skidloc::pipeline
+{
+struct ReplayOptions
+{
+	std::string rawlog;
+	PipelineConfig config;
+	std::string out_dir = "out";
+	bool progress = false;  ///< progress line on stderr
+};
+
+struct ReplayResult
+{
+	nlohmann::json summary;  ///< what summary.json holds
+	std::string error;  ///< empty on success; one line otherwise
+	bool interrupted = false;
+};
+
+/** Runs the replay until the end of the rawlog, an error, or `stop` becoming true. Outputs
+ *  written so far are always committed (trajectory.tum, summary.json in out_dir). Throws only
+ *  when the run cannot start (bad estimator, unwritable output folder, missing rawlog). */
+ReplayResult runReplay(const ReplayOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace skidloc::pipeline

@@ -1,0 +1,63 @@
+#include <skidloc/pipeline/pipeline_config.h>
+
+#include <filesystem>
+
+#ifndef SKIDLOC_DEFAULT_CONFIG
+#define SKIDLOC_DEFAULT_CONFIG "config/skidloc.yaml"
+#endif
+
+namespace skidloc::pipeline
+{
+namespace fs = std::filesystem;
+
+std::string defaultConfigPath() { return SKIDLOC_DEFAULT_CONFIG; }
+
+PipelineConfig PipelineConfig::load(const std::string& file)
+{
+	PipelineConfig c;
+	c.file = file;
+	io::YamlSection root(io::YamlSection::parseFile(file), file);
+
+	const auto robot_node = root.node("robot");
+	if (robot_node.isScalar())
+	{
+		fs::path p = robot_node.as<std::string>();
+		if (p.is_relative()) p = fs::path(file).parent_path() / p;
+		c.robot = io::RobotConfig::load(p.string());
+	}
+	else
+	{
+		io::YamlSection r(robot_node, file, "robot");
+		c.robot = io::RobotConfig::fromYaml(r);
+	}
+
+	if (root.has("estimator"))
+	{
+		const auto est = root.node("estimator");
+		if (est.isScalar())
+			c.estimator_class = est.as<std::string>();
+		else
+		{
+			io::YamlSection e(est, file, "estimator");
+			c.estimator_class = e.string("class_name");
+			if (e.has("params"))
+			{
+				c.estimator_params = e.node("params");
+				if (!c.estimator_params.isMap())
+					e.fail("params", "expected a map of the estimator's parameters");
+			}
+			e.rejectUnknownKeys();
+		}
+	}
+
+	if (root.has("plugins"))
+	{
+		const auto pl = root.node("plugins");
+		if (!pl.isSequence()) root.fail("plugins", "expected a list of shared-library paths");
+		for (const auto& n : pl.asSequence()) c.plugins.push_back(n.as<std::string>());
+	}
+	root.rejectUnknownKeys();
+	return c;
+}
+
+}  // namespace skidloc::pipeline
