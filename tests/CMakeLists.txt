@@ -10,15 +10,25 @@ skidloc_add_test(io_test
   SOURCES unit/io/config_test.cpp unit/io/atomic_file_test.cpp
   DEPS skidloc::io)
 
+add_library(skidloc_test_utils STATIC common/test_utils.cpp)
+target_link_libraries(skidloc_test_utils PUBLIC ${SKIDLOC_MRPT_CORE})
+
 skidloc_add_test(plugin_test
   SOURCES unit/estimation/action_test.cpp unit/estimation/estimator_test.cpp
-  DEPS skidloc::skidloc_mrpt skidloc::pipeline)
+  DEPS skidloc::skidloc_mrpt skidloc::pipeline skidloc_test_utils)
 target_compile_definitions(plugin_test PRIVATE
   SKIDLOC_PLUGIN_PATH="$<TARGET_FILE:skidloc_mrpt>"
   SKIDLOC_RAWLOG_EDIT="${SKIDLOC_RAWLOG_EDIT}")
 
 skidloc_add_test(replay_test
   SOURCES integration/replay_test.cpp
-  DEPS skidloc::pipeline skidloc::skidloc_mrpt nlohmann_json::nlohmann_json)
+  DEPS skidloc::pipeline skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils)
 target_compile_definitions(replay_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(replay_test skidloc)
+
+# Links no skidloc library: it must load the plugin at run time to see its classes.
+skidloc_add_test(plugin_load_test
+  SOURCES unit/estimation/plugin_load_test.cpp
+  DEPS ${SKIDLOC_MRPT_CORE} mrpt::obs)
+target_compile_definitions(plugin_load_test PRIVATE SKIDLOC_PLUGIN_PATH="$<TARGET_FILE:skidloc_mrpt>")
+add_dependencies(plugin_load_test skidloc_mrpt)

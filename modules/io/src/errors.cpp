@@ -22,6 +22,10 @@ std::string oneLine(const std::string& what)
 	}
 	std::string out = !message.empty() ? message : first;
 	while (!out.empty() && (out.back() == ' ' || out.back() == '\r')) out.pop_back();
+	// Corrupt input can put arbitrary bytes into a message (e.g. a garbled class name):
+	// keep the line printable and valid UTF-8 for summary.json.
+	for (char& c : out)
+		if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
 	return out.empty() ? std::string("unknown error") : out;
 }
 

@@ -214,7 +214,7 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 	const std::string status = !res.error.empty() ? "error" : res.interrupted ? "interrupted" : "ok";
 	res.summary = run.summary(wall, status, res.error);
 	run.commitTrajectory();
-	io::writeFileAtomically(opt.out_dir + "/summary.json", res.summary.dump(2) + "\n");
+	io::writeFileAtomically(opt.out_dir + "/summary.json", res.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 	return res;
 }
 

@@ -1,0 +1,74 @@
+#include "test_utils.h"
+
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/CFileOutputStream.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace skidloc::test
+{
+std::filesystem::path freshDir(const std::string& name)
+{
+	const auto d = std::filesystem::temp_directory_path() /
+		("skidloc_test_" + std::to_string(::getpid()) + "_" + name);
+	std::filesystem::remove_all(d);
+	std::filesystem::create_directories(d);
+	return d;
+}
+
+CommandResult run(const std::string& cmd)
+{
+	CommandResult r;
+	const auto errfile = freshDir("cmd_err") / "stderr.txt";
+	FILE* p = ::popen((cmd + " 2>" + quote(errfile.string())).c_str(), "r");
+	if (!p) return r;
+	char buf[4096];
+	std::size_t n;
+	while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) r.output.append(buf, n);
+	const int status = ::pclose(p);
+	r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+	r.err = slurp(errfile);
+	r.output += r.err;
+	return r;
+}
+
+void writeRawlog(
+	const std::string& path, const std::vector<mrpt::serialization::CSerializable::Ptr>& objs,
+	bool gzip)
+{
+	if (gzip)
+	{
+		mrpt::io::CFileGZOutputStream f(path);
+		auto a = mrpt::serialization::archiveFrom(f);
+		for (const auto& o : objs) a << *o;
+	}
+	else
+	{
+		mrpt::io::CFileOutputStream f(path);
+		auto a = mrpt::serialization::archiveFrom(f);
+		for (const auto& o : objs) a << *o;
+	}
+}
+
+std::string slurp(const std::filesystem::path& p)
+{
+	std::ifstream f(p, std::ios::binary);
+	std::stringstream s;
+	s << f.rdbuf();
+	return s.str();
+}
+
+std::string quote(const std::string& s)
+{
+	std::string q = "'";
+	for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+	return q + "'";
+}
+
+}  // namespace skidloc::test
