@@ -19,6 +19,8 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
   # loopback-only network namespaces for DDS tests
   iproute2 util-linux
+  # peak-memory measurement in scripts/bench_replay_memory.sh
+  time
 )
 
 missing=()

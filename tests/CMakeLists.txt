@@ -32,3 +32,9 @@ skidloc_add_test(plugin_load_test
   DEPS ${SKIDLOC_MRPT_CORE} mrpt::obs)
 target_compile_definitions(plugin_load_test PRIVATE SKIDLOC_PLUGIN_PATH="$<TARGET_FILE:skidloc_mrpt>")
 add_dependencies(plugin_load_test skidloc_mrpt)
+
+add_executable(make_odometry_rawlog tools/make_odometry_rawlog.cpp)
+target_link_libraries(make_odometry_rawlog PRIVATE ${SKIDLOC_MRPT_CORE} ${SKIDLOC_MRPT_OBS})
+set_target_properties(make_odometry_rawlog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_compile_definitions(replay_test PRIVATE SKIDLOC_MAKE_RAWLOG="$<TARGET_FILE:make_odometry_rawlog>")
+add_dependencies(replay_test make_odometry_rawlog)

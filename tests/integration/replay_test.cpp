@@ -202,7 +202,7 @@ TEST_F(Replay, TruncatedRawlogKeepsWhatWasProcessed)
 	const auto r = replay(file, dir / "out");
 	EXPECT_NE(r.exit_code, 0);
 	EXPECT_EQ(lines(r.err), 1) << r.err;
-	EXPECT_NE(r.err.find("truncated"), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find(": truncated rawlog: object #"), std::string::npos) << r.err;
 	EXPECT_NE(r.err.find("object #"), std::string::npos) << r.err;
 	const json s = summaryOf(dir / "out");
 	EXPECT_EQ(s["status"], "error");
@@ -225,9 +225,24 @@ TEST_F(Replay, CorruptRawlogNamesTheObjectIndex)
 	const auto r = replay(file, dir / "out");
 	EXPECT_NE(r.exit_code, 0);
 	EXPECT_EQ(lines(r.err), 1) << r.err;
-	EXPECT_NE(r.err.find("object #"), std::string::npos) << r.err;
-	EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find(file + ": object #"), std::string::npos) << r.err;
 	EXPECT_EQ(summaryOf(dir / "out")["status"], "error");
+
+	// A garbled serialization version byte (it follows the class name) inside the data.
+	writeRawlog(file, encoderDrive(robot_, 2.0, 50.0), false);
+	bytes = slurp(file);
+	const std::string name = "mrpt::obs::CObservationOdometry";
+	const auto at = bytes.find(name, bytes.size() / 2);
+	ASSERT_NE(at, std::string::npos);
+	bytes[at + name.size()] = '\x7e';
+	std::ofstream(file, std::ios::binary) << bytes;
+	const auto r2 = replay(file, dir / "out2");
+	EXPECT_NE(r2.exit_code, 0);
+	EXPECT_EQ(lines(r2.err), 1) << r2.err;
+	EXPECT_NE(r2.err.find(file + ": corrupt rawlog at object #"), std::string::npos) << r2.err;
+	const json s2 = summaryOf(dir / "out2");
+	EXPECT_EQ(s2["status"], "error");
+	EXPECT_GT(s2["poses_written"].get<int>(), 20) << "what came before is kept";
 }
 
 TEST_F(Replay, UnregisteredClassIsNamedWithPluginsHint)
@@ -340,6 +355,27 @@ TEST_F(Replay, PluginsOptionLoadsLibraries)
 	EXPECT_NE(r.exit_code, 0);
 	EXPECT_EQ(lines(r.err), 1) << r.err;
 	EXPECT_NE(r.err.find("/nonexistent/libx.so"), std::string::npos) << r.err;
+}
+
+TEST(ReplaySignals, SigintStopsCleanlyWithValidOutputs)
+{
+	const auto dir = freshDir("sigint");
+	const std::string file = (dir / "long.rawlog").string();
+	// 1,000,000 readings take a few seconds to replay: long enough to interrupt.
+	ASSERT_EQ(run(quote(SKIDLOC_MAKE_RAWLOG) + " " + quote(file) + " 1000000").exit_code, 0);
+	const auto out = dir / "out";
+	const auto r = run(
+		quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(file) + " --out " +
+		quote(out.string()) + " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo rc=$?");
+	EXPECT_NE(r.output.find("rc=0"), std::string::npos) << r.output;
+	const json s = summaryOf(out);
+	EXPECT_EQ(s["status"], "interrupted");
+	const auto poses = s["poses_written"].get<size_t>();
+	EXPECT_GT(poses, 0u);
+	EXPECT_LT(poses, 999999u);
+	EXPECT_EQ(skidloc::io::readTum((out / "trajectory.tum").string()).size(), poses);
+	for (const auto& e : fs::directory_iterator(out))
+		EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
 }
 
 TEST(Cli, HelpAndVersion)

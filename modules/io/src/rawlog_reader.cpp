@@ -23,6 +23,14 @@ RawlogReader::RawlogReader(const std::string& file) : file_(file)
 		mrpt::io::CFileGZInputStream>>(*in_);
 }
 
+void RawlogReader::throwTruncated() const
+{
+	throw InputError(
+		file_ + ": truncated rawlog: object #" + std::to_string(index_) +
+		" ends before its data is complete (" + std::to_string(index_) +
+		" complete objects were read)");
+}
+
 mrpt::serialization::CSerializable::Ptr RawlogReader::next()
 {
 	const std::uint64_t pos_before = in_->getPosition();
@@ -35,14 +43,14 @@ mrpt::serialization::CSerializable::Ptr RawlogReader::next()
 	catch (const mrpt::serialization::CExceptionEOF&)
 	{
 		if (in_->getPosition() == pos_before) return nullptr;  // clean end between objects
-		throw InputError(
-			file_ + ": truncated rawlog: object #" + std::to_string(index_) +
-			" ends before its data is complete (" + std::to_string(index_) +
-			" objects were read)");
+		throwTruncated();
 	}
 	catch (const std::exception& e)
 	{
 		const std::string msg = oneLine(e);
+		// Objects cut short inside nested reads surface as "(EOF?) Cannot read requested
+		// number of bytes" rather than as CExceptionEOF.
+		if (msg.find("EOF") != std::string::npos) throwTruncated();
 		// mrpt-rtti/serialization words it "...class 'NAME' which is not registered".
 		if (msg.find("not registered") != std::string::npos ||
 			msg.find("Unknown class") != std::string::npos)

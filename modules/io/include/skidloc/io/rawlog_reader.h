@@ -39,6 +39,8 @@ class RawlogReader
 	std::unique_ptr<mrpt::io::CFileGZInputStream> in_;
 	std::unique_ptr<mrpt::serialization::CArchive> archive_;
 	std::size_t index_ = 0;
+
+	[[noreturn]] void throwTruncated() const;
 };
 
 }  // namespace skidloc::io
