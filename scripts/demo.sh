@@ -3,7 +3,7 @@
 # (Debian package mrpt-common: odometry actions + 2-D laser scans of one loop of a building).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh
+SKIDLOC_TARGETS="skidloc skidloc_mrpt" bash scripts/build.sh
 RAWLOG="/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog"
 OUT=out/sena
 build/bin/skidloc replay --rawlog "$RAWLOG" --out "$OUT"

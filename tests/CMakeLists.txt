@@ -38,3 +38,10 @@ target_link_libraries(make_odometry_rawlog PRIVATE ${SKIDLOC_MRPT_CORE} ${SKIDLO
 set_target_properties(make_odometry_rawlog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 target_compile_definitions(replay_test PRIVATE SKIDLOC_MAKE_RAWLOG="$<TARGET_FILE:make_odometry_rawlog>")
 add_dependencies(replay_test make_odometry_rawlog)
+
+# A third-party estimator plugin (links only skidloc's estimation interface).
+add_library(skidloc_example_estimator SHARED plugins/example_estimator.cpp)
+target_link_libraries(skidloc_example_estimator PRIVATE skidloc::estimation)
+target_compile_definitions(replay_test PRIVATE
+  SKIDLOC_EXAMPLE_PLUGIN="$<TARGET_FILE:skidloc_example_estimator>")
+add_dependencies(replay_test skidloc_example_estimator)

@@ -30,7 +30,13 @@ int runReplayCommand(const ReplayArgs& a)
 	opt.config = pipeline::PipelineConfig::load(
 		a.config.empty() ? pipeline::defaultConfigPath() : a.config);
 	pipeline::loadPlugins(opt.config.plugins);
-	if (!a.estimator.empty()) opt.config.estimator_class = a.estimator;
+	if (!a.estimator.empty() && a.estimator != opt.config.estimator_class)
+	{
+		// The config's params belong to the config's class: another class starts from its
+		// own defaults.
+		opt.config.estimator_class = a.estimator;
+		opt.config.estimator_params = mrpt::containers::yaml::Map();
+	}
 	opt.out_dir = a.out;
 	opt.progress = !a.quiet;
 

@@ -357,6 +357,32 @@ TEST_F(Replay, PluginsOptionLoadsLibraries)
 	EXPECT_NE(r.err.find("/nonexistent/libx.so"), std::string::npos) << r.err;
 }
 
+TEST_F(Replay, EstimatorFromAnotherLibraryByClassName)
+{
+	const auto dir = freshDir("thirdparty");
+	const std::string file = (dir / "e.rawlog").string();
+	writeRawlog(file, encoderDrive(robot_, 2.0, 50.0));
+	const auto cfg = dir / "cfg.yaml";
+	std::ofstream(cfg) << "robot: " << kRobot << "\nestimator:\n  class_name: acme::ConstantVelocity\n"
+					   << "  params: {speed: 0.25}\nplugins: [" << SKIDLOC_EXAMPLE_PLUGIN << "]\n";
+	const auto r = replay(file, dir / "out", "--config " + quote(cfg.string()));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	EXPECT_EQ(summaryOf(dir / "out")["estimator"], "acme::ConstantVelocity");
+	const auto traj = skidloc::io::readTum((dir / "out" / "trajectory.tum").string());
+	ASSERT_EQ(traj.size(), 100u);
+	EXPECT_NEAR(traj.back().position.x(), 0.25 * (2.0 - 0.02), 1e-6);  // its own motion
+
+	// Without the plugin the class is unknown, and the error says how to get it.
+	const auto r2 = replay(file, dir / "out2", "--estimator acme::ConstantVelocity");
+	EXPECT_NE(r2.exit_code, 0);
+	EXPECT_NE(r2.err.find("--plugins"), std::string::npos) << r2.err;
+	// Given on the command line instead of the config.
+	const auto r3 = replay(
+		file, dir / "out3",
+		"--estimator acme::ConstantVelocity --plugins " + quote(SKIDLOC_EXAMPLE_PLUGIN));
+	EXPECT_EQ(r3.exit_code, 0) << r3.output;
+}
+
 TEST(ReplaySignals, SigintStopsCleanlyWithValidOutputs)
 {
 	const auto dir = freshDir("sigint");
