@@ -25,8 +25,10 @@ include(skidloc_dependencies)
 
 add_subdirectory(modules/kinematics)
 add_subdirectory(modules/io)
+add_subdirectory(modules/dynamics)
 add_subdirectory(modules/estimation)
 add_subdirectory(plugins/mrpt_skidsteer)
+add_subdirectory(modules/sim)
 add_subdirectory(modules/pipeline)
 add_subdirectory(apps/skidloc)
 

@@ -1,6 +1,8 @@
 // skidloc: one program, one subcommand per job. Thin: parse, build, run, catch once here.
 
 #include "replay_command.h"
+#include "sim_command.h"
+#include "stability_command.h"
 #include "signals.h"
 
 #include <skidloc/io/errors.h>
@@ -22,6 +24,8 @@ int main(int argc, char** argv)
 	app.set_version_flag("--version", std::string("skidloc ") + SKIDLOC_VERSION);
 	app.require_subcommand(1);
 	app::addReplayCommand(app);
+	app::addSimCommand(app);
+	app::addStabilityCommand(app);
 	app::installStopHandlers();
 
 	try

@@ -9,35 +9,44 @@
 
 namespace skidloc::io
 {
-AtomicFile::AtomicFile(std::string path, bool binary)
+AtomicPath::AtomicPath(std::string path)
 	: path_(std::move(path)), tmp_(path_ + ".tmp-" + std::to_string(::getpid()))
 {
-	out_.open(tmp_, binary ? std::ios::out | std::ios::binary | std::ios::trunc
-						   : std::ios::out | std::ios::trunc);
-	if (!out_)
-		throw std::runtime_error(
-			"cannot write '" + path_ + "': " + std::strerror(errno));
 }
 
-AtomicFile::~AtomicFile()
+AtomicPath::~AtomicPath()
 {
-	if (!committed_)
-	{
-		out_.close();
-		std::remove(tmp_.c_str());
-	}
+	if (!committed_) std::remove(tmp_.c_str());
 }
 
-void AtomicFile::commit()
+void AtomicPath::commit()
 {
 	if (committed_) return;
-	out_.flush();
-	out_.close();
-	if (out_.fail()) throw std::runtime_error("error writing '" + path_ + "'");
 	if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
 		throw std::runtime_error(
 			"cannot rename '" + tmp_ + "' to '" + path_ + "': " + std::strerror(errno));
 	committed_ = true;
+}
+
+AtomicFile::AtomicFile(std::string path, bool binary) : target_(std::move(path))
+{
+	out_.open(tempPath(), binary ? std::ios::out | std::ios::binary | std::ios::trunc
+								 : std::ios::out | std::ios::trunc);
+	if (!out_)
+		throw std::runtime_error("cannot write '" + this->path() + "': " + std::strerror(errno));
+}
+
+AtomicFile::~AtomicFile()
+{
+	if (out_.is_open()) out_.close();  // before ~AtomicPath removes the temporary
+}
+
+void AtomicFile::commit()
+{
+	out_.flush();
+	out_.close();
+	if (out_.fail()) throw std::runtime_error("error writing '" + path() + "'");
+	target_.commit();
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text)

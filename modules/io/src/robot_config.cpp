@@ -18,11 +18,16 @@ RobotConfig RobotConfig::fromYaml(YamlSection& y)
 	c.imu_position = {imu.number("x", lever), imu.number("y", lever), imu.number("z", lever)};
 	imu.rejectUnknownKeys();
 
-	YamlSection s = y.section("s_model");
-	c.s_model.a1 = s.number("a1", pos);
-	c.s_model.a2 = s.number("a2", YamlSection::nonNegative());
-	c.s_model.a3 = s.number("a3", pos);
-	s.rejectUnknownKeys();
+	if (y.has("s_model"))
+	{
+		YamlSection s = y.section("s_model");
+		c.s_model.a1 = s.number("a1", pos);
+		c.s_model.a2 = s.number("a2", YamlSection::nonNegative());
+		c.s_model.a3 = s.number("a3", pos);
+		s.rejectUnknownKeys();
+	}
+	c.mass_centre_x = y.number("mass_centre_x", 0.0, YamlSection::between(-0.5 * c.wheelbase, 0.5 * c.wheelbase));
+	c.max_wheel_speed = y.number("max_wheel_speed", c.max_wheel_speed, pos);
 
 	y.rejectUnknownKeys();
 	return c;

@@ -129,6 +129,38 @@ bool YamlSection::boolean(const std::string& key, bool default_value)
 	fail(key, "expected true or false, got '" + t + "'");
 }
 
+std::vector<double> YamlSection::numbers(const std::string& key, std::size_t size)
+{
+	const yaml v = node(key);
+	if (!v.isSequence()) fail(key, "expected a list of numbers");
+	std::vector<double> out;
+	for (const auto& item : v.asSequence())
+	{
+		const std::string txt = item.isScalar() ? item.as<std::string>() : std::string("?");
+		const auto d = parseDouble(txt);
+		if (!d || !std::isfinite(*d)) fail(key, "expected finite numbers, got '" + txt + "'");
+		out.push_back(*d);
+	}
+	if (size && out.size() != size)
+		fail(key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(out.size()));
+	return out;
+}
+
+std::vector<YamlSection> YamlSection::sections(const std::string& key)
+{
+	const yaml v = node(key);
+	if (!v.isSequence()) fail(key, "expected a list");
+	std::vector<YamlSection> out;
+	const auto& seq = v.asSequence();
+	for (std::size_t i = 0; i < seq.size(); ++i)
+	{
+		const std::string path = keyPath(key) + "[" + std::to_string(i) + "]";
+		if (!seq[i].isMap()) throw ConfigError(file_ + ": key '" + path + "': expected a map");
+		out.emplace_back(yaml(seq[i]), file_, path);
+	}
+	return out;
+}
+
 YamlSection YamlSection::section(const std::string& key)
 {
 	if (!has(key)) fail(key, "missing required key");

@@ -7,6 +7,24 @@
 
 namespace skidloc::io
 {
+/** A temporary path beside `path` that commit() renames onto it; removed if never committed.
+ *  For writers that open files themselves (e.g. MRPT's CFileGZOutputStream). */
+class AtomicPath
+{
+   public:
+	explicit AtomicPath(std::string path);
+	~AtomicPath();
+	AtomicPath(const AtomicPath&) = delete;
+	AtomicPath& operator=(const AtomicPath&) = delete;
+	const std::string& path() const { return path_; }
+	const std::string& tempPath() const { return tmp_; }
+	void commit();
+
+   private:
+	std::string path_, tmp_;
+	bool committed_ = false;
+};
+
 class AtomicFile
 {
    public:
@@ -19,16 +37,15 @@ class AtomicFile
 	AtomicFile& operator=(const AtomicFile&) = delete;
 
 	std::ostream& stream() { return out_; }
-	const std::string& path() const { return path_; }
-	const std::string& tempPath() const { return tmp_; }
+	const std::string& path() const { return target_.path(); }
+	const std::string& tempPath() const { return target_.tempPath(); }
 
 	/** Flushes, closes and renames onto the final path. Throws on any I/O error. */
 	void commit();
 
    private:
-	std::string path_, tmp_;
+	AtomicPath target_;
 	std::ofstream out_;
-	bool committed_ = false;
 };
 
 /** Writes `text` to `path` atomically. */

@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace skidloc::io
 {
@@ -33,6 +34,11 @@ class YamlSection
 	std::string string(const std::string& key);
 	std::string string(const std::string& key, const std::string& default_value);
 	bool boolean(const std::string& key, bool default_value);
+
+	/** A fixed-size list of numbers, e.g. `[x, y, z]` (size 0: any size). */
+	std::vector<double> numbers(const std::string& key, std::size_t size = 0);
+	/** The maps of a list of maps, each with its path `key[i]`. */
+	std::vector<YamlSection> sections(const std::string& key);
 
 	/** A nested map. */
 	YamlSection section(const std::string& key);

@@ -1,0 +1,13 @@
+skidloc_add_module(sim
+  SOURCES
+    src/terrain_map.cpp
+    src/world.cpp
+    src/sensor_models.cpp
+    src/scenario.cpp
+    src/lidar.cpp
+    src/truth_writer.cpp
+    src/simulator.cpp
+  DEPS skidloc::dynamics skidloc::io skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
+       ${SKIDLOC_MRPT_OBS} mrpt::maps)
+target_compile_definitions(skidloc_sim PRIVATE
+  SKIDLOC_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios")

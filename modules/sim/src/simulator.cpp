@@ -1,0 +1,224 @@
+#include <skidloc/dynamics/integrator.h>
+#include <skidloc/io/atomic_file.h>
+#include <skidloc/kinematics/s_model.h>
+#include <skidloc/mrpt/CActionSkidSteerMovement.h>
+#include <skidloc/mrpt/register.h>
+#include <skidloc/sim/lidar.h>
+#include <skidloc/sim/simulator.h>
+#include <skidloc/sim/truth_writer.h>
+
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CObservationIMU.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <cmath>
+#include <random>
+
+namespace skidloc::sim
+{
+SimOutputs SimOutputs::beside(const std::string& rawlog)
+{
+	std::string base = rawlog;
+	if (base.size() > 7 && base.compare(base.size() - 7, 7, ".rawlog") == 0)
+		base = base.substr(0, base.size() - 7);
+	return {rawlog, base + ".gt.tum", base + ".truth.csv", base + ".slides.json"};
+}
+
+namespace
+{
+dynamics::RobotDynamicsParams dynamicsParams(const io::RobotConfig& r)
+{
+	dynamics::RobotDynamicsParams p;
+	p.wheel_radius = r.wheel_radius;
+	p.track_width = r.track_width;
+	p.wheelbase = r.wheelbase;
+	p.mass = r.mass;
+	p.yaw_inertia = r.yaw_inertia;
+	p.mass_centre_x = r.mass_centre_x;
+	return p;
+}
+
+/** Emits samples at a fixed rate from a simulation running at a faster one. */
+struct Schedule
+{
+	double period;
+	double next = 0;
+	bool due(double t) const { return t + 1e-9 >= next; }
+	void advance() { next += period; }
+};
+
+/** The firmware side of the wheel encoders: ticks, and diff-drive odometry from them. */
+class EncoderFirmware
+{
+   public:
+	EncoderFirmware(const io::RobotConfig& r) : r_(r) {}
+	void reading(
+		double t, double angle_l, double angle_r, mrpt::obs::CObservationOdometry& o,
+		CActionSkidSteerMovement* action)
+	{
+		const double per_rad = r_.encoder_ticks_per_rev / (2 * M_PI);
+		const auto tl = static_cast<int64_t>(std::floor(angle_l * per_rad));
+		const auto tr = static_cast<int64_t>(std::floor(angle_r * per_rad));
+		o.timestamp = mrpt::Clock::fromDouble(kSimEpoch + t);
+		o.sensorLabel = "wheels";
+		o.hasEncodersInfo = true;
+		o.encoderLeftTicks = static_cast<int32_t>(tl);
+		o.encoderRightTicks = static_cast<int32_t>(tr);
+		if (has_prev_)
+		{
+			const double dt = t - t_prev_;
+			const double wl = (tl - tl_prev_) / per_rad / dt, wr = (tr - tr_prev_) / per_rad / dt;
+			const double v = 0.5 * r_.wheel_radius * (wl + wr);
+			const double w = r_.wheel_radius * (wr - wl) / r_.track_width;
+			o.hasVelocities = true;
+			o.velocityLocal = {v, 0.0, w};
+			pose_ = pose_ + mrpt::poses::CPose2D(v * dt, 0, w * dt);  // what firmware reports
+			if (action)
+			{
+				action->timestamp = o.timestamp;
+				action->dt = dt;
+				action->omega_left = wl;
+				action->omega_right = wr;
+				action->has_encoder_ticks = true;
+				action->encoder_ticks_left = tl;
+				action->encoder_ticks_right = tr;
+				action->geometry = r_.geometry();
+			}
+		}
+		o.odometry = pose_;
+		has_prev_ = true;
+		t_prev_ = t;
+		tl_prev_ = tl;
+		tr_prev_ = tr;
+	}
+	bool hasPrevious() const { return has_prev_; }
+
+   private:
+	io::RobotConfig r_;
+	bool has_prev_ = false;
+	double t_prev_ = 0;
+	int64_t tl_prev_ = 0, tr_prev_ = 0;
+	mrpt::poses::CPose2D pose_;
+};
+
+Eigen::Vector3d imuSpecificForce(
+	const io::RobotConfig& r, const dynamics::PlanarState& s, const dynamics::DynamicsOutput& d)
+{
+	// a_M = a_G + ψ̈ ẑ × r_M − ψ̇² r_M (planar), specific force f = a_M − g (g = −9.81 ẑ).
+	const Eigen::Vector3d& m = r.imu_position;
+	const double w = s.yaw_rate, wd = d.yaw_accel;
+	return {d.accel_body.x() - wd * m.y() - w * w * m.x(),
+			d.accel_body.y() + wd * m.x() - w * w * m.y(), 9.81};
+}
+}  // namespace
+
+SimStats runSimulation(
+	const Scenario& sc, const io::RobotConfig& robot, unsigned long seed, const SimOutputs& out,
+	const std::function<void(double)>& progress)
+{
+	registerAllClasses_skidloc_mrpt();
+	io::AtomicPath rawlog_path(out.rawlog);
+	TruthWriter truth(out, sc, robot, seed);
+	LidarSimulator lidar(sc.sensors.lidar, sc.world, seed);
+	std::mt19937_64 rng(seed);
+	ImuErrors imu_errors(sc.sensors.imu, rng);
+	EncoderFirmware encoders(robot);
+	SimStats st;
+
+	const auto p = dynamicsParams(robot);
+	const double dt = 1.0 / sc.dynamics_rate;
+	dynamics::PlanarState s;
+	s.x = sc.start_x;
+	s.y = sc.start_y;
+	s.yaw = sc.start_yaw;
+	double angle_l = 0, angle_r = 0;
+	Schedule imu_s{1.0 / sc.sensors.imu.rate}, odo_s{1.0 / sc.sensors.wheels.rate};
+	Schedule lidar_s{1.0 / sc.sensors.lidar.rate}, gt_s{1.0 / sc.sensors.ground_truth.rate};
+	Schedule progress_s{1.0};
+	{
+		mrpt::io::CFileGZOutputStream f;
+		if (!f.open(rawlog_path.tempPath()))
+			throw std::runtime_error("cannot write '" + out.rawlog + "'");
+		auto arch = mrpt::serialization::archiveFrom(f);
+		const long steps = std::lround(sc.duration * sc.dynamics_rate);
+		for (long k = 0; k <= steps; ++k)
+		{
+			const double t = k * dt;
+			const auto [wl, wr] = sc.commandAt(t);
+			std::array<const dynamics::TerrainMaterial*, dynamics::kWheels> ground;
+			for (int i = 0; i < dynamics::kWheels; ++i)
+			{
+				const Eigen::Vector2d pw = p.wheelPosition(i);
+				const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+				ground[i] = &sc.terrain.materialAt(
+					{s.x + c * pw.x() - sn * pw.y(), s.y + sn * pw.x() + c * pw.y()});
+			}
+			dynamics::DynamicsOutput d = dynamics::robotDynamics(p, s, wl, wr, ground);
+			truth.step(t, s, d, wl, wr, ground, dt);
+
+			if (imu_s.due(t))
+			{
+				auto o = mrpt::obs::CObservationIMU::Create();
+				o->timestamp = mrpt::Clock::fromDouble(kSimEpoch + t);
+				o->sensorLabel = "imu";
+				o->sensorPose = mrpt::poses::CPose3D(
+					robot.imu_position.x(), robot.imu_position.y(), robot.imu_position.z(), 0, 0, 0);
+				Eigen::Vector3d acc = imuSpecificForce(robot, s, d), gyr(0, 0, s.yaw_rate);
+				imu_errors.corrupt(acc, gyr);
+				using namespace mrpt::obs;
+				o->set(IMU_X_ACC, acc.x());
+				o->set(IMU_Y_ACC, acc.y());
+				o->set(IMU_Z_ACC, acc.z());
+				o->set(IMU_WX, gyr.x());
+				o->set(IMU_WY, gyr.y());
+				o->set(IMU_WZ, gyr.z());
+				arch << *o;
+				truth.imuSample(t, s, d, wl, wr);
+				++st.imu;
+				imu_s.advance();
+			}
+			if (odo_s.due(t))
+			{
+				auto o = mrpt::obs::CObservationOdometry::Create();
+				auto a = CActionSkidSteerMovement::Create();
+				const bool had_prev = encoders.hasPrevious();
+				encoders.reading(t, angle_l, angle_r, *o, sc.sensors.wheels.actions ? a.get() : nullptr);
+				if (sc.sensors.wheels.actions && had_prev)
+				{
+					mrpt::obs::CActionCollection acts;
+					acts.insert(*a);
+					arch << acts;
+					++st.actions;
+				}
+				arch << *o;
+				++st.odometry;
+				odo_s.advance();
+			}
+			if (sc.sensors.lidar.enabled && lidar_s.due(t))
+			{
+				arch << *lidar.scan(kSimEpoch + t, s);
+				++st.scans;
+				lidar_s.advance();
+			}
+			if (gt_s.due(t))
+			{
+				truth.groundTruth(t, s);
+				++st.gt_poses;
+				gt_s.advance();
+			}
+			if (progress && progress_s.due(t)) progress(t), progress_s.advance();
+
+			s = dynamics::rk4Step(p, s, wl, wr, ground, dt);
+			angle_l += wl * dt;
+			angle_r += wr * dt;
+		}
+		if (!f.fileOpenCorrectly()) throw std::runtime_error("error writing '" + out.rawlog + "'");
+	}
+	truth.finish(st);
+	rawlog_path.commit();
+	return st;
+}
+
+}  // namespace skidloc::sim
