@@ -45,3 +45,18 @@ target_link_libraries(skidloc_example_estimator PRIVATE skidloc::estimation)
 target_compile_definitions(replay_test PRIVATE
   SKIDLOC_EXAMPLE_PLUGIN="$<TARGET_FILE:skidloc_example_estimator>")
 add_dependencies(replay_test skidloc_example_estimator)
+
+skidloc_add_test(dynamics_test
+  SOURCES unit/dynamics/friction_test.cpp unit/dynamics/dynamics_test.cpp unit/dynamics/stability_test.cpp
+  DEPS skidloc::dynamics)
+
+skidloc_add_test(sim_unit_test
+  SOURCES unit/sim/terrain_world_test.cpp unit/sim/scenario_test.cpp
+  DEPS skidloc::sim)
+
+skidloc_add_test(sim_test
+  SOURCES integration/sim_test.cpp
+  DEPS skidloc::io skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils ${SKIDLOC_MRPT_OBS} mrpt::maps)
+target_compile_definitions(sim_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>"
+  SKIDLOC_RAWLOG_EDIT="${SKIDLOC_RAWLOG_EDIT}")
+add_dependencies(sim_test skidloc)

@@ -1,5 +1,6 @@
 // skidloc: one program, one subcommand per job. Thin: parse, build, run, catch once here.
 
+#include "fit_command.h"
 #include "replay_command.h"
 #include "sim_command.h"
 #include "stability_command.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv)
 	app::addReplayCommand(app);
 	app::addSimCommand(app);
 	app::addStabilityCommand(app);
+	app::addFitCommand(app);
 	app::installStopHandlers();
 
 	try

@@ -10,10 +10,11 @@ random_drive:
   max_difference_rpm: 45    # |left - right| [rpm]
 terrain:
   default: concrete
-  regions:
-    - {material: grass, polygon: [[1.0, -4.0], [4.0, -4.0], [4.0, 4.0], [1.0, 4.0], [1.0, -4.0]]}
-    - {material: gravel, polygon: [[-4.0, 1.0], [0.5, 1.0], [0.5, 4.0], [-4.0, 4.0], [-4.0, 1.0]]}
-    - {material: sand, polygon: [[-4.0, -4.0], [0.5, -4.0], [0.5, -1.0], [-4.0, -1.0], [-4.0, -4.0]]}
+  regions:                  # quadrants around the start, with concrete lanes between [m]
+    - {material: grass, polygon: [[0.3, 0.3], [7.0, 0.3], [7.0, 7.0], [0.3, 7.0], [0.3, 0.3]]}
+    - {material: gravel, polygon: [[-7.0, 0.3], [-0.3, 0.3], [-0.3, 7.0], [-7.0, 7.0], [-7.0, 0.3]]}
+    - {material: sand, polygon: [[-7.0, -7.0], [-0.3, -7.0], [-0.3, -0.3], [-7.0, -0.3], [-7.0, -7.0]]}
+    - {material: sand, polygon: [[0.3, -7.0], [7.0, -7.0], [7.0, -0.3], [0.3, -0.3], [0.3, -7.0]]}
 world:                      # what the LiDAR sees: the ground plane and boxes [m]
   ground: true
   boxes:

@@ -6,4 +6,6 @@ skidloc_add_module(io
     src/atomic_file.cpp
     src/rawlog_reader.cpp
     src/tum_writer.cpp
+    src/csv_table.cpp
+    src/gnuplot.cpp
   DEPS skidloc::kinematics ${SKIDLOC_MRPT_CORE} ${SKIDLOC_MRPT_OBS})

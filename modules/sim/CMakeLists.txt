@@ -7,6 +7,7 @@ skidloc_add_module(sim
     src/lidar.cpp
     src/truth_writer.cpp
     src/simulator.cpp
+    src/s_model_calibration.cpp
   DEPS skidloc::dynamics skidloc::io skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS} mrpt::maps)
 target_compile_definitions(skidloc_sim PRIVATE

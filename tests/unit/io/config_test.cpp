@@ -67,9 +67,17 @@ TEST(RobotConfig, LoadsValidFileAndShippedDefault)
 	EXPECT_DOUBLE_EQ(c.s_model.a1, 0.02148);
 
 	const auto shipped = RobotConfig::load(std::string(SKIDLOC_SOURCE_DIR) + "/config/robot.yaml");
-	EXPECT_DOUBLE_EQ(shipped.s_model.a1, 0.02148);  // the paper's 2.148 cm
-	EXPECT_DOUBLE_EQ(shipped.s_model.a2, 0.249);
-	EXPECT_DOUBLE_EQ(shipped.s_model.a3, 0.039);
+	EXPECT_DOUBLE_EQ(shipped.s_model.a1, 0.02148);  // the paper's normalisation, 2.148 cm
+	EXPECT_GT(shipped.mass_centre_x, 0.0);
+}
+
+TEST(RobotConfig, SModelDefaultsToThePapersCoefficients)
+{
+	const auto c = RobotConfig::load(writeTemp(replaceLine("s_model", "")));
+	EXPECT_DOUBLE_EQ(c.s_model.a1, 0.02148);  // 2.148 cm
+	EXPECT_DOUBLE_EQ(c.s_model.a2, 0.249);
+	EXPECT_DOUBLE_EQ(c.s_model.a3, 0.039);
+	EXPECT_DOUBLE_EQ(c.mass_centre_x, 0.0);
 }
 
 TEST(RobotConfig, UnknownKeyNamesFileAndKey)
@@ -94,6 +102,7 @@ TEST(RobotConfig, MissingRequiredKey)
 	EXPECT_NE(e.find("'track_width'"), std::string::npos) << e;
 	EXPECT_NE(e.find("missing"), std::string::npos) << e;
 	const auto e2 = loadError(replaceLine("s_model", "s_model: {a1: 0.02, a2: 0.2}"));
+	EXPECT_NE(e2.find("missing"), std::string::npos) << e2;
 	EXPECT_NE(e2.find("'s_model.a3'"), std::string::npos) << e2;
 }
 
