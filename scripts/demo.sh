@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The main job on the default dataset: builds skidloc, then replays MRPT's real SENA dataset
-# (Debian package mrpt-common: odometry actions + 2-D laser scans of one loop of a building).
+# The main job on the bundled default dataset: builds skidloc, then replays
+# rawlogs/figure8.rawlog (the paper's figure-eight experiment, simulated with ground truth).
+# Usage: scripts/demo.sh [RAWLOG]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SKIDLOC_TARGETS="skidloc skidloc_mrpt" bash scripts/build.sh
-RAWLOG="/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog"
-OUT=out/sena
+RAWLOG=${1:-rawlogs/figure8.rawlog}
+OUT=out/$(basename "$RAWLOG" .rawlog)
 build/bin/skidloc replay --rawlog "$RAWLOG" --out "$OUT"
 echo
 echo "Outputs in $OUT/:"
