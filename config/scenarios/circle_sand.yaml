@@ -2,12 +2,13 @@
 # a patch of sand on each lap; the robot slides there and S spikes.
 name: circle_sand
 description: 80/40 rpm circles on concrete crossing a sand patch every lap
-duration: 30.0              # [s]
+duration: 32.0              # [s]
 commands:
   - {t: 0.0, left_rpm: 0, right_rpm: 0}
-  - {t: 0.5, left_rpm: 80, right_rpm: 40}
-  - {t: 29.5, left_rpm: 80, right_rpm: 40}
-  - {t: 30.0, left_rpm: 0, right_rpm: 0}
+  - {t: 2.0, left_rpm: 0, right_rpm: 0}      # at rest first: the IMU aligns
+  - {t: 2.5, left_rpm: 80, right_rpm: 40}
+  - {t: 31.5, left_rpm: 80, right_rpm: 40}
+  - {t: 32.0, left_rpm: 0, right_rpm: 0}
 terrain:
   default: concrete
   regions:                  # polygons [m], closed (last vertex = first)

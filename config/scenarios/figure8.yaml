@@ -2,16 +2,17 @@
 # change by 10 rpm/s until 40/80, hold, and back, on flat concrete.
 name: figure8
 description: figure-eight on concrete, the paper's Fig. 4 experiment
-duration: 29.0              # [s]
+duration: 31.0              # [s]
 commands:                   # wheel speeds [rpm], linear between keyframes
   - {t: 0.0, left_rpm: 0, right_rpm: 0}
-  - {t: 0.5, left_rpm: 80, right_rpm: 40}
-  - {t: 8.5, left_rpm: 80, right_rpm: 40}
-  - {t: 12.5, left_rpm: 40, right_rpm: 80}    # 10 rpm/s on each side
-  - {t: 20.5, left_rpm: 40, right_rpm: 80}
-  - {t: 24.5, left_rpm: 80, right_rpm: 40}
-  - {t: 28.0, left_rpm: 80, right_rpm: 40}
-  - {t: 28.5, left_rpm: 0, right_rpm: 0}
+  - {t: 2.0, left_rpm: 0, right_rpm: 0}      # at rest first: the IMU aligns
+  - {t: 2.5, left_rpm: 80, right_rpm: 40}
+  - {t: 10.5, left_rpm: 80, right_rpm: 40}
+  - {t: 14.5, left_rpm: 40, right_rpm: 80}    # 10 rpm/s on each side
+  - {t: 22.5, left_rpm: 40, right_rpm: 80}
+  - {t: 26.5, left_rpm: 80, right_rpm: 40}
+  - {t: 30.0, left_rpm: 80, right_rpm: 40}
+  - {t: 30.5, left_rpm: 0, right_rpm: 0}
 terrain:
   default: concrete
 world:                      # what the LiDAR sees: the ground plane and boxes [m]

@@ -3,6 +3,7 @@ name: random_mixed
 description: random wheel speeds over concrete, grass, gravel and sand
 duration: 40.0              # [s]
 random_drive:
+  standstill: 2.0           # at rest first: the IMU aligns [s]
   segment: 4.0              # each command is held this long [s]
   ramp: 0.8                 # transition between commands [s]
   min_rpm: 30               # per side [rpm]

@@ -3,12 +3,13 @@
 # (about 0.50 m for config/robot.yaml, reached near 80/31 rpm).
 name: spiral
 description: tightening right turn crossing the stability limit of eq. (31)
-duration: 30.0              # [s]
+duration: 32.0              # [s]
 commands:
   - {t: 0.0, left_rpm: 0, right_rpm: 0}
-  - {t: 0.5, left_rpm: 80, right_rpm: 60}
-  - {t: 29.5, left_rpm: 80, right_rpm: 10}
-  - {t: 30.0, left_rpm: 0, right_rpm: 0}
+  - {t: 2.0, left_rpm: 0, right_rpm: 0}      # at rest first: the IMU aligns
+  - {t: 2.5, left_rpm: 80, right_rpm: 60}
+  - {t: 31.5, left_rpm: 80, right_rpm: 10}
+  - {t: 32.0, left_rpm: 0, right_rpm: 0}
 terrain:
   default: concrete
 world:                      # what the LiDAR sees: the ground plane and boxes [m]

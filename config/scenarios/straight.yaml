@@ -1,12 +1,13 @@
 # Straight driving at equal wheel speeds on concrete: no turning, no lateral motion.
 name: straight
 description: 60/60 rpm straight line on concrete
-duration: 15.0              # [s]
+duration: 17.0              # [s]
 commands:
   - {t: 0.0, left_rpm: 0, right_rpm: 0}
-  - {t: 1.0, left_rpm: 60, right_rpm: 60}
-  - {t: 14.0, left_rpm: 60, right_rpm: 60}
-  - {t: 15.0, left_rpm: 0, right_rpm: 0}
+  - {t: 2.0, left_rpm: 0, right_rpm: 0}      # at rest first: the IMU aligns
+  - {t: 3.0, left_rpm: 60, right_rpm: 60}
+  - {t: 16.0, left_rpm: 60, right_rpm: 60}
+  - {t: 17.0, left_rpm: 0, right_rpm: 0}
 terrain:
   default: concrete
 world:                      # what the LiDAR sees: the ground plane and boxes [m]

@@ -102,9 +102,9 @@ TEST(Sim, RawlogHoldsEveryObservationAndMrptReadsThemAll)
 		EXPECT_GE(mrpt::Clock::toDouble(o->timestamp), prev_t) << "time-ordered";
 		prev_t = mrpt::Clock::toDouble(o->timestamp);
 	}
-	EXPECT_NEAR(imu / 29.0, 125.0, 1.0);  // 125 Hz over 29 s
-	EXPECT_NEAR(odo / 29.0, 50.0, 1.0);
-	EXPECT_EQ(scans, 30u);
+	EXPECT_NEAR(imu / 31.0, 125.0, 1.0);  // 125 Hz over 31 s
+	EXPECT_NEAR(odo / 31.0, 50.0, 1.0);
+	EXPECT_EQ(scans, 32u);
 
 	// MRPT's own tool: exit code 0 even on failure, so check what it printed.
 	const auto r = run(quote(SKIDLOC_RAWLOG_EDIT) + " -i " + quote(file) + " --info");
@@ -237,7 +237,7 @@ TEST(Sim, ReplayOfTheSimulatedFigure8)
 					   " --out " + quote(dir.string()));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	const auto s = json::parse(slurp(dir / "summary.json"));
-	EXPECT_EQ(s["samples"]["imu"], 3626);
-	EXPECT_EQ(s["samples"]["wheel_speeds"], 1450);  // 1451 readings
+	EXPECT_EQ(s["samples"]["imu"], 3876);
+	EXPECT_EQ(s["samples"]["wheel_speeds"], 1550);  // 1551 readings
 	EXPECT_EQ(s["skipped_total"], 0);
 }

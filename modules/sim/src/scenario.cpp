@@ -86,6 +86,7 @@ void loadCommands(YamlSection& root, Scenario& sc, const YamlSection::Check& spe
 	d.max_difference_rpm = r.number("max_difference_rpm", d.max_difference_rpm, YamlSection::nonNegative());
 	if (d.min_rpm > d.max_rpm) r.fail("min_rpm", "must not exceed max_rpm");
 	if (d.ramp >= d.segment) r.fail("ramp", "must be shorter than segment");
+	d.standstill = r.number("standstill", d.standstill, YamlSection::nonNegative());
 	r.rejectUnknownKeys();
 }
 
@@ -250,6 +251,7 @@ void Scenario::prepare(unsigned long seed)
 	commands.clear();
 	commands.push_back({0.0, 0.0, 0.0});
 	double t = 0;
+	if (d.standstill > 0) commands.push_back({t = d.standstill, 0.0, 0.0});
 	while (t < duration)
 	{
 		const double m = mean(rng), dd = diff(rng);

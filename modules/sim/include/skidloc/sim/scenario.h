@@ -26,6 +26,7 @@ struct RandomDrive
 	double ramp = 0.5;  ///< transition time between commands [s]
 	double min_rpm = 20, max_rpm = 90;  ///< per side [rpm]
 	double max_difference_rpm = 50;  ///< |left − right| [rpm]
+	double standstill = 0;  ///< time at rest before the first command [s]
 };
 
 struct Scenario
