@@ -57,7 +57,7 @@ TEST(Scenario, CommandsInterpolateLinearly)
 {
 	auto sc = sim::Scenario::load(sim::Scenario::resolve("figure8"), robot());
 	constexpr double rpm = 2 * M_PI / 60;
-	auto [l, r] = sc.commandAt(10.5);  // halfway through the 8.5–12.5 s ramp
+	auto [l, r] = sc.commandAt(12.5);  // halfway through the 10.5–14.5 s ramp
 	EXPECT_NEAR(l, 60 * rpm, 1e-9);
 	EXPECT_NEAR(r, 60 * rpm, 1e-9);
 	std::tie(l, r) = sc.commandAt(100);  // held after the last keyframe
