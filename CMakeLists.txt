@@ -30,6 +30,7 @@ add_subdirectory(modules/estimation)
 add_subdirectory(plugins/mrpt_skidsteer)
 add_subdirectory(modules/sim)
 add_subdirectory(modules/pipeline)
+add_subdirectory(modules/eval)
 add_subdirectory(apps/skidloc)
 
 if(SKIDLOC_BUILD_TESTS)

@@ -11,7 +11,7 @@ mass: 12.0                  # m [kg], robot mass without payload; > 0
 yaw_inertia: 0.50           # I_G [kg m^2] about G; solid box m(l^2 + w^2)/12 with l = 0.508, w = 0.497; > 0
 mass_centre_x: 0.03         # x of the mass centre ahead of G [m] (battery and electronics forward); in [-L/2, L/2], default 0
 max_wheel_speed: 15.0       # motor limit [rad/s] (about 143 rpm); > 0, default 15
-encoder_ticks_per_rev: 500  # encoder ticks per WHEEL revolution (after any gearbox); integer > 0 (chosen: coarse, as on low-cost robots)
+encoder_ticks_per_rev: 19150  # encoder ticks per WHEEL revolution; integer > 0 (Pioneer-class drive, approximately: 500-tick motor encoders behind a 38.3:1 gearbox)
 
 imu:                        # IMU location (x_M, y_M, z_M) in B [m], each in [-10, 10]
   x: 0.0

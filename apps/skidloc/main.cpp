@@ -1,5 +1,6 @@
 // skidloc: one program, one subcommand per job. Thin: parse, build, run, catch once here.
 
+#include "eval_command.h"
 #include "fit_command.h"
 #include "replay_command.h"
 #include "sim_command.h"
@@ -28,6 +29,7 @@ int main(int argc, char** argv)
 	app::addSimCommand(app);
 	app::addStabilityCommand(app);
 	app::addFitCommand(app);
+	app::addEvalCommand(app);
 	app::installStopHandlers();
 
 	try

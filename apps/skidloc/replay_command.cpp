@@ -10,6 +10,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace skidloc::app
 {
@@ -18,6 +19,7 @@ namespace
 struct ReplayArgs
 {
 	std::string rawlog, config, out = "out", estimator, plugins;
+	std::optional<int> scheme;
 	bool quiet = false;
 };
 
@@ -37,10 +39,13 @@ int runReplayCommand(const ReplayArgs& a)
 		opt.config.estimator_class = a.estimator;
 		opt.config.estimator_params = mrpt::containers::yaml::Map();
 	}
+	if (a.scheme) opt.config.scheme = a.scheme;
 	opt.out_dir = a.out;
 	opt.progress = !a.quiet;
 
 	const auto res = pipeline::runReplay(opt, stopRequested());
+	if (res.summary.contains("warnings"))
+		for (const auto& w : res.summary["warnings"]) std::cerr << "skidloc: warning: " << w.get<std::string>() << "\n";
 	if (!res.error.empty()) throw std::runtime_error(res.error);
 	if (!a.quiet)
 		std::cerr << "[replay] " << res.summary["poses_written"] << " poses, "
@@ -57,8 +62,10 @@ void addReplayCommand(CLI::App& app)
 	auto* cmd = app.add_subcommand(
 		"replay",
 		"Run the estimation pipeline over an MRPT rawlog (streamed: any size, constant "
-		"memory).\nWrites OUT/trajectory.tum (TUM: t x y z qx qy qz qw, pose of the body "
-		"frame at G) and OUT/summary.json (counts, skips, timing).");
+		"memory).\nWrites into OUT/: trajectory.tum (TUM: t x y z qx qy qz qw, pose of the body "
+		"frame at G), states.csv (one row per estimate: pose, velocity, covariance, slips, "
+		"gamma, S_hat, measured S, innovations), estimates.rawlog (the input interleaved with "
+		"skidloc::CObservationSkidSteerState) and summary.json (counts, skips, events, timing).");
 	cmd->add_option("--rawlog", args->rawlog, "Input rawlog (.rawlog, plain or gzip)")
 		->required();
 	cmd->add_option(
@@ -73,6 +80,11 @@ void addReplayCommand(CLI::App& app)
 		"--plugins", args->plugins,
 		"Comma-separated shared libraries to load first (they may register estimators or "
 		"observation classes)");
+	cmd->add_option(
+		   "--scheme", args->scheme,
+		   "Measurement set of skidloc::SlipAwareEKF (paper §V): 1 = v_Bz = 0 and v_Bx "
+		   "without slip, 2 = ... with slip feedback, 3 = all three body velocities with S_hat")
+		->check(CLI::Range(1, 3));
 	cmd->add_flag("--quiet", args->quiet, "No progress or summary line on stderr");
 	cmd->callback([args]() { throw ExitCode{runReplayCommand(*args)}; });
 }

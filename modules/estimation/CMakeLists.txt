@@ -2,4 +2,6 @@ skidloc_add_module(estimation
   SOURCES
     src/estimator_factory.cpp
     src/wheel_odometry.cpp
+    src/slip_aware_ekf.cpp
+    src/baselines.cpp
   DEPS skidloc::kinematics skidloc::io ${SKIDLOC_MRPT_CORE})

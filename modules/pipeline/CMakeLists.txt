@@ -5,6 +5,9 @@ skidloc_add_module(pipeline
     src/plugins.cpp
     src/progress.cpp
     src/replay.cpp
+    src/replay_outputs.cpp
+    src/time_orderer.cpp
+    src/estimator_gate.cpp
   DEPS skidloc::io skidloc::estimation skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS})
 target_compile_definitions(skidloc_pipeline PRIVATE

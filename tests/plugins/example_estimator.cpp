@@ -18,10 +18,13 @@ class ConstantVelocity : public skidloc::Estimator
 		speed_ = p.number("speed", 1.0, {});
 		p.rejectUnknownKeys();
 	}
-	void onWheelSpeeds(const skidloc::estimation::WheelSpeedSample& s) override { advance(s.t); }
-	void onOdometryIncrement(const skidloc::estimation::OdometryIncrementSample& s) override
+	bool onWheelSpeeds(const skidloc::estimation::WheelSpeedSample& s) override
 	{
-		advance(s.t);
+		return advance(s.t);
+	}
+	bool onOdometryIncrement(const skidloc::estimation::OdometryIncrementSample& s) override
+	{
+		return advance(s.t);
 	}
 	skidloc::estimation::EstimatorState state() const override
 	{
@@ -33,10 +36,11 @@ class ConstantVelocity : public skidloc::Estimator
 
    private:
 	double speed_ = 1.0, t_ = -1, x_ = 0;
-	void advance(double t)
+	bool advance(double t)
 	{
 		if (t_ >= 0) x_ += speed_ * (t - t_);
 		t_ = t;
+		return true;
 	}
 };
 }  // namespace acme

@@ -42,7 +42,7 @@ void WheelOdometry::compose(const Eigen::Vector3d& d, const Eigen::Matrix3d& d_c
 	cov_ = 0.5 * (cov_ + cov_.transpose());
 }
 
-void WheelOdometry::onWheelSpeeds(const estimation::WheelSpeedSample& s)
+bool WheelOdometry::onWheelSpeeds(const estimation::WheelSpeedSample& s)
 {
 	const kinematics::WheelState w{s.omega_l, s.omega_r, 0.0, 0.0};  // no slip is observable
 	const auto inc = kinematics::skidSteerIncrement(geometry_, w, s.dt, params_.noise);
@@ -51,9 +51,10 @@ void WheelOdometry::onWheelSpeeds(const estimation::WheelSpeedSample& s)
 	s_hat_ = geometry_.s_model(gamma_);
 	compose(inc.delta, inc.cov);
 	t_ = s.t;
+	return true;
 }
 
-void WheelOdometry::onOdometryIncrement(const estimation::OdometryIncrementSample& s)
+bool WheelOdometry::onOdometryIncrement(const estimation::OdometryIncrementSample& s)
 {
 	if (s.dt > 0)
 	{
@@ -63,6 +64,7 @@ void WheelOdometry::onOdometryIncrement(const estimation::OdometryIncrementSampl
 	}
 	compose(s.delta, s.cov);
 	t_ = s.t;
+	return true;
 }
 
 estimation::EstimatorState WheelOdometry::state() const

@@ -1,16 +1,18 @@
 #include <skidloc/estimation/estimator_factory.h>
+#include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/rawlog_reader.h>
-#include <skidloc/io/tum_writer.h>
+#include <skidloc/pipeline/estimator_gate.h>
 #include <skidloc/pipeline/observation_adapter.h>
 #include <skidloc/pipeline/progress.h>
 #include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/replay_outputs.h>
+#include <skidloc/pipeline/time_orderer.h>
 
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CObservation.h>
 #include <mrpt/obs/CSensoryFrame.h>
 
-#include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -23,21 +25,52 @@ namespace
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-/** The per-run state of one replay: counts, pending untimed samples, writers. */
+std::shared_ptr<Estimator> makeEstimator(
+	const PipelineConfig& c, const std::string& cls, const mrpt::containers::yaml& params)
+{
+	auto est = estimation::createEstimator(cls);
+	io::YamlSection p(params, c.file, "estimator.params");
+	est->initialize(c.robot, p);
+	if (c.scheme)
+	{
+		auto* ekf = dynamic_cast<SlipAwareEKF*>(est.get());
+		if (!ekf || cls != "skidloc::SlipAwareEKF")
+			throw std::runtime_error(
+				"--scheme applies to skidloc::SlipAwareEKF, not to estimator '" + cls + "'");
+		ekf->setScheme(*c.scheme);
+	}
+	return est;
+}
+
+std::string prepareOut(const std::string& dir)
+{
+	std::error_code ec;
+	fs::create_directories(dir, ec);
+	if (!fs::is_directory(dir)) throw std::runtime_error("cannot create output folder '" + dir + "'");
+	return dir;
+}
+
+/** The per-run state of one replay: reader → adapter → time order → estimator → outputs. */
 class ReplayRun
 {
    public:
-	ReplayRun(const ReplayOptions& o)
-		: opt_(o), adapter_(o.config.robot), reader_(o.rawlog), tum_(prepareOut(o) + "/trajectory.tum")
+	explicit ReplayRun(const ReplayOptions& o)
+		: opt_(o), adapter_(o.config.robot), reader_(o.rawlog),
+		  out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
+		  orderer_(o.config.reorder_window),
+		  gate_(makeEstimator(o.config, o.config.estimator_class, o.config.estimator_params),
+				o.config.fallback_estimator,
+				[&](const std::string& cls) {
+					PipelineConfig c = o.config;
+					c.scheme.reset();
+					return makeEstimator(c, cls, mrpt::containers::yaml::Map());
+				})
 	{
-		estimator_ = estimation::createEstimator(o.config.estimator_class);
-		io::YamlSection params(
-			o.config.estimator_params, o.config.file, "estimator.params");
-		estimator_->initialize(o.config.robot, params);
 	}
 
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj)
 	{
+		out_.input(*obj);
 		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
 		{
 			for (const auto& o : *sf) handleObservation(*o);
@@ -45,7 +78,7 @@ class ReplayRun
 		else if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj))
 		{
 			for (const auto& a : *acts)
-				if (auto s = adapter_.fromAction(*a)) dispatch(*s);
+				if (auto s = adapter_.fromAction(*a)) route(*s);
 		}
 		else if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
 			handleObservation(*o);
@@ -53,24 +86,35 @@ class ReplayRun
 			++other_objects_;
 	}
 
-	void finish() { flushPending(last_time_); }
+	void finish()
+	{
+		flushPending(last_time_);
+		orderer_.flush(release());
+		gate_.finish(sink());
+	}
 
 	json summary(double wall_time, const std::string& status, const std::string& error) const
 	{
 		json s;
 		s["rawlog"] = opt_.rawlog;
 		s["config"] = opt_.config.file;
-		s["estimator"] = opt_.config.estimator_class;
+		s["estimator"] = gate_.fellBackTo().empty() ? opt_.config.estimator_class : gate_.fellBackTo();
+		if (!gate_.fellBackTo().empty()) s["estimator_requested"] = opt_.config.estimator_class;
+		if (opt_.config.scheme) s["scheme"] = *opt_.config.scheme;
 		s["objects_read"] = reader_.objectsRead();
 		s["observations"] = observations_;
 		s["other_objects"] = other_objects_;
-		s["samples"] = {{"imu", n_imu_}, {"wheel_speeds", n_wheels_}, {"odometry_increments", n_odom_}};
+		s["samples"] = {{"imu", gate_.imuSamples()}, {"wheel_speeds", gate_.wheelSamples()},
+						{"odometry_increments", gate_.odometrySamples()}};
 		std::size_t total = 0;
 		json sk = json::object();
 		for (const auto& [k, v] : adapter_.skipped()) sk[k] = v, total += v;
+		if (orderer_.late()) sk["late"] = orderer_.late(), total += orderer_.late();
 		s["skipped"] = sk;
 		s["skipped_total"] = total;
-		s["poses_written"] = tum_.count();
+		s["estimator_events"] = json::object();
+		for (const auto& [k, v] : gate_.estimator().events()) s["estimator_events"][k] = v;
+		s["poses_written"] = out_.estimates();
 		const bool have_t = first_time_ <= last_time_;
 		s["data_start"] = have_t ? json(first_time_) : json(nullptr);
 		s["data_end"] = have_t ? json(last_time_) : json(nullptr);
@@ -78,37 +122,46 @@ class ReplayRun
 		s["duration"] = duration;
 		s["wall_time"] = wall_time;
 		s["realtime_factor"] = wall_time > 0 ? json(duration / wall_time) : json(nullptr);
-		const auto st = estimator_->state();
+		const auto st = gate_.estimator().state();
 		s["final_pose"] = {{"x", st.position.x()}, {"y", st.position.y()}, {"z", st.position.z()},
 						   {"yaw", st.euler.z()}};
 		s["status"] = status;
 		if (!error.empty()) s["error"] = error;
+		if (!warning_.empty()) s["warnings"] = json::array({warning_});
 		return s;
 	}
 
-	bool hasMotionSource() const { return n_wheels_ + n_odom_ > 0; }
+	bool hasMotionSource() const { return gate_.wheelSamples() + gate_.odometrySamples() > 0; }
 	io::RawlogReader& reader() { return reader_; }
-	void commitTrajectory() { tum_.commit(); }
+	void commitOutputs() { out_.commit(); }
 	double lastTime() const { return last_time_; }
+	const std::string& fellBackTo() const { return gate_.fellBackTo(); }
 
    private:
 	const ReplayOptions& opt_;
 	ObservationAdapter adapter_;
 	io::RawlogReader reader_;
-	io::TumWriter tum_;
-	std::shared_ptr<Estimator> estimator_;
+	ReplayOutputs out_;
+	TimeOrderer orderer_;
+	EstimatorGate gate_;
 	std::vector<Sample> pending_;  ///< samples waiting for a timestamp
 	double first_time_ = INFINITY, last_time_ = -INFINITY;
 	std::size_t observations_ = 0, other_objects_ = 0;
-	std::size_t n_imu_ = 0, n_wheels_ = 0, n_odom_ = 0;
+	std::string warning_;
 
-	static std::string prepareOut(const ReplayOptions& o)
+	EstimatorGate::OnEstimate sink()
 	{
-		std::error_code ec;
-		fs::create_directories(o.out_dir, ec);
-		if (!fs::is_directory(o.out_dir))
-			throw std::runtime_error("cannot create output folder '" + o.out_dir + "'");
-		return o.out_dir;
+		return [this](const estimation::EstimatorState& st) { out_.estimate(st, false); };
+	}
+	std::function<void(const Sample&)> release()
+	{
+		return [this](const Sample& s) {
+			const bool was = gate_.fellBackTo().empty();
+			gate_.feed(s, sink());
+			if (was && !gate_.fellBackTo().empty())
+				warning_ = "no IMU data: estimator '" + opt_.config.estimator_class +
+					"' needs one, using '" + gate_.fellBackTo() + "' instead";
+		};
 	}
 
 	void handleObservation(const mrpt::obs::CObservation& o)
@@ -116,18 +169,13 @@ class ReplayRun
 		++observations_;
 		const double t = toSeconds(o.timestamp);
 		if (t != kUnknownTime && std::isfinite(t)) flushPending(t), noteTime(t);
-		if (auto s = adapter_.fromObservation(o)) dispatch(*s);
+		if (auto s = adapter_.fromObservation(o)) route(*s);
 	}
 
 	void noteTime(double t)
 	{
 		first_time_ = std::min(first_time_, t);
 		last_time_ = std::max(last_time_, t);
-	}
-
-	static double& timeOf(Sample& s)
-	{
-		return std::visit([](auto& x) -> double& { return x.t; }, s);
 	}
 
 	void flushPending(double t)
@@ -137,42 +185,16 @@ class ReplayRun
 		p.swap(pending_);
 		for (auto& s : p)
 		{
-			timeOf(s) = t;
-			dispatch(s);
+			std::visit([t](auto& x) { x.t = t; }, s);
+			route(s);
 		}
 	}
 
-	void dispatch(Sample s)
+	void route(const Sample& s)
 	{
-		if (timeOf(s) == kUnknownTime)
-		{
-			pending_.push_back(s);
-			return;
-		}
-		noteTime(timeOf(s));
-		if (auto* imu = std::get_if<estimation::ImuSample>(&s))
-		{
-			++n_imu_;
-			estimator_->onImu(*imu);
-			return;
-		}
-		if (auto* w = std::get_if<estimation::WheelSpeedSample>(&s))
-			++n_wheels_, estimator_->onWheelSpeeds(*w);
-		else if (auto* d = std::get_if<estimation::OdometryIncrementSample>(&s))
-			++n_odom_, estimator_->onOdometryIncrement(*d);
-		writePose();
-	}
-
-	void writePose()
-	{
-		const auto st = estimator_->state();
-		io::StampedPose p;
-		p.t = st.t;
-		p.position = st.position;
-		p.orientation = Eigen::AngleAxisd(st.euler.z(), Eigen::Vector3d::UnitZ()) *
-			Eigen::AngleAxisd(st.euler.y(), Eigen::Vector3d::UnitY()) *
-			Eigen::AngleAxisd(st.euler.x(), Eigen::Vector3d::UnitX());
-		tum_.write(p);
+		if (sampleTime(s) == kUnknownTime) return pending_.push_back(s);
+		noteTime(sampleTime(s));
+		orderer_.push(s, release());
 	}
 };
 }  // namespace
@@ -208,13 +230,15 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 		res.error = io::oneLine(e);  // reader errors already name the file and object
 	}
 	progress.done();
+	res.fallback = run.fellBackTo();
 
-	const double wall =
-		std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+	const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 	const std::string status = !res.error.empty() ? "error" : res.interrupted ? "interrupted" : "ok";
 	res.summary = run.summary(wall, status, res.error);
-	run.commitTrajectory();
-	io::writeFileAtomically(opt.out_dir + "/summary.json", res.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+	run.commitOutputs();
+	io::writeFileAtomically(
+		opt.out_dir + "/summary.json",
+		res.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 	return res;
 }
 

@@ -1,8 +1,10 @@
 // The one place that registers libskidloc_mrpt's classes with mrpt-rtti.
 
 #include <skidloc/estimation/estimator.h>
+#include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/estimation/wheel_odometry.h>
 #include <skidloc/mrpt/CActionSkidSteerMovement.h>
+#include <skidloc/mrpt/CObservationSkidSteerState.h>
 #include <skidloc/mrpt/register.h>
 
 #include <mrpt/core/initializer.h>
@@ -16,8 +18,12 @@ void registerOwnClasses()
 {
 	using namespace skidloc;
 	mrpt::rtti::registerClass(CLASS_ID(CActionSkidSteerMovement));
+	mrpt::rtti::registerClass(CLASS_ID(CObservationSkidSteerState));
 	mrpt::rtti::registerClass(CLASS_ID(Estimator));
 	mrpt::rtti::registerClass(CLASS_ID(WheelOdometry));
+	mrpt::rtti::registerClass(CLASS_ID(SlipAwareEKF));
+	mrpt::rtti::registerClass(CLASS_ID(ImuStrapdown));
+	mrpt::rtti::registerClass(CLASS_ID(ConventionalEKF));
 }
 }  // namespace
 

@@ -11,6 +11,9 @@
 #include <mrpt/rtti/CObject.h>
 #include <mrpt/system/COutputLogger.h>
 
+#include <map>
+#include <string>
+
 namespace skidloc
 {
 class Estimator : public mrpt::rtti::CObject, public mrpt::system::COutputLogger
@@ -28,12 +31,17 @@ class Estimator : public mrpt::rtti::CObject, public mrpt::system::COutputLogger
 	/** Whether the estimator needs IMU samples to work at all. */
 	virtual bool needsImu() const { return false; }
 
-	virtual void onImu(const estimation::ImuSample&) {}
-	virtual void onWheelSpeeds(const estimation::WheelSpeedSample&) {}
-	virtual void onOdometryIncrement(const estimation::OdometryIncrementSample&) {}
+	/** Each returns true when the sample produced a new estimate (to be written out). */
+	virtual bool onImu(const estimation::ImuSample&) { return false; }
+	virtual bool onWheelSpeeds(const estimation::WheelSpeedSample&) { return false; }
+	virtual bool onOdometryIncrement(const estimation::OdometryIncrementSample&) { return false; }
 
 	/** The current estimate. */
 	virtual estimation::EstimatorState state() const = 0;
+
+	/** Counts of what the estimator had to handle (skipped samples, gaps, resets), for
+	 *  summary.json. */
+	virtual std::map<std::string, std::size_t> events() const { return {}; }
 };
 
 }  // namespace skidloc

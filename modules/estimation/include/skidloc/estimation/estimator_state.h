@@ -21,6 +21,9 @@ struct EstimatorState
 	double gamma = kNaN;  ///< eq. (9)
 	double s_hat = kNaN;  ///< Ŝ(γ), eq. (10) [m]
 	double s_measured = kNaN;  ///< −v_Gy/ψ̇, eq. (3) [m]; NaN at small yaw rates
+	/** Innovations of the v_Bx, v_By, v_Bz pseudo-measurements at this step [m/s]; NaN for
+	 *  those not applied. */
+	Eigen::Vector3d innovation = Eigen::Vector3d::Constant(kNaN);
 };
 
 }  // namespace skidloc::estimation

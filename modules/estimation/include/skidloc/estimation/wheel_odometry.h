@@ -22,8 +22,8 @@ class WheelOdometry : public Estimator
 	};
 
 	void initialize(const io::RobotConfig& robot, io::YamlSection& params) override;
-	void onWheelSpeeds(const estimation::WheelSpeedSample& s) override;
-	void onOdometryIncrement(const estimation::OdometryIncrementSample& s) override;
+	bool onWheelSpeeds(const estimation::WheelSpeedSample& s) override;
+	bool onOdometryIncrement(const estimation::OdometryIncrementSample& s) override;
 	estimation::EstimatorState state() const override;
 
 	const Parameters& parameters() const { return params_; }

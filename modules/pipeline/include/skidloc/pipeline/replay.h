@@ -16,6 +16,7 @@ struct ReplayOptions
 	PipelineConfig config;
 	std::string out_dir = "out";
 	bool progress = false;  ///< progress line on stderr
+	bool write_estimates_rawlog = true;  ///< estimates.rawlog (input + state observations)
 };
 
 struct ReplayResult
@@ -23,10 +24,12 @@ struct ReplayResult
 	nlohmann::json summary;  ///< what summary.json holds
 	std::string error;  ///< empty on success; one line otherwise
 	bool interrupted = false;
+	std::string fallback;  ///< the estimator used instead of the requested one, if any
 };
 
 /** Runs the replay until the end of the rawlog, an error, or `stop` becoming true. Outputs
- *  written so far are always committed (trajectory.tum, summary.json in out_dir). Throws only
+ *  written so far are always committed (trajectory.tum, states.csv, estimates.rawlog,
+ *  summary.json in out_dir). Throws only
  *  when the run cannot start (bad estimator, unwritable output folder, missing rawlog). */
 ReplayResult runReplay(const ReplayOptions& options, const std::atomic<bool>& stop);
 

@@ -1,0 +1,142 @@
+// `skidloc eval`: estimates + ground truth → metrics (text, JSON or a Markdown row) and plots.
+
+#include "eval_command.h"
+
+#include "signals.h"
+
+#include <skidloc/eval/eval_plots.h>
+#include <skidloc/eval/state_metrics.h>
+#include <skidloc/eval/trajectory_metrics.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace skidloc::app
+{
+namespace
+{
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+struct EvalArgs
+{
+	std::string gt, truth, plot, align = "none", names;
+	std::vector<std::string> est;
+	double rpe_distance = 1.0;
+	bool json = false, markdown = false;
+};
+
+ordered_json stats(const eval::ErrorStats& s)
+{
+	return {{"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median}, {"max", s.max}, {"n", s.n}};
+}
+
+std::string statesBeside(const std::string& tum)
+{
+	const auto p = fs::path(tum).parent_path() / "states.csv";
+	return fs::exists(p) ? p.string() : std::string();
+}
+
+int runEval(const EvalArgs& a)
+{
+	const auto gt = io::readTum(a.gt);
+	if (gt.empty()) throw std::runtime_error(a.gt + ": no poses");
+	std::vector<std::string> names;
+	std::stringstream ns(a.names);
+	for (std::string n; std::getline(ns, n, ',');) names.push_back(n);
+	if (!names.empty() && names.size() != a.est.size())
+		throw std::runtime_error("--names gives " + std::to_string(names.size()) + " names for " +
+								 std::to_string(a.est.size()) + " --est files");
+	for (std::size_t i = names.size(); i < a.est.size(); ++i)
+		names.push_back(fs::path(a.est[i]).parent_path().filename().string());
+
+	ordered_json out;
+	out["gt"] = a.gt;
+	out["alignment"] = a.align;
+	out["estimates"] = ordered_json::array();
+	for (std::size_t i = 0; i < a.est.size(); ++i)
+	{
+		const auto m = eval::compareTrajectories(gt, io::readTum(a.est[i]), eval::parseAlignment(a.align), a.rpe_distance);
+		ordered_json e;
+		e["name"] = names[i];
+		e["est"] = a.est[i];
+		e["ate"] = stats(m.ate);
+		e["rpe"] = stats(m.rpe);
+		e["rpe_distance"] = m.rpe_distance;
+		e["path_length"] = m.path_length;
+		e["final_error"] = m.final_error;
+		e["final_drift_percent"] = m.final_drift_percent;
+		const std::string states = statesBeside(a.est[i]);
+		if (!a.truth.empty() && !states.empty())
+		{
+			const auto s = eval::compareStates(states, a.truth);
+			e["slip_rmse"] = {{"left", s.slip_left.rmse}, {"right", s.slip_right.rmse}};
+			e["s_rmse"] = s.s.n ? ordered_json(s.s.rmse) : ordered_json(nullptr);
+		}
+		out["estimates"].push_back(e);
+	}
+	if (!a.plot.empty())
+	{
+		eval::PlotInputs p{a.gt, a.est, names, a.est.empty() ? "" : statesBeside(a.est.front()), a.truth, gt.front().t};
+		out["plots"] = eval::writeEvalPlots(p, a.plot);
+	}
+
+	if (a.json)
+		std::cout << out.dump(2) << "\n";
+	else if (a.markdown)
+	{
+		for (const auto& e : out["estimates"])
+		{
+			std::printf("| %s | %.3f | %.3f | %.3f | %.2f |", e["name"].get<std::string>().c_str(),
+						e["ate"]["rmse"].get<double>(), e["ate"]["max"].get<double>(),
+						e["rpe"]["rmse"].get<double>(), e["final_drift_percent"].get<double>());
+			if (e.contains("slip_rmse"))
+				std::printf(" %.3f / %.3f | %s |\n", e["slip_rmse"]["left"].get<double>(), e["slip_rmse"]["right"].get<double>(),
+							e["s_rmse"].is_null() ? "–" : (std::to_string(e["s_rmse"].get<double>() * 100).substr(0, 4) + " cm").c_str());
+			else
+				std::printf(" – | – |\n");
+		}
+	}
+	else
+		for (const auto& e : out["estimates"])
+		{
+			std::printf("%s: ATE RMSE %.3f m (mean %.3f, max %.3f), RPE(%.1f m) RMSE %.3f m, final drift %.2f %% of %.1f m",
+						e["name"].get<std::string>().c_str(), e["ate"]["rmse"].get<double>(), e["ate"]["mean"].get<double>(),
+						e["ate"]["max"].get<double>(), a.rpe_distance, e["rpe"]["rmse"].get<double>(),
+						e["final_drift_percent"].get<double>(), e["path_length"].get<double>());
+			if (e.contains("slip_rmse"))
+				std::printf(", slip RMSE %.3f/%.3f", e["slip_rmse"]["left"].get<double>(), e["slip_rmse"]["right"].get<double>());
+			if (e.contains("s_rmse") && !e["s_rmse"].is_null()) std::printf(", S RMSE %.3f m", e["s_rmse"].get<double>());
+			std::printf("\n");
+		}
+	return 0;
+}
+}  // namespace
+
+void addEvalCommand(CLI::App& app)
+{
+	auto a = std::make_shared<EvalArgs>();
+	auto* cmd = app.add_subcommand(
+		"eval",
+		"Compare estimated trajectories (TUM, e.g. OUT/trajectory.tum) with ground truth: ATE "
+		"(RMSE, mean, median, max), RPE over a travelled distance, final drift in % of the path; "
+		"with --truth also slip and S RMSE from the states.csv beside each estimate.");
+	cmd->add_option("--gt", a->gt, "Ground truth TUM file (X.gt.tum)")->required();
+	cmd->add_option("--est", a->est, "Estimated TUM file(s)")->required();
+	cmd->add_option("--names", a->names, "Comma-separated names of the estimates (default: their folders)");
+	cmd->add_option("--truth", a->truth, "Simulator truth CSV (X.truth.csv) for slip and S errors");
+	cmd->add_option("--align", a->align, "Alignment before ATE: none (default: runs start at a known pose), se2, se3")
+		->check(CLI::IsMember({"none", "se2", "se3"}));
+	cmd->add_option("--rpe-distance", a->rpe_distance, "Travelled distance of the RPE pairs [m]")
+		->capture_default_str()->check(CLI::PositiveNumber);
+	cmd->add_option("--plot", a->plot, "Write PNG plots into this folder (xy.png, slips.png, s.png)");
+	cmd->add_flag("--json", a->json, "Print one JSON object");
+	cmd->add_flag("--markdown", a->markdown, "Print one Markdown table row per estimate");
+	cmd->callback([a]() { throw ExitCode{runEval(*a)}; });
+}
+}  // namespace skidloc::app

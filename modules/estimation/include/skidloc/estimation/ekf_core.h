@@ -1,0 +1,156 @@
+#pragma once
+// The EKF of paper §III-B on fixed-size matrices: state X = [P_I, V_I, Θ] ∈ R⁹ (position and
+// velocity of the IMU in the inertial frame, Z-Y-X Euler angles), optionally extended by
+// accelerometer and gyro biases to R¹⁵. Prediction (13)–(15) by the IMU, scalar body-velocity
+// pseudo-measurements (11), (16) in Joseph form. No heap allocation.
+
+#include <skidloc/kinematics/euler_rates.h>
+#include <skidloc/kinematics/rotation.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+namespace skidloc::estimation
+{
+constexpr int kP = 0, kV = 3, kTh = 6, kBa = 9, kBg = 12;
+constexpr double kGravity = 9.81;
+
+/** IMU noise as continuous-time densities. */
+struct ImuNoise
+{
+	double accel_noise_density = 0.003;  ///< [m/s²/√Hz]
+	double gyro_noise_density = 1.7e-4;  ///< [rad/s/√Hz]
+	double accel_bias_walk = 1e-4;  ///< [m/s³/√Hz]
+	double gyro_bias_walk = 1e-5;  ///< [rad/s²/√Hz]
+};
+
+template <int N>
+class EkfCore
+{
+	static_assert(N == 9 || N == 15, "9 states, or 15 with IMU biases");
+
+   public:
+	using Vec = Eigen::Matrix<double, N, 1>;
+	using Mat = Eigen::Matrix<double, N, N>;
+	using Row = Eigen::Matrix<double, 1, N>;
+	static constexpr bool kBiases = N == 15;
+
+	Vec x = Vec::Zero();
+	Mat P = Mat::Identity();
+
+	Eigen::Vector3d position() const { return x.template segment<3>(kP); }
+	Eigen::Vector3d velocity() const { return x.template segment<3>(kV); }
+	Eigen::Vector3d euler() const { return x.template segment<3>(kTh); }
+	Eigen::Vector3d accelBias() const
+	{
+		if constexpr (kBiases) return x.template segment<3>(kBa);
+		return Eigen::Vector3d::Zero();
+	}
+	Eigen::Vector3d gyroBias() const
+	{
+		if constexpr (kBiases) return x.template segment<3>(kBg);
+		return Eigen::Vector3d::Zero();
+	}
+
+	/** x(k) = x(k−1) + ΔT f(x(k−1), u(k−1)), eq. (13)–(14); F of (15) (extended by the bias
+	 *  columns when present). Pure: does not touch the filter. */
+	static Vec predictState(
+		const Vec& x, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro, double dt,
+		Mat* F = nullptr)
+	{
+		Eigen::Vector3d a = accel, w = gyro;
+		if constexpr (kBiases)
+		{
+			a -= x.template segment<3>(kBa);
+			w -= x.template segment<3>(kBg);
+		}
+		const kinematics::Euler th = x.template segment<3>(kTh);
+		Eigen::Matrix3d F_V, F_Th, J_w;
+		const Eigen::Vector3d f_V =
+			kinematics::bodyToInertial(th, a, F ? &F_V : nullptr) + Eigen::Vector3d(0, 0, -kGravity);
+		const Eigen::Vector3d f_Th = kinematics::eulerRates(th, w, F ? &F_Th : nullptr, F ? &J_w : nullptr);
+		Vec out = x;
+		out.template segment<3>(kP) += dt * x.template segment<3>(kV);  // (4a)
+		out.template segment<3>(kV) += dt * f_V;  // (4b)
+		out.template segment<3>(kTh) += dt * f_Th;  // (4c)–(4e)
+		if (F)
+		{
+			F->setIdentity();
+			F->template block<3, 3>(kP, kV) = dt * Eigen::Matrix3d::Identity();
+			F->template block<3, 3>(kV, kTh) = dt * F_V;
+			F->template block<3, 3>(kTh, kTh) += dt * F_Th;
+			if constexpr (kBiases)
+			{
+				F->template block<3, 3>(kV, kBa) = -dt * kinematics::rotationBodyToInertial(th);
+				F->template block<3, 3>(kTh, kBg) = -dt * J_w;
+			}
+		}
+		return out;
+	}
+
+	/** Prediction with process noise from the IMU's noise densities. */
+	void predict(const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro, double dt, const ImuNoise& n)
+	{
+		Mat F;
+		x = predictState(x, accel, gyro, dt, &F);
+		P = F * P * F.transpose();
+		addProcessNoise(dt, n);
+	}
+
+	void addProcessNoise(double dt, const ImuNoise& n)
+	{
+		const kinematics::Euler th = x.template segment<3>(kTh);
+		Eigen::Matrix3d J_w;
+		kinematics::eulerRates(th, Eigen::Vector3d::Zero(), nullptr, &J_w);
+		const double qa = n.accel_noise_density * n.accel_noise_density * dt;
+		const double qg = n.gyro_noise_density * n.gyro_noise_density * dt;
+		P.template block<3, 3>(kV, kV).diagonal().array() += qa;  // C σ² I Cᵀ = σ² I
+		P.template block<3, 3>(kTh, kTh) += qg * J_w * J_w.transpose();
+		if constexpr (kBiases)
+		{
+			P.template block<3, 3>(kBa, kBa).diagonal().array() += n.accel_bias_walk * n.accel_bias_walk * dt;
+			P.template block<3, 3>(kBg, kBg).diagonal().array() += n.gyro_bias_walk * n.gyro_bias_walk * dt;
+		}
+	}
+
+	/** Component `axis` of the IMU body velocity v_B = (C_B^I)ᵀ V_I, eq. (11), and its row of
+	 *  H = [0, H_V, H_Θ] of (16). */
+	static double bodyVelocity(const Vec& x, int axis, Row* H = nullptr)
+	{
+		Eigen::Matrix3d H_Th, H_V;
+		const Eigen::Vector3d v = kinematics::inertialToBody(
+			x.template segment<3>(kTh), x.template segment<3>(kV), H ? &H_Th : nullptr, H ? &H_V : nullptr);
+		if (H)
+		{
+			H->setZero();
+			H->template segment<3>(kV) = H_V.row(axis);
+			H->template segment<3>(kTh) = H_Th.row(axis);
+		}
+		return v[axis];
+	}
+
+	/** Scalar update with measurement y of v_B[axis] and variance R. Joseph form,
+	 *  P⁺ = (I − KH) P (I − KH)ᵀ + K R Kᵀ, expanded for a scalar measurement so it costs O(N²),
+	 *  then symmetrised. Returns the innovation. */
+	double updateBodyVelocity(int axis, double y, double R)
+	{
+		Row H;
+		const double innovation = y - bodyVelocity(x, axis, &H);
+		const Row HP = H * P;
+		const double S = HP.dot(H) + R;
+		const Vec K = HP.transpose() / S;
+		x += K * innovation;
+		P += -K * HP - HP.transpose() * K.transpose() + (S * K) * K.transpose();
+		P = 0.5 * (P + P.transpose());
+		return innovation;
+	}
+
+	/** True when P is symmetric positive definite with finite entries and x is finite. */
+	bool healthy() const
+	{
+		if (!x.allFinite() || !P.allFinite()) return false;
+		return P.llt().info() == Eigen::Success;
+	}
+};
+
+}  // namespace skidloc::estimation

@@ -1,0 +1,65 @@
+#include <skidloc/eval/eval_plots.h>
+#include <skidloc/io/gnuplot.h>
+
+#include <filesystem>
+#include <sstream>
+
+namespace skidloc::eval
+{
+namespace
+{
+using io::gnuplotQuote;
+
+std::string header(const std::string& png, const std::string& title)
+{
+	return "set terminal pngcairo size 1000,700 noenhanced\nset output " + gnuplotQuote(png) +
+		"\nset title " + gnuplotQuote(title) + "\nset grid\nset key outside right\n";
+}
+}  // namespace
+
+std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string& dir)
+{
+	std::filesystem::create_directories(dir);
+	std::vector<std::string> written;
+	const std::string t0 = std::to_string(in.t0);
+	{
+		const std::string png = dir + "/xy.png";
+		std::ostringstream s;
+		s << header(png, "XY trajectories (ground truth and estimates)")
+		  << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+		  << "plot " << gnuplotQuote(in.gt_tum) << " using 2:3 with lines lw 3 lc rgb '#000000' title 'ground truth'";
+		for (std::size_t i = 0; i < in.est_tums.size(); ++i)
+			s << ", " << gnuplotQuote(in.est_tums[i]) << " using 2:3 with lines lw 1.5 title " << gnuplotQuote(in.names[i]);
+		s << "\n";
+		io::runGnuplot(s.str());
+		written.push_back(png);
+	}
+	if (in.states_csv.empty() || in.truth_csv.empty()) return written;
+	const std::string csv = "set datafile separator ','\n";
+	{
+		const std::string png = dir + "/slips.png";
+		std::ostringstream s;
+		s << header(png, "Wheel slips: estimated (" + in.names.front() + ") and true") << csv
+		  << "set xlabel 't [s]'\nset ylabel 'slip'\nset yrange [-0.3:0.3]\n"
+		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0 << "):'slip_l' with lines lw 2 lc rgb '#c00000' title 'true left', "
+		  << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0 << "):'slip_r' with lines lw 2 lc rgb '#0050c0' title 'true right', "
+		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0 << "):'slip_l' with lines lc rgb '#ff8080' title 'estimated left', "
+		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0 << "):'slip_r' with lines lc rgb '#80a0ff' title 'estimated right'\n";
+		io::runGnuplot(s.str());
+		written.push_back(png);
+	}
+	{
+		const std::string png = dir + "/s.png";
+		std::ostringstream s;
+		s << header(png, "S = -v_Gy / yaw rate: estimated and true; shaded: true sliding") << csv
+		  << "set xlabel 't [s]'\nset ylabel 'S [cm]'\nset yrange [-20:60]\nset style fill transparent solid 0.25 noborder\n"
+		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0 << "):(column('sliding') > 0 ? 60 : -20) with filledcurves y1=-20 lc rgb '#ffa000' title 'true sliding', "
+		  << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0 << "):(column('S')*100) with lines lw 2 lc rgb '#000000' title 'true S', "
+		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0 << "):(column('s_measured')*100) with lines lc rgb '#c00000' title 'estimated S', "
+		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0 << "):(column('s_hat')*100) with lines dt 2 lc rgb '#0050c0' title 'S_hat(gamma)'\n";
+		io::runGnuplot(s.str());
+		written.push_back(png);
+	}
+	return written;
+}
+}  // namespace skidloc::eval

@@ -1,0 +1,45 @@
+#pragma once
+// Puts samples from several sensors back into time order: samples are held for a short
+// window and released oldest first, so an IMU sample that arrives after a later wheel reading
+// (different rates, different latencies) is still processed in its place. A sample older than
+// what was already released is late: it is dropped and counted.
+
+#include <skidloc/pipeline/observation_adapter.h>
+
+#include <functional>
+#include <queue>
+#include <vector>
+
+namespace skidloc::pipeline
+{
+class TimeOrderer
+{
+   public:
+	explicit TimeOrderer(double window_s) : window_(window_s) {}
+
+	/** Adds a sample; calls `out` for every sample that is now older than the newest minus
+	 *  the window. */
+	void push(const Sample& s, const std::function<void(const Sample&)>& out);
+	/** Releases everything still held. */
+	void flush(const std::function<void(const Sample&)>& out);
+
+	std::size_t late() const { return late_; }
+
+   private:
+	struct Item
+	{
+		double t;
+		std::size_t seq;  ///< arrival order breaks ties: stable for equal times
+		Sample s;
+		bool operator>(const Item& o) const { return t > o.t || (t == o.t && seq > o.seq); }
+	};
+	double window_;
+	std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q_;
+	double newest_ = -1e300, released_ = -1e300;
+	std::size_t seq_ = 0, late_ = 0;
+};
+
+/** The time of a sample. */
+double sampleTime(const Sample& s);
+
+}  // namespace skidloc::pipeline

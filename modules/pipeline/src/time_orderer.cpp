@@ -1,0 +1,39 @@
+#include <skidloc/pipeline/time_orderer.h>
+
+#include <algorithm>
+
+namespace skidloc::pipeline
+{
+double sampleTime(const Sample& s)
+{
+	return std::visit([](const auto& x) { return x.t; }, s);
+}
+
+void TimeOrderer::push(const Sample& s, const std::function<void(const Sample&)>& out)
+{
+	const double t = sampleTime(s);
+	if (t < released_)
+	{
+		++late_;
+		return;
+	}
+	q_.push({t, seq_++, s});
+	newest_ = std::max(newest_, t);
+	while (!q_.empty() && q_.top().t <= newest_ - window_)
+	{
+		released_ = q_.top().t;
+		out(q_.top().s);
+		q_.pop();
+	}
+}
+
+void TimeOrderer::flush(const std::function<void(const Sample&)>& out)
+{
+	while (!q_.empty())
+	{
+		released_ = q_.top().t;
+		out(q_.top().s);
+		q_.pop();
+	}
+}
+}  // namespace skidloc::pipeline
