@@ -7,7 +7,7 @@ estimator:
                             # SlipAwareEKF, ConventionalEKF, ImuStrapdown, WheelOdometry
   params:                   # of SlipAwareEKF; every key optional (defaults shown)
     scheme: 3               # measurement set of paper §V: 1, 2 or 3 (--scheme overrides)
-    estimate_biases: false  # true: 15 states with accelerometer and gyro biases
+    estimate_biases: true   # 15 states with accelerometer and gyro biases (false: the paper's 9)
     accel_noise_density: 0.003   # [m/s^2/sqrt(Hz)], > 0
     gyro_noise_density: 1.7e-4   # [rad/s/sqrt(Hz)], > 0
     accel_bias_walk: 1.0e-4      # [m/s^3/sqrt(Hz)], >= 0 (15 states)

@@ -231,8 +231,13 @@ void SlipAwareEKF::updateSlips(const Core& c, double dt)
 		if (std::abs(r * omega) < params_.min_rim_speed) return 0.0;
 		return std::clamp(wheelSlip(r, omega, v), -1.0, 1.0);  // (2)
 	};
-	const double raw_l = slip(wh.omega_l, v_Gx - 0.5 * W * yaw_rate_);
-	const double raw_r = slip(wh.omega_r, v_Gx + 0.5 * W * yaw_rate_);
+	// Slip is only observable while turning: then the centripetal acceleration ψ̇ v_x gives the
+	// forward speed independently of the wheels. Driving straight, the velocity is known only
+	// through the wheels themselves, and feeding a slip estimate back into v_Bx (6) would let
+	// it run away (docs/equations.md, "Slip estimation"); the estimate relaxes to 0 instead.
+	const bool observable = std::abs(yaw_rate_) >= params_.s_min_yaw_rate;
+	const double raw_l = observable ? slip(wh.omega_l, v_Gx - 0.5 * W * yaw_rate_) : 0.0;
+	const double raw_r = observable ? slip(wh.omega_r, v_Gx + 0.5 * W * yaw_rate_) : 0.0;
 	const double a = params_.slip_time_constant > 0 ? dt / (params_.slip_time_constant + dt) : 1.0;
 	slip_l_ += a * (raw_l - slip_l_);
 	slip_r_ += a * (raw_r - slip_r_);
