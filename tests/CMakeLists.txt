@@ -14,7 +14,7 @@ add_library(skidloc_test_utils STATIC common/test_utils.cpp)
 target_link_libraries(skidloc_test_utils PUBLIC ${SKIDLOC_MRPT_CORE})
 
 skidloc_add_test(plugin_test
-  SOURCES unit/estimation/action_test.cpp unit/estimation/estimator_test.cpp
+  SOURCES unit/estimation/action_test.cpp unit/estimation/estimator_test.cpp unit/estimation/ekf_test.cpp
   DEPS skidloc::skidloc_mrpt skidloc::pipeline skidloc_test_utils)
 target_compile_definitions(plugin_test PRIVATE
   SKIDLOC_PLUGIN_PATH="$<TARGET_FILE:skidloc_mrpt>"
@@ -60,3 +60,10 @@ skidloc_add_test(sim_test
 target_compile_definitions(sim_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>"
   SKIDLOC_RAWLOG_EDIT="${SKIDLOC_RAWLOG_EDIT}")
 add_dependencies(sim_test skidloc)
+
+skidloc_add_test(estimation_test
+  SOURCES integration/estimation_test.cpp
+  DEPS skidloc::io skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils ${SKIDLOC_MRPT_OBS})
+target_compile_definitions(estimation_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>"
+  SKIDLOC_RAWLOG_EDIT="${SKIDLOC_RAWLOG_EDIT}")
+add_dependencies(estimation_test skidloc)

@@ -36,8 +36,13 @@ const std::string kSena =
 	"/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog";
 const std::string kRobot = std::string(SKIDLOC_SOURCE_DIR) + "/config/robot.yaml";
 
-CommandResult replay(const std::string& rawlog, const fs::path& out, const std::string& extra = "")
+/** These tests are about the replay machinery on wheel-only data: they use WheelOdometry
+ *  unless they choose an estimator themselves (the default config's EKF would fall back to it,
+ *  with a warning). */
+CommandResult replay(const std::string& rawlog, const fs::path& out, std::string extra = "")
 {
+	if (extra.find("--estimator") == std::string::npos && extra.find("--config") == std::string::npos)
+		extra += " --estimator skidloc::WheelOdometry";
 	return run(
 		quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(rawlog) + " --out " +
 		quote(out.string()) + " " + extra);

@@ -138,14 +138,16 @@ bool SlipAwareEKF::step(Core& c, const estimation::ImuSample& s)
 	{
 		// Static alignment: average the IMU while the wheels stand still at the start, then
 		// restart level, with the gyro offset removed, at the origin.
-		if (standingStill() && s.t - align_start_ <= params_.alignment_time)
+		const bool still = standingStill();
+		if (still && s.t - align_start_ <= params_.alignment_time)
 		{
 			align_acc_ += s.accel_body;
 			align_gyro_ += s.gyro_body;
 			++align_n_;
 		}
-		else if (!standingStill())
+		else
 		{
+			// Done: the alignment time is over, or the robot started moving.
 			if (align_n_ >= 10) start(c, s), ++events_["static_alignment"];
 			align_start_ = -1;
 		}

@@ -17,7 +17,8 @@ void TimeOrderer::push(const Sample& s, const std::function<void(const Sample&)>
 		++late_;
 		return;
 	}
-	q_.push({t, seq_++, s});
+	const int rank = std::holds_alternative<estimation::ImuSample>(s) ? 1 : 0;
+	q_.push({t, rank, seq_++, s});
 	newest_ = std::max(newest_, t);
 	while (!q_.empty() && q_.top().t <= newest_ - window_)
 	{

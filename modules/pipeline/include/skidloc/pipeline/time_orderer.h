@@ -29,9 +29,15 @@ class TimeOrderer
 	struct Item
 	{
 		double t;
-		std::size_t seq;  ///< arrival order breaks ties: stable for equal times
+		int rank;  ///< at equal times wheel data goes before the IMU step that uses it
+		std::size_t seq;  ///< then arrival order
 		Sample s;
-		bool operator>(const Item& o) const { return t > o.t || (t == o.t && seq > o.seq); }
+		bool operator>(const Item& o) const
+		{
+			if (t != o.t) return t > o.t;
+			if (rank != o.rank) return rank > o.rank;
+			return seq > o.seq;
+		}
 	};
 	double window_;
 	std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q_;

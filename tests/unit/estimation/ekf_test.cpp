@@ -1,0 +1,201 @@
+// The EKF core (13)–(16) and SlipAwareEKF on synthetic input.
+
+#include "../../common/numeric_jacobian.h"
+
+#include <skidloc/estimation/ekf_core.h>
+#include <skidloc/estimation/estimator_factory.h>
+#include <skidloc/estimation/slip_aware_ekf.h>
+#include <skidloc/mrpt/register.h>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace skidloc;
+using namespace skidloc::estimation;
+
+namespace
+{
+template <int N>
+Eigen::Matrix<double, N, 1> someState()
+{
+	Eigen::Matrix<double, N, 1> x;
+	for (int i = 0; i < N; ++i) x[i] = 0.1 * std::sin(1.7 * i + 0.3);
+	x.template segment<3>(kV) << 0.6, -0.05, 0.01;
+	x.template segment<3>(kTh) << 0.05, -0.08, 1.2;
+	return x;
+}
+
+template <int N>
+void checkPredictionJacobian()
+{
+	const Eigen::Vector3d a(0.3, -0.7, 9.9), w(0.02, -0.01, -1.05);
+	const auto x = someState<N>();
+	Eigen::Matrix<double, N, N> F;
+	EkfCore<N>::predictState(x, a, w, 0.008, &F);
+	const auto num = test::numericJacobian<N, N>(
+		[&](const Eigen::Matrix<double, N, 1>& z) { return EkfCore<N>::predictState(z, a, w, 0.008); }, x);
+	EXPECT_TRUE(F.isApprox(num, 1e-6)) << F << "\nvs\n" << num;
+}
+
+io::RobotConfig robot()
+{
+	io::RobotConfig r;
+	r.wheel_radius = 0.1075;
+	r.track_width = 0.4;
+	r.wheelbase = 0.27;
+	r.mass = 12;
+	r.yaw_inertia = 0.5;
+	r.encoder_ticks_per_rev = 19150;
+	r.imu_position = {0.05, 0.02, 0.2};
+	return r;
+}
+
+std::shared_ptr<SlipAwareEKF> makeEkf(const std::string& yaml)
+{
+	registerAllClasses_skidloc_mrpt();
+	auto e = std::dynamic_pointer_cast<SlipAwareEKF>(createEstimator("skidloc::SlipAwareEKF"));
+	io::YamlSection p(mrpt::containers::yaml::FromText(yaml), "test.yaml", "estimator.params");
+	e->initialize(robot(), p);
+	return e;
+}
+}  // namespace
+
+TEST(EkfCore, PredictionJacobianF15MatchesNumeric9States) { checkPredictionJacobian<9>(); }
+TEST(EkfCore, PredictionJacobianF15MatchesNumeric15States) { checkPredictionJacobian<15>(); }
+
+TEST(EkfCore, MeasurementJacobianH16MatchesNumeric)
+{
+	const auto x = someState<15>();
+	for (int axis = 0; axis < 3; ++axis)
+	{
+		Eigen::Matrix<double, 1, 15> H;
+		EkfCore<15>::bodyVelocity(x, axis, &H);
+		const auto num = test::numericJacobian<1, 15>(
+			[&](const Eigen::Matrix<double, 15, 1>& z) {
+				return Eigen::Matrix<double, 1, 1>(EkfCore<15>::bodyVelocity(z, axis));
+			},
+			x);
+		EXPECT_TRUE(H.isApprox(num, 1e-6)) << H << "\nvs\n" << num;
+	}
+}
+
+TEST(EkfCore, JosephUpdateMatchesTheTextbookFormAndStaysPositiveDefinite)
+{
+	EkfCore<9> c;
+	c.x = someState<9>();
+	std::mt19937 rng(3);
+	std::normal_distribution<double> n;
+	Eigen::Matrix<double, 9, 9> A;
+	for (int i = 0; i < 81; ++i) A.data()[i] = n(rng);
+	c.P = A * A.transpose() * 0.01 + Eigen::Matrix<double, 9, 9>::Identity() * 1e-4;
+	// Reference: (I − KH) P (I − KH)ᵀ + K R Kᵀ with explicit matrices.
+	Eigen::Matrix<double, 1, 9> H;
+	const double h = EkfCore<9>::bodyVelocity(c.x, 1, &H);
+	const double R = 0.03 * 0.03, y = h + 0.02;
+	const double S = (H * c.P * H.transpose()).value() + R;
+	const Eigen::Matrix<double, 9, 1> K = c.P * H.transpose() / S;
+	const Eigen::Matrix<double, 9, 9> IKH = Eigen::Matrix<double, 9, 9>::Identity() - K * H;
+	const Eigen::Matrix<double, 9, 9> P_ref = IKH * c.P * IKH.transpose() + K * R * K.transpose();
+	const Eigen::Matrix<double, 9, 1> x_ref = c.x + K * 0.02;
+	EXPECT_NEAR(c.updateBodyVelocity(1, y, R), 0.02, 1e-12);
+	EXPECT_TRUE(c.P.isApprox(P_ref, 1e-10));
+	EXPECT_TRUE(c.x.isApprox(x_ref, 1e-12));
+	EXPECT_TRUE(c.healthy());
+	EXPECT_LT((c.P - c.P.transpose()).norm(), 1e-15);
+}
+
+TEST(SlipAwareEKF, MeasurementSetsOfTheThreeSchemes)
+{
+	const auto s1 = MeasurementSet::scheme(1), s2 = MeasurementSet::scheme(2), s3 = MeasurementSet::scheme(3);
+	EXPECT_TRUE(s1.vz && s1.vx && !s1.vx_slip && !s1.vy);
+	EXPECT_TRUE(s2.vz && s2.vx && s2.vx_slip && !s2.vy);
+	EXPECT_TRUE(s3.vz && s3.vx && s3.vx_slip && s3.vy);
+}
+
+TEST(SlipAwareEKF, StationaryImuKeepsTheEstimateStill)
+{
+	for (const char* biases : {"false", "true"})
+	{
+		auto ekf = makeEkf(std::string("{scheme: 3, estimate_biases: ") + biases + "}");
+		std::mt19937 rng(1);
+		std::normal_distribution<double> n;
+		const double t0 = 1.7e9;
+		int estimates = 0;
+		for (int k = 0; k < 1250; ++k)  // 10 s at 125 Hz, standing still, biased MEMS IMU
+		{
+			const double t = t0 + k / 125.0;
+			if (k % 3 == 0) ekf->onWheelSpeeds({t, 0.02, 0.0, 0.0});
+			ImuSample s{t, {0.03 + 0.03 * n(rng), -0.02 + 0.03 * n(rng), 9.81 + 0.03 * n(rng)},
+						{0.003 + 0.002 * n(rng), -0.002 + 0.002 * n(rng), 0.004 + 0.002 * n(rng)}};
+			estimates += ekf->onImu(s);
+		}
+		const auto st = ekf->state();
+		EXPECT_EQ(estimates, 1250);
+		// Zero wheel speed pins v_Bx, v_Bz = 0 pins the vertical, v_By = (x_M − Ŝ)ψ̇ ≈ 0: no
+		// more than a few centimetres in 10 s; the static alignment (1 s) removes the gyro
+		// offset (0.004 rad/s would give 0.04 rad) and levels away the horizontal accel bias.
+		EXPECT_LT(st.position.head<2>().norm(), 0.05) << biases;
+		EXPECT_LT(std::abs(st.euler.z()), 0.01) << biases;
+		EXPECT_LT(st.velocity_body.norm(), 0.02) << biases;
+		EXPECT_EQ(ekf->events().at("static_alignment"), 1u);
+	}
+}
+
+TEST(SlipAwareEKF, BadSamplesAreSkippedAndCounted)
+{
+	auto ekf = makeEkf("{scheme: 3, max_gap: 0.5}");
+	const double t0 = 1.7e9;
+	ImuSample s{t0, {0, 0, 9.81}, {0, 0, 0}};
+	EXPECT_TRUE(ekf->onImu(s));
+	s.t = t0 + 0.008;
+	EXPECT_TRUE(ekf->onImu(s));
+	EXPECT_FALSE(ekf->onImu(s));  // repeated time
+	s.t = t0 + 0.004;
+	EXPECT_FALSE(ekf->onImu(s));  // backwards
+	s.t = t0 + 0.02;
+	s.accel_body.x() = std::nan("");
+	EXPECT_FALSE(ekf->onImu(s));
+	s.accel_body.x() = 0;
+	s.t = t0 + 3.0;  // a 3 s gap
+	EXPECT_TRUE(ekf->onImu(s));
+	const auto ev = ekf->events();
+	EXPECT_EQ(ev.at("imu_out_of_order"), 2u);
+	EXPECT_EQ(ev.at("imu_non_finite"), 1u);
+	EXPECT_EQ(ev.at("imu_gaps"), 1u);
+	const auto st = ekf->state();
+	EXPECT_TRUE(st.position.allFinite());
+	EXPECT_GT(st.pose_cov(0, 0) + st.pose_cov(1, 1), 0.0);
+	EXPECT_FALSE(ekf->onWheelSpeeds({t0 + 3.0, 0.02, 1, 1}));
+	ekf->onWheelSpeeds({t0 + 2.0, 0.02, 1, 1});  // older than the last
+	EXPECT_EQ(ekf->events().at("wheel_out_of_order"), 1u);
+}
+
+TEST(SlipAwareEKF, DivergenceIsResetAndCounted)
+{
+	auto ekf = makeEkf("{scheme: 3}");
+	const double t0 = 1.7e9;
+	for (int k = 0; k < 50; ++k)
+	{
+		const double t = t0 + k / 125.0;
+		ekf->onWheelSpeeds({t, 0.008, 5, 5});
+		// An absurd IMU (1e12 m/s²) drives the state and covariance to overflow.
+		ekf->onImu({t, {k > 10 ? 1e300 : 0.0, 0, 9.81}, {0, 0, k > 10 ? 1e300 : 0.0}});
+	}
+	EXPECT_GE(ekf->events().at("filter_resets"), 1u);
+	const auto st = ekf->state();
+	EXPECT_TRUE(st.position.allFinite());
+	EXPECT_TRUE(st.pose_cov.allFinite());
+}
+
+TEST(SlipAwareEKF, SchemeOptionIsChecked)
+{
+	auto ekf = makeEkf("{}");
+	EXPECT_EQ(ekf->parameters().scheme, 3);
+	ekf->setScheme(1);
+	EXPECT_EQ(ekf->parameters().scheme, 1);
+	EXPECT_THROW(ekf->setScheme(4), std::invalid_argument);
+	EXPECT_THROW(makeEkf("{scheme: 5}"), io::ConfigError);
+	EXPECT_THROW(makeEkf("{s_std: -1}"), io::ConfigError);
+	EXPECT_THROW(makeEkf("{bogus: 1}"), io::ConfigError);
+}
