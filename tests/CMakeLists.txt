@@ -7,7 +7,7 @@ skidloc_add_test(kinematics_test
   DEPS skidloc::kinematics)
 
 skidloc_add_test(io_test
-  SOURCES unit/io/config_test.cpp unit/io/atomic_file_test.cpp
+  SOURCES unit/io/config_test.cpp unit/io/atomic_file_test.cpp unit/io/number_format_test.cpp
   DEPS skidloc::io)
 
 add_library(skidloc_test_utils STATIC common/test_utils.cpp)
@@ -67,3 +67,10 @@ skidloc_add_test(estimation_test
 target_compile_definitions(estimation_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>"
   SKIDLOC_RAWLOG_EDIT="${SKIDLOC_RAWLOG_EDIT}")
 add_dependencies(estimation_test skidloc)
+
+if(SKIDLOC_BUILD_BENCHMARKS)
+  add_executable(skidloc_benchmarks benchmarks/ekf_benchmark.cpp)
+  target_link_libraries(skidloc_benchmarks PRIVATE skidloc::pipeline skidloc::skidloc_mrpt benchmark::benchmark)
+  target_compile_definitions(skidloc_benchmarks PRIVATE SKIDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(skidloc_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+endif()

@@ -8,4 +8,5 @@ skidloc_add_module(io
     src/tum_writer.cpp
     src/csv_table.cpp
     src/gnuplot.cpp
+    src/number_format.cpp
   DEPS skidloc::kinematics ${SKIDLOC_MRPT_CORE} ${SKIDLOC_MRPT_OBS})

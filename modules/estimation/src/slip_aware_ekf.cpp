@@ -176,7 +176,10 @@ bool SlipAwareEKF::step(Core& c, const estimation::ImuSample& s)
 	t_ = s.t;
 
 	applyMeasurements(c, s.t);
-	if (!c.healthy())
+	// A cheap check every step (finite, positive variances), the full Cholesky test of
+	// positive definiteness every 32 steps.
+	const bool cheap_ok = c.x.allFinite() && c.P.allFinite() && (c.P.diagonal().array() > 0).all();
+	if (!cheap_ok || (++steps_ % 32 == 0 && !c.healthy()))
 	{
 		++events_["filter_resets"];
 		c.x = backup_x;

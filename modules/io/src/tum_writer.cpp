@@ -1,4 +1,5 @@
 #include <skidloc/io/errors.h>
+#include <skidloc/io/number_format.h>
 #include <skidloc/io/tum_writer.h>
 
 #include <cmath>
@@ -15,12 +16,13 @@ TumWriter::TumWriter(const std::string& path) : file_(path)
 
 void TumWriter::write(const StampedPose& p)
 {
-	char line[256];
+	line_.clear();
 	const auto& q = p.orientation;
-	std::snprintf(
-		line, sizeof(line), "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", p.t, p.position.x(),
-		p.position.y(), p.position.z(), q.x(), q.y(), q.z(), q.w());
-	file_.stream() << line;
+	for (double v : {p.t, p.position.x(), p.position.y(), p.position.z()}) appendFixed(line_, v, 6), line_ += ' ';
+	for (double v : {q.x(), q.y(), q.z()}) appendFixed(line_, v, 9), line_ += ' ';
+	appendFixed(line_, q.w(), 9);
+	line_ += '\n';
+	file_.stream() << line_;
 	++count_;
 }
 

@@ -149,20 +149,19 @@ class ReplayRun
 	std::size_t observations_ = 0, other_objects_ = 0;
 	std::string warning_;
 
-	EstimatorGate::OnEstimate sink()
-	{
-		return [this](const estimation::EstimatorState& st) { out_.estimate(st, false); };
-	}
-	std::function<void(const Sample&)> release()
-	{
-		return [this](const Sample& s) {
-			const bool was = gate_.fellBackTo().empty();
-			gate_.feed(s, sink());
-			if (was && !gate_.fellBackTo().empty())
-				warning_ = "no IMU data: estimator '" + opt_.config.estimator_class +
-					"' needs one, using '" + gate_.fellBackTo() + "' instead";
-		};
-	}
+	// Built once: a std::function per sample would allocate in the per-sample path.
+	const EstimatorGate::OnEstimate sink_ = [this](const estimation::EstimatorState& st) {
+		out_.estimate(st, false);
+	};
+	const std::function<void(const Sample&)> release_ = [this](const Sample& s) {
+		const bool was = gate_.fellBackTo().empty();
+		gate_.feed(s, sink_);
+		if (was && !gate_.fellBackTo().empty())
+			warning_ = "no IMU data: estimator '" + opt_.config.estimator_class +
+				"' needs one, using '" + gate_.fellBackTo() + "' instead";
+	};
+	const EstimatorGate::OnEstimate& sink() const { return sink_; }
+	const std::function<void(const Sample&)>& release() const { return release_; }
 
 	void handleObservation(const mrpt::obs::CObservation& o)
 	{

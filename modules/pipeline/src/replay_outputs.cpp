@@ -1,3 +1,4 @@
+#include <skidloc/io/number_format.h>
 #include <skidloc/mrpt/CObservationSkidSteerState.h>
 #include <skidloc/pipeline/replay_outputs.h>
 
@@ -20,11 +21,12 @@ ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
 	if (with_rawlog)
 	{
 		rawlog_path_ = std::make_unique<io::AtomicPath>(dir + "/estimates.rawlog");
-		rawlog_ = std::make_unique<mrpt::io::CFileGZOutputStream>();
-		// Level 1: estimates.rawlog repeats the input, fast compression keeps replay quick.
-		if (!rawlog_->open(rawlog_path_->tempPath(), 1))
+		// Uncompressed: estimates.rawlog repeats the input, and compressing it again would
+		// cost several times the whole estimation (docs/results.md). MRPT reads both forms.
+		rawlog_ = std::make_unique<mrpt::io::CFileOutputStream>();
+		if (!rawlog_->open(rawlog_path_->tempPath()))
 			throw std::runtime_error("cannot write '" + rawlog_path_->path() + "'");
-		archive_ = std::make_unique<mrpt::serialization::CArchiveStreamBase<mrpt::io::CFileGZOutputStream>>(*rawlog_);
+		archive_ = std::make_unique<mrpt::serialization::CArchiveStreamBase<mrpt::io::CFileOutputStream>>(*rawlog_);
 	}
 }
 
@@ -43,16 +45,19 @@ void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
 		Eigen::AngleAxisd(st.euler.x(), Eigen::Vector3d::UnitX());
 	tum_.write(p);
 
-	char b[640];
+	// t, pose, velocity, variances, slips, γ, S, innovations, slide (statesCsvHeader()).
+	auto& l = line_;
+	l.clear();
 	const auto& v = st.velocity_body;
-	std::snprintf(
-		b, sizeof(b),
-		"%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f,%.5f,%.4e,%.4e,%.4e,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d\n",
-		st.t, st.position.x(), st.position.y(), st.position.z(), st.euler.x(), st.euler.y(),
-		st.euler.z(), v.x(), v.y(), v.z(), st.yaw_rate, st.pose_cov(0, 0), st.pose_cov(1, 1),
-		st.pose_cov(5, 5), st.slip_l, st.slip_r, st.gamma, st.s_hat, st.s_measured,
-		st.innovation.x(), st.innovation.y(), st.innovation.z(), slide ? 1 : 0);
-	csv_.stream() << b;
+	const auto fixed = [&l](double x, int prec) { io::appendFixed(l, x, prec), l += ','; };
+	fixed(st.t, 6);
+	for (double x : {st.position.x(), st.position.y(), st.position.z(), st.euler.x(), st.euler.y(), st.euler.z()}) fixed(x, 6);
+	for (double x : {v.x(), v.y(), v.z(), st.yaw_rate}) fixed(x, 5);
+	for (double x : {st.pose_cov(0, 0), st.pose_cov(1, 1), st.pose_cov(5, 5)}) io::appendScientific(l, x, 4), l += ',';
+	for (double x : {st.slip_l, st.slip_r, st.gamma, st.s_hat, st.s_measured, st.innovation.x(), st.innovation.y(), st.innovation.z()})
+		fixed(x, 5);
+	l += slide ? "1\n" : "0\n";
+	csv_.stream() << l;
 	if (archive_) *archive_ << *CObservationSkidSteerState::fromState(st, slide);
 }
 

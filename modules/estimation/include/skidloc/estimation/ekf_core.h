@@ -93,8 +93,20 @@ class EkfCore
 	{
 		Mat F;
 		x = predictState(x, accel, gyro, dt, &F);
-		P = F * P * F.transpose();
+		propagateCovariance(F);
 		addProcessNoise(dt, n);
+	}
+
+	/** P ← F P Fᵀ using the block structure of (15): F = I + E, where E is non-zero only in
+	 *  the 3×3 blocks (P,V), (V,Θ), (Θ,Θ) and, with biases, (V,b_a), (Θ,b_g). Then
+	 *  F P Fᵀ = P + E P + (E P)ᵀ + E (E P)ᵀ, and E times anything touches 3 block rows only.
+	 *  Equal to the dense product (tested), at a fraction of its cost. */
+	void propagateCovariance(const Mat& F)
+	{
+		Mat EP, EPEt;
+		leftMultiplyByE(F, P, EP);
+		leftMultiplyByE(F, EP.transpose(), EPEt);
+		P += EP + EP.transpose() + EPEt;
 	}
 
 	void addProcessNoise(double dt, const ImuNoise& n)
@@ -143,6 +155,21 @@ class EkfCore
 		P += -K * HP - HP.transpose() * K.transpose() + (S * K) * K.transpose();
 		P = 0.5 * (P + P.transpose());
 		return innovation;
+	}
+
+	/** out = E M with E = F − I (see propagateCovariance). */
+	static void leftMultiplyByE(const Mat& F, const Mat& M, Mat& out)
+	{
+		out.setZero();
+		out.template middleRows<3>(kP).noalias() = F.template block<3, 3>(kP, kV) * M.template middleRows<3>(kV);
+		out.template middleRows<3>(kV).noalias() = F.template block<3, 3>(kV, kTh) * M.template middleRows<3>(kTh);
+		Eigen::Matrix3d E_thth = F.template block<3, 3>(kTh, kTh) - Eigen::Matrix3d::Identity();
+		out.template middleRows<3>(kTh).noalias() = E_thth * M.template middleRows<3>(kTh);
+		if constexpr (kBiases)
+		{
+			out.template middleRows<3>(kV).noalias() += F.template block<3, 3>(kV, kBa) * M.template middleRows<3>(kBa);
+			out.template middleRows<3>(kTh).noalias() += F.template block<3, 3>(kTh, kBg) * M.template middleRows<3>(kBg);
+		}
 	}
 
 	/** True when P is symmetric positive definite with finite entries and x is finite. */

@@ -72,6 +72,7 @@ class SlipAwareEKF : public Estimator
 	estimation::EkfCore<9> core9_;
 	estimation::EkfCore<15> core15_;
 	bool initialized_ = false;
+	std::size_t steps_ = 0;
 	double t_ = 0;
 	std::optional<estimation::WheelSpeedSample> wheels_;
 	// Static alignment: IMU means while the wheels stand still at the start.

@@ -6,7 +6,7 @@
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/tum_writer.h>
 
-#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/serialization/CSerializable.h>
 
@@ -37,7 +37,8 @@ class ReplayOutputs
 	io::TumWriter tum_;
 	io::AtomicFile csv_;
 	std::unique_ptr<io::AtomicPath> rawlog_path_;
-	std::unique_ptr<mrpt::io::CFileGZOutputStream> rawlog_;
+	std::unique_ptr<mrpt::io::CFileOutputStream> rawlog_;
 	std::unique_ptr<mrpt::serialization::CArchive> archive_;
+	std::string line_;  ///< reused: no allocation per estimate
 };
 }  // namespace skidloc::pipeline

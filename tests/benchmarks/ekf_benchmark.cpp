@@ -1,0 +1,102 @@
+// Google Benchmark: EKF predict+update steps per second, and `replay` against plain rawlog
+// reading of the same file. Run: build/tests/skidloc_benchmarks (see docs/results.md).
+
+#include <skidloc/estimation/ekf_core.h>
+#include <skidloc/estimation/slip_aware_ekf.h>
+#include <skidloc/io/rawlog_reader.h>
+#include <skidloc/mrpt/register.h>
+#include <skidloc/pipeline/replay.h>
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <random>
+
+using namespace skidloc;
+
+namespace
+{
+template <int N>
+void BM_EkfCoreStep(benchmark::State& state)
+{
+	// One IMU step of scheme 3: prediction (13)–(15) and the three scalar body-velocity
+	// updates (5), (6), (8) in Joseph form.
+	estimation::EkfCore<N> c;
+	c.P *= 0.01;
+	const estimation::ImuNoise noise;
+	std::mt19937 rng(1);
+	std::normal_distribution<double> n(0, 0.01);
+	Eigen::Vector3d acc(0.1, 0.7, 9.81), gyr(0, 0, -1.05);
+	for (auto _ : state)
+	{
+		acc.x() += n(rng) * 1e-3;
+		c.predict(acc, gyr, 0.008, noise);
+		benchmark::DoNotOptimize(c.updateBodyVelocity(2, 0.0, 4e-4));
+		benchmark::DoNotOptimize(c.updateBodyVelocity(0, 0.67, 2.5e-3));
+		benchmark::DoNotOptimize(c.updateBodyVelocity(1, 0.08, 6e-3));
+		benchmark::ClobberMemory();
+	}
+	state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_TEMPLATE(BM_EkfCoreStep, 9);
+BENCHMARK_TEMPLATE(BM_EkfCoreStep, 15);
+
+void BM_SlipAwareEkfOnImu(benchmark::State& state)
+{
+	// The whole estimator step (slip estimation, S, gating) through the public interface.
+	registerAllClasses_skidloc_mrpt();
+	SlipAwareEKF ekf;
+	io::RobotConfig r;
+	r.wheel_radius = 0.1075, r.track_width = 0.4, r.wheelbase = 0.27, r.mass = 12, r.yaw_inertia = 0.5;
+	r.encoder_ticks_per_rev = 19150;
+	io::YamlSection p(mrpt::containers::yaml::FromText(state.range(0) ? "{estimate_biases: true}" : "{}"), "bench", "params");
+	ekf.initialize(r, p);
+	double t = 1.7e9;
+	for (auto _ : state)
+	{
+		t += 0.008;
+		ekf.onWheelSpeeds({t, 0.008, 8.38, 4.19});
+		benchmark::DoNotOptimize(ekf.onImu({t, {0.1, 0.7, 9.81}, {0, 0, -1.05}}));
+	}
+	state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SlipAwareEkfOnImu)->Arg(0)->Arg(1);
+
+const std::string kRawlog = std::string(SKIDLOC_SOURCE_DIR) + "/rawlogs/figure8.rawlog";
+
+void BM_PlainRawlogRead(benchmark::State& state)
+{
+	registerAllClasses_skidloc_mrpt();
+	std::size_t imu = 0;
+	for (auto _ : state)
+	{
+		io::RawlogReader reader(kRawlog);
+		while (auto o = reader.next()) benchmark::DoNotOptimize(o);
+		imu += 3876;
+	}
+	state.SetItemsProcessed(imu);  // IMU samples of the file, for comparison with replay
+}
+BENCHMARK(BM_PlainRawlogRead)->Unit(benchmark::kMillisecond);
+
+void BM_Replay(benchmark::State& state)
+{
+	registerAllClasses_skidloc_mrpt();
+	pipeline::ReplayOptions o;
+	o.rawlog = kRawlog;
+	o.config = pipeline::PipelineConfig::load(std::string(SKIDLOC_SOURCE_DIR) + "/config/skidloc.yaml");
+	o.out_dir = (std::filesystem::temp_directory_path() / "skidloc_bench_replay").string();
+	o.write_estimates_rawlog = state.range(0) != 0;
+	std::atomic<bool> stop{false};
+	std::size_t imu = 0;
+	for (auto _ : state)
+	{
+		const auto r = pipeline::runReplay(o, stop);
+		imu += r.summary["samples"]["imu"].get<std::size_t>();
+	}
+	state.SetItemsProcessed(imu);
+	state.SetLabel(o.write_estimates_rawlog ? "with estimates.rawlog" : "without estimates.rawlog");
+}
+BENCHMARK(BM_Replay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,48 @@
+// The fast number formatting of the output files agrees with printf.
+
+#include <skidloc/io/number_format.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+using skidloc::io::appendFixed;
+
+TEST(NumberFormat, FixedMatchesPrintf)
+{
+	std::mt19937 rng(5);
+	std::uniform_real_distribution<double> u(-2000, 2000);
+	for (int i = 0; i < 20000; ++i)
+	{
+		const double v = i < 10000 ? u(rng) : u(rng) * 1e-6 * (i % 7);
+		for (int p : {0, 3, 5, 6, 9})
+		{
+			std::string s;
+			appendFixed(s, v, p);
+			char ref[64];
+			std::snprintf(ref, sizeof(ref), "%.*f", p, v);
+			std::string r = ref;
+			if (r == "-0" || (r.rfind("-0.", 0) == 0 && r.find_first_not_of("-0.") == std::string::npos))
+				r = r.substr(1);  // printf keeps the sign of a negative zero; we drop it
+			// Rounding of exact halves may differ by one unit in the last place.
+			EXPECT_NEAR(std::stod(s), std::stod(r), std::pow(10.0, -p) * 1.01) << v << " p=" << p;
+		}
+	}
+}
+
+TEST(NumberFormat, SpecialValues)
+{
+	std::string s;
+	appendFixed(s, std::nan(""), 3);
+	s += ' ';
+	appendFixed(s, -INFINITY, 3);
+	s += ' ';
+	appendFixed(s, 1e30, 2);
+	s += ' ';
+	appendFixed(s, -0.0004, 3);
+	s += ' ';
+	appendFixed(s, 1700000031.25, 6);
+	EXPECT_EQ(s, "nan -inf 1000000000000000019884624838656.00 0.000 1700000031.250000");
+}
