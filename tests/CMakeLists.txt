@@ -74,3 +74,7 @@ if(SKIDLOC_BUILD_BENCHMARKS)
   target_compile_definitions(skidloc_benchmarks PRIVATE SKIDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(skidloc_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 endif()
+
+skidloc_add_test(eval_test
+  SOURCES unit/eval/velocity_error_test.cpp
+  DEPS skidloc::eval)

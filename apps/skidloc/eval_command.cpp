@@ -7,6 +7,8 @@
 #include <skidloc/eval/eval_plots.h>
 #include <skidloc/eval/state_metrics.h>
 #include <skidloc/eval/trajectory_metrics.h>
+#include <skidloc/eval/velocity_error.h>
+#include <skidloc/io/csv_table.h>
 
 #include <nlohmann/json.hpp>
 
@@ -77,12 +79,24 @@ int runEval(const EvalArgs& a)
 			const auto s = eval::compareStates(states, a.truth);
 			e["slip_rmse"] = {{"left", s.slip_left.rmse}, {"right", s.slip_right.rmse}};
 			e["s_rmse"] = s.s.n ? ordered_json(s.s.rmse) : ordered_json(nullptr);
+			if (io::CsvTable::read(states).header().back() == "dt")
+			{
+				const auto v = eval::predictVelocityErrors(states, a.truth);
+				e["velocity_error"] = {{"real_rmse", v.real.rmse}, {"predicted_rmse", v.predicted.rmse},
+									   {"difference_rmse", v.difference.rmse}};
+				if (i == 0 && !a.plot.empty())
+				{
+					std::filesystem::create_directories(a.plot);
+					v.writeCsv(a.plot + "/velocity_error.csv");
+				}
+			}
 		}
 		out["estimates"].push_back(e);
 	}
 	if (!a.plot.empty())
 	{
-		eval::PlotInputs p{a.gt, a.est, names, a.est.empty() ? "" : statesBeside(a.est.front()), a.truth, gt.front().t};
+		eval::PlotInputs p{a.gt, a.est, names, a.est.empty() ? "" : statesBeside(a.est.front()), a.truth, gt.front().t, ""};
+		if (fs::exists(a.plot + "/velocity_error.csv")) p.velocity_error_csv = a.plot + "/velocity_error.csv";
 		out["plots"] = eval::writeEvalPlots(p, a.plot);
 	}
 
@@ -112,6 +126,9 @@ int runEval(const EvalArgs& a)
 			if (e.contains("slip_rmse"))
 				std::printf(", slip RMSE %.3f/%.3f", e["slip_rmse"]["left"].get<double>(), e["slip_rmse"]["right"].get<double>());
 			if (e.contains("s_rmse") && !e["s_rmse"].is_null()) std::printf(", S RMSE %.3f m", e["s_rmse"].get<double>());
+			if (e.contains("velocity_error"))
+				std::printf(", velocity error RMSE real %.3f / predicted from yaw %.3f m/s",
+							e["velocity_error"]["real_rmse"].get<double>(), e["velocity_error"]["predicted_rmse"].get<double>());
 			std::printf("\n");
 		}
 	return 0;
@@ -134,7 +151,10 @@ void addEvalCommand(CLI::App& app)
 		->check(CLI::IsMember({"none", "se2", "se3"}));
 	cmd->add_option("--rpe-distance", a->rpe_distance, "Travelled distance of the RPE pairs [m]")
 		->capture_default_str()->check(CLI::PositiveNumber);
-	cmd->add_option("--plot", a->plot, "Write PNG plots into this folder (xy.png, slips.png, s.png)");
+	cmd->add_option("--plot", a->plot,
+		"Write PNG plots into this folder (xy.png; with --truth also slips.png, s.png and "
+		"velocity_error.png, the real velocity error beside the one (23)-(24) predict from the "
+		"yaw error)");
 	cmd->add_flag("--json", a->json, "Print one JSON object");
 	cmd->add_flag("--markdown", a->markdown, "Print one Markdown table row per estimate");
 	cmd->callback([a]() { throw ExitCode{runEval(*a)}; });

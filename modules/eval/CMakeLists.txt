@@ -3,4 +3,5 @@ skidloc_add_module(eval
     src/trajectory_metrics.cpp
     src/state_metrics.cpp
     src/eval_plots.cpp
+    src/velocity_error.cpp
   DEPS skidloc::io Eigen3::Eigen)

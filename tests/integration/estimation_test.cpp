@@ -276,7 +276,9 @@ TEST(Eval, MetricsPlotsAndAlignment)
 	const auto& e = j["estimates"][0];
 	EXPECT_LT(e["slip_rmse"]["left"].get<double>(), 0.1);
 	EXPECT_LT(e["s_rmse"].get<double>(), 0.05);
-	for (const char* png : {"xy.png", "slips.png", "s.png"})
+	EXPECT_GT(e["velocity_error"]["real_rmse"].get<double>(), 0.0);
+	EXPECT_TRUE(std::isfinite(e["velocity_error"]["predicted_rmse"].get<double>()));
+	for (const char* png : {"xy.png", "slips.png", "s.png", "velocity_error.png"})
 		EXPECT_GT(fs::file_size(dir / "plots" / png), 10000u) << png;
 	// Bad input: one line naming the file.
 	const auto bad = run(quote(SKIDLOC_EXE) + " eval --gt /nonexistent/gt.tum --est " + quote(gt));

@@ -154,6 +154,7 @@ bool SlipAwareEKF::step(Core& c, const estimation::ImuSample& s)
 	}
 
 	const double dt = s.t - t_;
+	last_dt_ = t_ > 0 ? dt : 0.0;
 	const auto backup_x = c.x;
 	const auto backup_P = c.P;
 	if (t_ > 0 && dt > params_.max_gap)
@@ -197,7 +198,14 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 {
 	const MeasurementSet m = measurementSet();
 	innovation_.setConstant(EstimatorState::kNaN);
-	if (m.vz) innovation_.z() = c.updateBodyVelocity(2, imuVerticalVelocity(), std::pow(params_.vz_std, 2));  // (5)
+	W2_.setZero();
+	typename Core::Vec K;
+	const auto keep = [&](int axis) { W2_.col(axis) = K.template segment<3>(estimation::kV); };
+	if (m.vz)
+	{
+		innovation_.z() = c.updateBodyVelocity(2, imuVerticalVelocity(), std::pow(params_.vz_std, 2), &K);  // (5)
+		keep(2);
+	}
 	if (!wheelsFresh(t))
 	{
 		if (wheels_) ++events_["wheel_data_stale"];
@@ -210,18 +218,23 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		const double ll = m.vx_slip ? slip_l_ : 0.0, lr = m.vx_slip ? slip_r_ : 0.0;
 		const double v_Gx = forwardSpeedFromWheels(robot_.wheel_radius, {wh.omega_l, wh.omega_r, ll, lr});  // (6), (7)
 		const double sd = params_.vx_std + params_.vx_rel * std::abs(v_Gx);
-		innovation_.x() = c.updateBodyVelocity(0, imuForwardVelocity(v_Gx, yaw_rate_, M.y()), sd * sd);
+		innovation_.x() = c.updateBodyVelocity(0, imuForwardVelocity(v_Gx, yaw_rate_, M.y()), sd * sd, &K);
+		keep(0);
 	}
 	if (m.vy)
 	{
 		const double gamma = gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
 		const double S = robot_.s_model(gamma);  // (10)
 		const double sd = params_.vy_std + params_.s_std * std::abs(yaw_rate_);
-		innovation_.y() = c.updateBodyVelocity(1, imuLateralVelocity(S, yaw_rate_, M.x()), sd * sd);  // (8)
+		innovation_.y() = c.updateBodyVelocity(1, imuLateralVelocity(S, yaw_rate_, M.x()), sd * sd, &K);  // (8)
+		keep(1);
 	}
 	else if (m.vy_zero)
+	{
 		innovation_.y() = c.updateBodyVelocity(
-			1, imuLateralVelocity(0.0, yaw_rate_, M.x()), std::pow(params_.vy_std, 2));
+			1, imuLateralVelocity(0.0, yaw_rate_, M.x()), std::pow(params_.vy_std, 2), &K);
+		keep(1);
+	}
 }
 
 template <class Core>
@@ -280,6 +293,13 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 	if (const auto S = longitudinalIcr({st.velocity_body.x(), st.velocity_body.y(), yaw_rate_}, params_.s_min_yaw_rate))
 		st.s_measured = *S;
 	st.innovation = innovation_;
+	// G = C_B0ᵀ W2 of (24), with C_B0 the yaw-only rotation of (23).
+	const double cy = std::cos(th.z()), sy = std::sin(th.z());
+	Eigen::Matrix3d C0;
+	C0 << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
+	st.velocity_gain = C0.transpose() * W2_;
+	st.accel_horizontal = last_acc_.head<2>() - c.accelBias().template head<2>();
+	st.dt = last_dt_;
 	return st;
 }
 

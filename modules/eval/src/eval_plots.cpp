@@ -60,6 +60,19 @@ std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string&
 		io::runGnuplot(s.str());
 		written.push_back(png);
 	}
+	if (!in.velocity_error_csv.empty())
+	{
+		const std::string png = dir + "/velocity_error.png";
+		std::ostringstream s;
+		s << header(png, "Body-frame velocity error: real and predicted from the yaw error by (23)-(24)") << csv
+		  << "set xlabel 't [s]'\nset ylabel 'velocity error [m/s]'\n"
+		  << "plot " << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0 << "):'real_x' with lines lw 2 lc rgb '#c00000' title 'real, x', "
+		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0 << "):'pred_x' with lines lc rgb '#ff9090' title 'predicted, x', "
+		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0 << "):'real_y' with lines lw 2 lc rgb '#0050c0' title 'real, y', "
+		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0 << "):'pred_y' with lines lc rgb '#90b0ff' title 'predicted, y'\n";
+		io::runGnuplot(s.str());
+		written.push_back(png);
+	}
 	return written;
 }
 }  // namespace skidloc::eval

@@ -11,7 +11,8 @@ namespace skidloc::pipeline
 const char* ReplayOutputs::statesCsvHeader()
 {
 	return "t,x,y,z,roll,pitch,yaw,v_x,v_y,v_z,yaw_rate,var_x,var_y,var_yaw,slip_l,slip_r,gamma,"
-		   "s_hat,s_measured,innovation_x,innovation_y,innovation_z,slide\n";
+		   "s_hat,s_measured,innovation_x,innovation_y,innovation_z,slide,g_00,g_01,g_02,g_10,g_11,g_12,"
+		   "g_20,g_21,g_22,a_x,a_y,dt\n";
 }
 
 ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
@@ -56,7 +57,13 @@ void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
 	for (double x : {st.pose_cov(0, 0), st.pose_cov(1, 1), st.pose_cov(5, 5)}) io::appendScientific(l, x, 4), l += ',';
 	for (double x : {st.slip_l, st.slip_r, st.gamma, st.s_hat, st.s_measured, st.innovation.x(), st.innovation.y(), st.innovation.z()})
 		fixed(x, 5);
-	l += slide ? "1\n" : "0\n";
+	l += slide ? "1," : "0,";
+	for (int i = 0; i < 3; ++i)
+		for (int j = 0; j < 3; ++j) io::appendScientific(l, st.velocity_gain(i, j), 5), l += ',';
+	fixed(st.accel_horizontal.x(), 5);
+	fixed(st.accel_horizontal.y(), 5);
+	io::appendFixed(l, st.dt, 6);
+	l += '\n';
 	csv_.stream() << l;
 	if (archive_) *archive_ << *CObservationSkidSteerState::fromState(st, slide);
 }

@@ -199,3 +199,19 @@ TEST(SlipAwareEKF, SchemeOptionIsChecked)
 	EXPECT_THROW(makeEkf("{s_std: -1}"), io::ConfigError);
 	EXPECT_THROW(makeEkf("{bogus: 1}"), io::ConfigError);
 }
+
+TEST(EkfCore, BlockSparseCovariancePropagationEqualsTheDenseProduct)
+{
+	EkfCore<15> c;
+	c.x = someState<15>();
+	std::mt19937 rng(9);
+	std::normal_distribution<double> n;
+	Eigen::Matrix<double, 15, 15> A;
+	for (int i = 0; i < 225; ++i) A.data()[i] = n(rng);
+	c.P = A * A.transpose();
+	Eigen::Matrix<double, 15, 15> F;
+	EkfCore<15>::predictState(c.x, {0.2, 0.5, 9.8}, {0.01, 0.02, -0.9}, 0.008, &F);
+	const Eigen::Matrix<double, 15, 15> dense = F * c.P * F.transpose();
+	c.propagateCovariance(F);
+	EXPECT_TRUE(c.P.isApprox(dense, 1e-12));
+}

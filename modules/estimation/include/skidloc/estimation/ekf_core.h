@@ -144,13 +144,14 @@ class EkfCore
 	/** Scalar update with measurement y of v_B[axis] and variance R. Joseph form,
 	 *  P⁺ = (I − KH) P (I − KH)ᵀ + K R Kᵀ, expanded for a scalar measurement so it costs O(N²),
 	 *  then symmetrised. Returns the innovation. */
-	double updateBodyVelocity(int axis, double y, double R)
+	double updateBodyVelocity(int axis, double y, double R, Vec* K_out = nullptr)
 	{
 		Row H;
 		const double innovation = y - bodyVelocity(x, axis, &H);
 		const Row HP = H * P;
 		const double S = HP.dot(H) + R;
 		const Vec K = HP.transpose() / S;
+		if (K_out) *K_out = K;
 		x += K * innovation;
 		P += -K * HP - HP.transpose() * K.transpose() + (S * K) * K.transpose();
 		P = 0.5 * (P + P.transpose());

@@ -24,6 +24,13 @@ struct EstimatorState
 	/** Innovations of the v_Bx, v_By, v_Bz pseudo-measurements at this step [m/s]; NaN for
 	 *  those not applied. */
 	Eigen::Vector3d innovation = Eigen::Vector3d::Constant(kNaN);
+	/** For the velocity-error analysis of §III-C, eq. (20)–(24): G = (C_B0^I)ᵀ W2, the
+	 *  body-frame velocity block of this step's Kalman gain (columns: v_Bx, v_By, v_Bz
+	 *  pseudo-measurements; zero for those not applied), the horizontal specific force
+	 *  (a_Bx, a_By) [m/s²] and the prediction interval [s]. */
+	Eigen::Matrix3d velocity_gain = Eigen::Matrix3d::Constant(kNaN);
+	Eigen::Vector2d accel_horizontal = Eigen::Vector2d::Constant(kNaN);
+	double dt = kNaN;
 };
 
 }  // namespace skidloc::estimation

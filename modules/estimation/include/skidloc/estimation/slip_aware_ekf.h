@@ -73,6 +73,8 @@ class SlipAwareEKF : public Estimator
 	estimation::EkfCore<15> core15_;
 	bool initialized_ = false;
 	std::size_t steps_ = 0;
+	double last_dt_ = 0;
+	Eigen::Matrix3d W2_ = Eigen::Matrix3d::Zero();  ///< velocity block of this step's gains
 	double t_ = 0;
 	std::optional<estimation::WheelSpeedSample> wheels_;
 	// Static alignment: IMU means while the wheels stand still at the start.

@@ -15,9 +15,11 @@ struct PlotInputs
 	std::string states_csv;  ///< of the first estimate, "" if none
 	std::string truth_csv;  ///< "" if none
 	double t0 = 0;  ///< time origin of the time axes [s]
+	std::string velocity_error_csv;  ///< VelocityErrorSeries::writeCsv output, "" if none
 };
 
-/** Writes xy.png and, with states and truth, slips.png and s.png into `dir` (created).
+/** Writes xy.png and, with states and truth, slips.png, s.png and velocity_error.png into
+ *  `dir` (created).
  *  Returns the files written. */
 std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string& dir);
 }  // namespace skidloc::eval
