@@ -37,7 +37,11 @@ TEST(VelocityError, NoYawErrorPredictsNoVelocityError)
 	write(tmp("s0.csv"), tmp("t0.csv"), 200, 0.0, 0.05);
 	const auto v = predictVelocityErrors(tmp("s0.csv"), tmp("t0.csv"));
 	ASSERT_EQ(v.t.size(), 200u);
-	for (std::size_t i = 0; i < v.t.size(); ++i) EXPECT_EQ(v.pred_x[i], 0.0), EXPECT_EQ(v.pred_y[i], 0.0);
+	for (std::size_t i = 0; i < v.t.size(); ++i)
+	{
+		EXPECT_EQ(v.pred_x[i], 0.0);
+		EXPECT_EQ(v.pred_y[i], 0.0);
+	}
 	EXPECT_EQ(v.real.rmse, 0.0);
 }
 
