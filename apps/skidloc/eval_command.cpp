@@ -53,7 +53,7 @@ int runEval(const EvalArgs& a)
 	for (std::string n; std::getline(ns, n, ',');) names.push_back(n);
 	if (!names.empty() && names.size() != a.est.size())
 		throw std::runtime_error("--names gives " + std::to_string(names.size()) + " names for " +
-								 std::to_string(a.est.size()) + " --est files");
+		                         std::to_string(a.est.size()) + " --est files");
 	for (std::size_t i = names.size(); i < a.est.size(); ++i)
 		names.push_back(fs::path(a.est[i]).parent_path().filename().string());
 
@@ -63,7 +63,8 @@ int runEval(const EvalArgs& a)
 	out["estimates"] = ordered_json::array();
 	for (std::size_t i = 0; i < a.est.size(); ++i)
 	{
-		const auto m = eval::compareTrajectories(gt, io::readTum(a.est[i]), eval::parseAlignment(a.align), a.rpe_distance);
+		const auto m = eval::compareTrajectories(gt, io::readTum(a.est[i]),
+		                                         eval::parseAlignment(a.align), a.rpe_distance);
 		ordered_json e;
 		e["name"] = names[i];
 		e["est"] = a.est[i];
@@ -82,8 +83,9 @@ int runEval(const EvalArgs& a)
 			if (io::CsvTable::read(states).header().back() == "dt")
 			{
 				const auto v = eval::predictVelocityErrors(states, a.truth);
-				e["velocity_error"] = {{"real_rmse", v.real.rmse}, {"predicted_rmse", v.predicted.rmse},
-									   {"difference_rmse", v.difference.rmse}};
+				e["velocity_error"] = {{"real_rmse", v.real.rmse},
+				                       {"predicted_rmse", v.predicted.rmse},
+				                       {"difference_rmse", v.difference.rmse}};
 				if (i == 0 && !a.plot.empty())
 				{
 					std::filesystem::create_directories(a.plot);
@@ -95,8 +97,11 @@ int runEval(const EvalArgs& a)
 	}
 	if (!a.plot.empty())
 	{
-		eval::PlotInputs p{a.gt, a.est, names, a.est.empty() ? "" : statesBeside(a.est.front()), a.truth, gt.front().t, ""};
-		if (fs::exists(a.plot + "/velocity_error.csv")) p.velocity_error_csv = a.plot + "/velocity_error.csv";
+		eval::PlotInputs p{
+		    a.gt,    a.est,        names, a.est.empty() ? "" : statesBeside(a.est.front()),
+		    a.truth, gt.front().t, ""};
+		if (fs::exists(a.plot + "/velocity_error.csv"))
+			p.velocity_error_csv = a.plot + "/velocity_error.csv";
 		out["plots"] = eval::writeEvalPlots(p, a.plot);
 	}
 
@@ -107,11 +112,16 @@ int runEval(const EvalArgs& a)
 		for (const auto& e : out["estimates"])
 		{
 			std::printf("| %s | %.3f | %.3f | %.3f | %.2f |", e["name"].get<std::string>().c_str(),
-						e["ate"]["rmse"].get<double>(), e["ate"]["max"].get<double>(),
-						e["rpe"]["rmse"].get<double>(), e["final_drift_percent"].get<double>());
+			            e["ate"]["rmse"].get<double>(), e["ate"]["max"].get<double>(),
+			            e["rpe"]["rmse"].get<double>(), e["final_drift_percent"].get<double>());
 			if (e.contains("slip_rmse"))
-				std::printf(" %.3f / %.3f | %s |\n", e["slip_rmse"]["left"].get<double>(), e["slip_rmse"]["right"].get<double>(),
-							e["s_rmse"].is_null() ? "–" : (std::to_string(e["s_rmse"].get<double>() * 100).substr(0, 4) + " cm").c_str());
+				std::printf(
+				    " %.3f / %.3f | %s |\n", e["slip_rmse"]["left"].get<double>(),
+				    e["slip_rmse"]["right"].get<double>(),
+				    e["s_rmse"].is_null()
+				        ? "–"
+				        : (std::to_string(e["s_rmse"].get<double>() * 100).substr(0, 4) + " cm")
+				              .c_str());
 			else
 				std::printf(" – | – |\n");
 		}
@@ -119,16 +129,22 @@ int runEval(const EvalArgs& a)
 	else
 		for (const auto& e : out["estimates"])
 		{
-			std::printf("%s: ATE RMSE %.3f m (mean %.3f, max %.3f), RPE(%.1f m) RMSE %.3f m, final drift %.2f %% of %.1f m",
-						e["name"].get<std::string>().c_str(), e["ate"]["rmse"].get<double>(), e["ate"]["mean"].get<double>(),
-						e["ate"]["max"].get<double>(), a.rpe_distance, e["rpe"]["rmse"].get<double>(),
-						e["final_drift_percent"].get<double>(), e["path_length"].get<double>());
+			std::printf(
+			    "%s: ATE RMSE %.3f m (mean %.3f, max %.3f), RPE(%.1f m) RMSE %.3f m, final drift "
+			    "%.2f %% of %.1f m",
+			    e["name"].get<std::string>().c_str(), e["ate"]["rmse"].get<double>(),
+			    e["ate"]["mean"].get<double>(), e["ate"]["max"].get<double>(), a.rpe_distance,
+			    e["rpe"]["rmse"].get<double>(), e["final_drift_percent"].get<double>(),
+			    e["path_length"].get<double>());
 			if (e.contains("slip_rmse"))
-				std::printf(", slip RMSE %.3f/%.3f", e["slip_rmse"]["left"].get<double>(), e["slip_rmse"]["right"].get<double>());
-			if (e.contains("s_rmse") && !e["s_rmse"].is_null()) std::printf(", S RMSE %.3f m", e["s_rmse"].get<double>());
+				std::printf(", slip RMSE %.3f/%.3f", e["slip_rmse"]["left"].get<double>(),
+				            e["slip_rmse"]["right"].get<double>());
+			if (e.contains("s_rmse") && !e["s_rmse"].is_null())
+				std::printf(", S RMSE %.3f m", e["s_rmse"].get<double>());
 			if (e.contains("velocity_error"))
 				std::printf(", velocity error RMSE real %.3f / predicted from yaw %.3f m/s",
-							e["velocity_error"]["real_rmse"].get<double>(), e["velocity_error"]["predicted_rmse"].get<double>());
+				            e["velocity_error"]["real_rmse"].get<double>(),
+				            e["velocity_error"]["predicted_rmse"].get<double>());
 			std::printf("\n");
 		}
 	return 0;
@@ -139,22 +155,26 @@ void addEvalCommand(CLI::App& app)
 {
 	auto a = std::make_shared<EvalArgs>();
 	auto* cmd = app.add_subcommand(
-		"eval",
-		"Compare estimated trajectories (TUM, e.g. OUT/trajectory.tum) with ground truth: ATE "
-		"(RMSE, mean, median, max), RPE over a travelled distance, final drift in % of the path; "
-		"with --truth also slip and S RMSE from the states.csv beside each estimate.");
+	    "eval",
+	    "Compare estimated trajectories (TUM, e.g. OUT/trajectory.tum) with ground truth: ATE "
+	    "(RMSE, mean, median, max), RPE over a travelled distance, final drift in % of the path; "
+	    "with --truth also slip and S RMSE from the states.csv beside each estimate.");
 	cmd->add_option("--gt", a->gt, "Ground truth TUM file (X.gt.tum)")->required();
 	cmd->add_option("--est", a->est, "Estimated TUM file(s)")->required();
-	cmd->add_option("--names", a->names, "Comma-separated names of the estimates (default: their folders)");
+	cmd->add_option("--names", a->names,
+	                "Comma-separated names of the estimates (default: their folders)");
 	cmd->add_option("--truth", a->truth, "Simulator truth CSV (X.truth.csv) for slip and S errors");
-	cmd->add_option("--align", a->align, "Alignment before ATE: none (default: runs start at a known pose), se2, se3")
-		->check(CLI::IsMember({"none", "se2", "se3"}));
+	cmd->add_option("--align", a->align,
+	                "Alignment before ATE: none (default: runs start at a known pose), se2, se3")
+	    ->check(CLI::IsMember({"none", "se2", "se3"}));
 	cmd->add_option("--rpe-distance", a->rpe_distance, "Travelled distance of the RPE pairs [m]")
-		->capture_default_str()->check(CLI::PositiveNumber);
-	cmd->add_option("--plot", a->plot,
-		"Write PNG plots into this folder (xy.png; with --truth also slips.png, s.png and "
-		"velocity_error.png, the real velocity error beside the one (23)-(24) predict from the "
-		"yaw error)");
+	    ->capture_default_str()
+	    ->check(CLI::PositiveNumber);
+	cmd->add_option(
+	    "--plot", a->plot,
+	    "Write PNG plots into this folder (xy.png; with --truth also slips.png, s.png and "
+	    "velocity_error.png, the real velocity error beside the one (23)-(24) predict from the "
+	    "yaw error)");
 	cmd->add_flag("--json", a->json, "Print one JSON object");
 	cmd->add_flag("--markdown", a->markdown, "Print one Markdown table row per estimate");
 	cmd->callback([a]() { throw ExitCode{runEval(*a)}; });

@@ -46,7 +46,7 @@ int runFit(const FitArgs& a)
 	std::printf("  a1: %.6f            # [m] (normalisation, fixed)\n", m.a1);
 	std::printf("  a2: %.6f\n  a3: %.6f\n", m.a2, m.a3);
 	std::printf("# RMS residual %.4f m; excluded %zu sliding samples, %zu without S\n",
-				c.fit.rms_residual, c.excluded_sliding, c.excluded_no_s);
+	            c.fit.rms_residual, c.excluded_sliding, c.excluded_no_s);
 	return 0;
 }
 }  // namespace
@@ -55,13 +55,13 @@ void addFitCommand(CLI::App& app)
 {
 	auto a = std::make_shared<FitArgs>();
 	auto* cmd = app.add_subcommand(
-		"fit",
-		"Fit the coefficients a1..a3 of eq. (10), S_hat(gamma) = a1/(a2|gamma| + a3), to the "
-		"(gamma, S) columns of truth CSV files (X.truth.csv from `skidloc sim`), leaving out "
-		"sliding samples. (10) only fixes a2/a1 and a3/a1, so a1 is held at --a1. Prints an "
-		"s_model block for config/robot.yaml.");
+	    "fit",
+	    "Fit the coefficients a1..a3 of eq. (10), S_hat(gamma) = a1/(a2|gamma| + a3), to the "
+	    "(gamma, S) columns of truth CSV files (X.truth.csv from `skidloc sim`), leaving out "
+	    "sliding samples. (10) only fixes a2/a1 and a3/a1, so a1 is held at --a1. Prints an "
+	    "s_model block for config/robot.yaml.");
 	cmd->add_option("--truth", a->truth, "Truth CSV file(s) with gamma, S and sliding columns")
-		->required();
+	    ->required();
 	cmd->add_option("--a1", a->a1, "Normalisation a1 [m]")->capture_default_str();
 	cmd->add_option("--plot", a->plot, "Write a PNG of samples and curves here");
 	cmd->add_flag("--json", a->json, "Print one JSON object");

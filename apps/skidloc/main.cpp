@@ -3,9 +3,9 @@
 #include "eval_command.h"
 #include "fit_command.h"
 #include "replay_command.h"
+#include "signals.h"
 #include "sim_command.h"
 #include "stability_command.h"
-#include "signals.h"
 
 #include <skidloc/io/errors.h>
 
@@ -20,9 +20,9 @@ int main(int argc, char** argv)
 {
 	using namespace skidloc;
 	CLI::App app{
-		"skidloc: localization, slip estimation and slide alerts for skid-steered robots\n"
-		"(after Wang et al., \"Modeling and Motion Stability Analysis of Skid-Steered "
-		"Mobile Robots\")"};
+	    "skidloc: localization, slip estimation and slide alerts for skid-steered robots\n"
+	    "(after Wang et al., \"Modeling and Motion Stability Analysis of Skid-Steered "
+	    "Mobile Robots\")"};
 	app.set_version_flag("--version", std::string("skidloc ") + SKIDLOC_VERSION);
 	app.require_subcommand(1);
 	app::addReplayCommand(app);

@@ -29,8 +29,8 @@ int runReplayCommand(const ReplayArgs& a)
 
 	pipeline::ReplayOptions opt;
 	opt.rawlog = a.rawlog;
-	opt.config = pipeline::PipelineConfig::load(
-		a.config.empty() ? pipeline::defaultConfigPath() : a.config);
+	opt.config =
+	    pipeline::PipelineConfig::load(a.config.empty() ? pipeline::defaultConfigPath() : a.config);
 	pipeline::loadPlugins(opt.config.plugins);
 	if (!a.estimator.empty() && a.estimator != opt.config.estimator_class)
 	{
@@ -45,13 +45,13 @@ int runReplayCommand(const ReplayArgs& a)
 
 	const auto res = pipeline::runReplay(opt, stopRequested());
 	if (res.summary.contains("warnings"))
-		for (const auto& w : res.summary["warnings"]) std::cerr << "skidloc: warning: " << w.get<std::string>() << "\n";
+		for (const auto& w : res.summary["warnings"])
+			std::cerr << "skidloc: warning: " << w.get<std::string>() << "\n";
 	if (!res.error.empty()) throw std::runtime_error(res.error);
 	if (!a.quiet)
 		std::cerr << "[replay] " << res.summary["poses_written"] << " poses, "
-				  << res.summary["skipped_total"] << " samples skipped"
-				  << (res.interrupted ? " (interrupted)" : "") << "; outputs in " << a.out
-				  << "/\n";
+		          << res.summary["skipped_total"] << " samples skipped"
+		          << (res.interrupted ? " (interrupted)" : "") << "; outputs in " << a.out << "/\n";
 	return 0;
 }
 }  // namespace
@@ -60,31 +60,29 @@ void addReplayCommand(CLI::App& app)
 {
 	auto args = std::make_shared<ReplayArgs>();
 	auto* cmd = app.add_subcommand(
-		"replay",
-		"Run the estimation pipeline over an MRPT rawlog (streamed: any size, constant "
-		"memory).\nWrites into OUT/: trajectory.tum (TUM: t x y z qx qy qz qw, pose of the body "
-		"frame at G), states.csv (one row per estimate: pose, velocity, covariance, slips, "
-		"gamma, S_hat, measured S, innovations), estimates.rawlog (the input interleaved with "
-		"skidloc::CObservationSkidSteerState) and summary.json (counts, skips, events, timing).");
-	cmd->add_option("--rawlog", args->rawlog, "Input rawlog (.rawlog, plain or gzip)")
-		->required();
+	    "replay",
+	    "Run the estimation pipeline over an MRPT rawlog (streamed: any size, constant "
+	    "memory).\nWrites into OUT/: trajectory.tum (TUM: t x y z qx qy qz qw, pose of the body "
+	    "frame at G), states.csv (one row per estimate: pose, velocity, covariance, slips, "
+	    "gamma, S_hat, measured S, innovations), estimates.rawlog (the input interleaved with "
+	    "skidloc::CObservationSkidSteerState) and summary.json (counts, skips, events, timing).");
+	cmd->add_option("--rawlog", args->rawlog, "Input rawlog (.rawlog, plain or gzip)")->required();
 	cmd->add_option(
-		"--config", args->config,
-		"Pipeline YAML (robot, estimator); default: config/skidloc.yaml of the source tree");
+	    "--config", args->config,
+	    "Pipeline YAML (robot, estimator); default: config/skidloc.yaml of the source tree");
 	cmd->add_option("--out", args->out, "Output folder (created if missing)")
-		->capture_default_str();
+	    ->capture_default_str();
+	cmd->add_option("--estimator", args->estimator,
+	                "Estimator class name, overriding the config (e.g. skidloc::WheelOdometry)");
 	cmd->add_option(
-		"--estimator", args->estimator,
-		"Estimator class name, overriding the config (e.g. skidloc::WheelOdometry)");
+	    "--plugins", args->plugins,
+	    "Comma-separated shared libraries to load first (they may register estimators or "
+	    "observation classes)");
 	cmd->add_option(
-		"--plugins", args->plugins,
-		"Comma-separated shared libraries to load first (they may register estimators or "
-		"observation classes)");
-	cmd->add_option(
-		   "--scheme", args->scheme,
-		   "Measurement set of skidloc::SlipAwareEKF (paper §V): 1 = v_Bz = 0 and v_Bx "
-		   "without slip, 2 = ... with slip feedback, 3 = all three body velocities with S_hat")
-		->check(CLI::Range(1, 3));
+	       "--scheme", args->scheme,
+	       "Measurement set of skidloc::SlipAwareEKF (paper §V): 1 = v_Bz = 0 and v_Bx "
+	       "without slip, 2 = ... with slip feedback, 3 = all three body velocities with S_hat")
+	    ->check(CLI::Range(1, 3));
 	cmd->add_flag("--quiet", args->quiet, "No progress or summary line on stderr");
 	cmd->callback([args]() { throw ExitCode{runReplayCommand(*args)}; });
 }

@@ -7,10 +7,16 @@ namespace skidloc::app
 namespace
 {
 std::atomic<bool> g_stop{false};
-extern "C" void onStopSignal(int) { g_stop.store(true); }
+extern "C" void onStopSignal(int)
+{
+	g_stop.store(true);
+}
 }  // namespace
 
-const std::atomic<bool>& stopRequested() { return g_stop; }
+const std::atomic<bool>& stopRequested()
+{
+	return g_stop;
+}
 
 void installStopHandlers()
 {

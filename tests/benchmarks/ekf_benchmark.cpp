@@ -47,9 +47,12 @@ void BM_SlipAwareEkfOnImu(benchmark::State& state)
 	registerAllClasses_skidloc_mrpt();
 	SlipAwareEKF ekf;
 	io::RobotConfig r;
-	r.wheel_radius = 0.1075, r.track_width = 0.4, r.wheelbase = 0.27, r.mass = 12, r.yaw_inertia = 0.5;
+	r.wheel_radius = 0.1075, r.track_width = 0.4, r.wheelbase = 0.27, r.mass = 12,
+	r.yaw_inertia = 0.5;
 	r.encoder_ticks_per_rev = 19150;
-	io::YamlSection p(mrpt::containers::yaml::FromText(state.range(0) ? "{estimate_biases: true}" : "{}"), "bench", "params");
+	io::YamlSection p(
+	    mrpt::containers::yaml::FromText(state.range(0) ? "{estimate_biases: true}" : "{}"),
+	    "bench", "params");
 	ekf.initialize(r, p);
 	double t = 1.7e9;
 	for (auto _ : state)
@@ -83,7 +86,8 @@ void BM_Replay(benchmark::State& state)
 	registerAllClasses_skidloc_mrpt();
 	pipeline::ReplayOptions o;
 	o.rawlog = kRawlog;
-	o.config = pipeline::PipelineConfig::load(std::string(SKIDLOC_SOURCE_DIR) + "/config/skidloc.yaml");
+	o.config =
+	    pipeline::PipelineConfig::load(std::string(SKIDLOC_SOURCE_DIR) + "/config/skidloc.yaml");
 	o.out_dir = (std::filesystem::temp_directory_path() / "skidloc_bench_replay").string();
 	o.write_estimates_rawlog = state.range(0) != 0;
 	std::atomic<bool> stop{false};

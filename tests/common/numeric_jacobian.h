@@ -6,7 +6,8 @@
 namespace skidloc::test
 {
 template <int M, int N, typename F>
-Eigen::Matrix<double, M, N> numericJacobian(F f, const Eigen::Matrix<double, N, 1>& x, double h = 1e-6)
+Eigen::Matrix<double, M, N> numericJacobian(F f, const Eigen::Matrix<double, N, 1>& x,
+                                            double h = 1e-6)
 {
 	Eigen::Matrix<double, M, N> J;
 	for (int j = 0; j < N; ++j)

@@ -16,7 +16,7 @@ namespace skidloc::test
 std::filesystem::path freshDir(const std::string& name)
 {
 	const auto d = std::filesystem::temp_directory_path() /
-		("skidloc_test_" + std::to_string(::getpid()) + "_" + name);
+	               ("skidloc_test_" + std::to_string(::getpid()) + "_" + name);
 	std::filesystem::remove_all(d);
 	std::filesystem::create_directories(d);
 	return d;
@@ -38,9 +38,8 @@ CommandResult run(const std::string& cmd)
 	return r;
 }
 
-void writeRawlog(
-	const std::string& path, const std::vector<mrpt::serialization::CSerializable::Ptr>& objs,
-	bool gzip)
+void writeRawlog(const std::string& path,
+                 const std::vector<mrpt::serialization::CSerializable::Ptr>& objs, bool gzip)
 {
 	if (gzip)
 	{

@@ -16,15 +16,15 @@ struct CommandResult
 {
 	int exit_code = -1;
 	std::string output;  ///< stdout and stderr together
-	std::string err;  ///< stderr alone
+	std::string err;     ///< stderr alone
 };
 /** Runs `cmd` through /bin/sh. */
 CommandResult run(const std::string& cmd);
 
 /** Writes the objects as a rawlog (observations-only or actions/SF, whatever is given). */
-void writeRawlog(
-	const std::string& path, const std::vector<mrpt::serialization::CSerializable::Ptr>& objs,
-	bool gzip = false);
+void writeRawlog(const std::string& path,
+                 const std::vector<mrpt::serialization::CSerializable::Ptr>& objs,
+                 bool gzip = false);
 
 std::string slurp(const std::filesystem::path& p);
 std::string quote(const std::string& s);

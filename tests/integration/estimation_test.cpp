@@ -32,26 +32,31 @@ const std::string kFig8 = kSrc + "/rawlogs/figure8";
 fs::path config(const fs::path& dir, int scheme, bool biases)
 {
 	const auto f = dir / ("ekf_" + std::to_string(scheme) + (biases ? "_15" : "_9") + ".yaml");
-	std::ofstream(f) << "robot: " << kSrc << "/config/robot.yaml\nestimator:\n  class_name: skidloc::SlipAwareEKF\n"
-					 << "  params: {scheme: " << scheme << ", estimate_biases: " << (biases ? "true" : "false") << "}\n";
+	std::ofstream(f) << "robot: " << kSrc
+	                 << "/config/robot.yaml\nestimator:\n  class_name: skidloc::SlipAwareEKF\n"
+	                 << "  params: {scheme: " << scheme
+	                 << ", estimate_biases: " << (biases ? "true" : "false") << "}\n";
 	return f;
 }
 
 CommandResult replay(const std::string& rawlog, const fs::path& out, const std::string& extra)
 {
-	return run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(rawlog) + " --out " + quote(out.string()) + " " + extra);
+	return run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(rawlog) + " --out " +
+	           quote(out.string()) + " " + extra);
 }
 
 json evalJson(const std::string& gt, const fs::path& est, const std::string& extra = "")
 {
-	const auto r = run(quote(SKIDLOC_EXE) + " eval --json --gt " + quote(gt) + " --est " + quote(est.string()) + " " + extra);
+	const auto r = run(quote(SKIDLOC_EXE) + " eval --json --gt " + quote(gt) + " --est " +
+	                   quote(est.string()) + " " + extra);
 	EXPECT_EQ(r.exit_code, 0) << r.output;
 	return json::parse(r.output.substr(0, r.output.rfind('}') + 1));
 }
 
 double ateOf(const std::string& rawlog_base, const fs::path& out)
 {
-	return evalJson(rawlog_base + ".gt.tum", out / "trajectory.tum")["estimates"][0]["ate"]["rmse"].get<double>();
+	return evalJson(rawlog_base + ".gt.tum", out / "trajectory.tum")["estimates"][0]["ate"]["rmse"]
+	    .get<double>();
 }
 }  // namespace
 
@@ -60,16 +65,17 @@ TEST(Estimation, SchemeAccuracyOnFigure8StaysWithinItsGuard)
 	// Regression guards: measured ATE RMSE (2026-12-13) in the comments, bounds ~25 % above.
 	const auto dir = freshDir("est_schemes");
 	const std::vector<std::tuple<int, bool, double>> cases = {
-		{1, false, 0.55},  // measured 0.438 m
-		{2, false, 0.55},  // measured 0.437 m
-		{3, false, 0.28},  // measured 0.217 m
-		{3, true, 0.11},  // measured 0.083 m (15 states)
+	    {1, false, 0.55},  // measured 0.438 m
+	    {2, false, 0.55},  // measured 0.437 m
+	    {3, false, 0.28},  // measured 0.217 m
+	    {3, true, 0.11},   // measured 0.083 m (15 states)
 	};
 	std::map<int, double> ate9;
 	for (const auto& [scheme, biases, bound] : cases)
 	{
 		const auto out = dir / ("s" + std::to_string(scheme) + (biases ? "b" : ""));
-		const auto r = replay(kFig8 + ".rawlog", out, "--config " + quote(config(dir, scheme, biases).string()));
+		const auto r = replay(kFig8 + ".rawlog", out,
+		                      "--config " + quote(config(dir, scheme, biases).string()));
 		ASSERT_EQ(r.exit_code, 0) << r.output;
 		const double ate = ateOf(kFig8, out);
 		EXPECT_LT(ate, bound) << "scheme " << scheme << (biases ? " (15 states)" : "");
@@ -92,13 +98,19 @@ TEST(Estimation, NoiseFreeDataErrorStaysWithinTheModelMismatchBound)
 	const auto scn = dir / "nf.yaml";
 	std::string text = slurp(kSrc + "/config/scenarios/figure8.yaml");
 	text = text.substr(0, text.find("world:"));
-	std::ofstream(scn) << text
-					   << "sensors:\n  imu: {accel_noise_density: 0, gyro_noise_density: 0, accel_bias_sigma: 0, "
-						  "gyro_bias_sigma: 0, accel_bias_walk: 0, gyro_bias_walk: 0}\n  lidar: {enabled: false}\n"
-						  "  ground_truth: {resolution: 0}\n";
-	ASSERT_EQ(run(quote(SKIDLOC_EXE) + " sim --quiet --scenario " + quote(scn.string()) + " --out " +
-				  quote((dir / "nf.rawlog").string())).exit_code, 0);
-	ASSERT_EQ(replay((dir / "nf.rawlog").string(), dir / "out", "--config " + quote(config(dir, 3, false).string())).exit_code, 0);
+	std::ofstream(scn)
+	    << text
+	    << "sensors:\n  imu: {accel_noise_density: 0, gyro_noise_density: 0, accel_bias_sigma: 0, "
+	       "gyro_bias_sigma: 0, accel_bias_walk: 0, gyro_bias_walk: 0}\n  lidar: {enabled: false}\n"
+	       "  ground_truth: {resolution: 0}\n";
+	ASSERT_EQ(run(quote(SKIDLOC_EXE) + " sim --quiet --scenario " + quote(scn.string()) +
+	              " --out " + quote((dir / "nf.rawlog").string()))
+	              .exit_code,
+	          0);
+	ASSERT_EQ(replay((dir / "nf.rawlog").string(), dir / "out",
+	                 "--config " + quote(config(dir, 3, false).string()))
+	              .exit_code,
+	          0);
 	EXPECT_LT(ateOf((dir / "nf").string(), dir / "out"), 0.10);
 }
 
@@ -117,7 +129,8 @@ TEST(Estimation, StatesCsvAndEstimatesRawlog)
 	for (const char* c : {"x", "y", "yaw", "v_x", "var_x", "var_yaw"})
 		for (double v : t.numbers(c)) ASSERT_TRUE(std::isfinite(v)) << c;
 	for (double v : t.numbers("var_x")) ASSERT_GE(v, 0);
-	for (const char* c : {"slip_l", "slip_r", "gamma", "s_hat", "s_measured", "innovation_x", "innovation_y", "innovation_z"})
+	for (const char* c : {"slip_l", "slip_r", "gamma", "s_hat", "s_measured", "innovation_x",
+	                      "innovation_y", "innovation_z"})
 		EXPECT_NO_THROW(t.column(c));
 
 	// estimates.rawlog: every input object plus one state observation per estimate.
@@ -127,7 +140,8 @@ TEST(Estimation, StatesCsvAndEstimatesRawlog)
 	while (auto obj = reader.next())
 	{
 		++n;
-		if (auto st = std::dynamic_pointer_cast<skidloc::CObservationSkidSteerState>(obj)) ++states, last = st;
+		if (auto st = std::dynamic_pointer_cast<skidloc::CObservationSkidSteerState>(obj))
+			++states, last = st;
 	}
 	EXPECT_EQ(states, poses);
 	EXPECT_EQ(n, s["objects_read"].get<std::size_t>() + poses);
@@ -137,11 +151,13 @@ TEST(Estimation, StatesCsvAndEstimatesRawlog)
 	// MRPT's own rawlog-edit with our plugin lists and exports them.
 	const std::string lib = std::string(SKIDLOC_BINARY_DIR) + "/lib/libskidloc_mrpt.so";
 	const auto info = run(quote(SKIDLOC_RAWLOG_EDIT) + " --plugins " + quote(lib) + " -i " +
-						  quote((out / "estimates.rawlog").string()) + " --info");
-	EXPECT_NE(info.output.find("Overall number of objects         : " + std::to_string(n)), std::string::npos) << info.output;
+	                      quote((out / "estimates.rawlog").string()) + " --info");
+	EXPECT_NE(info.output.find("Overall number of objects         : " + std::to_string(n)),
+	          std::string::npos)
+	    << info.output;
 	EXPECT_NE(info.output.find("skidloc_state"), std::string::npos) << info.output;
-	const auto exp = run("cd " + quote(out.string()) + " && " + quote(SKIDLOC_RAWLOG_EDIT) + " --plugins " + quote(lib) +
-						 " -i estimates.rawlog --export-txt");
+	const auto exp = run("cd " + quote(out.string()) + " && " + quote(SKIDLOC_RAWLOG_EDIT) +
+	                     " --plugins " + quote(lib) + " -i estimates.rawlog --export-txt");
 	std::size_t rows = 0;
 	for (const auto& e : fs::directory_iterator(out))
 		if (e.path().filename().string().find("skidloc_state") != std::string::npos)
@@ -175,7 +191,8 @@ TEST(Estimation, StateObservationSerializationRoundTrip)
 	auto arch = mrpt::serialization::archiveFrom(mem);
 	arch << *o;
 	mem.Seek(0);
-	const auto back = std::dynamic_pointer_cast<skidloc::CObservationSkidSteerState>(arch.ReadObject());
+	const auto back =
+	    std::dynamic_pointer_cast<skidloc::CObservationSkidSteerState>(arch.ReadObject());
 	ASSERT_TRUE(back);
 	const auto b = back->toState();
 	EXPECT_NEAR(b.t, st.t, 1e-6);
@@ -192,8 +209,9 @@ TEST(Estimation, StateObservationSerializationRoundTrip)
 TEST(Estimation, NoImuFallsBackWithAWarning)
 {
 	const auto out = freshDir("est_fallback");
-	const auto r = replay("/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog", out,
-						  "--estimator skidloc::SlipAwareEKF");
+	const auto r =
+	    replay("/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog",
+	           out, "--estimator skidloc::SlipAwareEKF");
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	EXPECT_NE(r.err.find("warning: no IMU data"), std::string::npos) << r.err;
 	EXPECT_NE(r.err.find("skidloc::WheelOdometry"), std::string::npos) << r.err;
@@ -231,7 +249,8 @@ TEST(Estimation, SamplesAreHandledByTimeNotByArrivalOrder)
 		{
 			const auto prev = std::dynamic_pointer_cast<mrpt::obs::CObservation>(shuffled[j - 1]);
 			if (prev->sensorLabel == "wheels" ||
-				mrpt::Clock::toDouble(o->timestamp) - mrpt::Clock::toDouble(prev->timestamp) >= 0.03)
+			    mrpt::Clock::toDouble(o->timestamp) - mrpt::Clock::toDouble(prev->timestamp) >=
+			        0.03)
 				break;
 			--j;
 		}
@@ -255,7 +274,8 @@ TEST(Eval, MetricsPlotsAndAlignment)
 	EXPECT_NEAR(self["estimates"][0]["path_length"].get<double>(), 19.6, 0.2);
 	// A rotated and shifted copy: large error without alignment, none with SE(2) alignment.
 	auto poses = skidloc::io::readTum(gt);
-	const Eigen::Isometry3d T = Eigen::Translation3d(1.0, -0.5, 0) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+	const Eigen::Isometry3d T =
+	    Eigen::Translation3d(1.0, -0.5, 0) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
 	{
 		skidloc::io::TumWriter w((dir / "moved.tum").string());
 		for (auto p : poses)
@@ -267,12 +287,17 @@ TEST(Eval, MetricsPlotsAndAlignment)
 		w.commit();
 	}
 	EXPECT_GT(evalJson(gt, dir / "moved.tum")["estimates"][0]["ate"]["rmse"].get<double>(), 0.5);
-	EXPECT_NEAR(evalJson(gt, dir / "moved.tum", "--align se2")["estimates"][0]["ate"]["rmse"].get<double>(), 0.0, 1e-4);
-	EXPECT_NEAR(evalJson(gt, dir / "moved.tum", "--align se3")["estimates"][0]["ate"]["rmse"].get<double>(), 0.0, 1e-4);
+	EXPECT_NEAR(
+	    evalJson(gt, dir / "moved.tum", "--align se2")["estimates"][0]["ate"]["rmse"].get<double>(),
+	    0.0, 1e-4);
+	EXPECT_NEAR(
+	    evalJson(gt, dir / "moved.tum", "--align se3")["estimates"][0]["ate"]["rmse"].get<double>(),
+	    0.0, 1e-4);
 	// Slips and S with the truth, and the plots.
 	ASSERT_EQ(replay(kFig8 + ".rawlog", dir / "run", "").exit_code, 0);
-	const auto j = evalJson(gt, dir / "run" / "trajectory.tum",
-							"--truth " + quote(kFig8 + ".truth.csv") + " --plot " + quote((dir / "plots").string()));
+	const auto j = evalJson(
+	    gt, dir / "run" / "trajectory.tum",
+	    "--truth " + quote(kFig8 + ".truth.csv") + " --plot " + quote((dir / "plots").string()));
 	const auto& e = j["estimates"][0];
 	EXPECT_LT(e["slip_rmse"]["left"].get<double>(), 0.1);
 	EXPECT_LT(e["s_rmse"].get<double>(), 0.05);

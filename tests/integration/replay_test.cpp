@@ -3,9 +3,9 @@
 
 #include "../common/test_utils.h"
 
-#include <skidloc/kinematics/skid_steer_motion.h>
 #include <skidloc/io/robot_config.h>
 #include <skidloc/io/tum_writer.h>
+#include <skidloc/kinematics/skid_steer_motion.h>
 #include <skidloc/mrpt/CActionSkidSteerMovement.h>
 #include <skidloc/mrpt/register.h>
 
@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 namespace
 {
 const std::string kSena =
-	"/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog";
+    "/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog";
 const std::string kRobot = std::string(SKIDLOC_SOURCE_DIR) + "/config/robot.yaml";
 
 /** These tests are about the replay machinery on wheel-only data: they use WheelOdometry
@@ -41,14 +41,17 @@ const std::string kRobot = std::string(SKIDLOC_SOURCE_DIR) + "/config/robot.yaml
  *  with a warning). */
 CommandResult replay(const std::string& rawlog, const fs::path& out, std::string extra = "")
 {
-	if (extra.find("--estimator") == std::string::npos && extra.find("--config") == std::string::npos)
+	if (extra.find("--estimator") == std::string::npos &&
+	    extra.find("--config") == std::string::npos)
 		extra += " --estimator skidloc::WheelOdometry";
-	return run(
-		quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(rawlog) + " --out " +
-		quote(out.string()) + " " + extra);
+	return run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(rawlog) + " --out " +
+	           quote(out.string()) + " " + extra);
 }
 
-json summaryOf(const fs::path& out) { return json::parse(slurp(out / "summary.json")); }
+json summaryOf(const fs::path& out)
+{
+	return json::parse(slurp(out / "summary.json"));
+}
 
 /** Lines on stderr (the error contract: exactly one). */
 int lines(const std::string& s)
@@ -58,7 +61,7 @@ int lines(const std::string& s)
 
 /** Constant 80/40 rpm drive as absolute encoder ticks, observations-only format. */
 std::vector<mrpt::serialization::CSerializable::Ptr> encoderDrive(
-	const skidloc::io::RobotConfig& robot, double seconds, double rate_hz)
+    const skidloc::io::RobotConfig& robot, double seconds, double rate_hz)
 {
 	const double wl = 80 * 2 * M_PI / 60, wr = 40 * 2 * M_PI / 60;
 	std::vector<mrpt::serialization::CSerializable::Ptr> objs;
@@ -70,16 +73,19 @@ std::vector<mrpt::serialization::CSerializable::Ptr> encoderDrive(
 		o->timestamp = mrpt::Clock::fromDouble(t);
 		o->sensorLabel = "wheels";
 		o->hasEncodersInfo = true;
-		const double rev_l = wl * (k / rate_hz) / (2 * M_PI), rev_r = wr * (k / rate_hz) / (2 * M_PI);
-		o->encoderLeftTicks = static_cast<int32_t>(std::lround(rev_l * robot.encoder_ticks_per_rev));
-		o->encoderRightTicks = static_cast<int32_t>(std::lround(rev_r * robot.encoder_ticks_per_rev));
+		const double rev_l = wl * (k / rate_hz) / (2 * M_PI),
+		             rev_r = wr * (k / rate_hz) / (2 * M_PI);
+		o->encoderLeftTicks =
+		    static_cast<int32_t>(std::lround(rev_l * robot.encoder_ticks_per_rev));
+		o->encoderRightTicks =
+		    static_cast<int32_t>(std::lround(rev_r * robot.encoder_ticks_per_rev));
 		objs.push_back(o);
 	}
 	return objs;
 }
 
 std::vector<mrpt::serialization::CSerializable::Ptr> actionDrive(
-	const skidloc::io::RobotConfig& robot, double seconds, double rate_hz)
+    const skidloc::io::RobotConfig& robot, double seconds, double rate_hz)
 {
 	const double wl = 80 * 2 * M_PI / 60, wr = 40 * 2 * M_PI / 60;
 	std::vector<mrpt::serialization::CSerializable::Ptr> objs;
@@ -110,12 +116,12 @@ Eigen::Vector3d expectedPose(const skidloc::io::RobotConfig& robot, double secon
 {
 	const double wl = 80 * 2 * M_PI / 60, wr = 40 * 2 * M_PI / 60;
 	return skidloc::kinematics::skidSteerIncrement(robot.geometry(), {wl, wr, 0, 0}, seconds, {})
-		.delta;
+	    .delta;
 }
 
 class Replay : public ::testing::Test
 {
-   protected:
+protected:
 	void SetUp() override { skidloc::registerAllClasses_skidloc_mrpt(); }
 	skidloc::io::RobotConfig robot_ = skidloc::io::RobotConfig::load(kRobot);
 };
@@ -258,7 +264,8 @@ TEST_F(Replay, UnregisteredClassIsNamedWithPluginsHint)
 	std::string bytes = slurp(file);
 	// Same length, a class nobody registers (MRPT also matches by the bare class name, so
 	// the class part is what must differ).
-	const std::string from = "skidloc::CActionSkidSteerMovement", to = "skidloc::CActionSkidSteerMovemenX";
+	const std::string from = "skidloc::CActionSkidSteerMovement",
+	                  to = "skidloc::CActionSkidSteerMovemenX";
 	for (size_t p = bytes.find(from); p != std::string::npos; p = bytes.find(from, p + 1))
 		bytes.replace(p, from.size(), to);
 	std::ofstream(file, std::ios::binary) << bytes;
@@ -299,9 +306,11 @@ TEST_F(Replay, NonFiniteAndBackwardSamplesAreSkippedAndCounted)
 	nan_obs->timestamp = mrpt::Clock::fromDouble(1.7e9 + 0.5);
 	nan_obs->odometry = mrpt::poses::CPose2D(std::nan(""), 0, 0);
 	objs.insert(objs.begin() + 30, nan_obs);
-	auto past = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(objs[10]->duplicateGetSmartPtr());
+	auto past = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(
+	    objs[10]->duplicateGetSmartPtr());
 	objs.insert(objs.begin() + 60, past);
-	auto same = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(objs[70]->duplicateGetSmartPtr());
+	auto same = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(
+	    objs[70]->duplicateGetSmartPtr());
 	objs.insert(objs.begin() + 71, same);
 	writeRawlog(file, objs);
 	const auto r = replay(file, dir / "out");
@@ -335,8 +344,9 @@ TEST_F(Replay, BadConfigIsOneLineNamingFileAndKey)
 	const std::string file = (dir / "e.rawlog").string();
 	writeRawlog(file, encoderDrive(robot_, 1.0, 50.0));
 	const auto cfg = dir / "cfg.yaml";
-	std::ofstream(cfg) << "robot: " << kRobot << "\nestimator:\n  class_name: skidloc::WheelOdometry\n"
-					   << "  params: {omega_rel: -1}\n";
+	std::ofstream(cfg) << "robot: " << kRobot
+	                   << "\nestimator:\n  class_name: skidloc::WheelOdometry\n"
+	                   << "  params: {omega_rel: -1}\n";
 	const auto r = replay(file, dir / "out", "--config " + quote(cfg.string()));
 	EXPECT_NE(r.exit_code, 0);
 	EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -368,8 +378,9 @@ TEST_F(Replay, EstimatorFromAnotherLibraryByClassName)
 	const std::string file = (dir / "e.rawlog").string();
 	writeRawlog(file, encoderDrive(robot_, 2.0, 50.0));
 	const auto cfg = dir / "cfg.yaml";
-	std::ofstream(cfg) << "robot: " << kRobot << "\nestimator:\n  class_name: acme::ConstantVelocity\n"
-					   << "  params: {speed: 0.25}\nplugins: [" << SKIDLOC_EXAMPLE_PLUGIN << "]\n";
+	std::ofstream(cfg) << "robot: " << kRobot
+	                   << "\nestimator:\n  class_name: acme::ConstantVelocity\n"
+	                   << "  params: {speed: 0.25}\nplugins: [" << SKIDLOC_EXAMPLE_PLUGIN << "]\n";
 	const auto r = replay(file, dir / "out", "--config " + quote(cfg.string()));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	EXPECT_EQ(summaryOf(dir / "out")["estimator"], "acme::ConstantVelocity");
@@ -382,9 +393,9 @@ TEST_F(Replay, EstimatorFromAnotherLibraryByClassName)
 	EXPECT_NE(r2.exit_code, 0);
 	EXPECT_NE(r2.err.find("--plugins"), std::string::npos) << r2.err;
 	// Given on the command line instead of the config.
-	const auto r3 = replay(
-		file, dir / "out3",
-		"--estimator acme::ConstantVelocity --plugins " + quote(SKIDLOC_EXAMPLE_PLUGIN));
+	const auto r3 =
+	    replay(file, dir / "out3",
+	           "--estimator acme::ConstantVelocity --plugins " + quote(SKIDLOC_EXAMPLE_PLUGIN));
 	EXPECT_EQ(r3.exit_code, 0) << r3.output;
 }
 
@@ -395,9 +406,9 @@ TEST(ReplaySignals, SigintStopsCleanlyWithValidOutputs)
 	// 1,000,000 readings take a few seconds to replay: long enough to interrupt.
 	ASSERT_EQ(run(quote(SKIDLOC_MAKE_RAWLOG) + " " + quote(file) + " 1000000").exit_code, 0);
 	const auto out = dir / "out";
-	const auto r = run(
-		quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(file) + " --out " +
-		quote(out.string()) + " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo rc=$?");
+	const auto r =
+	    run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(file) + " --out " +
+	        quote(out.string()) + " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo rc=$?");
 	EXPECT_NE(r.output.find("rc=0"), std::string::npos) << r.output;
 	const json s = summaryOf(out);
 	EXPECT_EQ(s["status"], "interrupted");
@@ -406,7 +417,8 @@ TEST(ReplaySignals, SigintStopsCleanlyWithValidOutputs)
 	EXPECT_LT(poses, 999999u);
 	EXPECT_EQ(skidloc::io::readTum((out / "trajectory.tum").string()).size(), poses);
 	for (const auto& e : fs::directory_iterator(out))
-		EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
+		EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos)
+		    << "left behind: " << e.path();
 }
 
 TEST(Cli, HelpAndVersion)

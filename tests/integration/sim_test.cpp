@@ -24,26 +24,34 @@ namespace fs = std::filesystem;
 namespace
 {
 const std::string kSrc = SKIDLOC_SOURCE_DIR;
-const std::vector<std::string> kDatasets = {"figure8", "circle_sand", "straight", "spiral", "random_mixed"};
+const std::vector<std::string> kDatasets = {"figure8", "circle_sand", "straight", "spiral",
+                                            "random_mixed"};
 const std::vector<std::string> kSuffixes = {".rawlog", ".gt.tum", ".truth.csv", ".slides.json"};
 
 CommandResult sim(const std::string& scenario, const fs::path& out, int seed = 1)
 {
 	return run(quote(SKIDLOC_EXE) + " sim --quiet --scenario " + quote(scenario) + " --seed " +
-			   std::to_string(seed) + " --out " + quote(out.string()));
+	           std::to_string(seed) + " --out " + quote(out.string()));
 }
 
-std::string base(const fs::path& rawlog) { return rawlog.string().substr(0, rawlog.string().size() - 7); }
+std::string base(const fs::path& rawlog)
+{
+	return rawlog.string().substr(0, rawlog.string().size() - 7);
+}
 
-json slidesOf(const fs::path& rawlog) { return json::parse(slurp(base(rawlog) + ".slides.json")); }
+json slidesOf(const fs::path& rawlog)
+{
+	return json::parse(slurp(base(rawlog) + ".slides.json"));
+}
 
 /** A steady turn on concrete, for the stability threshold. */
 fs::path steadyTurn(const fs::path& dir, double left_rpm, double right_rpm)
 {
 	const auto f = dir / ("turn_" + std::to_string(int(right_rpm)) + ".yaml");
 	std::ofstream(f) << "duration: 12.0\ncommands:\n  - {t: 0.0, left_rpm: 0, right_rpm: 0}\n"
-					 << "  - {t: 1.0, left_rpm: " << left_rpm << ", right_rpm: " << right_rpm << "}\n"
-					 << "sensors: {lidar: {enabled: false}}\n";
+	                 << "  - {t: 1.0, left_rpm: " << left_rpm << ", right_rpm: " << right_rpm
+	                 << "}\n"
+	                 << "sensors: {lidar: {enabled: false}}\n";
 	return f;
 }
 }  // namespace
@@ -59,7 +67,7 @@ TEST(Sim, SameSeedSameBytesOtherSeedOtherNoise)
 	EXPECT_NE(slurp(dir / "a.rawlog"), slurp(dir / "c.rawlog"));
 	// The motion is the same (noise only enters the sensors).
 	EXPECT_EQ(slurp(base(dir / "a.rawlog") + ".gt.tum").substr(200),
-			  slurp(base(dir / "c.rawlog") + ".gt.tum").substr(200));
+	          slurp(base(dir / "c.rawlog") + ".gt.tum").substr(200));
 }
 
 TEST(Sim, CommittedDatasetsRegenerateIdentically)
@@ -70,8 +78,8 @@ TEST(Sim, CommittedDatasetsRegenerateIdentically)
 		ASSERT_EQ(sim(d, dir / (d + ".rawlog")).exit_code, 0) << d;
 		for (const auto& s : kSuffixes)
 			EXPECT_TRUE(slurp(dir / (d + s)) == slurp(fs::path(kSrc) / "rawlogs" / (d + s)))
-				<< "rawlogs/" << d << s << " differs from `skidloc sim --scenario " << d
-				<< " --seed 1`: run scripts/make_rawlogs.sh and commit";
+			    << "rawlogs/" << d << s << " differs from `skidloc sim --scenario " << d
+			    << " --seed 1`: run scripts/make_rawlogs.sh and commit";
 	}
 }
 
@@ -108,10 +116,13 @@ TEST(Sim, RawlogHoldsEveryObservationAndMrptReadsThemAll)
 
 	// MRPT's own tool: exit code 0 even on failure, so check what it printed.
 	const auto r = run(quote(SKIDLOC_RAWLOG_EDIT) + " -i " + quote(file) + " --info");
-	EXPECT_NE(r.output.find("Overall number of objects         : " + std::to_string(n)), std::string::npos)
-		<< r.output;
-	EXPECT_NE(r.output.find("Observations format               : Yes"), std::string::npos) << r.output;
-	for (const char* label : {"imu", "wheels", "lidar"}) EXPECT_NE(r.output.find(label), std::string::npos);
+	EXPECT_NE(r.output.find("Overall number of objects         : " + std::to_string(n)),
+	          std::string::npos)
+	    << r.output;
+	EXPECT_NE(r.output.find("Observations format               : Yes"), std::string::npos)
+	    << r.output;
+	for (const char* label : {"imu", "wheels", "lidar"})
+		EXPECT_NE(r.output.find(label), std::string::npos);
 }
 
 TEST(Sim, Figure8KinematicsAgreeWithTheModel)
@@ -119,8 +130,8 @@ TEST(Sim, Figure8KinematicsAgreeWithTheModel)
 	const auto robot = skidloc::io::RobotConfig::load(kSrc + "/config/robot.yaml");
 	const auto t = skidloc::io::CsvTable::read(kSrc + "/rawlogs/figure8.truth.csv");
 	const auto wl = t.numbers("omega_l"), wr = t.numbers("omega_r"), ll = t.numbers("slip_l"),
-			   lr = t.numbers("slip_r"), vx = t.numbers("v_x"), w = t.numbers("yaw_rate"),
-			   S = t.numbers("S"), g = t.numbers("gamma"), sliding = t.numbers("sliding");
+	           lr = t.numbers("slip_r"), vx = t.numbers("v_x"), w = t.numbers("yaw_rate"),
+	           S = t.numbers("S"), g = t.numbers("gamma"), sliding = t.numbers("sliding");
 	const double r = robot.wheel_radius, W = robot.track_width;
 	double sum2 = 0, radius_gap = 0;
 	std::size_t n = 0, turns = 0;
@@ -155,11 +166,12 @@ TEST(Sim, CircleSandSlidesOnlyOnSandAndSSpikes)
 {
 	const auto s = slidesOf(kSrc + "/rawlogs/circle_sand.rawlog");
 	ASSERT_GE(s["intervals"].size(), 5u);  // several laps, each crossing the patch
-	for (const auto& i : s["intervals"]) EXPECT_EQ(i["materials"], json::array({"sand"})) << i.dump();
+	for (const auto& i : s["intervals"])
+		EXPECT_EQ(i["materials"], json::array({"sand"})) << i.dump();
 	const auto t = skidloc::io::CsvTable::read(kSrc + "/rawlogs/circle_sand.truth.csv");
 	const auto S = t.numbers("S"), sliding = t.numbers("sliding");
-	const auto fl = t.column("terrain_fl"), rl = t.column("terrain_rl"), fr = t.column("terrain_fr"),
-			   rr = t.column("terrain_rr");
+	const auto fl = t.column("terrain_fl"), rl = t.column("terrain_rl"),
+	           fr = t.column("terrain_fr"), rr = t.column("terrain_rr");
 	double s_concrete_max = 0, s_slide_max = 0;
 	for (std::size_t i = 0; i < S.size(); ++i)
 	{
@@ -173,7 +185,7 @@ TEST(Sim, CircleSandSlidesOnlyOnSandAndSSpikes)
 		if (!on_sand && sliding[i] == 0) s_concrete_max = std::max(s_concrete_max, S[i]);
 		if (sliding[i] != 0) s_slide_max = std::max(s_slide_max, S[i]);
 	}
-	EXPECT_LT(s_concrete_max, 0.20);  // the paper's range on concrete
+	EXPECT_LT(s_concrete_max, 0.20);      // the paper's range on concrete
 	EXPECT_GT(s_slide_max, 2.5 * 0.075);  // spikes far above the typical value (Fig. 6(b))
 }
 
@@ -186,9 +198,11 @@ TEST(Sim, TurnsTighterThanEq31SlideWiderOnesDoNot)
 	ASSERT_EQ(sim(steadyTurn(dir, 80, 40).string(), dir / "wide.rawlog").exit_code, 0);
 	EXPECT_GE(slidesOf(dir / "tight.rawlog")["intervals"].size(), 1u);
 	EXPECT_EQ(slidesOf(dir / "wide.rawlog")["intervals"].size(), 0u);
-	const auto st = json::parse(run(quote(SKIDLOC_EXE) + " stability --json --wl 80 --wr 26").output);
+	const auto st =
+	    json::parse(run(quote(SKIDLOC_EXE) + " stability --json --wl 80 --wr 26").output);
 	EXPECT_FALSE(st["stable"].get<bool>());
-	const auto wide = json::parse(run(quote(SKIDLOC_EXE) + " stability --json --wl 80 --wr 40").output);
+	const auto wide =
+	    json::parse(run(quote(SKIDLOC_EXE) + " stability --json --wl 80 --wr 40").output);
 	EXPECT_TRUE(wide["stable"].get<bool>());
 	EXPECT_NEAR(wide["min_stable_turning_radius"].get<double>(), 0.4995, 1e-4);
 	EXPECT_NEAR(wide["a_I"].get<double>(), 2.3974, 1e-4);
@@ -219,8 +233,9 @@ TEST(Sim, FitRecoversTheShippedCoefficientsFromTheCalibrationRun)
 {
 	const auto dir = freshDir("sim_fit");
 	ASSERT_EQ(sim("calibration", dir / "cal.rawlog", 99).exit_code, 0);
-	const auto r = run(quote(SKIDLOC_EXE) + " fit --json --truth " + quote(base(dir / "cal.rawlog") + ".truth.csv") +
-					   " --plot " + quote((dir / "fit.png").string()));
+	const auto r = run(quote(SKIDLOC_EXE) + " fit --json --truth " +
+	                   quote(base(dir / "cal.rawlog") + ".truth.csv") + " --plot " +
+	                   quote((dir / "fit.png").string()));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	const auto j = json::parse(r.output.substr(0, r.output.rfind('}') + 1));
 	const auto robot = skidloc::io::RobotConfig::load(kSrc + "/config/robot.yaml");
@@ -233,8 +248,8 @@ TEST(Sim, FitRecoversTheShippedCoefficientsFromTheCalibrationRun)
 TEST(Sim, ReplayOfTheSimulatedFigure8)
 {
 	const auto dir = freshDir("sim_replay");
-	const auto r = run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(kSrc + "/rawlogs/figure8.rawlog") +
-					   " --out " + quote(dir.string()));
+	const auto r = run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " +
+	                   quote(kSrc + "/rawlogs/figure8.rawlog") + " --out " + quote(dir.string()));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	const auto s = json::parse(slurp(dir / "summary.json"));
 	EXPECT_EQ(s["samples"]["imu"], 3876);

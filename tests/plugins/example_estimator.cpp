@@ -12,7 +12,7 @@ class ConstantVelocity : public skidloc::Estimator
 {
 	DEFINE_MRPT_OBJECT(ConstantVelocity, acme)
 
-   public:
+public:
 	void initialize(const skidloc::io::RobotConfig&, skidloc::io::YamlSection& p) override
 	{
 		speed_ = p.number("speed", 1.0, {});
@@ -34,7 +34,7 @@ class ConstantVelocity : public skidloc::Estimator
 		return st;
 	}
 
-   private:
+private:
 	double speed_ = 1.0, t_ = -1, x_ = 0;
 	bool advance(double t)
 	{

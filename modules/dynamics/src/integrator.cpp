@@ -2,14 +2,13 @@
 
 namespace skidloc::dynamics
 {
-PlanarState rk4Step(
-	const RobotDynamicsParams& p, const PlanarState& s, double wl, double wr,
-	const std::array<const TerrainMaterial*, kWheels>& ground, double dt, DynamicsOutput* out)
+PlanarState rk4Step(const RobotDynamicsParams& p, const PlanarState& s, double wl, double wr,
+                    const std::array<const TerrainMaterial*, kWheels>& ground, double dt,
+                    DynamicsOutput* out)
 {
 	using V = Eigen::Matrix<double, 6, 1>;
-	const auto f = [&](const V& x) {
-		return robotDynamics(p, PlanarState::fromVec(x), wl, wr, ground);
-	};
+	const auto f = [&](const V& x)
+	{ return robotDynamics(p, PlanarState::fromVec(x), wl, wr, ground); };
 	const V x0 = s.vec();
 	const DynamicsOutput d1 = f(x0);
 	const V k1 = d1.state_dot;

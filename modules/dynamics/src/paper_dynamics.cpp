@@ -6,12 +6,14 @@ namespace skidloc::dynamics
 {
 namespace
 {
-double sgn(double x) { return x >= 0 ? 1.0 : -1.0; }  // the paper's sgn: sgn(0) = 1
+double sgn(double x)
+{
+	return x >= 0 ? 1.0 : -1.0;
+}  // the paper's sgn: sgn(0) = 1
 }  // namespace
 
-Eigen::Vector3d paperDynamics(
-	const FrictionCurve& f, double r, double W, double L, double m, double I_G, double g,
-	const PaperDynamicsInput& in)
+Eigen::Vector3d paperDynamics(const FrictionCurve& f, double r, double W, double L, double m,
+                              double I_G, double g, const PaperDynamicsInput& in)
 {
 	const double l1 = in.slip_l, l3 = in.slip_r, K = f.K;
 	const double s11 = f.sigma1(std::abs(l1)), s13 = f.sigma1(std::abs(l3));
@@ -27,11 +29,11 @@ Eigen::Vector3d paperDynamics(
 	const double sS = s1S + (s21 + s23), sD = s1D + (s21 - s23);
 
 	Eigen::Vector3d d;
-	d[0] = g * K * (0.5 * sS + 0.25 * W * psi * v1 - 0.5 * in.v_x * v2);  // (26a)
+	d[0] = g * K * (0.5 * sS + 0.25 * W * psi * v1 - 0.5 * in.v_x * v2);     // (26a)
 	d[1] = -0.5 * g * K * in.v_y * (v2 * (1 + 0.5 * sr1) + 0.5 * sr2 * v1);  // (26b)
 	d[2] = m * g / (4 * I_G) * K *
-		(-W * sD + (W * in.v_x + 0.5 * L * L * psi * sr1) * v1 -
-		 0.5 * (W * W + L * L * (1 + 0.5 * sr2)) * psi * v2);  // (26c)
+	       (-W * sD + (W * in.v_x + 0.5 * L * L * psi * sr1) * v1 -
+	        0.5 * (W * W + L * L * (1 + 0.5 * sr2)) * psi * v2);  // (26c)
 	return d;
 }
 

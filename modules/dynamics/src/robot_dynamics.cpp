@@ -26,9 +26,9 @@ double regularisedSlip(double rim_speed, double v_x, double floor)
 	return (rim_speed - v_x) / (rim_speed < 0 ? -den : den);  // eq. (2)
 }
 
-DynamicsOutput robotDynamics(
-	const RobotDynamicsParams& p, const PlanarState& s, double omega_l, double omega_r,
-	const std::array<const TerrainMaterial*, kWheels>& ground)
+DynamicsOutput robotDynamics(const RobotDynamicsParams& p, const PlanarState& s, double omega_l,
+                             double omega_r,
+                             const std::array<const TerrainMaterial*, kWheels>& ground)
 {
 	DynamicsOutput out;
 	const double w = s.yaw_rate, xc = p.mass_centre_x;
@@ -46,10 +46,10 @@ DynamicsOutput robotDynamics(
 		c.lateral_slip = vy / std::max(std::abs(rim), p.slip_speed_floor);
 		const double dir = rim < 0 ? -1.0 : 1.0;  // the wheel's rolling direction
 		c.force_x = dir * c.normal_force * mat.longitudinal.mu(c.slip) -
-			mat.rolling_resistance * c.normal_force * std::tanh(vx / p.slip_speed_floor);
+		            mat.rolling_resistance * c.normal_force * std::tanh(vx / p.slip_speed_floor);
 		c.force_y = -c.normal_force * mat.lateral.mu(c.lateral_slip);
 		c.sliding = std::abs(c.slip) > mat.longitudinal.lambda_m ||
-			std::abs(c.lateral_slip) > mat.lateral.lambda_m;
+		            std::abs(c.lateral_slip) > mat.lateral.lambda_m;
 		Fx += c.force_x;
 		Fy += c.force_y;
 		Mc += (pos.x() - xc) * c.force_y - pos.y() * c.force_x;  // about the mass centre

@@ -11,7 +11,7 @@ MeasurementSet ConventionalEKF::measurementSet() const
 {
 	MeasurementSet m;
 	m.vz = m.vx = true;  // no-slip wheel speed
-	m.vy_zero = true;  // the nonholonomic "no lateral velocity" constraint
+	m.vy_zero = true;    // the nonholonomic "no lateral velocity" constraint
 	return m;
 }
 }  // namespace skidloc

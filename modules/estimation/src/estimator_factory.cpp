@@ -24,13 +24,14 @@ std::shared_ptr<Estimator> createEstimator(const std::string& class_name)
 		std::string known;
 		for (const auto& n : registeredEstimators()) known += (known.empty() ? "" : ", ") + n;
 		throw std::runtime_error(
-			"estimator class '" + class_name +
-			"' is not registered (load the library that defines it with --plugins LIB.so; "
-			"registered estimators: " + (known.empty() ? "none" : known) + ")");
+		    "estimator class '" + class_name +
+		    "' is not registered (load the library that defines it with --plugins LIB.so; "
+		    "registered estimators: " +
+		    (known.empty() ? "none" : known) + ")");
 	}
 	if (!id->derivedFrom(CLASS_ID(Estimator)) || !id->ptrCreateObject)
-		throw std::runtime_error(
-			"class '" + class_name + "' is registered but is not a concrete skidloc::Estimator");
+		throw std::runtime_error("class '" + class_name +
+		                         "' is registered but is not a concrete skidloc::Estimator");
 	auto est = std::dynamic_pointer_cast<Estimator>(id->createObject());
 	if (!est) throw std::runtime_error("cannot create estimator '" + class_name + "'");
 	return est;

@@ -20,7 +20,7 @@ MeasurementSet MeasurementSet::scheme(int n)
 	MeasurementSet m;
 	m.vz = m.vx = true;  // all three schemes: (5) and v_Bx
 	m.vx_slip = n >= 2;  // 2, 3: with slip feedback (6)–(7)
-	m.vy = n >= 3;  // 3: v_By from Ŝ(γ), (8)–(10)
+	m.vy = n >= 3;       // 3: v_By from Ŝ(γ), (8)–(10)
 	return m;
 }
 
@@ -112,13 +112,19 @@ void SlipAwareEKF::start(Core& c, const estimation::ImuSample& s)
 	c.x.template segment<3>(estimation::kP) = rotationBodyToInertial(th) * robot_.imu_position;
 	c.P.setZero();
 	c.P.diagonal().template segment<3>(estimation::kP).setConstant(1e-6);
-	c.P.diagonal().template segment<3>(estimation::kV).setConstant(std::pow(params_.init_velocity_std, 2));
+	c.P.diagonal()
+	    .template segment<3>(estimation::kV)
+	    .setConstant(std::pow(params_.init_velocity_std, 2));
 	c.P.diagonal().template segment<2>(estimation::kTh).setConstant(std::pow(0.02, 2));
 	c.P(estimation::kTh + 2, estimation::kTh + 2) = std::pow(params_.init_yaw_std, 2);
 	if constexpr (Core::kBiases)
 	{
-		c.P.diagonal().template segment<3>(estimation::kBa).setConstant(std::pow(params_.init_accel_bias_std, 2));
-		c.P.diagonal().template segment<3>(estimation::kBg).setConstant(std::pow(params_.init_gyro_bias_std, 2));
+		c.P.diagonal()
+		    .template segment<3>(estimation::kBa)
+		    .setConstant(std::pow(params_.init_accel_bias_std, 2));
+		c.P.diagonal()
+		    .template segment<3>(estimation::kBg)
+		    .setConstant(std::pow(params_.init_gyro_bias_std, 2));
 		if (align_n_ > 0) c.x.template segment<3>(estimation::kBg) = align_gyro_ / align_n_;
 	}
 	else if (align_n_ > 0)
@@ -185,7 +191,8 @@ bool SlipAwareEKF::step(Core& c, const estimation::ImuSample& s)
 		++events_["filter_resets"];
 		c.x = backup_x;
 		c.P = backup_P;
-		c.P.diagonal().template segment<3>(estimation::kV).array() += std::pow(params_.init_velocity_std, 2);
+		c.P.diagonal().template segment<3>(estimation::kV).array() +=
+		    std::pow(params_.init_velocity_std, 2);
 		c.P = 0.5 * (c.P + c.P.transpose()).eval();
 		if (!c.healthy()) start(c, s);
 	}
@@ -203,7 +210,8 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	const auto keep = [&](int axis) { W2_.col(axis) = K.template segment<3>(estimation::kV); };
 	if (m.vz)
 	{
-		innovation_.z() = c.updateBodyVelocity(2, imuVerticalVelocity(), std::pow(params_.vz_std, 2), &K);  // (5)
+		innovation_.z() =
+		    c.updateBodyVelocity(2, imuVerticalVelocity(), std::pow(params_.vz_std, 2), &K);  // (5)
 		keep(2);
 	}
 	if (!wheelsFresh(t))
@@ -216,23 +224,26 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	if (m.vx)
 	{
 		const double ll = m.vx_slip ? slip_l_ : 0.0, lr = m.vx_slip ? slip_r_ : 0.0;
-		const double v_Gx = forwardSpeedFromWheels(robot_.wheel_radius, {wh.omega_l, wh.omega_r, ll, lr});  // (6), (7)
+		const double v_Gx = forwardSpeedFromWheels(robot_.wheel_radius,
+		                                           {wh.omega_l, wh.omega_r, ll, lr});  // (6), (7)
 		const double sd = params_.vx_std + params_.vx_rel * std::abs(v_Gx);
-		innovation_.x() = c.updateBodyVelocity(0, imuForwardVelocity(v_Gx, yaw_rate_, M.y()), sd * sd, &K);
+		innovation_.x() =
+		    c.updateBodyVelocity(0, imuForwardVelocity(v_Gx, yaw_rate_, M.y()), sd * sd, &K);
 		keep(0);
 	}
 	if (m.vy)
 	{
 		const double gamma = gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
-		const double S = robot_.s_model(gamma);  // (10)
+		const double S = robot_.s_model(gamma);                                          // (10)
 		const double sd = params_.vy_std + params_.s_std * std::abs(yaw_rate_);
-		innovation_.y() = c.updateBodyVelocity(1, imuLateralVelocity(S, yaw_rate_, M.x()), sd * sd, &K);  // (8)
+		innovation_.y() =
+		    c.updateBodyVelocity(1, imuLateralVelocity(S, yaw_rate_, M.x()), sd * sd, &K);  // (8)
 		keep(1);
 	}
 	else if (m.vy_zero)
 	{
-		innovation_.y() = c.updateBodyVelocity(
-			1, imuLateralVelocity(0.0, yaw_rate_, M.x()), std::pow(params_.vy_std, 2), &K);
+		innovation_.y() = c.updateBodyVelocity(1, imuLateralVelocity(0.0, yaw_rate_, M.x()),
+		                                       std::pow(params_.vy_std, 2), &K);
 		keep(1);
 	}
 }
@@ -245,7 +256,8 @@ void SlipAwareEKF::updateSlips(const Core& c, double dt)
 	const double r = robot_.wheel_radius, W = robot_.track_width;
 	const Eigen::Vector3d v_B = inertialToBody(c.euler(), c.velocity());
 	const double v_Gx = v_B.x() + yaw_rate_ * robot_.imu_position.y();
-	const auto slip = [&](double omega, double v) {
+	const auto slip = [&](double omega, double v)
+	{
 		if (std::abs(r * omega) < params_.min_rim_speed) return 0.0;
 		return std::clamp(wheelSlip(r, omega, v), -1.0, 1.0);  // (2)
 	};
@@ -290,7 +302,8 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 		st.gamma = gammaFromWheels(wheels_->omega_l, wheels_->omega_r, slip_l_, slip_r_);
 		st.s_hat = robot_.s_model(st.gamma);
 	}
-	if (const auto S = longitudinalIcr({st.velocity_body.x(), st.velocity_body.y(), yaw_rate_}, params_.s_min_yaw_rate))
+	if (const auto S = longitudinalIcr({st.velocity_body.x(), st.velocity_body.y(), yaw_rate_},
+	                                   params_.s_min_yaw_rate))
 		st.s_measured = *S;
 	st.innovation = innovation_;
 	// G = C_B0ᵀ W2 of (24), with C_B0 the yaw-only rotation of (23).

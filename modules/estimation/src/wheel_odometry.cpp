@@ -30,12 +30,12 @@ void WheelOdometry::compose(const Eigen::Vector3d& d, const Eigen::Matrix3d& d_c
 	const double c = std::cos(pose_[2]), s = std::sin(pose_[2]);
 	Eigen::Matrix3d J_pose;
 	J_pose << 1, 0, -s * d[0] - c * d[1],  //
-		0, 1, c * d[0] - s * d[1],  //
-		0, 0, 1;
+	    0, 1, c * d[0] - s * d[1],         //
+	    0, 0, 1;
 	Eigen::Matrix3d J_d;
 	J_d << c, -s, 0,  //
-		s, c, 0,  //
-		0, 0, 1;
+	    s, c, 0,      //
+	    0, 0, 1;
 	pose_ += Eigen::Vector3d(c * d[0] - s * d[1], s * d[0] + c * d[1], d[2]);
 	pose_[2] = std::atan2(std::sin(pose_[2]), std::cos(pose_[2]));
 	cov_ = J_pose * cov_ * J_pose.transpose() + J_d * d_cov * J_d.transpose();

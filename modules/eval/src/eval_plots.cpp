@@ -13,7 +13,7 @@ using io::gnuplotQuote;
 std::string header(const std::string& png, const std::string& title)
 {
 	return "set terminal pngcairo size 1000,700 noenhanced\nset output " + gnuplotQuote(png) +
-		"\nset title " + gnuplotQuote(title) + "\nset grid\nset key outside right\n";
+	       "\nset title " + gnuplotQuote(title) + "\nset grid\nset key outside right\n";
 }
 }  // namespace
 
@@ -27,9 +27,11 @@ std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string&
 		std::ostringstream s;
 		s << header(png, "XY trajectories (ground truth and estimates)")
 		  << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-		  << "plot " << gnuplotQuote(in.gt_tum) << " using 2:3 with lines lw 3 lc rgb '#000000' title 'ground truth'";
+		  << "plot " << gnuplotQuote(in.gt_tum)
+		  << " using 2:3 with lines lw 3 lc rgb '#000000' title 'ground truth'";
 		for (std::size_t i = 0; i < in.est_tums.size(); ++i)
-			s << ", " << gnuplotQuote(in.est_tums[i]) << " using 2:3 with lines lw 1.5 title " << gnuplotQuote(in.names[i]);
+			s << ", " << gnuplotQuote(in.est_tums[i]) << " using 2:3 with lines lw 1.5 title "
+			  << gnuplotQuote(in.names[i]);
 		s << "\n";
 		io::runGnuplot(s.str());
 		written.push_back(png);
@@ -41,10 +43,14 @@ std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string&
 		std::ostringstream s;
 		s << header(png, "Wheel slips: estimated (" + in.names.front() + ") and true") << csv
 		  << "set xlabel 't [s]'\nset ylabel 'slip'\nset yrange [-0.3:0.3]\n"
-		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0 << "):'slip_l' with lines lw 2 lc rgb '#c00000' title 'true left', "
-		  << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0 << "):'slip_r' with lines lw 2 lc rgb '#0050c0' title 'true right', "
-		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0 << "):'slip_l' with lines lc rgb '#ff8080' title 'estimated left', "
-		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0 << "):'slip_r' with lines lc rgb '#80a0ff' title 'estimated right'\n";
+		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0
+		  << "):'slip_l' with lines lw 2 lc rgb '#c00000' title 'true left', "
+		  << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0
+		  << "):'slip_r' with lines lw 2 lc rgb '#0050c0' title 'true right', "
+		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0
+		  << "):'slip_l' with lines lc rgb '#ff8080' title 'estimated left', "
+		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0
+		  << "):'slip_r' with lines lc rgb '#80a0ff' title 'estimated right'\n";
 		io::runGnuplot(s.str());
 		written.push_back(png);
 	}
@@ -52,11 +58,17 @@ std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string&
 		const std::string png = dir + "/s.png";
 		std::ostringstream s;
 		s << header(png, "S = -v_Gy / yaw rate: estimated and true; shaded: true sliding") << csv
-		  << "set xlabel 't [s]'\nset ylabel 'S [cm]'\nset yrange [-20:60]\nset style fill transparent solid 0.25 noborder\n"
-		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0 << "):(column('sliding') > 0 ? 60 : -20) with filledcurves y1=-20 lc rgb '#ffa000' title 'true sliding', "
-		  << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0 << "):(column('S')*100) with lines lw 2 lc rgb '#000000' title 'true S', "
-		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0 << "):(column('s_measured')*100) with lines lc rgb '#c00000' title 'estimated S', "
-		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0 << "):(column('s_hat')*100) with lines dt 2 lc rgb '#0050c0' title 'S_hat(gamma)'\n";
+		  << "set xlabel 't [s]'\nset ylabel 'S [cm]'\nset yrange [-20:60]\nset style fill "
+		     "transparent solid 0.25 noborder\n"
+		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0
+		  << "):(column('sliding') > 0 ? 60 : -20) with filledcurves y1=-20 lc rgb '#ffa000' title "
+		     "'true sliding', "
+		  << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0
+		  << "):(column('S')*100) with lines lw 2 lc rgb '#000000' title 'true S', "
+		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0
+		  << "):(column('s_measured')*100) with lines lc rgb '#c00000' title 'estimated S', "
+		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0
+		  << "):(column('s_hat')*100) with lines dt 2 lc rgb '#0050c0' title 'S_hat(gamma)'\n";
 		io::runGnuplot(s.str());
 		written.push_back(png);
 	}
@@ -64,12 +76,17 @@ std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string&
 	{
 		const std::string png = dir + "/velocity_error.png";
 		std::ostringstream s;
-		s << header(png, "Body-frame velocity error: real and predicted from the yaw error by (23)-(24)") << csv
-		  << "set xlabel 't [s]'\nset ylabel 'velocity error [m/s]'\n"
-		  << "plot " << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0 << "):'real_x' with lines lw 2 lc rgb '#c00000' title 'real, x', "
-		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0 << "):'pred_x' with lines lc rgb '#ff9090' title 'predicted, x', "
-		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0 << "):'real_y' with lines lw 2 lc rgb '#0050c0' title 'real, y', "
-		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0 << "):'pred_y' with lines lc rgb '#90b0ff' title 'predicted, y'\n";
+		s << header(png,
+		            "Body-frame velocity error: real and predicted from the yaw error by (23)-(24)")
+		  << csv << "set xlabel 't [s]'\nset ylabel 'velocity error [m/s]'\n"
+		  << "plot " << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0
+		  << "):'real_x' with lines lw 2 lc rgb '#c00000' title 'real, x', "
+		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0
+		  << "):'pred_x' with lines lc rgb '#ff9090' title 'predicted, x', "
+		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0
+		  << "):'real_y' with lines lw 2 lc rgb '#0050c0' title 'real, y', "
+		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0
+		  << "):'pred_y' with lines lc rgb '#90b0ff' title 'predicted, y'\n";
 		io::runGnuplot(s.str());
 		written.push_back(png);
 	}

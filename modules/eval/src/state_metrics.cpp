@@ -10,7 +10,8 @@ StateMetrics compareStates(const std::string& states_csv, const std::string& tru
 {
 	const auto est = io::CsvTable::read(states_csv), tru = io::CsvTable::read(truth_csv);
 	const auto te = est.numbers("t"), tt = tru.numbers("t");
-	const auto sl = est.numbers("slip_l"), sr = est.numbers("slip_r"), se = est.numbers("s_measured");
+	const auto sl = est.numbers("slip_l"), sr = est.numbers("slip_r"),
+	           se = est.numbers("s_measured");
 	const auto tl = tru.numbers("slip_l"), trr = tru.numbers("slip_r"), ts = tru.numbers("S");
 	const auto wl = tru.numbers("omega_l"), wr = tru.numbers("omega_r");
 	std::vector<double> el, er, es;

@@ -33,7 +33,8 @@ ErrorStats ErrorStats::of(std::vector<double> e)
 std::optional<io::StampedPose> interpolate(const std::vector<io::StampedPose>& est, double t)
 {
 	if (est.empty() || t < est.front().t || t > est.back().t) return std::nullopt;
-	auto it = std::lower_bound(est.begin(), est.end(), t, [](const io::StampedPose& p, double x) { return p.t < x; });
+	auto it = std::lower_bound(est.begin(), est.end(), t,
+	                           [](const io::StampedPose& p, double x) { return p.t < x; });
 	if (it == est.begin()) return *it;
 	const auto& b = *it;
 	const auto& a = *(it - 1);
@@ -48,7 +49,8 @@ std::optional<io::StampedPose> interpolate(const std::vector<io::StampedPose>& e
 namespace
 {
 /** Rigid transform (R, t) minimising Σ|R e + t − g|² (Umeyama without scale). */
-Eigen::Isometry3d alignRigid(const std::vector<Eigen::Vector3d>& g, const std::vector<Eigen::Vector3d>& e, bool planar)
+Eigen::Isometry3d alignRigid(const std::vector<Eigen::Vector3d>& g,
+                             const std::vector<Eigen::Vector3d>& e, bool planar)
 {
 	Eigen::Vector3d mg = Eigen::Vector3d::Zero(), me = Eigen::Vector3d::Zero();
 	for (std::size_t i = 0; i < g.size(); ++i) mg += g[i], me += e[i];
@@ -85,20 +87,21 @@ Eigen::Isometry3d iso(const io::StampedPose& p)
 }
 }  // namespace
 
-TrajectoryMetrics compareTrajectories(
-	const std::vector<io::StampedPose>& gt, const std::vector<io::StampedPose>& est, Alignment align,
-	double rpe_distance)
+TrajectoryMetrics compareTrajectories(const std::vector<io::StampedPose>& gt,
+                                      const std::vector<io::StampedPose>& est, Alignment align,
+                                      double rpe_distance)
 {
 	std::vector<io::StampedPose> g, e;  // matched pairs at the ground-truth times
 	for (const auto& p : gt)
 		if (auto q = interpolate(est, p.t)) g.push_back(p), e.push_back(*q);
 	if (g.size() < 2)
 		throw std::invalid_argument(
-			"estimate and ground truth share fewer than 2 times (check the time stamps)");
+		    "estimate and ground truth share fewer than 2 times (check the time stamps)");
 	if (align != Alignment::None)
 	{
 		std::vector<Eigen::Vector3d> pg, pe;
-		for (std::size_t i = 0; i < g.size(); ++i) pg.push_back(g[i].position), pe.push_back(e[i].position);
+		for (std::size_t i = 0; i < g.size(); ++i)
+			pg.push_back(g[i].position), pe.push_back(e[i].position);
 		const Eigen::Isometry3d T = alignRigid(pg, pe, align == Alignment::SE2);
 		for (auto& p : e)
 		{

@@ -8,14 +8,18 @@
 
 namespace skidloc::eval
 {
-VelocityErrorSeries predictVelocityErrors(const std::string& states_csv, const std::string& truth_csv)
+VelocityErrorSeries predictVelocityErrors(const std::string& states_csv,
+                                          const std::string& truth_csv)
 {
 	const auto est = io::CsvTable::read(states_csv), tru = io::CsvTable::read(truth_csv);
-	const auto te = est.numbers("t"), yaw = est.numbers("yaw"), vx = est.numbers("v_x"), vy = est.numbers("v_y");
+	const auto te = est.numbers("t"), yaw = est.numbers("yaw"), vx = est.numbers("v_x"),
+	           vy = est.numbers("v_y");
 	const auto ax = est.numbers("a_x"), ay = est.numbers("a_y"), dt = est.numbers("dt");
 	std::vector<std::vector<double>> g(9);
-	for (int k = 0; k < 9; ++k) g[k] = est.numbers("g_" + std::to_string(k / 3) + std::to_string(k % 3));
-	const auto tt = tru.numbers("t"), tyaw = tru.numbers("yaw"), tvx = tru.numbers("v_x"), tvy = tru.numbers("v_y");
+	for (int k = 0; k < 9; ++k)
+		g[k] = est.numbers("g_" + std::to_string(k / 3) + std::to_string(k % 3));
+	const auto tt = tru.numbers("t"), tyaw = tru.numbers("yaw"), tvx = tru.numbers("v_x"),
+	           tvy = tru.numbers("v_y");
 
 	VelocityErrorSeries s;
 	Eigen::Vector3d e = Eigen::Vector3d::Zero();  // e_v(k−1|k−1); the run starts at rest, known
@@ -56,7 +60,8 @@ void VelocityErrorSeries::writeCsv(const std::string& path) const
 	char b[160];
 	for (std::size_t i = 0; i < t.size(); ++i)
 	{
-		std::snprintf(b, sizeof(b), "%.4f,%.5f,%.5f,%.5f,%.5f\n", t[i], pred_x[i], pred_y[i], real_x[i], real_y[i]);
+		std::snprintf(b, sizeof(b), "%.4f,%.5f,%.5f,%.5f,%.5f\n", t[i], pred_x[i], pred_y[i],
+		              real_x[i], real_y[i]);
 		f.stream() << b;
 	}
 	f.commit();

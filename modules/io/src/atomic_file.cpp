@@ -10,7 +10,7 @@
 namespace skidloc::io
 {
 AtomicPath::AtomicPath(std::string path)
-	: path_(std::move(path)), tmp_(path_ + ".tmp-" + std::to_string(::getpid()))
+    : path_(std::move(path)), tmp_(path_ + ".tmp-" + std::to_string(::getpid()))
 {
 }
 
@@ -23,15 +23,15 @@ void AtomicPath::commit()
 {
 	if (committed_) return;
 	if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-		throw std::runtime_error(
-			"cannot rename '" + tmp_ + "' to '" + path_ + "': " + std::strerror(errno));
+		throw std::runtime_error("cannot rename '" + tmp_ + "' to '" + path_ +
+		                         "': " + std::strerror(errno));
 	committed_ = true;
 }
 
 AtomicFile::AtomicFile(std::string path, bool binary) : target_(std::move(path))
 {
 	out_.open(tempPath(), binary ? std::ios::out | std::ios::binary | std::ios::trunc
-								 : std::ios::out | std::ios::trunc);
+	                             : std::ios::out | std::ios::trunc);
 	if (!out_)
 		throw std::runtime_error("cannot write '" + this->path() + "': " + std::strerror(errno));
 }

@@ -34,9 +34,9 @@ CsvTable CsvTable::read(const std::string& path)
 		if (line.empty()) continue;
 		auto cells = split(line);
 		if (cells.size() != t.header_.size())
-			throw InputError(
-				path + ": line " + std::to_string(n) + ": " + std::to_string(cells.size()) +
-				" fields, the header has " + std::to_string(t.header_.size()));
+			throw InputError(path + ": line " + std::to_string(n) + ": " +
+			                 std::to_string(cells.size()) + " fields, the header has " +
+			                 std::to_string(t.header_.size()));
 		t.cells_.push_back(std::move(cells));
 	}
 	return t;
@@ -60,9 +60,8 @@ std::vector<double> CsvTable::numbers(const std::string& name) const
 		char* end = nullptr;
 		const double d = std::strtod(s.c_str(), &end);
 		if (s.empty() || end != s.c_str() + s.size())
-			throw InputError(
-				path_ + ": line " + std::to_string(r + 2) + ", column '" + name +
-				"': not a number: '" + s + "'");
+			throw InputError(path_ + ": line " + std::to_string(r + 2) + ", column '" + name +
+			                 "': not a number: '" + s + "'");
 		v.push_back(d);
 	}
 	return v;

@@ -29,6 +29,9 @@ std::string oneLine(const std::string& what)
 	return out.empty() ? std::string("unknown error") : out;
 }
 
-std::string oneLine(const std::exception& e) { return oneLine(std::string(e.what())); }
+std::string oneLine(const std::exception& e)
+{
+	return oneLine(std::string(e.what()));
+}
 
 }  // namespace skidloc::io

@@ -20,7 +20,7 @@ std::string gnuplotQuote(const std::string& path)
 void runGnuplot(const std::string& script)
 {
 	const auto file = std::filesystem::temp_directory_path() /
-		("skidloc_plot_" + std::to_string(::getpid()) + ".gp");
+	                  ("skidloc_plot_" + std::to_string(::getpid()) + ".gp");
 	std::ofstream(file) << script;
 	const std::string cmd = "gnuplot " + file.string() + " 2>&1";
 	FILE* p = ::popen(cmd.c_str(), "r");

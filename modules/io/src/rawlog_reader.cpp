@@ -1,6 +1,5 @@
 #include <skidloc/io/rawlog_reader.h>
 
-
 #include <filesystem>
 #include <fstream>
 
@@ -9,26 +8,26 @@ namespace skidloc::io
 RawlogReader::RawlogReader(const std::string& file) : file_(file)
 {
 	std::error_code ec;
-	if (!std::filesystem::exists(file_, ec))
-		throw InputError(file_ + ": rawlog file not found");
+	if (!std::filesystem::exists(file_, ec)) throw InputError(file_ + ": rawlog file not found");
 	if (std::filesystem::is_directory(file_, ec))
 		throw InputError(file_ + ": is a directory, not a rawlog file");
-	if (!std::ifstream(file_).good()) throw InputError(file_ + ": cannot open rawlog (permission?)");
+	if (!std::ifstream(file_).good())
+		throw InputError(file_ + ": cannot open rawlog (permission?)");
 	file_size_ = std::filesystem::file_size(file_, ec);
 	if (file_size_ == 0) throw InputError(file_ + ": rawlog file is empty");
 
 	in_ = std::make_unique<mrpt::io::CFileGZInputStream>();
 	if (!in_->open(file_)) throw InputError(file_ + ": cannot open rawlog");
-	archive_ = std::make_unique<mrpt::serialization::CArchiveStreamBase<
-		mrpt::io::CFileGZInputStream>>(*in_);
+	archive_ =
+	    std::make_unique<mrpt::serialization::CArchiveStreamBase<mrpt::io::CFileGZInputStream>>(
+	        *in_);
 }
 
 void RawlogReader::throwTruncated() const
 {
-	throw InputError(
-		file_ + ": truncated rawlog: object #" + std::to_string(index_) +
-		" ends before its data is complete (" + std::to_string(index_) +
-		" complete objects were read)");
+	throw InputError(file_ + ": truncated rawlog: object #" + std::to_string(index_) +
+	                 " ends before its data is complete (" + std::to_string(index_) +
+	                 " complete objects were read)");
 }
 
 mrpt::serialization::CSerializable::Ptr RawlogReader::next()
@@ -53,12 +52,11 @@ mrpt::serialization::CSerializable::Ptr RawlogReader::next()
 		if (msg.find("EOF") != std::string::npos) throwTruncated();
 		// mrpt-rtti/serialization words it "...class 'NAME' which is not registered".
 		if (msg.find("not registered") != std::string::npos ||
-			msg.find("Unknown class") != std::string::npos)
-			throw InputError(
-				file_ + ": object #" + std::to_string(index_) + ": " + msg +
-				" (load the library that defines it with --plugins LIB.so)");
-		throw InputError(
-			file_ + ": corrupt rawlog at object #" + std::to_string(index_) + ": " + msg);
+		    msg.find("Unknown class") != std::string::npos)
+			throw InputError(file_ + ": object #" + std::to_string(index_) + ": " + msg +
+			                 " (load the library that defines it with --plugins LIB.so)");
+		throw InputError(file_ + ": corrupt rawlog at object #" + std::to_string(index_) + ": " +
+		                 msg);
 	}
 }
 

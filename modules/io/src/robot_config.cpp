@@ -26,7 +26,8 @@ RobotConfig RobotConfig::fromYaml(YamlSection& y)
 		c.s_model.a3 = s.number("a3", pos);
 		s.rejectUnknownKeys();
 	}
-	c.mass_centre_x = y.number("mass_centre_x", 0.0, YamlSection::between(-0.5 * c.wheelbase, 0.5 * c.wheelbase));
+	c.mass_centre_x =
+	    y.number("mass_centre_x", 0.0, YamlSection::between(-0.5 * c.wheelbase, 0.5 * c.wheelbase));
 	c.max_wheel_speed = y.number("max_wheel_speed", c.max_wheel_speed, pos);
 
 	y.rejectUnknownKeys();

@@ -18,7 +18,8 @@ void TumWriter::write(const StampedPose& p)
 {
 	line_.clear();
 	const auto& q = p.orientation;
-	for (double v : {p.t, p.position.x(), p.position.y(), p.position.z()}) appendFixed(line_, v, 6), line_ += ' ';
+	for (double v : {p.t, p.position.x(), p.position.y(), p.position.z()})
+		appendFixed(line_, v, 6), line_ += ' ';
 	for (double v : {q.x(), q.y(), q.z()}) appendFixed(line_, v, 9), line_ += ' ';
 	appendFixed(line_, q.w(), 9);
 	line_ += '\n';
@@ -38,9 +39,10 @@ std::vector<StampedPose> readTum(const std::string& path)
 		std::istringstream ss(line);
 		StampedPose p;
 		double qx, qy, qz, qw;
-		if (!(ss >> p.t >> p.position.x() >> p.position.y() >> p.position.z() >> qx >> qy >>
-			  qz >> qw))
-			throw InputError(path + ": line " + std::to_string(n) + ": expected 't x y z qx qy qz qw'");
+		if (!(ss >> p.t >> p.position.x() >> p.position.y() >> p.position.z() >> qx >> qy >> qz >>
+		      qw))
+			throw InputError(path + ": line " + std::to_string(n) +
+			                 ": expected 't x y z qx qy qz qw'");
 		p.orientation = Eigen::Quaterniond(qw, qx, qy, qz);
 		out.push_back(p);
 	}

@@ -11,12 +11,12 @@ namespace skidloc::io
 using mrpt::containers::yaml;
 
 YamlSection::YamlSection(const yaml& node, std::string file, std::string path)
-	: node_(node), file_(std::move(file)), path_(std::move(path))
+    : node_(node), file_(std::move(file)), path_(std::move(path))
 {
 	if (!node_.isMap())
-		throw ConfigError(
-			file_ + ": " + (path_.empty() ? std::string("document") : "key '" + path_ + "'") +
-			": expected a map of key: value entries");
+		throw ConfigError(file_ + ": " +
+		                  (path_.empty() ? std::string("document") : "key '" + path_ + "'") +
+		                  ": expected a map of key: value entries");
 }
 
 yaml YamlSection::parseFile(const std::string& file)
@@ -79,8 +79,7 @@ double YamlSection::number(const std::string& key, const Check& check)
 	const auto v = parseDouble(txt);
 	if (!v || !std::isfinite(*v)) fail(key, "expected a finite number, got '" + txt + "'");
 	if (check)
-		if (const std::string err = check(*v); !err.empty())
-			fail(key, err + ", got " + txt);
+		if (const std::string err = check(*v); !err.empty()) fail(key, err + ", got " + txt);
 	return *v;
 }
 
@@ -142,7 +141,8 @@ std::vector<double> YamlSection::numbers(const std::string& key, std::size_t siz
 		out.push_back(*d);
 	}
 	if (size && out.size() != size)
-		fail(key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(out.size()));
+		fail(key,
+		     "expected " + std::to_string(size) + " numbers, got " + std::to_string(out.size()));
 	return out;
 }
 
@@ -201,7 +201,8 @@ YamlSection::Check YamlSection::nonNegative()
 }
 YamlSection::Check YamlSection::between(double lo, double hi)
 {
-	return [lo, hi](double v) {
+	return [lo, hi](double v)
+	{
 		if (v >= lo && v <= hi) return std::string();
 		std::ostringstream s;
 		s << "must be in [" << lo << ", " << hi << "]";

@@ -13,8 +13,8 @@ double forwardSpeedFromWheels(double r, const WheelState& w, bool clip)
 double yawRateFromWheels(double r, double W, const WheelState& w)
 {
 	return (wheelCentreSpeed(r, w.omega_r, w.lambda_r) -
-			wheelCentreSpeed(r, w.omega_l, w.lambda_l)) /
-		W;
+	        wheelCentreSpeed(r, w.omega_l, w.lambda_l)) /
+	       W;
 }
 
 double imuForwardVelocity(double v_Gx, double yaw_rate, double imu_y)

@@ -10,8 +10,8 @@ std::optional<double> longitudinalIcr(const PlanarTwist& t, double min_yaw_rate)
 	return -t.v_y / t.yaw_rate;  // eq. (3)
 }
 
-std::optional<IcrLocations> icrLocations(
-	const PlanarTwist& t, double r, double omega_l, double omega_r, double min_yaw_rate)
+std::optional<IcrLocations> icrLocations(const PlanarTwist& t, double r, double omega_l,
+                                         double omega_r, double min_yaw_rate)
 {
 	const auto S = longitudinalIcr(t, min_yaw_rate);
 	if (!S) return std::nullopt;

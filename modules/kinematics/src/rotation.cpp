@@ -13,27 +13,27 @@ Eigen::Matrix3d rotationBodyToInertial(const Euler& e, RotationDerivatives* d)
 	// eq. (1)
 	Eigen::Matrix3d C;
 	C << ct * cp, -sp * cf + cp * sf * st, sf * sp + cp * st * cf,  //
-		ct * sp, cf * cp + st * sf * sp, -sf * cp + st * cf * sp,  //
-		-st, ct * sf, cf * ct;
+	    ct * sp, cf * cp + st * sf * sp, -sf * cp + st * cf * sp,   //
+	    -st, ct * sf, cf * ct;
 
 	if (d)
 	{
 		// Element-wise derivatives of (1).
 		d->d_roll << 0, sp * sf + cp * cf * st, cf * sp - cp * st * sf,  //
-			0, -sf * cp + st * cf * sp, -cf * cp - st * sf * sp,  //
-			0, ct * cf, -sf * ct;
+		    0, -sf * cp + st * cf * sp, -cf * cp - st * sf * sp,         //
+		    0, ct * cf, -sf * ct;
 		d->d_pitch << -st * cp, cp * sf * ct, cp * ct * cf,  //
-			-st * sp, ct * sf * sp, ct * cf * sp,  //
-			-ct, -st * sf, -cf * st;
+		    -st * sp, ct * sf * sp, ct * cf * sp,            //
+		    -ct, -st * sf, -cf * st;
 		d->d_yaw << -ct * sp, -cp * cf - sp * sf * st, sf * cp - sp * st * cf,  //
-			ct * cp, -cf * sp + st * sf * cp, sf * sp + st * cf * cp,  //
-			0, 0, 0;
+		    ct * cp, -cf * sp + st * sf * cp, sf * sp + st * cf * cp,           //
+		    0, 0, 0;
 	}
 	return C;
 }
 
-Eigen::Vector3d bodyToInertial(
-	const Euler& euler, const Eigen::Vector3d& v_body, Eigen::Matrix3d* J_euler)
+Eigen::Vector3d bodyToInertial(const Euler& euler, const Eigen::Vector3d& v_body,
+                               Eigen::Matrix3d* J_euler)
 {
 	RotationDerivatives d;
 	const Eigen::Matrix3d C = rotationBodyToInertial(euler, J_euler ? &d : nullptr);
@@ -46,9 +46,8 @@ Eigen::Vector3d bodyToInertial(
 	return C * v_body;
 }
 
-Eigen::Vector3d inertialToBody(
-	const Euler& euler, const Eigen::Vector3d& v_world, Eigen::Matrix3d* J_euler,
-	Eigen::Matrix3d* J_v)
+Eigen::Vector3d inertialToBody(const Euler& euler, const Eigen::Vector3d& v_world,
+                               Eigen::Matrix3d* J_euler, Eigen::Matrix3d* J_v)
 {
 	RotationDerivatives d;
 	const Eigen::Matrix3d C = rotationBodyToInertial(euler, J_euler ? &d : nullptr);

@@ -4,9 +4,8 @@
 
 namespace skidloc::kinematics
 {
-double gammaFromWheels(
-	double omega_l, double omega_r, double lambda_l, double lambda_r, double* dg_dl,
-	double* dg_dr)
+double gammaFromWheels(double omega_l, double omega_r, double lambda_l, double lambda_r,
+                       double* dg_dl, double* dg_dr)
 {
 	const double a = (1.0 - lambda_l) * omega_l;
 	const double b = (1.0 - lambda_r) * omega_r;

@@ -30,9 +30,8 @@ SModelFit fitSModel(const std::vector<SSample>& samples, double a1)
 	for (const auto& x : samples)
 		if (std::isfinite(x.gamma) && std::isfinite(x.S)) s.push_back(x);
 	if (s.size() < 3)
-		throw std::invalid_argument(
-			"fitSModel: need at least 3 finite (gamma, S) samples, got " +
-			std::to_string(s.size()));
+		throw std::invalid_argument("fitSModel: need at least 3 finite (gamma, S) samples, got " +
+		                            std::to_string(s.size()));
 
 	// Initial guess: linear least squares of 1/S on |γ| over the samples with S > 0.
 	Eigen::Matrix2d AtA = Eigen::Matrix2d::Zero();
@@ -51,7 +50,7 @@ SModelFit fitSModel(const std::vector<SSample>& samples, double a1)
 	}
 	if (gmax - gmin < 1e-9)
 		throw std::invalid_argument(
-			"fitSModel: all samples have the same |gamma|; a2 is not observable");
+		    "fitSModel: all samples have the same |gamma|; a2 is not observable");
 	Eigen::Vector2d pq = AtA.ldlt().solve(Atb);
 	if (!pq.allFinite() || pq[1] <= 0) pq = Eigen::Vector2d(0.0, 1.0 / std::abs(s[0].S));
 

@@ -30,19 +30,19 @@ Eigen::Vector3d se2Exp(const Eigen::Vector3d& tau, Eigen::Matrix3d* J)
 	if (J)
 	{
 		*J << A, -B, dA * rx - dB * ry,  //
-			B, A, dB * rx + dA * ry,  //
-			0, 0, 1;
+		    B, A, dB * rx + dA * ry,     //
+		    0, 0, 1;
 	}
 	return {A * rx - B * ry, B * rx + A * ry, th};
 }
 
-PlanarTwist skidSteerTwist(
-	const SkidSteerGeometry& g, const WheelState& w, double e_S, Eigen::Matrix3d* J_u)
+PlanarTwist skidSteerTwist(const SkidSteerGeometry& g, const WheelState& w, double e_S,
+                           Eigen::Matrix3d* J_u)
 {
 	const double r = g.wheel_radius, W = g.track_width;
 	double dg_dl = 0, dg_dr = 0, dS_dg = 0;
 	const double gamma =
-		gammaFromWheels(w.omega_l, w.omega_r, w.lambda_l, w.lambda_r, &dg_dl, &dg_dr);
+	    gammaFromWheels(w.omega_l, w.omega_r, w.lambda_l, w.lambda_r, &dg_dl, &dg_dr);
 	const double S = g.s_model(gamma, &dS_dg) + e_S;
 	const PlanarTwist t = twistFromWheels(r, W, w, S);
 
@@ -57,15 +57,15 @@ PlanarTwist skidSteerTwist(
 		// v_y = −S ψ̇ with S = Ŝ(γ(ω)) + e_S
 		const double dvy_dl = -(dS_dg * dg_dl) * t.yaw_rate - S * dw_dl;
 		const double dvy_dr = -(dS_dg * dg_dr) * t.yaw_rate - S * dw_dr;
-		*J_u << dvx_dl, dvx_dr, 0,  //
-			dvy_dl, dvy_dr, -t.yaw_rate,  //
-			dw_dl, dw_dr, 0;
+		*J_u << dvx_dl, dvx_dr, 0,        //
+		    dvy_dl, dvy_dr, -t.yaw_rate,  //
+		    dw_dl, dw_dr, 0;
 	}
 	return t;
 }
 
-PoseIncrement skidSteerIncrement(
-	const SkidSteerGeometry& g, const WheelState& w, double dt, const MotionNoise& n)
+PoseIncrement skidSteerIncrement(const SkidSteerGeometry& g, const WheelState& w, double dt,
+                                 const MotionNoise& n)
 {
 	Eigen::Matrix3d J_u, J_exp;
 	const PlanarTwist t = skidSteerTwist(g, w, 0.0, &J_u);

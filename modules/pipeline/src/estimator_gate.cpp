@@ -4,9 +4,12 @@
 namespace skidloc::pipeline
 {
 EstimatorGate::EstimatorGate(std::shared_ptr<Estimator> primary, std::string fallback_class,
-							 Factory factory, double decide_after)
-	: active_(std::move(primary)), fallback_class_(std::move(fallback_class)),
-	  factory_(std::move(factory)), decide_after_(decide_after), decided_(!active_->needsImu())
+                             Factory factory, double decide_after)
+    : active_(std::move(primary)),
+      fallback_class_(std::move(fallback_class)),
+      factory_(std::move(factory)),
+      decide_after_(decide_after),
+      decided_(!active_->needsImu())
 {
 }
 

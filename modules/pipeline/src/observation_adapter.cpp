@@ -48,9 +48,9 @@ std::optional<Sample> ObservationAdapter::fromObservation(const mrpt::obs::CObse
 std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObservationOdometry& o)
 {
 	const bool finite = std::isfinite(o.odometry.x()) && std::isfinite(o.odometry.y()) &&
-		std::isfinite(o.odometry.phi()) &&
-		(!o.hasVelocities ||
-		 (std::isfinite(o.velocityLocal.vx) && std::isfinite(o.velocityLocal.omega)));
+	                    std::isfinite(o.odometry.phi()) &&
+	                    (!o.hasVelocities || (std::isfinite(o.velocityLocal.vx) &&
+	                                          std::isfinite(o.velocityLocal.omega)));
 	if (!finite || o.timestamp == INVALID_TIMESTAMP) return skip("non_finite"), std::nullopt;
 
 	std::optional<mrpt::obs::CObservationOdometry> prev = last_odom_;
@@ -71,9 +71,8 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 	{
 		// Absolute tick counts (CObservationOdometry's convention); int32 wrap-around handled
 		// by the unsigned difference.
-		const auto diff = [](int32_t a, int32_t b) {
-			return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b));
-		};
+		const auto diff = [](int32_t a, int32_t b)
+		{ return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b)); };
 		const double rad_per_tick = 2.0 * M_PI / static_cast<double>(robot_.encoder_ticks_per_rev);
 		WheelSpeedSample s{t, dt, 0, 0};
 		s.omega_l = diff(o.encoderLeftTicks, prev->encoderLeftTicks) * rad_per_tick / dt;

@@ -10,7 +10,10 @@ namespace skidloc::pipeline
 {
 namespace fs = std::filesystem;
 
-std::string defaultConfigPath() { return SKIDLOC_DEFAULT_CONFIG; }
+std::string defaultConfigPath()
+{
+	return SKIDLOC_DEFAULT_CONFIG;
+}
 
 PipelineConfig PipelineConfig::load(const std::string& file)
 {
@@ -52,7 +55,8 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 
 	if (root.has("scheme"))
 		c.scheme = static_cast<int>(root.integer("scheme", io::YamlSection::between(1, 3)));
-	c.reorder_window = root.number("reorder_window", c.reorder_window, io::YamlSection::between(0, 10));
+	c.reorder_window =
+	    root.number("reorder_window", c.reorder_window, io::YamlSection::between(0, 10));
 	c.fallback_estimator = root.string("fallback_estimator", c.fallback_estimator);
 	if (root.has("plugins"))
 	{

@@ -25,8 +25,8 @@ namespace
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::shared_ptr<Estimator> makeEstimator(
-	const PipelineConfig& c, const std::string& cls, const mrpt::containers::yaml& params)
+std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::string& cls,
+                                         const mrpt::containers::yaml& params)
 {
 	auto est = estimation::createEstimator(cls);
 	io::YamlSection p(params, c.file, "estimator.params");
@@ -36,7 +36,7 @@ std::shared_ptr<Estimator> makeEstimator(
 		auto* ekf = dynamic_cast<SlipAwareEKF*>(est.get());
 		if (!ekf || cls != "skidloc::SlipAwareEKF")
 			throw std::runtime_error(
-				"--scheme applies to skidloc::SlipAwareEKF, not to estimator '" + cls + "'");
+			    "--scheme applies to skidloc::SlipAwareEKF, not to estimator '" + cls + "'");
 		ekf->setScheme(*c.scheme);
 	}
 	return est;
@@ -46,25 +46,29 @@ std::string prepareOut(const std::string& dir)
 {
 	std::error_code ec;
 	fs::create_directories(dir, ec);
-	if (!fs::is_directory(dir)) throw std::runtime_error("cannot create output folder '" + dir + "'");
+	if (!fs::is_directory(dir))
+		throw std::runtime_error("cannot create output folder '" + dir + "'");
 	return dir;
 }
 
 /** The per-run state of one replay: reader → adapter → time order → estimator → outputs. */
 class ReplayRun
 {
-   public:
+public:
 	explicit ReplayRun(const ReplayOptions& o)
-		: opt_(o), adapter_(o.config.robot), reader_(o.rawlog),
-		  out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
-		  orderer_(o.config.reorder_window),
-		  gate_(makeEstimator(o.config, o.config.estimator_class, o.config.estimator_params),
-				o.config.fallback_estimator,
-				[&](const std::string& cls) {
-					PipelineConfig c = o.config;
-					c.scheme.reset();
-					return makeEstimator(c, cls, mrpt::containers::yaml::Map());
-				})
+	    : opt_(o),
+	      adapter_(o.config.robot),
+	      reader_(o.rawlog),
+	      out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
+	      orderer_(o.config.reorder_window),
+	      gate_(makeEstimator(o.config, o.config.estimator_class, o.config.estimator_params),
+	            o.config.fallback_estimator,
+	            [&](const std::string& cls)
+	            {
+		            PipelineConfig c = o.config;
+		            c.scheme.reset();
+		            return makeEstimator(c, cls, mrpt::containers::yaml::Map());
+	            })
 	{
 	}
 
@@ -98,14 +102,16 @@ class ReplayRun
 		json s;
 		s["rawlog"] = opt_.rawlog;
 		s["config"] = opt_.config.file;
-		s["estimator"] = gate_.fellBackTo().empty() ? opt_.config.estimator_class : gate_.fellBackTo();
+		s["estimator"] =
+		    gate_.fellBackTo().empty() ? opt_.config.estimator_class : gate_.fellBackTo();
 		if (!gate_.fellBackTo().empty()) s["estimator_requested"] = opt_.config.estimator_class;
 		if (opt_.config.scheme) s["scheme"] = *opt_.config.scheme;
 		s["objects_read"] = reader_.objectsRead();
 		s["observations"] = observations_;
 		s["other_objects"] = other_objects_;
-		s["samples"] = {{"imu", gate_.imuSamples()}, {"wheel_speeds", gate_.wheelSamples()},
-						{"odometry_increments", gate_.odometrySamples()}};
+		s["samples"] = {{"imu", gate_.imuSamples()},
+		                {"wheel_speeds", gate_.wheelSamples()},
+		                {"odometry_increments", gate_.odometrySamples()}};
 		std::size_t total = 0;
 		json sk = json::object();
 		for (const auto& [k, v] : adapter_.skipped()) sk[k] = v, total += v;
@@ -123,8 +129,10 @@ class ReplayRun
 		s["wall_time"] = wall_time;
 		s["realtime_factor"] = wall_time > 0 ? json(duration / wall_time) : json(nullptr);
 		const auto st = gate_.estimator().state();
-		s["final_pose"] = {{"x", st.position.x()}, {"y", st.position.y()}, {"z", st.position.z()},
-						   {"yaw", st.euler.z()}};
+		s["final_pose"] = {{"x", st.position.x()},
+		                   {"y", st.position.y()},
+		                   {"z", st.position.z()},
+		                   {"yaw", st.euler.z()}};
 		s["status"] = status;
 		if (!error.empty()) s["error"] = error;
 		if (!warning_.empty()) s["warnings"] = json::array({warning_});
@@ -137,7 +145,7 @@ class ReplayRun
 	double lastTime() const { return last_time_; }
 	const std::string& fellBackTo() const { return gate_.fellBackTo(); }
 
-   private:
+private:
 	const ReplayOptions& opt_;
 	ObservationAdapter adapter_;
 	io::RawlogReader reader_;
@@ -150,15 +158,15 @@ class ReplayRun
 	std::string warning_;
 
 	// Built once: a std::function per sample would allocate in the per-sample path.
-	const EstimatorGate::OnEstimate sink_ = [this](const estimation::EstimatorState& st) {
-		out_.estimate(st, false);
-	};
-	const std::function<void(const Sample&)> release_ = [this](const Sample& s) {
+	const EstimatorGate::OnEstimate sink_ = [this](const estimation::EstimatorState& st)
+	{ out_.estimate(st, false); };
+	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
+	{
 		const bool was = gate_.fellBackTo().empty();
 		gate_.feed(s, sink_);
 		if (was && !gate_.fellBackTo().empty())
 			warning_ = "no IMU data: estimator '" + opt_.config.estimator_class +
-				"' needs one, using '" + gate_.fellBackTo() + "' instead";
+			           "' needs one, using '" + gate_.fellBackTo() + "' instead";
 	};
 	const EstimatorGate::OnEstimate& sink() const { return sink_; }
 	const std::function<void(const Sample&)>& release() const { return release_; }
@@ -220,8 +228,8 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 		run.finish();
 		if (!res.interrupted && !run.hasMotionSource())
 			res.error = opt.rawlog +
-				": no motion source: the rawlog holds no CObservationOdometry, "
-				"CActionSkidSteerMovement or CActionRobotMovement2D";
+			            ": no motion source: the rawlog holds no CObservationOdometry, "
+			            "CActionSkidSteerMovement or CActionRobotMovement2D";
 	}
 	catch (const std::exception& e)
 	{
@@ -231,13 +239,16 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 	progress.done();
 	res.fallback = run.fellBackTo();
 
-	const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-	const std::string status = !res.error.empty() ? "error" : res.interrupted ? "interrupted" : "ok";
+	const double wall =
+	    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+	const std::string status = !res.error.empty() ? "error"
+	                           : res.interrupted  ? "interrupted"
+	                                              : "ok";
 	res.summary = run.summary(wall, status, res.error);
 	run.commitOutputs();
 	io::writeFileAtomically(
-		opt.out_dir + "/summary.json",
-		res.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+	    opt.out_dir + "/summary.json",
+	    res.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 	return res;
 }
 

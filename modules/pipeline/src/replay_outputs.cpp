@@ -11,12 +11,13 @@ namespace skidloc::pipeline
 const char* ReplayOutputs::statesCsvHeader()
 {
 	return "t,x,y,z,roll,pitch,yaw,v_x,v_y,v_z,yaw_rate,var_x,var_y,var_yaw,slip_l,slip_r,gamma,"
-		   "s_hat,s_measured,innovation_x,innovation_y,innovation_z,slide,g_00,g_01,g_02,g_10,g_11,g_12,"
-		   "g_20,g_21,g_22,a_x,a_y,dt\n";
+	       "s_hat,s_measured,innovation_x,innovation_y,innovation_z,slide,g_00,g_01,g_02,g_10,g_11,"
+	       "g_12,"
+	       "g_20,g_21,g_22,a_x,a_y,dt\n";
 }
 
 ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
-	: tum_(dir + "/trajectory.tum"), csv_(dir + "/states.csv")
+    : tum_(dir + "/trajectory.tum"), csv_(dir + "/states.csv")
 {
 	csv_.stream() << statesCsvHeader();
 	if (with_rawlog)
@@ -27,7 +28,9 @@ ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
 		rawlog_ = std::make_unique<mrpt::io::CFileOutputStream>();
 		if (!rawlog_->open(rawlog_path_->tempPath()))
 			throw std::runtime_error("cannot write '" + rawlog_path_->path() + "'");
-		archive_ = std::make_unique<mrpt::serialization::CArchiveStreamBase<mrpt::io::CFileOutputStream>>(*rawlog_);
+		archive_ =
+		    std::make_unique<mrpt::serialization::CArchiveStreamBase<mrpt::io::CFileOutputStream>>(
+		        *rawlog_);
 	}
 }
 
@@ -42,8 +45,8 @@ void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
 	p.t = st.t;
 	p.position = st.position;
 	p.orientation = Eigen::AngleAxisd(st.euler.z(), Eigen::Vector3d::UnitZ()) *
-		Eigen::AngleAxisd(st.euler.y(), Eigen::Vector3d::UnitY()) *
-		Eigen::AngleAxisd(st.euler.x(), Eigen::Vector3d::UnitX());
+	                Eigen::AngleAxisd(st.euler.y(), Eigen::Vector3d::UnitY()) *
+	                Eigen::AngleAxisd(st.euler.x(), Eigen::Vector3d::UnitX());
 	tum_.write(p);
 
 	// t, pose, velocity, variances, slips, γ, S, innovations, slide (statesCsvHeader()).
@@ -52,10 +55,14 @@ void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
 	const auto& v = st.velocity_body;
 	const auto fixed = [&l](double x, int prec) { io::appendFixed(l, x, prec), l += ','; };
 	fixed(st.t, 6);
-	for (double x : {st.position.x(), st.position.y(), st.position.z(), st.euler.x(), st.euler.y(), st.euler.z()}) fixed(x, 6);
+	for (double x : {st.position.x(), st.position.y(), st.position.z(), st.euler.x(), st.euler.y(),
+	                 st.euler.z()})
+		fixed(x, 6);
 	for (double x : {v.x(), v.y(), v.z(), st.yaw_rate}) fixed(x, 5);
-	for (double x : {st.pose_cov(0, 0), st.pose_cov(1, 1), st.pose_cov(5, 5)}) io::appendScientific(l, x, 4), l += ',';
-	for (double x : {st.slip_l, st.slip_r, st.gamma, st.s_hat, st.s_measured, st.innovation.x(), st.innovation.y(), st.innovation.z()})
+	for (double x : {st.pose_cov(0, 0), st.pose_cov(1, 1), st.pose_cov(5, 5)})
+		io::appendScientific(l, x, 4), l += ',';
+	for (double x : {st.slip_l, st.slip_r, st.gamma, st.s_hat, st.s_measured, st.innovation.x(),
+	                 st.innovation.y(), st.innovation.z()})
 		fixed(x, 5);
 	l += slide ? "1," : "0,";
 	for (int i = 0; i < 3; ++i)

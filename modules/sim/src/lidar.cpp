@@ -11,7 +11,7 @@
 namespace skidloc::sim
 {
 LidarSimulator::LidarSimulator(const LidarModel& m, const World& w, unsigned long seed)
-	: m_(m), world_(w), rng_(seed * 2654435761UL + 17), noise_(0.0, m.range_noise)
+    : m_(m), world_(w), rng_(seed * 2654435761UL + 17), noise_(0.0, m.range_noise)
 {
 	const int n_az = static_cast<int>(std::round(360.0 / m_.horizontal_resolution_deg));
 	for (int a = 0; a < n_az; ++a)
@@ -20,23 +20,26 @@ LidarSimulator::LidarSimulator(const LidarModel& m, const World& w, unsigned lon
 		for (int b = 0; b < m_.beams; ++b)
 		{
 			const double el = (m_.beams == 1 ? m_.vertical_min_deg
-											 : m_.vertical_min_deg + b * (m_.vertical_max_deg - m_.vertical_min_deg) / (m_.beams - 1)) *
-				M_PI / 180.0;
-			dirs_.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+			                                 : m_.vertical_min_deg +
+			                                       b * (m_.vertical_max_deg - m_.vertical_min_deg) /
+			                                           (m_.beams - 1)) *
+			                  M_PI / 180.0;
+			dirs_.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+			                   std::sin(el));
 		}
 	}
 }
 
-mrpt::obs::CObservationPointCloud::Ptr LidarSimulator::scan(
-	double epoch_time, const dynamics::PlanarState& s)
+mrpt::obs::CObservationPointCloud::Ptr LidarSimulator::scan(double epoch_time,
+                                                            const dynamics::PlanarState& s)
 {
 	// Sensor pose in the world: robot pose (planar) composed with the mount.
 	const double yaw = s.yaw + m_.mount_yaw;
 	const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 	const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
-	const Eigen::Vector3d origin(
-		s.x + c * m_.mount_xyz.x() - sn * m_.mount_xyz.y(),
-		s.y + sn * m_.mount_xyz.x() + c * m_.mount_xyz.y(), m_.mount_xyz.z());
+	const Eigen::Vector3d origin(s.x + c * m_.mount_xyz.x() - sn * m_.mount_xyz.y(),
+	                             s.y + sn * m_.mount_xyz.x() + c * m_.mount_xyz.y(),
+	                             m_.mount_xyz.z());
 
 	auto pts = mrpt::maps::CSimplePointsMap::Create();
 	pts->reserve(dirs_.size());
@@ -45,15 +48,14 @@ mrpt::obs::CObservationPointCloud::Ptr LidarSimulator::scan(
 		const double range = world_.raycast(origin, R * d, m_.max_range);
 		if (range <= 0) continue;
 		const double noisy = range + noise_(rng_);
-		pts->insertPoint(
-			static_cast<float>(noisy * d.x()), static_cast<float>(noisy * d.y()),
-			static_cast<float>(noisy * d.z()));
+		pts->insertPoint(static_cast<float>(noisy * d.x()), static_cast<float>(noisy * d.y()),
+		                 static_cast<float>(noisy * d.z()));
 	}
 	auto obs = mrpt::obs::CObservationPointCloud::Create();
 	obs->timestamp = mrpt::Clock::fromDouble(epoch_time);
 	obs->sensorLabel = "lidar";
-	obs->sensorPose =
-		mrpt::poses::CPose3D(m_.mount_xyz.x(), m_.mount_xyz.y(), m_.mount_xyz.z(), m_.mount_yaw, 0, 0);
+	obs->sensorPose = mrpt::poses::CPose3D(m_.mount_xyz.x(), m_.mount_xyz.y(), m_.mount_xyz.z(),
+	                                       m_.mount_yaw, 0, 0);
 	obs->pointcloud = pts;
 	return obs;
 }

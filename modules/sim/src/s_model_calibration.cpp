@@ -41,19 +41,23 @@ void plotSCalibration(const SCalibration& c, const std::string& png)
 	const kinematics::SModel paper;
 	char fn[512];
 	std::snprintf(
-		fn, sizeof(fn),
-		"fit(x) = 100*%.6g/(%.6g*abs(x) + %.6g)\npaper(x) = 100*%.6g/(%.6g*abs(x) + %.6g)\n",
-		m.a1, m.a2, m.a3, paper.a1, paper.a2, paper.a3);
-	std::string script = "set terminal pngcairo size 900,600 noenhanced\nset output " +
-		io::gnuplotQuote(png) + "\n" + fn +
-		"set xlabel 'gamma (eq. 9)'\nset ylabel 'S [cm]'\nset grid\n"
-		"set title 'S(gamma): simulator truth and the fitted eq. (10), RMS residual " +
-		std::to_string(c.fit.rms_residual * 100).substr(0, 5) + " cm'\n"
-		"set yrange [0:30]\nset xrange [-1:1]\nset samples 400\n"
-		"plot " + io::gnuplotQuote(data.string()) +
-		" using 1:2 with points pt 7 ps 0.3 lc rgb '#808080' title 'truth (not sliding)', "
-		"fit(x) with lines lw 2 lc rgb '#c00000' title 'fitted (10)', "
-		"paper(x) with lines lw 2 dt 2 lc rgb '#0060c0' title 'paper (10): 2.148 cm, 0.249, 0.039'\n";
+	    fn, sizeof(fn),
+	    "fit(x) = 100*%.6g/(%.6g*abs(x) + %.6g)\npaper(x) = 100*%.6g/(%.6g*abs(x) + %.6g)\n", m.a1,
+	    m.a2, m.a3, paper.a1, paper.a2, paper.a3);
+	std::string script =
+	    "set terminal pngcairo size 900,600 noenhanced\nset output " + io::gnuplotQuote(png) +
+	    "\n" + fn +
+	    "set xlabel 'gamma (eq. 9)'\nset ylabel 'S [cm]'\nset grid\n"
+	    "set title 'S(gamma): simulator truth and the fitted eq. (10), RMS residual " +
+	    std::to_string(c.fit.rms_residual * 100).substr(0, 5) +
+	    " cm'\n"
+	    "set yrange [0:30]\nset xrange [-1:1]\nset samples 400\n"
+	    "plot " +
+	    io::gnuplotQuote(data.string()) +
+	    " using 1:2 with points pt 7 ps 0.3 lc rgb '#808080' title 'truth (not sliding)', "
+	    "fit(x) with lines lw 2 lc rgb '#c00000' title 'fitted (10)', "
+	    "paper(x) with lines lw 2 dt 2 lc rgb '#0060c0' title 'paper (10): 2.148 cm, 0.249, "
+	    "0.039'\n";
 	try
 	{
 		io::runGnuplot(script);

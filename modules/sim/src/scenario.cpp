@@ -39,7 +39,8 @@ std::vector<Eigen::Vector2d> loadPoints(YamlSection& s, const std::string& key)
 		const auto& xy = item.asSequence();
 		try
 		{
-			pts.emplace_back(std::stod(xy[0].as<std::string>()), std::stod(xy[1].as<std::string>()));
+			pts.emplace_back(std::stod(xy[0].as<std::string>()),
+			                 std::stod(xy[1].as<std::string>()));
 		}
 		catch (const std::exception&)
 		{
@@ -83,7 +84,8 @@ void loadCommands(YamlSection& root, Scenario& sc, const YamlSection::Check& spe
 	d.ramp = r.number("ramp", d.ramp, YamlSection::nonNegative());
 	d.min_rpm = r.number("min_rpm", d.min_rpm, speed);
 	d.max_rpm = r.number("max_rpm", d.max_rpm, speed);
-	d.max_difference_rpm = r.number("max_difference_rpm", d.max_difference_rpm, YamlSection::nonNegative());
+	d.max_difference_rpm =
+	    r.number("max_difference_rpm", d.max_difference_rpm, YamlSection::nonNegative());
 	if (d.min_rpm > d.max_rpm) r.fail("min_rpm", "must not exceed max_rpm");
 	if (d.ramp >= d.segment) r.fail("ramp", "must be shorter than segment");
 	d.standstill = r.number("standstill", d.standstill, YamlSection::nonNegative());
@@ -97,12 +99,14 @@ void loadTerrain(YamlSection t, Scenario& sc)
 		{
 			const std::string name = m.string("name");
 			const auto& known = sc.terrain.materials();
-			dynamics::TerrainMaterial mat = known.count(name) ? known.at(name) : dynamics::TerrainMaterial{};
+			dynamics::TerrainMaterial mat =
+			    known.count(name) ? known.at(name) : dynamics::TerrainMaterial{};
 			mat.name = name;
-			if (m.has("longitudinal")) mat.longitudinal = loadCurve(m.section("longitudinal"), mat.longitudinal);
+			if (m.has("longitudinal"))
+				mat.longitudinal = loadCurve(m.section("longitudinal"), mat.longitudinal);
 			if (m.has("lateral")) mat.lateral = loadCurve(m.section("lateral"), mat.lateral);
 			mat.rolling_resistance =
-				m.number("rolling_resistance", mat.rolling_resistance, YamlSection::between(0, 1));
+			    m.number("rolling_resistance", mat.rolling_resistance, YamlSection::between(0, 1));
 			m.rejectUnknownKeys();
 			sc.terrain.setMaterial(mat);
 		}
@@ -140,7 +144,8 @@ void loadWorld(YamlSection w, Scenario& sc)
 		for (auto b : w.sections("boxes"))
 		{
 			Box box{vec3(b, "min"), vec3(b, "max")};
-			if (!(box.min.array() < box.max.array()).all()) b.fail("max", "must exceed min on every axis");
+			if (!(box.min.array() < box.max.array()).all())
+				b.fail("max", "must exceed min on every axis");
 			b.rejectUnknownKeys();
 			sc.world.boxes.push_back(box);
 		}
@@ -177,15 +182,19 @@ void loadSensors(YamlSection s, SensorSuite& su)
 		m.enabled = l.boolean("enabled", m.enabled);
 		m.rate = l.number("rate", m.rate, pos);
 		m.beams = static_cast<int>(l.integer("beams", m.beams, YamlSection::between(1, 128)));
-		m.vertical_min_deg = l.number("vertical_min_deg", m.vertical_min_deg, YamlSection::between(-90, 90));
-		m.vertical_max_deg = l.number("vertical_max_deg", m.vertical_max_deg, YamlSection::between(-90, 90));
+		m.vertical_min_deg =
+		    l.number("vertical_min_deg", m.vertical_min_deg, YamlSection::between(-90, 90));
+		m.vertical_max_deg =
+		    l.number("vertical_max_deg", m.vertical_max_deg, YamlSection::between(-90, 90));
 		m.horizontal_resolution_deg =
-			l.number("horizontal_resolution_deg", m.horizontal_resolution_deg, YamlSection::between(0.01, 90));
+		    l.number("horizontal_resolution_deg", m.horizontal_resolution_deg,
+		             YamlSection::between(0.01, 90));
 		m.max_range = l.number("max_range", m.max_range, pos);
 		m.range_noise = l.number("range_noise", m.range_noise, nonneg);
 		if (l.has("mount_xyz")) m.mount_xyz = vec3(l, "mount_xyz");
 		m.mount_yaw = l.number("mount_yaw", m.mount_yaw, {});
-		if (m.vertical_min_deg > m.vertical_max_deg) l.fail("vertical_min_deg", "must not exceed vertical_max_deg");
+		if (m.vertical_min_deg > m.vertical_max_deg)
+			l.fail("vertical_min_deg", "must not exceed vertical_max_deg");
 		l.rejectUnknownKeys();
 	}
 	if (s.has("ground_truth"))
@@ -202,7 +211,7 @@ void loadSensors(YamlSection s, SensorSuite& su)
 std::string Scenario::resolve(const std::string& n)
 {
 	const bool is_path = n.find('/') != std::string::npos ||
-		(n.size() > 5 && n.compare(n.size() - 5, 5, ".yaml") == 0);
+	                     (n.size() > 5 && n.compare(n.size() - 5, 5, ".yaml") == 0);
 	return is_path ? n : std::string(SKIDLOC_SCENARIO_DIR) + "/" + n + ".yaml";
 }
 
@@ -214,7 +223,8 @@ Scenario Scenario::load(const std::string& file, const io::RobotConfig& robot)
 	sc.name = root.string("name", std::filesystem::path(file).stem().string());
 	root.string("description", "");
 	sc.duration = root.number("duration", YamlSection::positive());
-	sc.dynamics_rate = root.number("dynamics_rate", sc.dynamics_rate, YamlSection::between(100, 100000));
+	sc.dynamics_rate =
+	    root.number("dynamics_rate", sc.dynamics_rate, YamlSection::between(100, 100000));
 	if (root.has("start"))
 	{
 		YamlSection s = root.section("start");
@@ -223,11 +233,12 @@ Scenario Scenario::load(const std::string& file, const io::RobotConfig& robot)
 		sc.start_yaw = s.number("yaw", 0.0, {});
 		s.rejectUnknownKeys();
 	}
-	const YamlSection::Check speed = [&](double rpm) {
+	const YamlSection::Check speed = [&](double rpm)
+	{
 		return std::abs(rpm * kRpm) <= robot.max_wheel_speed
-			? std::string()
-			: "exceeds the robot's max_wheel_speed (" +
-				std::to_string(static_cast<int>(robot.max_wheel_speed / kRpm)) + " rpm)";
+		           ? std::string()
+		           : "exceeds the robot's max_wheel_speed (" +
+		                 std::to_string(static_cast<int>(robot.max_wheel_speed / kRpm)) + " rpm)";
 	};
 	loadCommands(root, sc, speed);
 	if (root.has("terrain")) loadTerrain(root.section("terrain"), sc);
@@ -236,7 +247,8 @@ Scenario Scenario::load(const std::string& file, const io::RobotConfig& robot)
 	else
 		sc.world.planes.push_back(Plane{});
 	if (root.has("sensors")) loadSensors(root.section("sensors"), sc.sensors);
-	sc.slide_merge_gap = root.number("slide_merge_gap", sc.slide_merge_gap, YamlSection::nonNegative());
+	sc.slide_merge_gap =
+	    root.number("slide_merge_gap", sc.slide_merge_gap, YamlSection::nonNegative());
 	root.rejectUnknownKeys();
 	return sc;
 }
@@ -247,7 +259,8 @@ void Scenario::prepare(unsigned long seed)
 	// Piecewise-constant wheel speeds with linear ramps, drawn from the seed.
 	std::mt19937_64 rng(seed ^ 0x5eed5eedULL);
 	const auto& d = random_drive;
-	std::uniform_real_distribution<double> mean(d.min_rpm, d.max_rpm), diff(-d.max_difference_rpm, d.max_difference_rpm);
+	std::uniform_real_distribution<double> mean(d.min_rpm, d.max_rpm),
+	    diff(-d.max_difference_rpm, d.max_difference_rpm);
 	commands.clear();
 	commands.push_back({0.0, 0.0, 0.0});
 	double t = 0;
@@ -272,7 +285,8 @@ std::pair<double, double> Scenario::commandAt(double t) const
 		{
 			const auto &a = commands[k - 1], &b = commands[k];
 			const double f = (t - a.t) / (b.t - a.t);
-			return {a.omega_l + f * (b.omega_l - a.omega_l), a.omega_r + f * (b.omega_r - a.omega_r)};
+			return {a.omega_l + f * (b.omega_l - a.omega_l),
+			        a.omega_r + f * (b.omega_r - a.omega_r)};
 		}
 	return {commands.back().omega_l, commands.back().omega_r};
 }

@@ -52,11 +52,10 @@ struct Schedule
 /** The firmware side of the wheel encoders: ticks, and diff-drive odometry from them. */
 class EncoderFirmware
 {
-   public:
+public:
 	EncoderFirmware(const io::RobotConfig& r) : r_(r) {}
-	void reading(
-		double t, double angle_l, double angle_r, mrpt::obs::CObservationOdometry& o,
-		CActionSkidSteerMovement* action)
+	void reading(double t, double angle_l, double angle_r, mrpt::obs::CObservationOdometry& o,
+	             CActionSkidSteerMovement* action)
 	{
 		const double per_rad = r_.encoder_ticks_per_rev / (2 * M_PI);
 		const auto tl = static_cast<int64_t>(std::floor(angle_l * per_rad));
@@ -95,7 +94,7 @@ class EncoderFirmware
 	}
 	bool hasPrevious() const { return has_prev_; }
 
-   private:
+private:
 	io::RobotConfig r_;
 	bool has_prev_ = false;
 	double t_prev_ = 0;
@@ -103,20 +102,19 @@ class EncoderFirmware
 	mrpt::poses::CPose2D pose_;
 };
 
-Eigen::Vector3d imuSpecificForce(
-	const io::RobotConfig& r, const dynamics::PlanarState& s, const dynamics::DynamicsOutput& d)
+Eigen::Vector3d imuSpecificForce(const io::RobotConfig& r, const dynamics::PlanarState& s,
+                                 const dynamics::DynamicsOutput& d)
 {
 	// a_M = a_G + ψ̈ ẑ × r_M − ψ̇² r_M (planar), specific force f = a_M − g (g = −9.81 ẑ).
 	const Eigen::Vector3d& m = r.imu_position;
 	const double w = s.yaw_rate, wd = d.yaw_accel;
 	return {d.accel_body.x() - wd * m.y() - w * w * m.x(),
-			d.accel_body.y() + wd * m.x() - w * w * m.y(), 9.81};
+	        d.accel_body.y() + wd * m.x() - w * w * m.y(), 9.81};
 }
 }  // namespace
 
-SimStats runSimulation(
-	const Scenario& sc, const io::RobotConfig& robot, unsigned long seed, const SimOutputs& out,
-	const std::function<void(double)>& progress)
+SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigned long seed,
+                       const SimOutputs& out, const std::function<void(double)>& progress)
 {
 	registerAllClasses_skidloc_mrpt();
 	io::AtomicPath rawlog_path(out.rawlog);
@@ -153,7 +151,7 @@ SimStats runSimulation(
 				const Eigen::Vector2d pw = p.wheelPosition(i);
 				const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
 				ground[i] = &sc.terrain.materialAt(
-					{s.x + c * pw.x() - sn * pw.y(), s.y + sn * pw.x() + c * pw.y()});
+				    {s.x + c * pw.x() - sn * pw.y(), s.y + sn * pw.x() + c * pw.y()});
 			}
 			dynamics::DynamicsOutput d = dynamics::robotDynamics(p, s, wl, wr, ground);
 			truth.step(t, s, d, wl, wr, ground, dt);
@@ -163,8 +161,8 @@ SimStats runSimulation(
 				auto o = mrpt::obs::CObservationIMU::Create();
 				o->timestamp = mrpt::Clock::fromDouble(kSimEpoch + t);
 				o->sensorLabel = "imu";
-				o->sensorPose = mrpt::poses::CPose3D(
-					robot.imu_position.x(), robot.imu_position.y(), robot.imu_position.z(), 0, 0, 0);
+				o->sensorPose = mrpt::poses::CPose3D(robot.imu_position.x(), robot.imu_position.y(),
+				                                     robot.imu_position.z(), 0, 0, 0);
 				Eigen::Vector3d acc = imuSpecificForce(robot, s, d), gyr(0, 0, s.yaw_rate);
 				imu_errors.corrupt(acc, gyr);
 				using namespace mrpt::obs;
@@ -184,7 +182,8 @@ SimStats runSimulation(
 				auto o = mrpt::obs::CObservationOdometry::Create();
 				auto a = CActionSkidSteerMovement::Create();
 				const bool had_prev = encoders.hasPrevious();
-				encoders.reading(t, angle_l, angle_r, *o, sc.sensors.wheels.actions ? a.get() : nullptr);
+				encoders.reading(t, angle_l, angle_r, *o,
+				                 sc.sensors.wheels.actions ? a.get() : nullptr);
 				if (sc.sensors.wheels.actions && had_prev)
 				{
 					mrpt::obs::CActionCollection acts;

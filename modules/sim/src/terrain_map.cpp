@@ -11,7 +11,8 @@ std::map<std::string, dynamics::TerrainMaterial> TerrainMap::builtinMaterials()
 	// (docs/simulator.md, "Terrain materials").
 	using dynamics::FrictionCurve;
 	std::map<std::string, dynamics::TerrainMaterial> m;
-	m["concrete"] = {"concrete", FrictionCurve{8.0, 0.10, 0.7}, FrictionCurve{1.0, 0.70, 0.8}, 0.02};
+	m["concrete"] = {"concrete", FrictionCurve{8.0, 0.10, 0.7}, FrictionCurve{1.0, 0.70, 0.8},
+	                 0.02};
 	m["sand"] = {"sand", FrictionCurve{3.0, 0.12, 0.5}, FrictionCurve{0.3, 0.25, 0.4}, 0.12};
 	m["grass"] = {"grass", FrictionCurve{5.0, 0.12, 0.6}, FrictionCurve{0.7, 0.60, 0.7}, 0.06};
 	m["gravel"] = {"gravel", FrictionCurve{6.0, 0.15, 0.6}, FrictionCurve{0.8, 0.60, 0.7}, 0.05};
@@ -34,7 +35,7 @@ bool insidePolygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector
 	{
 		const auto &a = poly[i], &b = poly[j];
 		if ((a.y() > p.y()) != (b.y() > p.y()) &&
-			p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+		    p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
 			in = !in;
 	}
 	return in;
@@ -46,9 +47,8 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 {
 	return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
 }
-bool segmentsCross(
-	const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& q1,
-	const Eigen::Vector2d& q2)
+bool segmentsCross(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& q1,
+                   const Eigen::Vector2d& q2)
 {
 	// Proper crossings only: touching at a vertex or along an edge is not an overlap.
 	const double d1 = cross(q1, q2, p1), d2 = cross(q1, q2, p2);
@@ -83,14 +83,13 @@ void TerrainMap::addRegion(const TerrainRegion& r)
 		throw std::invalid_argument("unknown terrain material '" + r.material + "'");
 	if (r.polygon.size() < 4)
 		throw std::invalid_argument(
-			"polygon needs at least 3 vertices plus the closing one (last == first)");
+		    "polygon needs at least 3 vertices plus the closing one (last == first)");
 	if ((r.polygon.front() - r.polygon.back()).norm() > 1e-9)
 		throw std::invalid_argument("polygon is not closed: its last vertex must repeat the first");
 	for (std::size_t k = 0; k < regions_.size(); ++k)
 		if (polygonsOverlap(regions_[k].polygon, r.polygon))
-			throw std::invalid_argument(
-				"polygon overlaps terrain region #" + std::to_string(k) + " (" +
-				regions_[k].material + ")");
+			throw std::invalid_argument("polygon overlaps terrain region #" + std::to_string(k) +
+			                            " (" + regions_[k].material + ")");
 	regions_.push_back(r);
 }
 

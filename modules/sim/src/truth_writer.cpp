@@ -13,7 +13,8 @@ namespace skidloc::sim
 {
 namespace
 {
-const char* kWheelNames[dynamics::kWheels] = {"front_left", "rear_left", "front_right", "rear_right"};
+const char* kWheelNames[dynamics::kWheels] = {"front_left", "rear_left", "front_right",
+                                              "rear_right"};
 
 std::string fmt(const char* f, double v)
 {
@@ -23,21 +24,26 @@ std::string fmt(const char* f, double v)
 }
 }  // namespace
 
-TruthWriter::TruthWriter(
-	const SimOutputs& out, const Scenario& sc, const io::RobotConfig& robot, unsigned long seed)
-	: sc_(sc), robot_(robot), seed_(seed), gt_(out.gt_tum), csv_(out.truth_csv), slides_file_(out.slides_json)
+TruthWriter::TruthWriter(const SimOutputs& out, const Scenario& sc, const io::RobotConfig& robot,
+                         unsigned long seed)
+    : sc_(sc),
+      robot_(robot),
+      seed_(seed),
+      gt_(out.gt_tum),
+      csv_(out.truth_csv),
+      slides_file_(out.slides_json)
 {
 	gt_.stream() << "# ground truth of " << sc.name << " (seed " << seed
-				 << "): pose of G, positions quantised to " << sc.sensors.ground_truth.resolution
-				 << " m\n# timestamp tx ty tz qx qy qz qw\n";
+	             << "): pose of G, positions quantised to " << sc.sensors.ground_truth.resolution
+	             << " m\n# timestamp tx ty tz qx qy qz qw\n";
 	csv_.stream() << "t,x,y,yaw,v_x,v_y,yaw_rate,omega_l,omega_r,slip_l,slip_r,"
-					 "lateral_slip_fl,lateral_slip_rl,lateral_slip_fr,lateral_slip_rr,S,gamma,"
-					 "terrain_fl,terrain_rl,terrain_fr,terrain_rr,sliding\n";
+	                 "lateral_slip_fl,lateral_slip_rl,lateral_slip_fr,lateral_slip_rr,S,gamma,"
+	                 "terrain_fl,terrain_rl,terrain_fr,terrain_rr,sliding\n";
 }
 
 void TruthWriter::step(
-	double t, const dynamics::PlanarState&, const dynamics::DynamicsOutput& d, double, double,
-	const std::array<const dynamics::TerrainMaterial*, dynamics::kWheels>& ground, double dt)
+    double t, const dynamics::PlanarState&, const dynamics::DynamicsOutput& d, double, double,
+    const std::array<const dynamics::TerrainMaterial*, dynamics::kWheels>& ground, double dt)
 {
 	bool any = false;
 	for (int i = 0; i < dynamics::kWheels; ++i)
@@ -57,7 +63,7 @@ void TruthWriter::step(
 			{
 				open_->wheels[i] = true;
 				if (std::find(open_->materials.begin(), open_->materials.end(), materials_[i]) ==
-					open_->materials.end())
+				    open_->materials.end())
 					open_->materials.push_back(materials_[i]);
 			}
 	}
@@ -68,8 +74,8 @@ void TruthWriter::step(
 	}
 }
 
-void TruthWriter::imuSample(
-	double t, const dynamics::PlanarState& s, const dynamics::DynamicsOutput& d, double wl, double wr)
+void TruthWriter::imuSample(double t, const dynamics::PlanarState& s,
+                            const dynamics::DynamicsOutput& d, double wl, double wr)
 {
 	const double lam_l = d.wheels[0].slip, lam_r = d.wheels[2].slip;  // equal on each side
 	const auto S = kinematics::longitudinalIcr({s.v_x, s.v_y, s.yaw_rate}, 0.05);
@@ -93,9 +99,8 @@ void TruthWriter::groundTruth(double t, const dynamics::PlanarState& s)
 	const auto q = [res](double v) { return res > 0 ? std::round(v / res) * res : v; };
 	const Eigen::Quaterniond r(Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()));
 	char line[200];
-	std::snprintf(
-		line, sizeof(line), "%.4f %.6f %.6f 0.000000 0.000000000 0.000000000 %.9f %.9f\n",
-		kSimEpoch + t, q(s.x), q(s.y), r.z(), r.w());
+	std::snprintf(line, sizeof(line), "%.4f %.6f %.6f 0.000000 0.000000000 0.000000000 %.9f %.9f\n",
+	              kSimEpoch + t, q(s.x), q(s.y), r.z(), r.w());
 	gt_.stream() << line;
 }
 
@@ -106,8 +111,8 @@ void TruthWriter::finish(SimStats& st)
 	j["scenario"] = sc_.name;
 	j["seed"] = seed_;
 	j["criterion"] =
-		"any wheel with |slip| > lambda_m (longitudinal, eq. 25) or |lateral slip| > its "
-		"lateral peak, of the material under it";
+	    "any wheel with |slip| > lambda_m (longitudinal, eq. 25) or |lateral slip| > its "
+	    "lateral peak, of the material under it";
 	j["merge_gap"] = sc_.slide_merge_gap;
 	j["intervals"] = nlohmann::ordered_json::array();
 	for (const auto& s : slides_)

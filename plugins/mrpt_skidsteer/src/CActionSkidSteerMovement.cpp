@@ -10,19 +10,21 @@ IMPLEMENTS_SERIALIZABLE(CActionSkidSteerMovement, mrpt::obs::CAction, skidloc)
 
 namespace skidloc
 {
-uint8_t CActionSkidSteerMovement::serializeGetVersion() const { return 0; }
+uint8_t CActionSkidSteerMovement::serializeGetVersion() const
+{
+	return 0;
+}
 
 void CActionSkidSteerMovement::serializeTo(mrpt::serialization::CArchive& out) const
 {
 	out << timestamp << dt << omega_left << omega_right << slip_left << slip_right;
 	out << has_encoder_ticks << encoder_ticks_left << encoder_ticks_right;
 	out << geometry.wheel_radius << geometry.track_width << geometry.s_model.a1
-		<< geometry.s_model.a2 << geometry.s_model.a3;
+	    << geometry.s_model.a2 << geometry.s_model.a3;
 	out << noise.omega_rel << noise.omega_abs << noise.s_std;
 }
 
-void CActionSkidSteerMovement::serializeFrom(
-	mrpt::serialization::CArchive& in, uint8_t version)
+void CActionSkidSteerMovement::serializeFrom(mrpt::serialization::CArchive& in, uint8_t version)
 {
 	switch (version)
 	{
@@ -30,7 +32,7 @@ void CActionSkidSteerMovement::serializeFrom(
 			in >> timestamp >> dt >> omega_left >> omega_right >> slip_left >> slip_right;
 			in >> has_encoder_ticks >> encoder_ticks_left >> encoder_ticks_right;
 			in >> geometry.wheel_radius >> geometry.track_width >> geometry.s_model.a1 >>
-				geometry.s_model.a2 >> geometry.s_model.a3;
+			    geometry.s_model.a2 >> geometry.s_model.a3;
 			in >> noise.omega_rel >> noise.omega_abs >> noise.s_std;
 			break;
 		default:
@@ -80,10 +82,10 @@ void CActionSkidSteerMovement::getDescriptionAsText(std::ostream& o) const
 		o << "  encoder ticks (L, R) = " << encoder_ticks_left << ", " << encoder_ticks_right
 		  << "\n";
 	o << "  geometry: r = " << geometry.wheel_radius << " m, W = " << geometry.track_width
-	  << " m, S-model a1..a3 = " << geometry.s_model.a1 << " m, " << geometry.s_model.a2
-	  << ", " << geometry.s_model.a3 << "\n";
-	o << "  pose increment (x, y, yaw) = " << inc.mean.x() << " m, " << inc.mean.y()
-	  << " m, " << inc.mean.phi() << " rad\n";
+	  << " m, S-model a1..a3 = " << geometry.s_model.a1 << " m, " << geometry.s_model.a2 << ", "
+	  << geometry.s_model.a3 << "\n";
+	o << "  pose increment (x, y, yaw) = " << inc.mean.x() << " m, " << inc.mean.y() << " m, "
+	  << inc.mean.phi() << " rad\n";
 	o << "  covariance:\n" << inc.cov << "\n";
 }
 

@@ -11,13 +11,16 @@ IMPLEMENTS_SERIALIZABLE(CObservationSkidSteerState, mrpt::obs::CObservation, ski
 
 namespace skidloc
 {
-uint8_t CObservationSkidSteerState::serializeGetVersion() const { return 0; }
+uint8_t CObservationSkidSteerState::serializeGetVersion() const
+{
+	return 0;
+}
 
 void CObservationSkidSteerState::serializeTo(mrpt::serialization::CArchive& out) const
 {
-	out << timestamp << sensorLabel << position << roll << pitch << yaw << velocity_body
-		<< yaw_rate << covariance << slip_left << slip_right << gamma << s_hat << s_measured
-		<< innovation << slide;
+	out << timestamp << sensorLabel << position << roll << pitch << yaw << velocity_body << yaw_rate
+	    << covariance << slip_left << slip_right << gamma << s_hat << s_measured << innovation
+	    << slide;
 }
 
 void CObservationSkidSteerState::serializeFrom(mrpt::serialization::CArchive& in, uint8_t version)
@@ -26,8 +29,8 @@ void CObservationSkidSteerState::serializeFrom(mrpt::serialization::CArchive& in
 	{
 		case 0:
 			in >> timestamp >> sensorLabel >> position >> roll >> pitch >> yaw >> velocity_body >>
-				yaw_rate >> covariance >> slip_left >> slip_right >> gamma >> s_hat >> s_measured >>
-				innovation >> slide;
+			    yaw_rate >> covariance >> slip_left >> slip_right >> gamma >> s_hat >> s_measured >>
+			    innovation >> slide;
 			break;
 		default:
 			MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
@@ -35,7 +38,7 @@ void CObservationSkidSteerState::serializeFrom(mrpt::serialization::CArchive& in
 }
 
 CObservationSkidSteerState::Ptr CObservationSkidSteerState::fromState(
-	const estimation::EstimatorState& st, bool slide)
+    const estimation::EstimatorState& st, bool slide)
 {
 	auto o = Create();
 	o->timestamp = mrpt::Clock::fromDouble(st.t);
@@ -85,13 +88,16 @@ void CObservationSkidSteerState::getDescriptionAsText(std::ostream& o) const
 {
 	CObservation::getDescriptionAsText(o);
 	o << "Skid-steer state estimate\n";
-	o << "  position (x, y, z)       = " << position.x << ", " << position.y << ", " << position.z << " m\n";
+	o << "  position (x, y, z)       = " << position.x << ", " << position.y << ", " << position.z
+	  << " m\n";
 	o << "  attitude (roll, pitch, yaw) = " << roll << ", " << pitch << ", " << yaw << " rad\n";
 	o << "  body velocity of G       = " << velocity_body.x << ", " << velocity_body.y << ", "
 	  << velocity_body.z << " m/s, yaw rate " << yaw_rate << " rad/s\n";
 	o << "  slips (left, right)      = " << slip_left << ", " << slip_right << "\n";
-	o << "  gamma = " << gamma << ", S_hat = " << s_hat << " m, S measured = " << s_measured << " m\n";
-	o << "  innovations (vx, vy, vz) = " << innovation.x << ", " << innovation.y << ", " << innovation.z << " m/s\n";
+	o << "  gamma = " << gamma << ", S_hat = " << s_hat << " m, S measured = " << s_measured
+	  << " m\n";
+	o << "  innovations (vx, vy, vz) = " << innovation.x << ", " << innovation.y << ", "
+	  << innovation.z << " m/s\n";
 	o << "  slide: " << (slide ? "yes" : "no") << "\n";
 	o << "  covariance (x, y, z, roll, pitch, yaw):\n" << covariance << "\n";
 }
@@ -99,17 +105,18 @@ void CObservationSkidSteerState::getDescriptionAsText(std::ostream& o) const
 std::string CObservationSkidSteerState::exportTxtHeader() const
 {
 	return "x y z roll pitch yaw v_x v_y v_z yaw_rate var_x var_y var_yaw slip_l slip_r gamma "
-		   "s_hat s_measured slide\n";
+	       "s_hat s_measured slide\n";
 }
 
 std::string CObservationSkidSteerState::exportTxtDataRow() const
 {
 	char b[512];
-	std::snprintf(
-		b, sizeof(b), "%.6f %.6f %.6f %.6f %.6f %.6f %.5f %.5f %.5f %.5f %.4e %.4e %.4e %.5f %.5f %.5f %.5f %.5f %d\n",
-		position.x, position.y, position.z, roll, pitch, yaw, velocity_body.x, velocity_body.y,
-		velocity_body.z, yaw_rate, covariance(0, 0), covariance(1, 1), covariance(5, 5), slip_left,
-		slip_right, gamma, s_hat, s_measured, slide ? 1 : 0);
+	std::snprintf(b, sizeof(b),
+	              "%.6f %.6f %.6f %.6f %.6f %.6f %.5f %.5f %.5f %.5f %.4e %.4e %.4e %.5f %.5f %.5f "
+	              "%.5f %.5f %d\n",
+	              position.x, position.y, position.z, roll, pitch, yaw, velocity_body.x,
+	              velocity_body.y, velocity_body.z, yaw_rate, covariance(0, 0), covariance(1, 1),
+	              covariance(5, 5), slip_left, slip_right, gamma, s_hat, s_measured, slide ? 1 : 0);
 	return b;
 }
 }  // namespace skidloc

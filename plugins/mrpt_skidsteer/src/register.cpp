@@ -28,7 +28,10 @@ void registerOwnClasses()
 }  // namespace
 
 // Runs when the library is loaded, by a program linking it or by dlopen (--plugins).
-MRPT_INITIALIZER(registerAllClasses_skidloc_mrpt_at_load) { registerOwnClasses(); }
+MRPT_INITIALIZER(registerAllClasses_skidloc_mrpt_at_load)
+{
+	registerOwnClasses();
+}
 
 namespace skidloc
 {

@@ -14,7 +14,10 @@ namespace
 {
 constexpr double kRpm = 2 * M_PI / 60;
 
-std::array<const TerrainMaterial*, kWheels> on(const TerrainMaterial& m) { return {&m, &m, &m, &m}; }
+std::array<const TerrainMaterial*, kWheels> on(const TerrainMaterial& m)
+{
+	return {&m, &m, &m, &m};
+}
 
 TerrainMaterial concrete()
 {
@@ -26,7 +29,7 @@ TerrainMaterial concrete()
 }
 
 PlanarState drive(const RobotDynamicsParams& p, const TerrainMaterial& m, double wl, double wr,
-				  double seconds, double dt = 1e-3)
+                  double seconds, double dt = 1e-3)
 {
 	PlanarState s;
 	const int n = static_cast<int>(std::lround(seconds / dt));
@@ -90,8 +93,10 @@ TEST(RobotDynamics, MomentumIsConservedWithoutFriction)
 	s.v_y = 0.1;
 	s.yaw_rate = 0.8;
 	// The mass centre moves in a straight line at constant speed; the yaw rate is constant.
-	const auto centre = [&](const PlanarState& q) {
-		return Eigen::Vector2d(q.x + std::cos(q.yaw) * p.mass_centre_x, q.y + std::sin(q.yaw) * p.mass_centre_x);
+	const auto centre = [&](const PlanarState& q)
+	{
+		return Eigen::Vector2d(q.x + std::cos(q.yaw) * p.mass_centre_x,
+		                       q.y + std::sin(q.yaw) * p.mass_centre_x);
 	};
 	const Eigen::Vector2d c0 = centre(s);
 	PlanarState q = s;
@@ -111,9 +116,11 @@ TEST(RobotDynamics, KineticEnergyChangesByThePowerOfTheContactForces)
 	s.v_y = 0.05;
 	s.yaw_rate = -0.6;
 	const double wl = 8.0, wr = 4.0;
-	const auto energy = [&](const PlanarState& q) {
+	const auto energy = [&](const PlanarState& q)
+	{
 		const double vcx = q.v_x, vcy = q.v_y + q.yaw_rate * p.mass_centre_x;
-		return 0.5 * p.mass * (vcx * vcx + vcy * vcy) + 0.5 * p.yaw_inertia * q.yaw_rate * q.yaw_rate;
+		return 0.5 * p.mass * (vcx * vcx + vcy * vcy) +
+		       0.5 * p.yaw_inertia * q.yaw_rate * q.yaw_rate;
 	};
 	const auto d = robotDynamics(p, s, wl, wr, on(m));
 	double power = 0;  // Σ F_i · v_i over the wheel-centre velocities
@@ -121,7 +128,7 @@ TEST(RobotDynamics, KineticEnergyChangesByThePowerOfTheContactForces)
 	{
 		const auto pos = p.wheelPosition(i);
 		power += d.wheels[i].force_x * (s.v_x - s.yaw_rate * pos.y()) +
-			d.wheels[i].force_y * (s.v_y + s.yaw_rate * pos.x());
+		         d.wheels[i].force_y * (s.v_y + s.yaw_rate * pos.x());
 	}
 	const double h = 1e-6;
 	const auto s2 = rk4Step(p, s, wl, wr, on(m), h);
@@ -139,8 +146,10 @@ TEST(RobotDynamics, ForcesReproduceEq26InTheStableRegion)
 	m.longitudinal = {8.0, 0.1, 0.7};
 	m.lateral = {8.0, 0.999, 1.0};  // linear lateral force, stiffness K: the paper's (26b)
 	m.rolling_resistance = 0;
-	for (const auto& [vx, vy, w, wl, wr] : std::vector<std::array<double, 5>>{
-			 {0.62, 0.04, -1.0, 8.38, 4.19}, {0.5, -0.02, 0.7, 3.6, 6.1}, {0.33, 0.0, 0.1, 3.0, 3.2}})
+	for (const auto& [vx, vy, w, wl, wr] :
+	     std::vector<std::array<double, 5>>{{0.62, 0.04, -1.0, 8.38, 4.19},
+	                                        {0.5, -0.02, 0.7, 3.6, 6.1},
+	                                        {0.33, 0.0, 0.1, 3.0, 3.2}})
 	{
 		PlanarState s;
 		s.v_x = vx;
@@ -151,11 +160,11 @@ TEST(RobotDynamics, ForcesReproduceEq26InTheStableRegion)
 		ASSERT_LE(std::abs(d.wheels[2].slip), m.longitudinal.lambda_m);
 		PaperDynamicsInput in{vx, vy, w, wl, wr, d.wheels[0].slip, d.wheels[2].slip};
 		const auto paper = paperDynamics(m.longitudinal, p.wheel_radius, p.track_width, p.wheelbase,
-										 p.mass, p.yaw_inertia, p.gravity, in);
+		                                 p.mass, p.yaw_inertia, p.gravity, in);
 		const double fx_over_m = d.state_dot[3] - w * vy;  // remove the centripetal term
 		const double fy_over_m = d.state_dot[4] + w * vx;
-		EXPECT_NEAR(fx_over_m, paper[0], 1e-9);  // (26a)
-		EXPECT_NEAR(fy_over_m, paper[1], 1e-9);  // (26b)
+		EXPECT_NEAR(fx_over_m, paper[0], 1e-9);    // (26a)
+		EXPECT_NEAR(fy_over_m, paper[1], 1e-9);    // (26b)
 		EXPECT_NEAR(d.yaw_accel, paper[2], 1e-9);  // (26c)
 	}
 }
@@ -166,16 +175,21 @@ TEST(RobotDynamics, HalvingTheStepChangesTheTrajectoryByLessThanAMillimetre)
 	p.mass_centre_x = 0.03;
 	const auto m = concrete();
 	// 60 s of figure-eight-like driving: 80/40, ramps of 10 rpm/s to 40/80 and back.
-	const auto command = [](double t) -> std::pair<double, double> {
+	const auto command = [](double t) -> std::pair<double, double>
+	{
 		const double ramp = std::min(1.0, t / 0.5);
 		const double ph = std::fmod(t, 24.0);
 		double l = 80, r = 40;
-		if (ph >= 8 && ph < 12) l = 80 - 10 * (ph - 8), r = 40 + 10 * (ph - 8);
-		else if (ph >= 12 && ph < 20) l = 40, r = 80;
-		else if (ph >= 20) l = 40 + 10 * (ph - 20), r = 80 - 10 * (ph - 20);
+		if (ph >= 8 && ph < 12)
+			l = 80 - 10 * (ph - 8), r = 40 + 10 * (ph - 8);
+		else if (ph >= 12 && ph < 20)
+			l = 40, r = 80;
+		else if (ph >= 20)
+			l = 40 + 10 * (ph - 20), r = 80 - 10 * (ph - 20);
 		return {ramp * l * kRpm, ramp * r * kRpm};
 	};
-	const auto run = [&](double dt) {
+	const auto run = [&](double dt)
+	{
 		PlanarState s;
 		const long n = std::lround(60.0 / dt);
 		for (long k = 0; k < n; ++k)

@@ -11,7 +11,7 @@ TEST(Friction, HandComputedValues)
 	const FrictionCurve f{8.0, 0.1, 0.7};
 	EXPECT_NEAR(f.mu(0.0), 0.0, 1e-15);
 	EXPECT_NEAR(f.mu(0.05), 0.4, 1e-12);  // stable region: μ = Kλ
-	EXPECT_NEAR(f.mu(0.1), 0.8, 1e-12);  // the peak K λ_m
+	EXPECT_NEAR(f.mu(0.1), 0.8, 1e-12);   // the peak K λ_m
 	EXPECT_NEAR(f.muMax(), 0.8, 1e-12);
 	EXPECT_NEAR(f.mu(1.0), 0.7 * 0.8, 1e-12);  // α μ_max at full slip
 	// Unstable region is linear between (λ_m, Kλ_m) and (1, αKλ_m): at λ = 0.55, halfway.
@@ -30,7 +30,8 @@ TEST(Friction, SigmasOfEq25)
 
 TEST(Friction, ContinuousAtLambdaMAndOdd)
 {
-	for (const FrictionCurve f : {FrictionCurve{8, 0.1, 0.7}, FrictionCurve{3, 0.12, 0.5}, FrictionCurve{5, 0.2, 0.0}})
+	for (const FrictionCurve f :
+	     {FrictionCurve{8, 0.1, 0.7}, FrictionCurve{3, 0.12, 0.5}, FrictionCurve{5, 0.2, 0.0}})
 	{
 		const double l = f.lambda_m;
 		EXPECT_NEAR(f.mu(l - 1e-9), f.mu(l + 1e-9), 1e-7);

@@ -46,6 +46,9 @@ TEST(Stability, Zeta30)
 	const StabilityGeometry g{0.1075, 0.40, 0.27, 12.0, 0.5};
 	const skidloc::kinematics::SModel s;
 	const auto z = zeta30(g, s, 8.0, 10.0, 0.6);
-	EXPECT_NEAR(z.zeta1, 0.5 * 9.81 * 8 * 10 * (aI(g) + 12 * 0.4 * 0.6 * 0.039 / (2 * 0.5 * 0.249)), 1e-9);
-	EXPECT_NEAR(z.zeta2, std::sqrt(2.0) * 9.81 * 8 * 10 * 12 * 0.4 * 0.6 * 0.02148 / (8 * 0.5 * 0.249), 1e-9);
+	EXPECT_NEAR(z.zeta1, 0.5 * 9.81 * 8 * 10 * (aI(g) + 12 * 0.4 * 0.6 * 0.039 / (2 * 0.5 * 0.249)),
+	            1e-9);
+	EXPECT_NEAR(z.zeta2,
+	            std::sqrt(2.0) * 9.81 * 8 * 10 * 12 * 0.4 * 0.6 * 0.02148 / (8 * 0.5 * 0.249),
+	            1e-9);
 }

@@ -25,7 +25,7 @@ CActionSkidSteerMovement::Ptr sampleAction(double t = 1000.0)
 	auto a = CActionSkidSteerMovement::Create();
 	a->timestamp = mrpt::Clock::fromDouble(t);
 	a->dt = 0.05;
-	a->omega_left = 8.377;  // 80 rpm
+	a->omega_left = 8.377;   // 80 rpm
 	a->omega_right = 4.189;  // 40 rpm
 	a->slip_left = 0.03;
 	a->slip_right = -0.02;
@@ -71,7 +71,7 @@ TEST(CActionSkidSteerMovement, PoseIncrementIsTheKinematicModel)
 {
 	const auto a = sampleAction();
 	const auto inc = skidloc::kinematics::skidSteerIncrement(
-		a->geometry, {a->omega_left, a->omega_right, a->slip_left, a->slip_right}, a->dt, a->noise);
+	    a->geometry, {a->omega_left, a->omega_right, a->slip_left, a->slip_right}, a->dt, a->noise);
 	const auto pdf = a->poseIncrement();
 	EXPECT_NEAR(pdf.mean.x(), inc.delta.x(), 1e-15);
 	EXPECT_NEAR(pdf.mean.y(), inc.delta.y(), 1e-15);
@@ -117,28 +117,27 @@ TEST(CActionSkidSteerMovement, RawlogEditListsItWithPluginsAndFailsWithout)
 	}
 	writeRawlog(file, objs, true);
 
-	const auto with = run(
-		quote(SKIDLOC_RAWLOG_EDIT) + " --plugins " + quote(SKIDLOC_PLUGIN_PATH) + " -i " +
-		quote(file) + " --info");
+	const auto with = run(quote(SKIDLOC_RAWLOG_EDIT) + " --plugins " + quote(SKIDLOC_PLUGIN_PATH) +
+	                      " -i " + quote(file) + " --info");
 	// rawlog-edit exits 0 even when it cannot read a class: check what it printed.
 	EXPECT_NE(with.output.find("Overall number of objects         : 10"), std::string::npos)
-		<< with.output;
+	    << with.output;
 	EXPECT_NE(with.output.find("Actions/SensoryFrame format       : Yes"), std::string::npos)
-		<< with.output;
+	    << with.output;
 
 	// --describe prints every object's class name and getDescriptionAsText().
-	const auto described = run(
-		quote(SKIDLOC_RAWLOG_EDIT) + " --plugins " + quote(SKIDLOC_PLUGIN_PATH) + " -i " +
-		quote(file) + " --describe");
+	const auto described = run(quote(SKIDLOC_RAWLOG_EDIT) + " --plugins " +
+	                           quote(SKIDLOC_PLUGIN_PATH) + " -i " + quote(file) + " --describe");
 	size_t n = 0;
 	for (size_t p = described.output.find("ClassName: skidloc::CActionSkidSteerMovement");
-		 p != std::string::npos;
-		 p = described.output.find("ClassName: skidloc::CActionSkidSteerMovement", p + 1))
+	     p != std::string::npos;
+	     p = described.output.find("ClassName: skidloc::CActionSkidSteerMovement", p + 1))
 		++n;
 	EXPECT_EQ(n, 5u) << described.output;
 	EXPECT_NE(described.output.find("omega_left  = 8.377 rad/s"), std::string::npos);
 
 	const auto without = run(quote(SKIDLOC_RAWLOG_EDIT) + " -i " + quote(file) + " --info");
 	EXPECT_EQ(without.output.find("Overall number of objects         : 10"), std::string::npos)
-		<< "without the plugin rawlog-edit must not read the action\n" << without.output;
+	    << "without the plugin rawlog-edit must not read the action\n"
+	    << without.output;
 }

@@ -33,8 +33,10 @@ void checkPredictionJacobian()
 	const auto x = someState<N>();
 	Eigen::Matrix<double, N, N> F;
 	EkfCore<N>::predictState(x, a, w, 0.008, &F);
-	const auto num = test::numericJacobian<N, N>(
-		[&](const Eigen::Matrix<double, N, 1>& z) { return EkfCore<N>::predictState(z, a, w, 0.008); }, x);
+	const auto num =
+	    test::numericJacobian<N, N>([&](const Eigen::Matrix<double, N, 1>& z)
+	                                { return EkfCore<N>::predictState(z, a, w, 0.008); },
+	                                x);
 	EXPECT_TRUE(F.isApprox(num, 1e-6)) << F << "\nvs\n" << num;
 }
 
@@ -61,8 +63,14 @@ std::shared_ptr<SlipAwareEKF> makeEkf(const std::string& yaml)
 }
 }  // namespace
 
-TEST(EkfCore, PredictionJacobianF15MatchesNumeric9States) { checkPredictionJacobian<9>(); }
-TEST(EkfCore, PredictionJacobianF15MatchesNumeric15States) { checkPredictionJacobian<15>(); }
+TEST(EkfCore, PredictionJacobianF15MatchesNumeric9States)
+{
+	checkPredictionJacobian<9>();
+}
+TEST(EkfCore, PredictionJacobianF15MatchesNumeric15States)
+{
+	checkPredictionJacobian<15>();
+}
 
 TEST(EkfCore, MeasurementJacobianH16MatchesNumeric)
 {
@@ -72,10 +80,9 @@ TEST(EkfCore, MeasurementJacobianH16MatchesNumeric)
 		Eigen::Matrix<double, 1, 15> H;
 		EkfCore<15>::bodyVelocity(x, axis, &H);
 		const auto num = test::numericJacobian<1, 15>(
-			[&](const Eigen::Matrix<double, 15, 1>& z) {
-				return Eigen::Matrix<double, 1, 1>(EkfCore<15>::bodyVelocity(z, axis));
-			},
-			x);
+		    [&](const Eigen::Matrix<double, 15, 1>& z)
+		    { return Eigen::Matrix<double, 1, 1>(EkfCore<15>::bodyVelocity(z, axis)); },
+		    x);
 		EXPECT_TRUE(H.isApprox(num, 1e-6)) << H << "\nvs\n" << num;
 	}
 }
@@ -107,7 +114,8 @@ TEST(EkfCore, JosephUpdateMatchesTheTextbookFormAndStaysPositiveDefinite)
 
 TEST(SlipAwareEKF, MeasurementSetsOfTheThreeSchemes)
 {
-	const auto s1 = MeasurementSet::scheme(1), s2 = MeasurementSet::scheme(2), s3 = MeasurementSet::scheme(3);
+	const auto s1 = MeasurementSet::scheme(1), s2 = MeasurementSet::scheme(2),
+	           s3 = MeasurementSet::scheme(3);
 	EXPECT_TRUE(s1.vz && s1.vx && !s1.vx_slip && !s1.vy);
 	EXPECT_TRUE(s2.vz && s2.vx && s2.vx_slip && !s2.vy);
 	EXPECT_TRUE(s3.vz && s3.vx && s3.vx_slip && s3.vy);
@@ -126,8 +134,9 @@ TEST(SlipAwareEKF, StationaryImuKeepsTheEstimateStill)
 		{
 			const double t = t0 + k / 125.0;
 			if (k % 3 == 0) ekf->onWheelSpeeds({t, 0.02, 0.0, 0.0});
-			ImuSample s{t, {0.03 + 0.03 * n(rng), -0.02 + 0.03 * n(rng), 9.81 + 0.03 * n(rng)},
-						{0.003 + 0.002 * n(rng), -0.002 + 0.002 * n(rng), 0.004 + 0.002 * n(rng)}};
+			ImuSample s{t,
+			            {0.03 + 0.03 * n(rng), -0.02 + 0.03 * n(rng), 9.81 + 0.03 * n(rng)},
+			            {0.003 + 0.002 * n(rng), -0.002 + 0.002 * n(rng), 0.004 + 0.002 * n(rng)}};
 			estimates += ekf->onImu(s);
 		}
 		const auto st = ekf->state();

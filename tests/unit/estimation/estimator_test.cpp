@@ -26,7 +26,8 @@ std::shared_ptr<Estimator> makeOdometry(const std::string& params_yaml = "{}")
 {
 	registerAllClasses_skidloc_mrpt();
 	auto est = estimation::createEstimator("skidloc::WheelOdometry");
-	io::YamlSection p(mrpt::containers::yaml::FromText(params_yaml), "test.yaml", "estimator.params");
+	io::YamlSection p(mrpt::containers::yaml::FromText(params_yaml), "test.yaml",
+	                  "estimator.params");
 	est->initialize(robot(), p);
 	return est;
 }
@@ -61,7 +62,8 @@ TEST(EstimatorFactory, RegisteredClassThatIsNotAnEstimatorIsRejected)
 {
 	registerAllClasses_skidloc_mrpt();
 	EXPECT_THROW(estimation::createEstimator("mrpt::obs::CObservationIMU"), std::runtime_error);
-	EXPECT_THROW(estimation::createEstimator("skidloc::Estimator"), std::runtime_error);  // abstract
+	EXPECT_THROW(estimation::createEstimator("skidloc::Estimator"),
+	             std::runtime_error);  // abstract
 }
 
 TEST(WheelOdometry, UnknownParameterIsAnError)

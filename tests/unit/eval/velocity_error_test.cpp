@@ -14,7 +14,9 @@ namespace
 {
 std::string tmp(const std::string& name)
 {
-	return (std::filesystem::temp_directory_path() / ("skidloc_verr_" + std::to_string(::getpid()) + name)).string();
+	return (std::filesystem::temp_directory_path() /
+	        ("skidloc_verr_" + std::to_string(::getpid()) + name))
+	    .string();
 }
 
 /** n rows at 125 Hz; constant estimated yaw 0 and true yaw `dpsi`; gain G = g·I on x, y. */

@@ -88,7 +88,8 @@ TEST(Tum, RoundTrip)
 	EXPECT_NEAR(v[0].t, 1137834225.5, 1e-6);
 	EXPECT_NEAR(v[0].position.y(), -2.25, 1e-6);
 	EXPECT_NEAR(v[0].orientation.angularDistance(
-		Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()))), 0, 1e-8);
+	                Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()))),
+	            0, 1e-8);
 }
 
 TEST(Tum, MalformedLineNamesFileAndLine)

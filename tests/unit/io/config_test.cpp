@@ -28,8 +28,9 @@ s_model: {a1: 0.02148, a2: 0.249, a3: 0.039}
 std::string writeTemp(const std::string& text)
 {
 	static int n = 0;
-	const auto p = std::filesystem::temp_directory_path() /
-		("skidloc_cfg_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".yaml");
+	const auto p =
+	    std::filesystem::temp_directory_path() /
+	    ("skidloc_cfg_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".yaml");
 	std::ofstream(p) << text;
 	return p.string();
 }
@@ -123,13 +124,13 @@ TEST(RobotConfig, WrongType)
 TEST(RobotConfig, OutOfRangeValues)
 {
 	for (const auto& [key, line] : std::vector<std::pair<std::string, std::string>>{
-			 {"wheel_radius", "wheel_radius: 0"},
-			 {"wheel_radius", "wheel_radius: -0.1"},
-			 {"track_width", "track_width: -1"},
-			 {"wheelbase", "wheelbase: 0"},
-			 {"mass", "mass: 0"},
-			 {"yaw_inertia", "yaw_inertia: -2"},
-			 {"encoder_ticks_per_rev", "encoder_ticks_per_rev: 0"}})
+	         {"wheel_radius", "wheel_radius: 0"},
+	         {"wheel_radius", "wheel_radius: -0.1"},
+	         {"track_width", "track_width: -1"},
+	         {"wheelbase", "wheelbase: 0"},
+	         {"mass", "mass: 0"},
+	         {"yaw_inertia", "yaw_inertia: -2"},
+	         {"encoder_ticks_per_rev", "encoder_ticks_per_rev: 0"}})
 	{
 		const auto e = loadError(replaceLine(key, line));
 		EXPECT_NE(e.find("'" + key + "'"), std::string::npos) << e;

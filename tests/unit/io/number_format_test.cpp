@@ -24,7 +24,8 @@ TEST(NumberFormat, FixedMatchesPrintf)
 			char ref[64];
 			std::snprintf(ref, sizeof(ref), "%.*f", p, v);
 			std::string r = ref;
-			if (r == "-0" || (r.rfind("-0.", 0) == 0 && r.find_first_not_of("-0.") == std::string::npos))
+			if (r == "-0" ||
+			    (r.rfind("-0.", 0) == 0 && r.find_first_not_of("-0.") == std::string::npos))
 				r = r.substr(1);  // printf keeps the sign of a negative zero; we drop it
 			// Rounding of exact halves may differ by one unit in the last place.
 			EXPECT_NEAR(std::stod(s), std::stod(r), std::pow(10.0, -p) * 1.01) << v << " p=" << p;

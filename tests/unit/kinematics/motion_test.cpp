@@ -4,8 +4,8 @@
 
 #include <skidloc/kinematics/skid_steer_motion.h>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 using namespace skidloc::kinematics;
 using skidloc::test::numericJacobian;
@@ -23,12 +23,13 @@ TEST(Se2Exp, StraightAndQuarterCircle)
 TEST(Se2Exp, JacobianMatchesNumericAlsoNearZeroRotation)
 {
 	for (const Eigen::Vector3d& tau :
-		 {Eigen::Vector3d(0.3, -0.02, 0.4), Eigen::Vector3d(0.1, 0.01, 2e-5),
-		  Eigen::Vector3d(0.5, 0.0, -1.5), Eigen::Vector3d(0.2, 0.03, 0.0)})
+	     {Eigen::Vector3d(0.3, -0.02, 0.4), Eigen::Vector3d(0.1, 0.01, 2e-5),
+	      Eigen::Vector3d(0.5, 0.0, -1.5), Eigen::Vector3d(0.2, 0.03, 0.0)})
 	{
 		Eigen::Matrix3d J;
 		se2Exp(tau, &J);
-		const auto num = numericJacobian<3, 3>([](const Eigen::Vector3d& x) { return se2Exp(x); }, tau, 1e-7);
+		const auto num =
+		    numericJacobian<3, 3>([](const Eigen::Vector3d& x) { return se2Exp(x); }, tau, 1e-7);
 		EXPECT_TRUE(J.isApprox(num, 1e-6)) << J << "\nvs\n" << num;
 	}
 }
@@ -36,12 +37,13 @@ TEST(Se2Exp, JacobianMatchesNumericAlsoNearZeroRotation)
 TEST(SkidSteerTwist, JacobianMatchesNumeric)
 {
 	SkidSteerGeometry g;
-	for (const WheelState& w : {WheelState{8, 4, 0.05, -0.03}, WheelState{3, 9, -0.1, 0.12},
-							   WheelState{6, 6.5, 0, 0}})
+	for (const WheelState& w :
+	     {WheelState{8, 4, 0.05, -0.03}, WheelState{3, 9, -0.1, 0.12}, WheelState{6, 6.5, 0, 0}})
 	{
 		Eigen::Matrix3d J;
 		skidSteerTwist(g, w, 0.01, &J);
-		auto f = [&](const Eigen::Vector3d& u) {
+		auto f = [&](const Eigen::Vector3d& u)
+		{
 			const auto t = skidSteerTwist(g, {u[0], u[1], w.lambda_l, w.lambda_r}, u[2]);
 			return Eigen::Vector3d(t.v_x, t.v_y, t.yaw_rate);
 		};

@@ -5,8 +5,8 @@
 #include <skidloc/kinematics/euler_rates.h>
 #include <skidloc/kinematics/rotation.h>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 using namespace skidloc::kinematics;
 using skidloc::test::numericJacobian;
@@ -14,18 +14,17 @@ using skidloc::test::numericJacobian;
 namespace
 {
 const Euler kAttitudes[] = {
-	{0, 0, 0}, {0.1, -0.2, 0.3}, {-0.4, 0.35, 2.5}, {0.05, 0.6, -1.2}, {1.0, -0.9, 3.0}};
+    {0, 0, 0}, {0.1, -0.2, 0.3}, {-0.4, 0.35, 2.5}, {0.05, 0.6, -1.2}, {1.0, -0.9, 3.0}};
 }
 
 TEST(Rotation, MatchesZYXComposition)
 {
 	for (const auto& e : kAttitudes)
 	{
-		const Eigen::Matrix3d expected =
-			(Eigen::AngleAxisd(e[2], Eigen::Vector3d::UnitZ()) *
-			 Eigen::AngleAxisd(e[1], Eigen::Vector3d::UnitY()) *
-			 Eigen::AngleAxisd(e[0], Eigen::Vector3d::UnitX()))
-				.toRotationMatrix();
+		const Eigen::Matrix3d expected = (Eigen::AngleAxisd(e[2], Eigen::Vector3d::UnitZ()) *
+		                                  Eigen::AngleAxisd(e[1], Eigen::Vector3d::UnitY()) *
+		                                  Eigen::AngleAxisd(e[0], Eigen::Vector3d::UnitX()))
+		                                     .toRotationMatrix();
 		EXPECT_TRUE(rotationBodyToInertial(e).isApprox(expected, 1e-12));
 	}
 }
@@ -62,8 +61,10 @@ TEST(Rotation, PartialDerivativesMatchNumeric)
 			ep[k] += 1e-6;
 			em[k] -= 1e-6;
 			const Eigen::Matrix3d num =
-				(rotationBodyToInertial(ep) - rotationBodyToInertial(em)) / 2e-6;
-			EXPECT_TRUE(analytic[k]->isApprox(num, 1e-7)) << "angle " << k << "\n" << *analytic[k] << "\nvs\n" << num;
+			    (rotationBodyToInertial(ep) - rotationBodyToInertial(em)) / 2e-6;
+			EXPECT_TRUE(analytic[k]->isApprox(num, 1e-7)) << "angle " << k << "\n"
+			                                              << *analytic[k] << "\nvs\n"
+			                                              << num;
 		}
 	}
 }
@@ -76,9 +77,12 @@ TEST(Rotation, VectorJacobiansMatchNumeric)
 		Eigen::Matrix3d F_V, H_Th, H_V;
 		bodyToInertial(e, a, &F_V);
 		inertialToBody(e, v, &H_Th, &H_V);
-		const auto num_FV = numericJacobian<3, 3>([&](const Eigen::Vector3d& x) { return bodyToInertial(x, a); }, e);
-		const auto num_HT = numericJacobian<3, 3>([&](const Eigen::Vector3d& x) { return inertialToBody(x, v); }, e);
-		const auto num_HV = numericJacobian<3, 3>([&](const Eigen::Vector3d& x) { return inertialToBody(e, x); }, v);
+		const auto num_FV = numericJacobian<3, 3>(
+		    [&](const Eigen::Vector3d& x) { return bodyToInertial(x, a); }, e);
+		const auto num_HT = numericJacobian<3, 3>(
+		    [&](const Eigen::Vector3d& x) { return inertialToBody(x, v); }, e);
+		const auto num_HV = numericJacobian<3, 3>(
+		    [&](const Eigen::Vector3d& x) { return inertialToBody(e, x); }, v);
 		EXPECT_TRUE(F_V.isApprox(num_FV, 1e-6));
 		EXPECT_TRUE(H_Th.isApprox(num_HT, 1e-6));
 		EXPECT_TRUE(H_V.isApprox(num_HV, 1e-6));
@@ -107,8 +111,10 @@ TEST(EulerRates, JacobiansMatchNumeric)
 	{
 		Eigen::Matrix3d F_Th, J_w;
 		eulerRates(e, w, &F_Th, &J_w);
-		const auto num_e = numericJacobian<3, 3>([&](const Eigen::Vector3d& x) { return eulerRates(x, w); }, e);
-		const auto num_w = numericJacobian<3, 3>([&](const Eigen::Vector3d& x) { return eulerRates(e, x); }, w);
+		const auto num_e =
+		    numericJacobian<3, 3>([&](const Eigen::Vector3d& x) { return eulerRates(x, w); }, e);
+		const auto num_w =
+		    numericJacobian<3, 3>([&](const Eigen::Vector3d& x) { return eulerRates(e, x); }, w);
 		EXPECT_TRUE(F_Th.isApprox(num_e, 1e-6)) << F_Th << "\nvs\n" << num_e;
 		EXPECT_TRUE(J_w.isApprox(num_w, 1e-6));
 	}
@@ -129,6 +135,7 @@ TEST(EulerRates, IntegratingRatesReproducesRotation)
 		const auto k4 = eulerRates(e + dt * k3, w);
 		e += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
 	}
-	const Eigen::Matrix3d expected = C0 * Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+	const Eigen::Matrix3d expected =
+	    C0 * Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
 	EXPECT_TRUE(rotationBodyToInertial(e).isApprox(expected, 1e-9));
 }

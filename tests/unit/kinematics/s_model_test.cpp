@@ -44,8 +44,12 @@ TEST(Gamma, DerivativesMatchNumeric)
 	double dl, dr;
 	const double wl = 7.0, wr = 3.0, ll = 0.1, lr = -0.05, h = 1e-6;
 	gammaFromWheels(wl, wr, ll, lr, &dl, &dr);
-	EXPECT_NEAR(dl, (gammaFromWheels(wl + h, wr, ll, lr) - gammaFromWheels(wl - h, wr, ll, lr)) / (2 * h), 1e-8);
-	EXPECT_NEAR(dr, (gammaFromWheels(wl, wr + h, ll, lr) - gammaFromWheels(wl, wr - h, ll, lr)) / (2 * h), 1e-8);
+	EXPECT_NEAR(
+	    dl, (gammaFromWheels(wl + h, wr, ll, lr) - gammaFromWheels(wl - h, wr, ll, lr)) / (2 * h),
+	    1e-8);
+	EXPECT_NEAR(
+	    dr, (gammaFromWheels(wl, wr + h, ll, lr) - gammaFromWheels(wl, wr - h, ll, lr)) / (2 * h),
+	    1e-8);
 }
 
 TEST(Gamma, SpinInPlaceIsClamped)

@@ -16,8 +16,8 @@ TEST(WheelSlip, HandComputed)
 	EXPECT_NEAR(wheelSlip(0.1, 10, 0.8), 0.2, 1e-12);
 	EXPECT_NEAR(wheelSlip(0.1, 10, 1.0), 0.0, 1e-12);
 	EXPECT_NEAR(wheelSlip(0.1, 10, 1.25), -0.25, 1e-12);  // braking
-	EXPECT_NEAR(wheelSlip(0.1, -10, -0.8), 0.2, 1e-12);  // reverse, same slip
-	EXPECT_EQ(wheelSlip(0.1, 0.0, 0.3), 0.0);  // standstill: defined as 0
+	EXPECT_NEAR(wheelSlip(0.1, -10, -0.8), 0.2, 1e-12);   // reverse, same slip
+	EXPECT_EQ(wheelSlip(0.1, 0.0, 0.3), 0.0);             // standstill: defined as 0
 	EXPECT_NEAR(wheelCentreSpeed(0.1, 10, wheelSlip(0.1, 10, 0.73)), 0.73, 1e-12);
 }
 

@@ -13,7 +13,10 @@ using namespace skidloc;
 
 namespace
 {
-io::RobotConfig robot() { return io::RobotConfig::load(std::string(SKIDLOC_SOURCE_DIR) + "/config/robot.yaml"); }
+io::RobotConfig robot()
+{
+	return io::RobotConfig::load(std::string(SKIDLOC_SOURCE_DIR) + "/config/robot.yaml");
+}
 
 const char* kBase = R"(name: t
 duration: 5.0
@@ -25,8 +28,9 @@ commands:
 std::string errorOf(const std::string& text, std::string* path = nullptr)
 {
 	static int n = 0;
-	const auto f = std::filesystem::temp_directory_path() /
-		("skidloc_scn_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".yaml");
+	const auto f =
+	    std::filesystem::temp_directory_path() /
+	    ("skidloc_scn_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".yaml");
 	std::ofstream(f) << text;
 	if (path) *path = f.string();
 	try
@@ -43,7 +47,8 @@ std::string errorOf(const std::string& text, std::string* path = nullptr)
 
 TEST(Scenario, ShippedScenariosLoad)
 {
-	for (const char* n : {"figure8", "circle_sand", "straight", "spiral", "random_mixed", "calibration"})
+	for (const char* n :
+	     {"figure8", "circle_sand", "straight", "spiral", "random_mixed", "calibration"})
 	{
 		auto sc = sim::Scenario::load(sim::Scenario::resolve(n), robot());
 		sc.prepare(1);
@@ -82,22 +87,26 @@ TEST(Scenario, BadInputNamesFileAndKey)
 	EXPECT_NE(e.find(file), std::string::npos) << e;
 	EXPECT_NE(e.find("'speed'"), std::string::npos) << e;
 
-	e = errorOf(std::regex_replace(std::string(kBase), std::regex("duration: 5.0"), "duration: -2"));
+	e = errorOf(
+	    std::regex_replace(std::string(kBase), std::regex("duration: 5.0"), "duration: -2"));
 	EXPECT_NE(e.find("'duration'"), std::string::npos) << e;
 	EXPECT_NE(e.find("> 0"), std::string::npos) << e;
 
-	e = errorOf(std::regex_replace(std::string(kBase), std::regex("left_rpm: 60"), "left_rpm: 400"));
+	e = errorOf(
+	    std::regex_replace(std::string(kBase), std::regex("left_rpm: 60"), "left_rpm: 400"));
 	EXPECT_NE(e.find("commands[1].left_rpm"), std::string::npos) << e;
 	EXPECT_NE(e.find("max_wheel_speed"), std::string::npos) << e;
 
-	e = errorOf(std::string(kBase) +
-				"terrain:\n  regions:\n    - {material: sand, polygon: [[0,0],[1,0],[1,1],[0,1]]}\n");
+	e = errorOf(
+	    std::string(kBase) +
+	    "terrain:\n  regions:\n    - {material: sand, polygon: [[0,0],[1,0],[1,1],[0,1]]}\n");
 	EXPECT_NE(e.find("terrain.regions[0].polygon"), std::string::npos) << e;
 	EXPECT_NE(e.find("not closed"), std::string::npos) << e;
 
-	e = errorOf(std::string(kBase) +
-				"terrain:\n  regions:\n    - {material: sand, polygon: [[0,0],[1,0],[1,1],[0,1],[0,0]]}\n"
-				"    - {material: grass, polygon: [[0.5,0.5],[2,0.5],[2,2],[0.5,2],[0.5,0.5]]}\n");
+	e = errorOf(
+	    std::string(kBase) +
+	    "terrain:\n  regions:\n    - {material: sand, polygon: [[0,0],[1,0],[1,1],[0,1],[0,0]]}\n"
+	    "    - {material: grass, polygon: [[0.5,0.5],[2,0.5],[2,2],[0.5,2],[0.5,0.5]]}\n");
 	EXPECT_NE(e.find("terrain.regions[1].polygon"), std::string::npos) << e;
 	EXPECT_NE(e.find("overlaps"), std::string::npos) << e;
 

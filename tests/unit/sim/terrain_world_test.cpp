@@ -23,7 +23,8 @@ TEST(TerrainMap, MaterialLookupByRegion)
 	EXPECT_EQ(t.materialAt({1.5, 0.5}).name, "concrete");
 	t.setDefault("grass");
 	EXPECT_EQ(t.materialAt({-3, 2}).name, "grass");
-	EXPECT_LT(t.materials().at("sand").longitudinal.muMax(), t.materials().at("concrete").longitudinal.muMax());
+	EXPECT_LT(t.materials().at("sand").longitudinal.muMax(),
+	          t.materials().at("concrete").longitudinal.muMax());
 }
 
 TEST(TerrainMap, RejectsBadPolygons)
@@ -50,7 +51,8 @@ TEST(World, RaycastPlanesAndBoxes)
 	w.boxes.push_back(Box{{2, -1, 0}, {3, 1, 1}});
 	const Eigen::Vector3d o(0, 0, 0.5);
 	EXPECT_NEAR(w.raycast(o, {1, 0, 0}, 30), 2.0, 1e-12);  // the box face
-	EXPECT_NEAR(w.raycast(o, Eigen::Vector3d(1, 0, -1).normalized(), 30), std::sqrt(0.5), 1e-12);  // ground
+	EXPECT_NEAR(w.raycast(o, Eigen::Vector3d(1, 0, -1).normalized(), 30), std::sqrt(0.5),
+	            1e-12);                          // ground
 	EXPECT_LT(w.raycast(o, {-1, 0, 0}, 30), 0);  // nothing behind
 	EXPECT_LT(w.raycast(o, {1, 0, 0}, 1.5), 0);  // beyond max range
 	EXPECT_TRUE(w.occupied({2.5, 0, 0.5}));

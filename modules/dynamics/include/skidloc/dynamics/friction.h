@@ -9,9 +9,9 @@ namespace skidloc::dynamics
  *  falls linearly to α·K·λ_m at λ = 1 (the unstable, sliding region). */
 struct FrictionCurve
 {
-	double K = 8.0;  ///< wheel stiffness coefficient (slope of μ(λ) for λ < λ_m)
+	double K = 8.0;         ///< wheel stiffness coefficient (slope of μ(λ) for λ < λ_m)
 	double lambda_m = 0.1;  ///< slip of the friction peak μ_max = K λ_m
-	double alpha = 0.7;  ///< μ(1)/μ_max, in [0, 1]
+	double alpha = 0.7;     ///< μ(1)/μ_max, in [0, 1]
 
 	/** μ(λ) of eq. (25), extended as an odd function (braking slip gives a braking force)
 	 *  and held at μ(±1) for |λ| > 1 (docs/equations.md, "Friction"). */

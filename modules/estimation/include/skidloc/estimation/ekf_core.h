@@ -20,8 +20,8 @@ struct ImuNoise
 {
 	double accel_noise_density = 0.003;  ///< [m/s²/√Hz]
 	double gyro_noise_density = 1.7e-4;  ///< [rad/s/√Hz]
-	double accel_bias_walk = 1e-4;  ///< [m/s³/√Hz]
-	double gyro_bias_walk = 1e-5;  ///< [rad/s²/√Hz]
+	double accel_bias_walk = 1e-4;       ///< [m/s³/√Hz]
+	double gyro_bias_walk = 1e-5;        ///< [rad/s²/√Hz]
 };
 
 template <int N>
@@ -29,7 +29,7 @@ class EkfCore
 {
 	static_assert(N == 9 || N == 15, "9 states, or 15 with IMU biases");
 
-   public:
+public:
 	using Vec = Eigen::Matrix<double, N, 1>;
 	using Mat = Eigen::Matrix<double, N, N>;
 	using Row = Eigen::Matrix<double, 1, N>;
@@ -54,9 +54,8 @@ class EkfCore
 
 	/** x(k) = x(k−1) + ΔT f(x(k−1), u(k−1)), eq. (13)–(14); F of (15) (extended by the bias
 	 *  columns when present). Pure: does not touch the filter. */
-	static Vec predictState(
-		const Vec& x, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro, double dt,
-		Mat* F = nullptr)
+	static Vec predictState(const Vec& x, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
+	                        double dt, Mat* F = nullptr)
 	{
 		Eigen::Vector3d a = accel, w = gyro;
 		if constexpr (kBiases)
@@ -66,13 +65,14 @@ class EkfCore
 		}
 		const kinematics::Euler th = x.template segment<3>(kTh);
 		Eigen::Matrix3d F_V, F_Th, J_w;
-		const Eigen::Vector3d f_V =
-			kinematics::bodyToInertial(th, a, F ? &F_V : nullptr) + Eigen::Vector3d(0, 0, -kGravity);
-		const Eigen::Vector3d f_Th = kinematics::eulerRates(th, w, F ? &F_Th : nullptr, F ? &J_w : nullptr);
+		const Eigen::Vector3d f_V = kinematics::bodyToInertial(th, a, F ? &F_V : nullptr) +
+		                            Eigen::Vector3d(0, 0, -kGravity);
+		const Eigen::Vector3d f_Th =
+		    kinematics::eulerRates(th, w, F ? &F_Th : nullptr, F ? &J_w : nullptr);
 		Vec out = x;
 		out.template segment<3>(kP) += dt * x.template segment<3>(kV);  // (4a)
-		out.template segment<3>(kV) += dt * f_V;  // (4b)
-		out.template segment<3>(kTh) += dt * f_Th;  // (4c)–(4e)
+		out.template segment<3>(kV) += dt * f_V;                        // (4b)
+		out.template segment<3>(kTh) += dt * f_Th;                      // (4c)–(4e)
 		if (F)
 		{
 			F->setIdentity();
@@ -89,7 +89,8 @@ class EkfCore
 	}
 
 	/** Prediction with process noise from the IMU's noise densities. */
-	void predict(const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro, double dt, const ImuNoise& n)
+	void predict(const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro, double dt,
+	             const ImuNoise& n)
 	{
 		Mat F;
 		x = predictState(x, accel, gyro, dt, &F);
@@ -120,8 +121,10 @@ class EkfCore
 		P.template block<3, 3>(kTh, kTh) += qg * J_w * J_w.transpose();
 		if constexpr (kBiases)
 		{
-			P.template block<3, 3>(kBa, kBa).diagonal().array() += n.accel_bias_walk * n.accel_bias_walk * dt;
-			P.template block<3, 3>(kBg, kBg).diagonal().array() += n.gyro_bias_walk * n.gyro_bias_walk * dt;
+			P.template block<3, 3>(kBa, kBa).diagonal().array() +=
+			    n.accel_bias_walk * n.accel_bias_walk * dt;
+			P.template block<3, 3>(kBg, kBg).diagonal().array() +=
+			    n.gyro_bias_walk * n.gyro_bias_walk * dt;
 		}
 	}
 
@@ -130,8 +133,9 @@ class EkfCore
 	static double bodyVelocity(const Vec& x, int axis, Row* H = nullptr)
 	{
 		Eigen::Matrix3d H_Th, H_V;
-		const Eigen::Vector3d v = kinematics::inertialToBody(
-			x.template segment<3>(kTh), x.template segment<3>(kV), H ? &H_Th : nullptr, H ? &H_V : nullptr);
+		const Eigen::Vector3d v =
+		    kinematics::inertialToBody(x.template segment<3>(kTh), x.template segment<3>(kV),
+		                               H ? &H_Th : nullptr, H ? &H_V : nullptr);
 		if (H)
 		{
 			H->setZero();
@@ -162,14 +166,18 @@ class EkfCore
 	static void leftMultiplyByE(const Mat& F, const Mat& M, Mat& out)
 	{
 		out.setZero();
-		out.template middleRows<3>(kP).noalias() = F.template block<3, 3>(kP, kV) * M.template middleRows<3>(kV);
-		out.template middleRows<3>(kV).noalias() = F.template block<3, 3>(kV, kTh) * M.template middleRows<3>(kTh);
+		out.template middleRows<3>(kP).noalias() =
+		    F.template block<3, 3>(kP, kV) * M.template middleRows<3>(kV);
+		out.template middleRows<3>(kV).noalias() =
+		    F.template block<3, 3>(kV, kTh) * M.template middleRows<3>(kTh);
 		Eigen::Matrix3d E_thth = F.template block<3, 3>(kTh, kTh) - Eigen::Matrix3d::Identity();
 		out.template middleRows<3>(kTh).noalias() = E_thth * M.template middleRows<3>(kTh);
 		if constexpr (kBiases)
 		{
-			out.template middleRows<3>(kV).noalias() += F.template block<3, 3>(kV, kBa) * M.template middleRows<3>(kBa);
-			out.template middleRows<3>(kTh).noalias() += F.template block<3, 3>(kTh, kBg) * M.template middleRows<3>(kBg);
+			out.template middleRows<3>(kV).noalias() +=
+			    F.template block<3, 3>(kV, kBa) * M.template middleRows<3>(kBa);
+			out.template middleRows<3>(kTh).noalias() +=
+			    F.template block<3, 3>(kTh, kBg) * M.template middleRows<3>(kBg);
 		}
 	}
 

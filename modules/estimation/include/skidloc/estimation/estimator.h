@@ -20,7 +20,7 @@ class Estimator : public mrpt::rtti::CObject, public mrpt::system::COutputLogger
 {
 	DEFINE_VIRTUAL_MRPT_OBJECT(Estimator)
 
-   public:
+public:
 	Estimator() : mrpt::system::COutputLogger("skidloc::Estimator") {}
 	~Estimator() override = default;
 

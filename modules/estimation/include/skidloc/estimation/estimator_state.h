@@ -10,17 +10,17 @@ struct EstimatorState
 {
 	static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-	double t = 0;  ///< [s]
-	Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< of G in the world frame [m]
-	Eigen::Vector3d euler = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw [rad]
+	double t = 0;                                             ///< [s]
+	Eigen::Vector3d position = Eigen::Vector3d::Zero();       ///< of G in the world frame [m]
+	Eigen::Vector3d euler = Eigen::Vector3d::Zero();          ///< roll, pitch, yaw [rad]
 	Eigen::Vector3d velocity_body = Eigen::Vector3d::Zero();  ///< of G in B [m/s]
-	double yaw_rate = 0;  ///< ψ̇ [rad/s]
+	double yaw_rate = 0;                                      ///< ψ̇ [rad/s]
 	/** Covariance of (x, y, z, roll, pitch, yaw). */
 	Eigen::Matrix<double, 6, 6> pose_cov = Eigen::Matrix<double, 6, 6>::Zero();
 	double slip_l = kNaN, slip_r = kNaN;  ///< λ_L, λ_R, eq. (2)
-	double gamma = kNaN;  ///< eq. (9)
-	double s_hat = kNaN;  ///< Ŝ(γ), eq. (10) [m]
-	double s_measured = kNaN;  ///< −v_Gy/ψ̇, eq. (3) [m]; NaN at small yaw rates
+	double gamma = kNaN;                  ///< eq. (9)
+	double s_hat = kNaN;                  ///< Ŝ(γ), eq. (10) [m]
+	double s_measured = kNaN;             ///< −v_Gy/ψ̇, eq. (3) [m]; NaN at small yaw rates
 	/** Innovations of the v_Bx, v_By, v_Bz pseudo-measurements at this step [m/s]; NaN for
 	 *  those not applied. */
 	Eigen::Vector3d innovation = Eigen::Vector3d::Constant(kNaN);

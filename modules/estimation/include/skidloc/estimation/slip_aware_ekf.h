@@ -14,10 +14,10 @@ namespace skidloc
 /** Which pseudo-measurements of v_B an estimator applies at each IMU step. */
 struct MeasurementSet
 {
-	bool vz = false;  ///< v_Bz = 0, eq. (5)
-	bool vx = false;  ///< v_Bx from the wheels, eq. (6)
+	bool vz = false;       ///< v_Bz = 0, eq. (5)
+	bool vx = false;       ///< v_Bx from the wheels, eq. (6)
 	bool vx_slip = false;  ///< ... with the estimated slips and the clipping (7)
-	bool vy = false;  ///< v_By from Ŝ(γ), eq. (8)–(10)
+	bool vy = false;       ///< v_By from Ŝ(γ), eq. (8)–(10)
 	bool vy_zero = false;  ///< v_Gy = 0: the differential-drive (no skid) assumption
 
 	/** The paper's three schemes (§V). */
@@ -28,23 +28,23 @@ class SlipAwareEKF : public Estimator
 {
 	DEFINE_MRPT_OBJECT(SlipAwareEKF, skidloc)
 
-   public:
+public:
 	struct Parameters
 	{
-		int scheme = 3;  ///< the paper's measurement set 1, 2 or 3
+		int scheme = 3;                ///< the paper's measurement set 1, 2 or 3
 		bool estimate_biases = false;  ///< 15 states with IMU biases instead of 9
 		estimation::ImuNoise imu;
 		double vx_std = 0.03, vx_rel = 0.02;  ///< σ(v_Bx) = vx_std + vx_rel |v| [m/s]
-		double vy_std = 0.03, s_std = 0.05;  ///< σ(v_By) = vy_std + s_std |ψ̇| [m/s], [m]
-		double vz_std = 0.02;  ///< σ(v_Bz) [m/s]
-		double slip_time_constant = 0.2;  ///< low-pass of the slip estimates [s]
-		double min_rim_speed = 0.05;  ///< no slip estimate below this rim speed [m/s]
-		double s_min_yaw_rate = 0.1;  ///< S = −v_Gy/ψ̇ only above this |ψ̇| [rad/s]
-		double wheel_timeout = 0.1;  ///< wheel data older than this is not used [s]
-		double max_gap = 0.5;  ///< an IMU gap longer than this inflates the covariance [s]
+		double vy_std = 0.03, s_std = 0.05;   ///< σ(v_By) = vy_std + s_std |ψ̇| [m/s], [m]
+		double vz_std = 0.02;                 ///< σ(v_Bz) [m/s]
+		double slip_time_constant = 0.2;      ///< low-pass of the slip estimates [s]
+		double min_rim_speed = 0.05;          ///< no slip estimate below this rim speed [m/s]
+		double s_min_yaw_rate = 0.1;          ///< S = −v_Gy/ψ̇ only above this |ψ̇| [rad/s]
+		double wheel_timeout = 0.1;           ///< wheel data older than this is not used [s]
+		double max_gap = 0.5;         ///< an IMU gap longer than this inflates the covariance [s]
 		double alignment_time = 1.0;  ///< static alignment at rest before moving [s]
-		double init_yaw_std = 0.01;  ///< [rad]
-		double init_velocity_std = 0.05;  ///< [m/s]
+		double init_yaw_std = 0.01;   ///< [rad]
+		double init_velocity_std = 0.05;                               ///< [m/s]
 		double init_accel_bias_std = 0.1, init_gyro_bias_std = 0.002;  ///< 15-state only
 
 		void loadFrom(io::YamlSection& p);
@@ -61,13 +61,13 @@ class SlipAwareEKF : public Estimator
 	/** Overrides the scheme after initialize() (the `--scheme` option). */
 	void setScheme(int scheme);
 
-   protected:
+protected:
 	/** Baselines fix their own measurement set and parameters. */
 	virtual MeasurementSet measurementSet() const { return MeasurementSet::scheme(params_.scheme); }
 
 	Parameters params_;
 
-   private:
+private:
 	io::RobotConfig robot_;
 	estimation::EkfCore<9> core9_;
 	estimation::EkfCore<15> core15_;
@@ -105,7 +105,7 @@ class SlipAwareEKF : public Estimator
 class ImuStrapdown : public SlipAwareEKF
 {
 	DEFINE_MRPT_OBJECT(ImuStrapdown, skidloc)
-   protected:
+protected:
 	MeasurementSet measurementSet() const override { return {}; }
 };
 
@@ -115,7 +115,7 @@ class ImuStrapdown : public SlipAwareEKF
 class ConventionalEKF : public SlipAwareEKF
 {
 	DEFINE_MRPT_OBJECT(ConventionalEKF, skidloc)
-   protected:
+protected:
 	MeasurementSet measurementSet() const override;
 };
 

@@ -10,7 +10,7 @@ class WheelOdometry : public Estimator
 {
 	DEFINE_MRPT_OBJECT(WheelOdometry, skidloc)
 
-   public:
+public:
 	struct Parameters
 	{
 		kinematics::MotionNoise noise;
@@ -28,7 +28,7 @@ class WheelOdometry : public Estimator
 
 	const Parameters& parameters() const { return params_; }
 
-   private:
+private:
 	Parameters params_;
 	kinematics::SkidSteerGeometry geometry_;
 	double t_ = 0;

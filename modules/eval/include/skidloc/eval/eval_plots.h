@@ -12,10 +12,10 @@ struct PlotInputs
 {
 	std::string gt_tum;
 	std::vector<std::string> est_tums, names;  ///< one name per estimate
-	std::string states_csv;  ///< of the first estimate, "" if none
-	std::string truth_csv;  ///< "" if none
-	double t0 = 0;  ///< time origin of the time axes [s]
-	std::string velocity_error_csv;  ///< VelocityErrorSeries::writeCsv output, "" if none
+	std::string states_csv;                    ///< of the first estimate, "" if none
+	std::string truth_csv;                     ///< "" if none
+	double t0 = 0;                             ///< time origin of the time axes [s]
+	std::string velocity_error_csv;            ///< VelocityErrorSeries::writeCsv output, "" if none
 };
 
 /** Writes xy.png and, with states and truth, slips.png, s.png and velocity_error.png into

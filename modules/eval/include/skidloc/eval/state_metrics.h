@@ -10,7 +10,7 @@ namespace skidloc::eval
 struct StateMetrics
 {
 	ErrorStats slip_left, slip_right;  ///< |λ̂ − λ| over rows where the rim turns
-	ErrorStats s;  ///< |Ŝ_measured − S| where both exist
+	ErrorStats s;                      ///< |Ŝ_measured − S| where both exist
 };
 
 /** Matches rows by time (within 1 ms). Throws io::InputError for missing columns. */

@@ -14,8 +14,8 @@ namespace skidloc::eval
 enum class Alignment
 {
 	None,  ///< runs start at a known pose: the default
-	SE2,  ///< best rigid motion in the plane (x, y, yaw)
-	SE3  ///< best rigid motion in 3-D (Umeyama, no scale)
+	SE2,   ///< best rigid motion in the plane (x, y, yaw)
+	SE3    ///< best rigid motion in 3-D (Umeyama, no scale)
 };
 Alignment parseAlignment(const std::string& s);
 
@@ -28,13 +28,13 @@ struct ErrorStats
 
 struct TrajectoryMetrics
 {
-	ErrorStats ate;  ///< position error [m] at the ground-truth times
-	ErrorStats rpe;  ///< translation error [m] of relative motions over rpe_distance
+	ErrorStats ate;             ///< position error [m] at the ground-truth times
+	ErrorStats rpe;             ///< translation error [m] of relative motions over rpe_distance
 	double rpe_distance = 1.0;  ///< [m]
-	double path_length = 0;  ///< of the ground truth [m]
-	double final_error = 0;  ///< position error at the last common time [m]
+	double path_length = 0;     ///< of the ground truth [m]
+	double final_error = 0;     ///< position error at the last common time [m]
 	double final_drift_percent = 0;  ///< final_error / path_length · 100
-	double duration = 0;  ///< of the compared span [s]
+	double duration = 0;             ///< of the compared span [s]
 };
 
 /** The estimate interpolated at time t (linear in position, slerp in orientation); empty
@@ -43,8 +43,8 @@ std::optional<io::StampedPose> interpolate(const std::vector<io::StampedPose>& e
 
 /** Compares `est` with `gt` at the ground-truth times inside the estimate's time span.
  *  Throws std::invalid_argument when they share fewer than 2 times. */
-TrajectoryMetrics compareTrajectories(
-	const std::vector<io::StampedPose>& gt, const std::vector<io::StampedPose>& est,
-	Alignment align = Alignment::None, double rpe_distance = 1.0);
+TrajectoryMetrics compareTrajectories(const std::vector<io::StampedPose>& gt,
+                                      const std::vector<io::StampedPose>& est,
+                                      Alignment align = Alignment::None, double rpe_distance = 1.0);
 
 }  // namespace skidloc::eval

@@ -11,9 +11,9 @@ namespace skidloc::eval
 {
 struct VelocityErrorSeries
 {
-	std::vector<double> t;  ///< [s]
-	std::vector<double> pred_x, pred_y;  ///< predicted e_v(k|k) in B [m/s]
-	std::vector<double> real_x, real_y;  ///< true minus estimated v_G in B [m/s]
+	std::vector<double> t;                   ///< [s]
+	std::vector<double> pred_x, pred_y;      ///< predicted e_v(k|k) in B [m/s]
+	std::vector<double> real_x, real_y;      ///< true minus estimated v_G in B [m/s]
 	ErrorStats real, predicted, difference;  ///< of the horizontal norms
 
 	/** Writes t, pred_x, pred_y, real_x, real_y as CSV with a header. */
@@ -23,5 +23,6 @@ struct VelocityErrorSeries
 /** Runs (23)–(24) over the rows of states.csv (which carry G = C_B0ᵀ W2, a_B and ΔT) with
  *  the yaw error Δψ = ψ_true − ψ̂ from the truth CSV at the same times. Throws
  *  io::InputError when a file lacks the needed columns. */
-VelocityErrorSeries predictVelocityErrors(const std::string& states_csv, const std::string& truth_csv);
+VelocityErrorSeries predictVelocityErrors(const std::string& states_csv,
+                                          const std::string& truth_csv);
 }  // namespace skidloc::eval

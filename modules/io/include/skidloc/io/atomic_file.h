@@ -11,7 +11,7 @@ namespace skidloc::io
  *  For writers that open files themselves (e.g. MRPT's CFileGZOutputStream). */
 class AtomicPath
 {
-   public:
+public:
 	explicit AtomicPath(std::string path);
 	~AtomicPath();
 	AtomicPath(const AtomicPath&) = delete;
@@ -20,14 +20,14 @@ class AtomicPath
 	const std::string& tempPath() const { return tmp_; }
 	void commit();
 
-   private:
+private:
 	std::string path_, tmp_;
 	bool committed_ = false;
 };
 
 class AtomicFile
 {
-   public:
+public:
 	/** Opens `path.tmp-PID` for writing. Throws std::runtime_error naming `path` when the
 	 *  folder is not writable. */
 	explicit AtomicFile(std::string path, bool binary = false);
@@ -43,7 +43,7 @@ class AtomicFile
 	/** Flushes, closes and renames onto the final path. Throws on any I/O error. */
 	void commit();
 
-   private:
+private:
 	AtomicPath target_;
 	std::ofstream out_;
 };

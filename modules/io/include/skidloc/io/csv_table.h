@@ -8,7 +8,7 @@ namespace skidloc::io
 {
 class CsvTable
 {
-   public:
+public:
 	/** Throws InputError naming the file (and line) if it is missing or malformed. */
 	static CsvTable read(const std::string& path);
 
@@ -20,7 +20,7 @@ class CsvTable
 	std::vector<double> numbers(const std::string& name) const;
 	const std::string& cell(std::size_t row, std::size_t col) const { return cells_[row][col]; }
 
-   private:
+private:
 	std::string path_;
 	std::vector<std::string> header_;
 	std::vector<std::vector<std::string>> cells_;

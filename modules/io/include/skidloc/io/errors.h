@@ -9,14 +9,14 @@ namespace skidloc::io
 /** A configuration file is unreadable or invalid. Message: "FILE: key 'a.b': what". */
 class ConfigError : public std::runtime_error
 {
-   public:
+public:
 	using std::runtime_error::runtime_error;
 };
 
 /** Input data (a rawlog) cannot be read. */
 class InputError : public std::runtime_error
 {
-   public:
+public:
 	using std::runtime_error::runtime_error;
 };
 

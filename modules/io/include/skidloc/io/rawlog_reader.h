@@ -16,7 +16,7 @@ namespace skidloc::io
 {
 class RawlogReader
 {
-   public:
+public:
 	/** Throws InputError when the file is missing, unreadable or empty. */
 	explicit RawlogReader(const std::string& file);
 
@@ -33,7 +33,7 @@ class RawlogReader
 	 *  (compressed bytes for .gz files, so both are comparable). */
 	std::uint64_t fileSize() const { return file_size_; }
 
-   private:
+private:
 	std::string file_;
 	std::uint64_t file_size_ = 0;
 	std::unique_ptr<mrpt::io::CFileGZInputStream> in_;

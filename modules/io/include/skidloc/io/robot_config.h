@@ -12,20 +12,17 @@ namespace skidloc::io
 struct RobotConfig
 {
 	double wheel_radius = 0;  ///< r [m]
-	double track_width = 0;  ///< W [m], lateral distance between wheel centre lines
-	double wheelbase = 0;  ///< L [m], longitudinal distance between axles
+	double track_width = 0;   ///< W [m], lateral distance between wheel centre lines
+	double wheelbase = 0;     ///< L [m], longitudinal distance between axles
 	Eigen::Vector3d imu_position = Eigen::Vector3d::Zero();  ///< (x_M, y_M, z_M) in B [m]
-	double mass = 0;  ///< m [kg]
-	double yaw_inertia = 0;  ///< I_G [kg·m²]
-	long encoder_ticks_per_rev = 0;  ///< encoder ticks per wheel revolution
-	kinematics::SModel s_model;  ///< a1 [m], a2, a3 of eq. (10); default: the paper's
-	double mass_centre_x = 0;  ///< x of the mass centre in B [m] (optional, default 0)
+	double mass = 0;                                         ///< m [kg]
+	double yaw_inertia = 0;                                  ///< I_G [kg·m²]
+	long encoder_ticks_per_rev = 0;                          ///< encoder ticks per wheel revolution
+	kinematics::SModel s_model;     ///< a1 [m], a2, a3 of eq. (10); default: the paper's
+	double mass_centre_x = 0;       ///< x of the mass centre in B [m] (optional, default 0)
 	double max_wheel_speed = 15.0;  ///< motor limit |ω| [rad/s] (optional)
 
-	kinematics::SkidSteerGeometry geometry() const
-	{
-		return {wheel_radius, track_width, s_model};
-	}
+	kinematics::SkidSteerGeometry geometry() const { return {wheel_radius, track_width, s_model}; }
 
 	/** Reads and validates a map holding the keys of config/robot.yaml. */
 	static RobotConfig fromYaml(YamlSection& section);

@@ -11,7 +11,7 @@ namespace skidloc::io
 {
 struct StampedPose
 {
-	double t = 0;  ///< [s] since the epoch
+	double t = 0;                                        ///< [s] since the epoch
 	Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m]
 	Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
@@ -19,13 +19,13 @@ struct StampedPose
 /** Streams poses into `path` (atomically: visible on commit()). */
 class TumWriter
 {
-   public:
+public:
 	explicit TumWriter(const std::string& path);
 	void write(const StampedPose& p);
 	void commit() { file_.commit(); }
 	std::size_t count() const { return count_; }
 
-   private:
+private:
 	AtomicFile file_;
 	std::size_t count_ = 0;
 	std::string line_;  ///< reused: no allocation per pose

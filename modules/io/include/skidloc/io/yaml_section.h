@@ -16,7 +16,7 @@ namespace skidloc::io
 {
 class YamlSection
 {
-   public:
+public:
 	/** `path` is the dotted key path of this map ("" for the document root). */
 	YamlSection(const mrpt::containers::yaml& node, std::string file, std::string path = "");
 
@@ -57,7 +57,7 @@ class YamlSection
 	static Check nonNegative();
 	static Check between(double lo, double hi);
 
-   private:
+private:
 	mrpt::containers::yaml node_;
 	std::string file_, path_;
 	std::set<std::string> used_;

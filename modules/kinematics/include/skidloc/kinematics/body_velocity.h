@@ -10,7 +10,7 @@ namespace skidloc::kinematics
 /** Wheel speeds of both sides and their slips. */
 struct WheelState
 {
-	double omega_l = 0, omega_r = 0;  ///< [rad/s]
+	double omega_l = 0, omega_r = 0;    ///< [rad/s]
 	double lambda_l = 0, lambda_r = 0;  ///< eq. (2), dimensionless
 };
 
@@ -30,10 +30,12 @@ double imuForwardVelocity(double v_Gx, double yaw_rate, double imu_y);
 double imuLateralVelocity(double S, double yaw_rate, double imu_x);
 
 /** v_Bz = 0 on firm ground, eq. (5). */
-constexpr double imuVerticalVelocity() { return 0.0; }
+constexpr double imuVerticalVelocity()
+{
+	return 0.0;
+}
 
 /** Full planar twist of G from wheels and S: (v_Gx of (6), −Sψ̇ by (3), ψ̇). */
-PlanarTwist twistFromWheels(
-	double r, double W, const WheelState& w, double S, bool clip = true);
+PlanarTwist twistFromWheels(double r, double W, const WheelState& w, double S, bool clip = true);
 
 }  // namespace skidloc::kinematics

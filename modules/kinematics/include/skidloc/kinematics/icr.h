@@ -8,8 +8,8 @@ namespace skidloc::kinematics
 /** Body-frame planar twist of the geometric centre G. */
 struct PlanarTwist
 {
-	double v_x = 0;  ///< forward speed of G [m/s]
-	double v_y = 0;  ///< lateral speed of G, left positive [m/s]
+	double v_x = 0;       ///< forward speed of G [m/s]
+	double v_y = 0;       ///< lateral speed of G, left positive [m/s]
 	double yaw_rate = 0;  ///< ψ̇ [rad/s], counter-clockwise positive
 };
 
@@ -23,11 +23,10 @@ std::optional<double> longitudinalIcr(const PlanarTwist& twist, double min_yaw_r
  *  contact material has zero velocity (both equal ±W/2 without slip). */
 struct IcrLocations
 {
-	double x = 0;  ///< S [m]
+	double x = 0;                                ///< S [m]
 	double y_left = 0, y_right = 0, y_body = 0;  ///< [m]
 };
-std::optional<IcrLocations> icrLocations(
-	const PlanarTwist& twist, double r, double omega_l, double omega_r,
-	double min_yaw_rate);
+std::optional<IcrLocations> icrLocations(const PlanarTwist& twist, double r, double omega_l,
+                                         double omega_r, double min_yaw_rate);
 
 }  // namespace skidloc::kinematics

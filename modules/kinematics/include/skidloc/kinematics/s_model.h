@@ -8,9 +8,8 @@ namespace skidloc::kinematics
  *  |λ| ≤ 1, |γ| ≤ 1 as the paper states; outside that domain (counter-rotating sides, the
  *  robot spinning in place) the value is clamped to [−1, 1], its limit for one side stopped.
  *  Returns 0 when both sides stand still. `J` receives [∂γ/∂ω_L, ∂γ/∂ω_R]. */
-double gammaFromWheels(
-	double omega_l, double omega_r, double lambda_l, double lambda_r,
-	double* dgamma_domega_l = nullptr, double* dgamma_domega_r = nullptr);
+double gammaFromWheels(double omega_l, double omega_r, double lambda_l, double lambda_r,
+                       double* dgamma_domega_l = nullptr, double* dgamma_domega_r = nullptr);
 
 /** Coefficients of eq. (10). a1 in metres, a2 and a3 dimensionless. (10) only fixes the
  *  ratios a2/a1 and a3/a1 (scaling all three leaves Ŝ unchanged): see fitSModel(). */

@@ -10,7 +10,7 @@ namespace skidloc::kinematics
 struct SSample
 {
 	double gamma;  ///< eq. (9)
-	double S;  ///< measured longitudinal ICR location [m], eq. (3)
+	double S;      ///< measured longitudinal ICR location [m], eq. (3)
 };
 
 struct SModelFit

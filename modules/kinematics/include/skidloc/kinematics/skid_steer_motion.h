@@ -13,8 +13,8 @@ namespace skidloc::kinematics
 struct SkidSteerGeometry
 {
 	double wheel_radius = 0.11;  ///< r [m]
-	double track_width = 0.40;  ///< W [m]
-	SModel s_model;  ///< eq. (10)
+	double track_width = 0.40;   ///< W [m]
+	SModel s_model;              ///< eq. (10)
 };
 
 /** Input noise: wheel speeds σ_ω = omega_rel·|ω| + omega_abs, and the Ŝ error σ_S. */
@@ -22,7 +22,7 @@ struct MotionNoise
 {
 	double omega_rel = 0.02;  ///< fraction of |ω|
 	double omega_abs = 0.01;  ///< [rad/s]
-	double s_std = 0.05;  ///< [m], spread of S around Ŝ(γ) (e_S in (30))
+	double s_std = 0.05;      ///< [m], spread of S around Ŝ(γ) (e_S in (30))
 };
 
 /** Pose increment (dx, dy, dyaw) of G in the body frame at the interval start, and its
@@ -39,12 +39,11 @@ Eigen::Vector3d se2Exp(const Eigen::Vector3d& tau, Eigen::Matrix3d* J = nullptr)
 
 /** Twist of G for wheel speeds and slips with S = Ŝ(γ) + e_S (eq. (9), (10), (6), (3)).
  *  J_u receives ∂(v_x, v_y, ψ̇)/∂(ω_L, ω_R, e_S) with slips held fixed. */
-PlanarTwist skidSteerTwist(
-	const SkidSteerGeometry& g, const WheelState& w, double e_S = 0.0,
-	Eigen::Matrix3d* J_u = nullptr);
+PlanarTwist skidSteerTwist(const SkidSteerGeometry& g, const WheelState& w, double e_S = 0.0,
+                           Eigen::Matrix3d* J_u = nullptr);
 
 /** Integrates a constant wheel state over dt [s] (> 0). */
-PoseIncrement skidSteerIncrement(
-	const SkidSteerGeometry& g, const WheelState& w, double dt, const MotionNoise& noise);
+PoseIncrement skidSteerIncrement(const SkidSteerGeometry& g, const WheelState& w, double dt,
+                                 const MotionNoise& noise);
 
 }  // namespace skidloc::kinematics

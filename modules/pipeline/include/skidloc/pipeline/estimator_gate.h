@@ -16,12 +16,12 @@ namespace skidloc::pipeline
 {
 class EstimatorGate
 {
-   public:
+public:
 	using Factory = std::function<std::shared_ptr<Estimator>(const std::string&)>;
 	using OnEstimate = std::function<void(const estimation::EstimatorState&)>;
 
 	EstimatorGate(std::shared_ptr<Estimator> primary, std::string fallback_class, Factory factory,
-				  double decide_after = 2.0);
+	              double decide_after = 2.0);
 
 	void feed(const Sample& s, const OnEstimate& out);
 	/** At the end of the data: decide if still undecided. */
@@ -34,7 +34,7 @@ class EstimatorGate
 	std::size_t wheelSamples() const { return n_wheels_; }
 	std::size_t odometrySamples() const { return n_odom_; }
 
-   private:
+private:
 	std::shared_ptr<Estimator> active_;
 	std::string fallback_class_, fell_back_to_;
 	Factory factory_;

@@ -18,8 +18,8 @@
 
 namespace skidloc::pipeline
 {
-using Sample = std::variant<
-	estimation::ImuSample, estimation::WheelSpeedSample, estimation::OdometryIncrementSample>;
+using Sample = std::variant<estimation::ImuSample, estimation::WheelSpeedSample,
+                            estimation::OdometryIncrementSample>;
 
 /** Marks a sample whose time is not known (an action without timestamp in an
  *  actions/sensory-frames rawlog): the replay stamps it with the next observation's time. */
@@ -27,7 +27,7 @@ constexpr double kUnknownTime = -1.0;
 
 class ObservationAdapter
 {
-   public:
+public:
 	explicit ObservationAdapter(const io::RobotConfig& robot) : robot_(robot) {}
 
 	/** A sample from an observation, or nothing (not a motion/IMU source, or skipped). */
@@ -38,7 +38,7 @@ class ObservationAdapter
 	const std::map<std::string, std::size_t>& skipped() const { return skipped_; }
 	void skip(const std::string& reason) { ++skipped_[reason]; }
 
-   private:
+private:
 	io::RobotConfig robot_;
 	std::optional<mrpt::obs::CObservationOdometry> last_odom_;
 	std::map<std::string, std::size_t> skipped_;

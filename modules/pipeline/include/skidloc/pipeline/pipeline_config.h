@@ -18,8 +18,8 @@ struct PipelineConfig
 	std::string estimator_class = "skidloc::WheelOdometry";
 	mrpt::containers::yaml estimator_params = mrpt::containers::yaml::Map();
 	std::vector<std::string> plugins;  ///< shared libraries to load before creating classes
-	std::optional<int> scheme;  ///< `scheme:` for the SlipAwareEKF family (1, 2, 3)
-	double reorder_window = 0.05;  ///< samples are put in time order within this [s]
+	std::optional<int> scheme;         ///< `scheme:` for the SlipAwareEKF family (1, 2, 3)
+	double reorder_window = 0.05;      ///< samples are put in time order within this [s]
 	std::string fallback_estimator = "skidloc::WheelOdometry";  ///< when there is no IMU
 
 	/** Loads and validates `file`. `robot:` is a path (relative to the file) or an inline

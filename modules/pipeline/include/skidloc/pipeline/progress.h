@@ -8,13 +8,13 @@ namespace skidloc::pipeline
 {
 class Progress
 {
-   public:
+public:
 	/** `enabled` is further restricted to stderr being a terminal. */
 	Progress(bool enabled, std::string what);
 	void update(std::size_t objects, double data_time);
 	void done();
 
-   private:
+private:
 	bool enabled_;
 	std::string what_;
 	std::chrono::steady_clock::time_point last_;

@@ -15,14 +15,14 @@ struct ReplayOptions
 	std::string rawlog;
 	PipelineConfig config;
 	std::string out_dir = "out";
-	bool progress = false;  ///< progress line on stderr
+	bool progress = false;               ///< progress line on stderr
 	bool write_estimates_rawlog = true;  ///< estimates.rawlog (input + state observations)
 };
 
 struct ReplayResult
 {
 	nlohmann::json summary;  ///< what summary.json holds
-	std::string error;  ///< empty on success; one line otherwise
+	std::string error;       ///< empty on success; one line otherwise
 	bool interrupted = false;
 	std::string fallback;  ///< the estimator used instead of the requested one, if any
 };

@@ -17,7 +17,7 @@ namespace skidloc::pipeline
 {
 class ReplayOutputs
 {
-   public:
+public:
 	/** Opens the three files in `dir` (which must exist). `with_rawlog` false skips
 	 *  estimates.rawlog. Throws std::runtime_error naming an unwritable file. */
 	ReplayOutputs(const std::string& dir, bool with_rawlog);
@@ -33,7 +33,7 @@ class ReplayOutputs
 
 	static const char* statesCsvHeader();
 
-   private:
+private:
 	io::TumWriter tum_;
 	io::AtomicFile csv_;
 	std::unique_ptr<io::AtomicPath> rawlog_path_;

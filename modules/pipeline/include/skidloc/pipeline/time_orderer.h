@@ -14,7 +14,7 @@ namespace skidloc::pipeline
 {
 class TimeOrderer
 {
-   public:
+public:
 	explicit TimeOrderer(double window_s) : window_(window_s) {}
 
 	/** Adds a sample; calls `out` for every sample that is now older than the newest minus
@@ -25,11 +25,11 @@ class TimeOrderer
 
 	std::size_t late() const { return late_; }
 
-   private:
+private:
 	struct Item
 	{
 		double t;
-		int rank;  ///< at equal times wheel data goes before the IMU step that uses it
+		int rank;         ///< at equal times wheel data goes before the IMU step that uses it
 		std::size_t seq;  ///< then arrival order
 		Sample s;
 		bool operator>(const Item& o) const

@@ -15,14 +15,14 @@ namespace skidloc::sim
 {
 class LidarSimulator
 {
-   public:
+public:
 	LidarSimulator(const LidarModel& m, const World& w, unsigned long seed);
 	/** One scan from the robot at `s`, stamped `epoch_time` [s]. */
 	mrpt::obs::CObservationPointCloud::Ptr scan(double epoch_time, const dynamics::PlanarState& s);
 	/** Unit beam directions in the sensor frame, in firing order. */
 	const std::vector<Eigen::Vector3d>& directions() const { return dirs_; }
 
-   private:
+private:
 	LidarModel m_;
 	const World& world_;
 	std::mt19937_64 rng_;

@@ -15,26 +15,26 @@ namespace skidloc::sim
 /** A wheel-speed keyframe; commands are linear between keyframes, held after the last. */
 struct CommandKeyframe
 {
-	double t = 0;  ///< [s] from the start
+	double t = 0;                     ///< [s] from the start
 	double omega_l = 0, omega_r = 0;  ///< [rad/s]
 };
 
 /** Random piecewise-constant drive, drawn from the run's seed. */
 struct RandomDrive
 {
-	double segment = 3.0;  ///< duration of each command [s]
-	double ramp = 0.5;  ///< transition time between commands [s]
+	double segment = 3.0;               ///< duration of each command [s]
+	double ramp = 0.5;                  ///< transition time between commands [s]
 	double min_rpm = 20, max_rpm = 90;  ///< per side [rpm]
-	double max_difference_rpm = 50;  ///< |left − right| [rpm]
-	double standstill = 0;  ///< time at rest before the first command [s]
+	double max_difference_rpm = 50;     ///< |left − right| [rpm]
+	double standstill = 0;              ///< time at rest before the first command [s]
 };
 
 struct Scenario
 {
 	std::string name;
-	std::string file;  ///< where it was loaded from
-	double duration = 0;  ///< [s]
-	double dynamics_rate = 1000;  ///< integration rate [Hz]
+	std::string file;                                ///< where it was loaded from
+	double duration = 0;                             ///< [s]
+	double dynamics_rate = 1000;                     ///< integration rate [Hz]
 	double start_x = 0, start_y = 0, start_yaw = 0;  ///< [m, m, rad]
 	std::vector<CommandKeyframe> commands;
 	bool random = false;

@@ -11,18 +11,18 @@ namespace skidloc::sim
  *  accelerometer noise density 300 µg/√Hz, gyro 0.01 °/s/√Hz); see docs/simulator.md. */
 struct ImuModel
 {
-	double rate = 125.0;  ///< [Hz], the paper's IMU and EKF rate
+	double rate = 125.0;                 ///< [Hz], the paper's IMU and EKF rate
 	double accel_noise_density = 0.003;  ///< [m/s²/√Hz]
 	double gyro_noise_density = 1.7e-4;  ///< [rad/s/√Hz]
-	double accel_bias_sigma = 0.05;  ///< initial bias, per axis [m/s²]
-	double gyro_bias_sigma = 0.005;  ///< initial bias, per axis [rad/s]
-	double accel_bias_walk = 1e-4;  ///< bias random walk [m/s³/√Hz]
-	double gyro_bias_walk = 1e-5;  ///< bias random walk [rad/s²/√Hz]
+	double accel_bias_sigma = 0.05;      ///< initial bias, per axis [m/s²]
+	double gyro_bias_sigma = 0.005;      ///< initial bias, per axis [rad/s]
+	double accel_bias_walk = 1e-4;       ///< bias random walk [m/s³/√Hz]
+	double gyro_bias_walk = 1e-5;        ///< bias random walk [rad/s²/√Hz]
 };
 
 struct WheelEncoderModel
 {
-	double rate = 50.0;  ///< CObservationOdometry readings per second [Hz]
+	double rate = 50.0;    ///< CObservationOdometry readings per second [Hz]
 	bool actions = false;  ///< also write CActionSkidSteerMovement actions
 };
 
@@ -32,16 +32,16 @@ struct LidarModel
 	double rate = 1.0;  ///< scans per second [Hz]
 	int beams = 16;
 	double vertical_min_deg = -15, vertical_max_deg = 15;  ///< beam elevations [deg]
-	double horizontal_resolution_deg = 2.0;  ///< azimuth step [deg]
-	double max_range = 30.0;  ///< [m]
-	double range_noise = 0.01;  ///< σ [m]
-	Eigen::Vector3d mount_xyz{0.0, 0.0, 0.40};  ///< sensor origin in B [m]
-	double mount_yaw = 0.0;  ///< [rad]
+	double horizontal_resolution_deg = 2.0;                ///< azimuth step [deg]
+	double max_range = 30.0;                               ///< [m]
+	double range_noise = 0.01;                             ///< σ [m]
+	Eigen::Vector3d mount_xyz{0.0, 0.0, 0.40};             ///< sensor origin in B [m]
+	double mount_yaw = 0.0;                                ///< [rad]
 };
 
 struct GroundTruthModel
 {
-	double rate = 30.0;  ///< [Hz]
+	double rate = 30.0;          ///< [Hz]
 	double resolution = 0.0149;  ///< position quantisation [m] (the paper's vision system)
 };
 
@@ -56,12 +56,12 @@ struct SensorSuite
 /** The IMU's time-varying biases and noise, from one random engine. */
 class ImuErrors
 {
-   public:
+public:
 	ImuErrors(const ImuModel& m, std::mt19937_64& rng);
 	/** Adds noise and bias to true specific force and rate, advancing the bias walks. */
 	void corrupt(Eigen::Vector3d& accel, Eigen::Vector3d& gyro);
 
-   private:
+private:
 	ImuModel m_;
 	std::mt19937_64& rng_;
 	std::normal_distribution<double> n_{0.0, 1.0};

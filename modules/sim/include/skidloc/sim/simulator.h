@@ -29,8 +29,7 @@ constexpr double kSimEpoch = 1700000000.0;
 
 /** Simulates the scenario and writes all outputs atomically (nothing appears under the output
  *  names unless the whole run succeeds). `progress` gets the simulated time. */
-SimStats runSimulation(
-	const Scenario& scenario, const io::RobotConfig& robot, unsigned long seed,
-	const SimOutputs& out, const std::function<void(double)>& progress = {});
+SimStats runSimulation(const Scenario& scenario, const io::RobotConfig& robot, unsigned long seed,
+                       const SimOutputs& out, const std::function<void(double)>& progress = {});
 
 }  // namespace skidloc::sim

@@ -18,7 +18,7 @@ struct TerrainRegion
 
 class TerrainMap
 {
-   public:
+public:
 	/** Built-in materials (concrete, sand, grass, gravel); see docs/simulator.md. */
 	static std::map<std::string, dynamics::TerrainMaterial> builtinMaterials();
 
@@ -34,7 +34,7 @@ class TerrainMap
 	const std::map<std::string, dynamics::TerrainMaterial>& materials() const { return materials_; }
 	const std::vector<TerrainRegion>& regions() const { return regions_; }
 
-   private:
+private:
 	std::map<std::string, dynamics::TerrainMaterial> materials_;
 	std::string default_ = "concrete";
 	std::vector<TerrainRegion> regions_;

@@ -18,26 +18,25 @@ struct SimStats;
 
 struct SlideInterval
 {
-	double start = 0, end = 0;  ///< [s] since the epoch
+	double start = 0, end = 0;                     ///< [s] since the epoch
 	std::array<bool, dynamics::kWheels> wheels{};  ///< which wheels slid
-	std::vector<std::string> materials;  ///< under the sliding wheels
+	std::vector<std::string> materials;            ///< under the sliding wheels
 };
 
 class TruthWriter
 {
-   public:
-	TruthWriter(
-		const SimOutputs& out, const Scenario& sc, const io::RobotConfig& robot, unsigned long seed);
+public:
+	TruthWriter(const SimOutputs& out, const Scenario& sc, const io::RobotConfig& robot,
+	            unsigned long seed);
 
 	/** Every dynamics step: tracks sliding. */
-	void step(
-		double t, const dynamics::PlanarState& s, const dynamics::DynamicsOutput& d, double wl,
-		double wr, const std::array<const dynamics::TerrainMaterial*, dynamics::kWheels>& ground,
-		double dt);
+	void step(double t, const dynamics::PlanarState& s, const dynamics::DynamicsOutput& d,
+	          double wl, double wr,
+	          const std::array<const dynamics::TerrainMaterial*, dynamics::kWheels>& ground,
+	          double dt);
 	/** At the IMU rate: one truth.csv row. */
-	void imuSample(
-		double t, const dynamics::PlanarState& s, const dynamics::DynamicsOutput& d, double wl,
-		double wr);
+	void imuSample(double t, const dynamics::PlanarState& s, const dynamics::DynamicsOutput& d,
+	               double wl, double wr);
 	/** At the ground-truth rate: one quantised TUM pose. */
 	void groundTruth(double t, const dynamics::PlanarState& s);
 	/** Writes slides.json and commits all three files. */
@@ -45,7 +44,7 @@ class TruthWriter
 
 	const std::vector<SlideInterval>& slides() const { return slides_; }
 
-   private:
+private:
 	const Scenario& sc_;
 	io::RobotConfig robot_;
 	unsigned long seed_;

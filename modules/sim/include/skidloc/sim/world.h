@@ -24,7 +24,8 @@ struct World
 
 	/** Distance along the unit ray to the nearest surface within (0, max_range], or a
 	 *  negative value when nothing is hit. */
-	double raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double max_range) const;
+	double raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+	               double max_range) const;
 	/** True if p lies inside or on the surface of any box (for map evaluation). */
 	bool occupied(const Eigen::Vector3d& p) const;
 };

@@ -15,11 +15,11 @@ class CActionSkidSteerMovement : public mrpt::obs::CAction
 {
 	DEFINE_SERIALIZABLE(CActionSkidSteerMovement, skidloc)
 
-   public:
+public:
 	// `timestamp` (from CAction) is the END of the interval.
-	double dt = 0;  ///< interval length [s]
+	double dt = 0;                           ///< interval length [s]
 	double omega_left = 0, omega_right = 0;  ///< mean wheel angular speeds [rad/s]
-	double slip_left = 0, slip_right = 0;  ///< λ_L, λ_R, eq. (2), if known (else 0)
+	double slip_left = 0, slip_right = 0;    ///< λ_L, λ_R, eq. (2), if known (else 0)
 	/** Encoder readings at the interval end, if the source had them. */
 	bool has_encoder_ticks = false;
 	int64_t encoder_ticks_left = 0, encoder_ticks_right = 0;
