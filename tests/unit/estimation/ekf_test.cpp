@@ -1,6 +1,7 @@
 // The EKF core (13)–(16) and SlipAwareEKF on synthetic input.
 
 #include "../../common/numeric_jacobian.h"
+#include "../../common/test_robot.h"
 
 #include <skidloc/estimation/ekf_core.h>
 #include <skidloc/estimation/estimator_factory.h>
@@ -40,25 +41,12 @@ void checkPredictionJacobian()
 	EXPECT_TRUE(F.isApprox(num, 1e-6)) << F << "\nvs\n" << num;
 }
 
-io::RobotConfig robot()
-{
-	io::RobotConfig r;
-	r.wheel_radius = 0.1075;
-	r.track_width = 0.4;
-	r.wheelbase = 0.27;
-	r.mass = 12;
-	r.yaw_inertia = 0.5;
-	r.encoder_ticks_per_rev = 19150;
-	r.imu_position = {0.05, 0.02, 0.2};
-	return r;
-}
-
 std::shared_ptr<SlipAwareEKF> makeEkf(const std::string& yaml)
 {
 	registerAllClasses_skidloc_mrpt();
 	auto e = std::dynamic_pointer_cast<SlipAwareEKF>(createEstimator("skidloc::SlipAwareEKF"));
 	io::YamlSection p(mrpt::containers::yaml::FromText(yaml), "test.yaml", "estimator.params");
-	e->initialize(robot(), p);
+	e->initialize(test::testRobot(), p);
 	return e;
 }
 }  // namespace
@@ -91,11 +79,7 @@ TEST(EkfCore, JosephUpdateMatchesTheTextbookFormAndStaysPositiveDefinite)
 {
 	EkfCore<9> c;
 	c.x = someState<9>();
-	std::mt19937 rng(3);
-	std::normal_distribution<double> n;
-	Eigen::Matrix<double, 9, 9> A;
-	for (int i = 0; i < 81; ++i) A.data()[i] = n(rng);
-	c.P = A * A.transpose() * 0.01 + Eigen::Matrix<double, 9, 9>::Identity() * 1e-4;
+	c.P = test::randomSpd<9>(3, 0.01, 1e-4);
 	// Reference: (I − KH) P (I − KH)ᵀ + K R Kᵀ with explicit matrices.
 	Eigen::Matrix<double, 1, 9> H;
 	const double h = EkfCore<9>::bodyVelocity(c.x, 1, &H);
@@ -213,11 +197,7 @@ TEST(EkfCore, BlockSparseCovariancePropagationEqualsTheDenseProduct)
 {
 	EkfCore<15> c;
 	c.x = someState<15>();
-	std::mt19937 rng(9);
-	std::normal_distribution<double> n;
-	Eigen::Matrix<double, 15, 15> A;
-	for (int i = 0; i < 225; ++i) A.data()[i] = n(rng);
-	c.P = A * A.transpose();
+	c.P = test::randomSpd<15>(9);
 	Eigen::Matrix<double, 15, 15> F;
 	EkfCore<15>::predictState(c.x, {0.2, 0.5, 9.8}, {0.01, 0.02, -0.9}, 0.008, &F);
 	const Eigen::Matrix<double, 15, 15> dense = F * c.P * F.transpose();

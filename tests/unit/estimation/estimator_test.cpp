@@ -10,6 +10,7 @@ using namespace skidloc;
 
 namespace
 {
+/** r = 0.1 m keeps the hand-computed values below simple. */
 io::RobotConfig robot()
 {
 	io::RobotConfig r;
