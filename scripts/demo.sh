@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The main job on the bundled default dataset: builds skidloc, then replays
-# rawlogs/figure8.rawlog (the paper's figure-eight experiment, simulated with ground truth).
-# Usage: scripts/demo.sh [RAWLOG]
+# The main job on the bundled default dataset: builds skidloc, replays rawlogs/figure8.rawlog
+# (the paper's figure-eight experiment, simulated with ground truth) with the slip-aware EKF,
+# and compares the estimate with the ground truth (numbers and plots).
+# Usage: scripts/demo.sh [RAWLOG]   (a rawlog without X.gt.tum beside it is only replayed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SKIDLOC_TARGETS="skidloc skidloc_mrpt" bash scripts/build.sh
@@ -14,3 +15,11 @@ ls -l "$OUT"
 echo
 echo "Summary ($OUT/summary.json):"
 cat "$OUT/summary.json"
+base=${RAWLOG%.rawlog}
+if [ -f "$base.gt.tum" ]; then
+  truth=()
+  [ -f "$base.truth.csv" ] && truth=(--truth "$base.truth.csv")
+  echo
+  echo "Accuracy against the ground truth ($base.gt.tum), plots in $OUT/plots/:"
+  build/bin/skidloc eval --gt "$base.gt.tum" --est "$OUT/trajectory.tum" "${truth[@]}" --plot "$OUT/plots"
+fi
