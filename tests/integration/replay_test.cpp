@@ -429,6 +429,12 @@ TEST(Cli, HelpAndVersion)
 	const auto h = run(quote(SKIDLOC_EXE) + " replay --help");
 	EXPECT_EQ(h.exit_code, 0);
 	EXPECT_NE(h.output.find("--rawlog"), std::string::npos);
+	for (const char* cmd : {"replay", "sim", "stability", "fit", "eval"})
+	{
+		const auto r = run(quote(SKIDLOC_EXE) + " " + cmd + " --help");
+		EXPECT_EQ(r.exit_code, 0) << cmd;
+		EXPECT_NE(r.output.find("Usage:"), std::string::npos) << cmd;
+	}
 	const auto none = run(quote(SKIDLOC_EXE));
 	EXPECT_NE(none.exit_code, 0);
 	const auto bogus = run(quote(SKIDLOC_EXE) + " frobnicate");
