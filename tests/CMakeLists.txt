@@ -78,3 +78,7 @@ endif()
 skidloc_add_test(eval_test
   SOURCES unit/eval/velocity_error_test.cpp
   DEPS skidloc::eval)
+
+skidloc_add_test(monitor_test
+  SOURCES unit/monitor/monitor_test.cpp
+  DEPS skidloc::monitor skidloc::eval)

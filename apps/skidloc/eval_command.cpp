@@ -5,6 +5,7 @@
 #include "signals.h"
 
 #include <skidloc/eval/eval_plots.h>
+#include <skidloc/eval/slide_scoring.h>
 #include <skidloc/eval/state_metrics.h>
 #include <skidloc/eval/trajectory_metrics.h>
 #include <skidloc/eval/velocity_error.h>
@@ -12,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -27,7 +29,7 @@ using nlohmann::ordered_json;
 
 struct EvalArgs
 {
-	std::string gt, truth, plot, align = "none", names;
+	std::string gt, truth, plot, align = "none", names, slides, alerts;
 	std::vector<std::string> est;
 	double rpe_distance = 1.0;
 	bool json = false, markdown = false;
@@ -95,6 +97,28 @@ int runEval(const EvalArgs& a)
 		}
 		out["estimates"].push_back(e);
 	}
+	if (!a.slides.empty() != !a.alerts.empty())
+		throw std::runtime_error("give both --slides and --alerts, or neither");
+	if (!a.slides.empty())
+	{
+		const auto sc = eval::scoreSlides(eval::readSlides(a.slides), eval::readAlerts(a.alerts),
+		                                  gt.back().t - gt.front().t);
+		out["slides"] = {
+		    {"true_slides", sc.true_slides},
+		    {"alerts", sc.alerts},
+		    {"detected", sc.detected},
+		    {"precision", sc.precision},
+		    {"recall", sc.recall},
+		    {"latency_median",
+		     sc.latencies.empty() ? ordered_json(nullptr) : ordered_json(sc.latency.median)},
+		    {"latency_max", sc.latencies.empty() ? ordered_json(nullptr)
+		                                         : ordered_json(*std::max_element(
+		                                               sc.latencies.begin(), sc.latencies.end()))},
+		    {"latencies", sc.latencies},
+		    {"false_alarms_per_minute", sc.false_alarms_per_minute},
+		    {"stability_warnings", sc.warnings},
+		    {"stability_warnings_at_slides", sc.warnings_before_or_during_slides}};
+	}
 	if (!a.plot.empty())
 	{
 		eval::PlotInputs p{
@@ -127,6 +151,20 @@ int runEval(const EvalArgs& a)
 		}
 	}
 	else
+	{
+		if (out.contains("slides"))
+		{
+			const auto& sl = out["slides"];
+			std::printf("slides: %zu true, %zu alerts, precision %.2f, recall %.2f",
+			            sl["true_slides"].get<std::size_t>(), sl["alerts"].get<std::size_t>(),
+			            sl["precision"].get<double>(), sl["recall"].get<double>());
+			if (!sl["latency_median"].is_null())
+				std::printf(", latency median %.2f s (max %.2f s)",
+				            sl["latency_median"].get<double>(), sl["latency_max"].get<double>());
+			std::printf(", %.2f false alarms/min, %zu stability warnings\n",
+			            sl["false_alarms_per_minute"].get<double>(),
+			            sl["stability_warnings"].get<std::size_t>());
+		}
 		for (const auto& e : out["estimates"])
 		{
 			std::printf(
@@ -147,6 +185,7 @@ int runEval(const EvalArgs& a)
 				            e["velocity_error"]["predicted_rmse"].get<double>());
 			std::printf("\n");
 		}
+	}
 	return 0;
 }
 }  // namespace
@@ -175,6 +214,10 @@ void addEvalCommand(CLI::App& app)
 	    "Write PNG plots into this folder (xy.png; with --truth also slips.png, s.png and "
 	    "velocity_error.png, the real velocity error beside the one (23)-(24) predict from the "
 	    "yaw error)");
+	cmd->add_option("--slides", a->slides,
+	                "True sliding intervals (X.slides.json), to score --alerts");
+	cmd->add_option("--alerts", a->alerts,
+	                "Slide alerts (DIR/alerts.jsonl): precision, recall, latency, false alarms");
 	cmd->add_flag("--json", a->json, "Print one JSON object");
 	cmd->add_flag("--markdown", a->markdown, "Print one Markdown table row per estimate");
 	cmd->callback([a]() { throw ExitCode{runEval(*a)}; });

@@ -4,4 +4,5 @@ skidloc_add_module(eval
     src/state_metrics.cpp
     src/eval_plots.cpp
     src/velocity_error.cpp
-  DEPS skidloc::io Eigen3::Eigen)
+    src/slide_scoring.cpp
+  DEPS skidloc::io Eigen3::Eigen nlohmann_json::nlohmann_json)

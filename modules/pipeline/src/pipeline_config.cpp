@@ -58,6 +58,11 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 	c.reorder_window =
 	    root.number("reorder_window", c.reorder_window, io::YamlSection::between(0, 10));
 	c.fallback_estimator = root.string("fallback_estimator", c.fallback_estimator);
+	if (root.has("monitor"))
+	{
+		c.monitor = root.node("monitor");
+		if (!c.monitor.isMap()) root.fail("monitor", "expected a map of the slide monitor's parameters");
+	}
 	if (root.has("plugins"))
 	{
 		const auto pl = root.node("plugins");

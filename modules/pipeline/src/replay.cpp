@@ -1,7 +1,10 @@
+#include <skidloc/dynamics/stability.h>
 #include <skidloc/estimation/estimator_factory.h>
 #include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/rawlog_reader.h>
+#include <skidloc/monitor/alert_writer.h>
+#include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/estimator_gate.h>
 #include <skidloc/pipeline/observation_adapter.h>
 #include <skidloc/pipeline/progress.h>
@@ -42,6 +45,20 @@ std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::str
 	return est;
 }
 
+monitor::SlideMonitor::Parameters monitorParams(const PipelineConfig& c)
+{
+	monitor::SlideMonitor::Parameters p;
+	io::YamlSection y(c.monitor, c.file, "monitor");
+	p.loadFrom(y);
+	return p;
+}
+
+double minStableRadius(const io::RobotConfig& r)
+{
+	return dynamics::minStableTurningRadius(
+	    {r.wheel_radius, r.track_width, r.wheelbase, r.mass, r.yaw_inertia});
+}
+
 std::string prepareOut(const std::string& dir)
 {
 	std::error_code ec;
@@ -61,6 +78,10 @@ public:
 	      reader_(o.rawlog),
 	      out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
 	      orderer_(o.config.reorder_window),
+	      alerts_(o.out_dir + "/alerts.jsonl"),
+	      monitor_(monitorParams(o.config), minStableRadius(o.config.robot),
+	               [this](const monitor::SlideEvent& e, bool started)
+	               { alerts_.write(e, started); }),
 	      gate_(makeEstimator(o.config, o.config.estimator_class, o.config.estimator_params),
 	            o.config.fallback_estimator,
 	            [&](const std::string& cls)
@@ -95,6 +116,7 @@ public:
 		flushPending(last_time_);
 		orderer_.flush(release());
 		gate_.finish(sink());
+		monitor_.finish();
 	}
 
 	json summary(double wall_time, const std::string& status, const std::string& error) const
@@ -121,6 +143,12 @@ public:
 		s["estimator_events"] = json::object();
 		for (const auto& [k, v] : gate_.estimator().events()) s["estimator_events"][k] = v;
 		s["poses_written"] = out_.estimates();
+		json alerts = json::object();
+		std::size_t n_alerts = 0;
+		for (const auto& [k, v] : monitor_.counts()) alerts[k] = v, n_alerts += v;
+		s["alerts"] = n_alerts;
+		s["alerts_by_cause"] = alerts;
+		if (monitor_.skipped()) s["monitor_skipped_states"] = monitor_.skipped();
 		const bool have_t = first_time_ <= last_time_;
 		s["data_start"] = have_t ? json(first_time_) : json(nullptr);
 		s["data_end"] = have_t ? json(last_time_) : json(nullptr);
@@ -151,6 +179,8 @@ private:
 	io::RawlogReader reader_;
 	ReplayOutputs out_;
 	TimeOrderer orderer_;
+	monitor::AlertWriter alerts_;
+	monitor::SlideMonitor monitor_;
 	EstimatorGate gate_;
 	std::vector<Sample> pending_;  ///< samples waiting for a timestamp
 	double first_time_ = INFINITY, last_time_ = -INFINITY;
@@ -159,9 +189,11 @@ private:
 
 	// Built once: a std::function per sample would allocate in the per-sample path.
 	const EstimatorGate::OnEstimate sink_ = [this](const estimation::EstimatorState& st)
-	{ out_.estimate(st, false); };
+	{ out_.estimate(st, monitor_.update(st)); };
 	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
 	{
+		if (const auto* w = std::get_if<estimation::WheelSpeedSample>(&s))
+			monitor_.onWheels(*w, opt_.config.robot.wheel_radius, opt_.config.robot.track_width);
 		const bool was = gate_.fellBackTo().empty();
 		gate_.feed(s, sink_);
 		if (was && !gate_.fellBackTo().empty())

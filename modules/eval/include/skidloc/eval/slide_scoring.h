@@ -1,0 +1,40 @@
+#pragma once
+// Event-level scoring of slide alerts (alerts.jsonl) against the true sliding intervals of the
+// simulator (X.slides.json): an alert matches a true interval if they overlap.
+
+#include <skidloc/eval/trajectory_metrics.h>
+
+#include <string>
+#include <vector>
+
+namespace skidloc::eval
+{
+struct Interval
+{
+	double start = 0, end = 0;  ///< [s]
+	std::string cause;          ///< for alerts
+};
+
+struct SlideScore
+{
+	std::size_t true_slides = 0, alerts = 0, warnings = 0;
+	std::size_t detected = 0;          ///< true slides overlapped by at least one alert
+	std::size_t matched_alerts = 0;    ///< alerts overlapping at least one true slide
+	double precision = 1, recall = 1;  ///< 1 when there is nothing to count
+	ErrorStats latency;  ///< first matching alert's start minus the true start [s] (may be < 0)
+	std::vector<double> latencies;
+	double false_alarms_per_minute = 0;  ///< unmatched alerts per minute of non-sliding driving
+	std::size_t warnings_before_or_during_slides =
+	    0;  ///< stability_margin warnings that overlap a slide
+};
+
+/** The "intervals" of X.slides.json. Throws io::InputError for a malformed file. */
+std::vector<Interval> readSlides(const std::string& slides_json);
+/** The ended events of alerts.jsonl (an event that started but never ended ends at its start). */
+std::vector<Interval> readAlerts(const std::string& alerts_jsonl);
+
+/** Slide alerts are the causes S_spike and slip; stability_margin events are warnings and
+ *  counted apart. `duration` is the length of the run [s]. */
+SlideScore scoreSlides(const std::vector<Interval>& truth, const std::vector<Interval>& alerts,
+                       double duration);
+}  // namespace skidloc::eval

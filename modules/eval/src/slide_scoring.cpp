@@ -1,0 +1,114 @@
+#include <skidloc/eval/slide_scoring.h>
+#include <skidloc/io/errors.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <map>
+
+namespace skidloc::eval
+{
+std::vector<Interval> readSlides(const std::string& path)
+{
+	std::ifstream f(path);
+	if (!f) throw io::InputError(path + ": cannot open slides file");
+	try
+	{
+		const auto j = nlohmann::json::parse(f);
+		std::vector<Interval> out;
+		for (const auto& i : j.at("intervals"))
+			out.push_back({i.at("start").get<double>(), i.at("end").get<double>(), "slide"});
+		return out;
+	}
+	catch (const std::exception& e)
+	{
+		throw io::InputError(path + ": not a slides file (" + io::oneLine(e) + ")");
+	}
+}
+
+std::vector<Interval> readAlerts(const std::string& path)
+{
+	std::ifstream f(path);
+	if (!f) throw io::InputError(path + ": cannot open alerts file");
+	std::vector<Interval> out;
+	std::map<std::pair<std::string, double>, bool> open;  // (cause, start) → ended
+	std::string line;
+	for (int n = 1; std::getline(f, line); ++n)
+	{
+		if (line.empty()) continue;
+		try
+		{
+			const auto j = nlohmann::json::parse(line);
+			const std::string ev = j.at("event"), cause = j.at("cause");
+			const double start = j.at("start");
+			if (ev == "start")
+				open.emplace(std::make_pair(cause, start), false);
+			else
+			{
+				out.push_back({start, j.at("end").get<double>(), cause});
+				open[{cause, start}] = true;
+			}
+		}
+		catch (const std::exception& e)
+		{
+			throw io::InputError(path + ": line " + std::to_string(n) + ": " + io::oneLine(e));
+		}
+	}
+	for (const auto& [k, ended] : open)
+		if (!ended) out.push_back({k.second, k.second, k.first});  // cut off: a crash, say
+	return out;
+}
+
+namespace
+{
+bool overlap(const Interval& a, const Interval& b)
+{
+	return a.start <= b.end && b.start <= a.end;
+}
+}  // namespace
+
+SlideScore scoreSlides(const std::vector<Interval>& truth, const std::vector<Interval>& all,
+                       double duration)
+{
+	SlideScore s;
+	s.true_slides = truth.size();
+	std::vector<Interval> alerts, warnings;
+	for (const auto& a : all) (a.cause == "stability_margin" ? warnings : alerts).push_back(a);
+	s.alerts = alerts.size();
+	s.warnings = warnings.size();
+	for (const auto& t : truth)
+	{
+		const Interval* first = nullptr;
+		for (const auto& a : alerts)
+			if (overlap(a, t) && (!first || a.start < first->start)) first = &a;
+		if (first) ++s.detected, s.latencies.push_back(first->start - t.start);
+	}
+	double sliding = 0;
+	for (const auto& t : truth) sliding += t.end - t.start;
+	for (const auto& a : alerts)
+	{
+		bool m = false;
+		for (const auto& t : truth) m = m || overlap(a, t);
+		s.matched_alerts += m;
+	}
+	for (const auto& w : warnings)
+		for (const auto& t : truth)
+			if (overlap(w, t) || (w.start <= t.start && t.start - w.end < 1.0))
+			{
+				++s.warnings_before_or_during_slides;
+				break;
+			}
+	if (s.alerts) s.precision = double(s.matched_alerts) / s.alerts;
+	if (s.true_slides) s.recall = double(s.detected) / s.true_slides;
+	s.latency = ErrorStats::of(s.latencies);
+	if (!s.latencies.empty())  // median of signed latencies (ErrorStats is for magnitudes)
+	{
+		auto v = s.latencies;
+		std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+		s.latency.median = v[v.size() / 2];
+	}
+	const double quiet_minutes = std::max(duration - sliding, 1e-9) / 60.0;
+	s.false_alarms_per_minute = double(s.alerts - s.matched_alerts) / quiet_minutes;
+	return s;
+}
+}  // namespace skidloc::eval

@@ -1,0 +1,6 @@
+skidloc_add_module(monitor
+  SOURCES
+    src/hysteresis.cpp
+    src/slide_monitor.cpp
+    src/alert_writer.cpp
+  DEPS skidloc::io skidloc::estimation nlohmann_json::nlohmann_json)

@@ -1,0 +1,86 @@
+#pragma once
+// The slide monitor (paper §IV-B, §V Fig. 6): raises alert events when the estimator's state
+// shows the robot sliding — S far above Ŝ(γ) or a large v_By innovation ("S_spike"), a large
+// slip estimate ("slip") — and a warning when the commanded turn is tighter than condition
+// (31) allows ("stability_margin"), which can come before any sliding.
+
+#include <skidloc/estimation/estimator_state.h>
+#include <skidloc/estimation/samples.h>
+#include <skidloc/io/yaml_section.h>
+#include <skidloc/monitor/hysteresis.h>
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace skidloc::monitor
+{
+struct SlideEvent
+{
+	std::string cause;  ///< "S_spike" | "slip" | "stability_margin"
+	std::string
+	    severity;  ///< "warning" (stability margin), "alert", "critical" (twice the raise level)
+	double start = 0, end = 0;  ///< [s]
+	double peak_S = 0;          ///< largest measured S during the event [m]
+	double peak_residual = 0;   ///< largest S − Ŝ(γ) [m]
+	double max_slip = 0;        ///< largest |λ| [–]
+	double x = 0, y = 0;        ///< position of G at the start [m]
+	double min_margin = 0;      ///< smallest |R|/R_min − 1 of (31)
+};
+
+class SlideMonitor
+{
+public:
+	struct Parameters
+	{
+		double min_yaw_rate = 0.3;  ///< S is only used above this |ψ̇| [rad/s]
+		double min_speed = 0.1;     ///< ... and this forward speed [m/s]
+		double smoothing = 0.05;    ///< time constant of the low-pass on the evidence [s]
+		double residual_raise = 0.05, residual_clear = 0.03;      ///< S − Ŝ(γ) [m]
+		double innovation_raise = 0.10, innovation_clear = 0.06;  ///< |v_By innovation| [m/s]
+		double slip_raise = 0.35, slip_clear = 0.25;              ///< |λ| [–]
+		double margin_raise = 0.0, margin_clear = 0.05;  ///< |R|/R_min − 1 of (31) [–]: warn below
+		double min_duration = 0.1;    ///< evidence must last this long to raise [s]
+		double clear_duration = 0.3;  ///< and stay below the clear level this long to end [s]
+		double merge_gap = 0.5;       ///< events of one cause closer than this are one event [s]
+
+		/** Reads `monitor:` keys; clear levels above raise levels or negative times are errors. */
+		void loadFrom(io::YamlSection& p);
+	};
+
+	using Sink = std::function<void(const SlideEvent&, bool started)>;
+
+	/** `min_stable_radius` of (31) [m]; `sink` gets each event when it starts and when it ends. */
+	SlideMonitor(const Parameters& p, double min_stable_radius, Sink sink);
+
+	void onWheels(const estimation::WheelSpeedSample& s, double wheel_radius, double track_width);
+	/** Returns the slide flag for this state (an S_spike or slip event is active). */
+	bool update(const estimation::EstimatorState& st);
+	/** Ends open events at the last time seen. */
+	void finish();
+
+	std::size_t skipped() const { return skipped_; }
+	const std::map<std::string, std::size_t>& counts() const { return counts_; }
+
+private:
+	struct Channel
+	{
+		std::string cause;
+		Hysteresis h;
+		std::optional<SlideEvent> open, ended;  ///< `ended` waits merge_gap before it is final
+	};
+	Parameters p_;
+	double r_min_;
+	Sink sink_;
+	Channel s_spike_, slip_, margin_;
+	double residual_ = 0, innovation_ = 0, last_t_ = 0;
+	bool smoothed_ = false;
+	double commanded_radius_ = 1e9;
+	std::size_t skipped_ = 0;
+	std::map<std::string, std::size_t> counts_;
+
+	void step(Channel& c, const estimation::EstimatorState& st, double value);
+	void flushEnded(Channel& c, double t, bool force);
+};
+}  // namespace skidloc::monitor

@@ -1,0 +1,170 @@
+#include <skidloc/monitor/slide_monitor.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace skidloc::monitor
+{
+using io::YamlSection;
+
+void SlideMonitor::Parameters::loadFrom(YamlSection& p)
+{
+	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
+	min_yaw_rate = p.number("min_yaw_rate", min_yaw_rate, pos);
+	min_speed = p.number("min_speed", min_speed, nonneg);
+	smoothing = p.number("smoothing", smoothing, nonneg);
+	residual_raise = p.number("residual_raise", residual_raise, pos);
+	residual_clear = p.number("residual_clear", residual_clear, nonneg);
+	innovation_raise = p.number("innovation_raise", innovation_raise, pos);
+	innovation_clear = p.number("innovation_clear", innovation_clear, nonneg);
+	slip_raise = p.number("slip_raise", slip_raise, pos);
+	slip_clear = p.number("slip_clear", slip_clear, nonneg);
+	margin_raise = p.number("margin_raise", margin_raise, YamlSection::between(-1, 10));
+	margin_clear = p.number("margin_clear", margin_clear, YamlSection::between(-1, 10));
+	min_duration = p.number("min_duration", min_duration, nonneg);
+	clear_duration = p.number("clear_duration", clear_duration, nonneg);
+	merge_gap = p.number("merge_gap", merge_gap, nonneg);
+	if (residual_clear > residual_raise) p.fail("residual_clear", "must not exceed residual_raise");
+	if (innovation_clear > innovation_raise)
+		p.fail("innovation_clear", "must not exceed innovation_raise");
+	if (slip_clear > slip_raise) p.fail("slip_clear", "must not exceed slip_raise");
+	if (margin_clear < margin_raise)
+		p.fail("margin_clear",
+		       "must not be below margin_raise (warn below raise, clear above clear)");
+	p.rejectUnknownKeys();
+}
+
+namespace
+{
+/** S evidence is normalised so that 1 is the raise level of either signal. */
+double sClearRatio(const SlideMonitor::Parameters& p)
+{
+	return std::max(p.residual_clear / p.residual_raise, p.innovation_clear / p.innovation_raise);
+}
+}  // namespace
+
+SlideMonitor::SlideMonitor(const Parameters& p, double min_stable_radius, Sink sink)
+    : p_(p),
+      r_min_(min_stable_radius),
+      sink_(std::move(sink)),
+      s_spike_{
+          "S_spike", Hysteresis(1.0, sClearRatio(p), p.min_duration, p.clear_duration), {}, {}},
+      slip_{
+          "slip", Hysteresis(p.slip_raise, p.slip_clear, p.min_duration, p.clear_duration), {}, {}},
+      margin_{"stability_margin",
+              Hysteresis(-p.margin_raise, -p.margin_clear, p.min_duration, p.clear_duration),
+              {},
+              {}}
+{
+}
+
+void SlideMonitor::onWheels(const estimation::WheelSpeedSample& s, double r, double W)
+{
+	// The commanded turn, without slip: y_Gc = (W/2)(ω_L + ω_R)/(ω_R − ω_L) (docs/equations.md).
+	const double moving = std::abs(s.omega_l) + std::abs(s.omega_r);
+	const double diff = s.omega_r - s.omega_l;
+	commanded_radius_ = (moving * r < 0.05 || std::abs(diff) < 1e-6)
+	                        ? 1e9
+	                        : 0.5 * W * (s.omega_l + s.omega_r) / diff;
+}
+
+bool SlideMonitor::update(const estimation::EstimatorState& st)
+{
+	if (!std::isfinite(st.t) || !st.position.allFinite() || !st.velocity_body.allFinite() ||
+	    !std::isfinite(st.yaw_rate))
+	{
+		++skipped_;
+		return s_spike_.open.has_value() || slip_.open.has_value();
+	}
+	const double dt = smoothed_ ? std::max(0.0, st.t - last_t_) : 0.0;
+	const double a = p_.smoothing > 0 ? (smoothed_ ? dt / (p_.smoothing + dt) : 1.0) : 1.0;
+	// S = −v_Gy/ψ̇ means nothing when the robot barely turns or moves: the monitor never
+	// divides by a small yaw rate, it ignores S there.
+	const bool s_valid = std::isfinite(st.s_measured) && std::isfinite(st.s_hat) &&
+	                     std::abs(st.yaw_rate) >= p_.min_yaw_rate &&
+	                     std::abs(st.velocity_body.x()) >= p_.min_speed;
+	const double res = s_valid ? std::max(0.0, st.s_measured - st.s_hat) : 0.0;
+	const double inn =
+	    std::isfinite(st.innovation.y()) && s_valid ? std::abs(st.innovation.y()) : 0.0;
+	residual_ += a * (res - residual_);
+	innovation_ += a * (inn - innovation_);
+	smoothed_ = true;
+	last_t_ = st.t;
+
+	const double slip = std::max(std::isfinite(st.slip_l) ? std::abs(st.slip_l) : 0.0,
+	                             std::isfinite(st.slip_r) ? std::abs(st.slip_r) : 0.0);
+	const double margin = std::abs(commanded_radius_) / r_min_ - 1.0;  // (31)
+	step(s_spike_, st, std::max(residual_ / p_.residual_raise, innovation_ / p_.innovation_raise));
+	step(slip_, st, slip);
+	step(margin_, st, -margin);
+	for (Channel* c : {&s_spike_, &slip_, &margin_})
+		if (c->open)
+		{
+			auto& e = *c->open;
+			if (s_valid)
+				e.peak_S = std::max(e.peak_S, st.s_measured),
+				e.peak_residual = std::max(e.peak_residual, res);
+			e.max_slip = std::max(e.max_slip, slip);
+			e.min_margin = std::min(e.min_margin, margin);
+		}
+	return s_spike_.open.has_value() || slip_.open.has_value();
+}
+
+void SlideMonitor::step(Channel& c, const estimation::EstimatorState& st, double value)
+{
+	flushEnded(c, st.t, false);
+	const auto tr = c.h.update(st.t, value);
+	if (!tr) return;
+	if (tr->raised)
+	{
+		if (c.ended && tr->t - c.ended->end < p_.merge_gap)
+		{
+			c.open = c.ended;  // close to the previous one: the same event goes on
+			c.ended.reset();
+			return;
+		}
+		flushEnded(c, st.t, true);
+		SlideEvent e;
+		e.cause = c.cause;
+		e.severity = c.cause == "stability_margin" ? "warning" : "alert";
+		e.start = e.end = tr->t;
+		e.x = st.position.x();
+		e.y = st.position.y();
+		e.min_margin = 1e9;
+		c.open = e;
+		++counts_[c.cause];
+		sink_(e, true);
+	}
+	else if (c.open)
+	{
+		c.open->end = tr->t;
+		c.ended = c.open;
+		c.open.reset();
+	}
+}
+
+void SlideMonitor::flushEnded(Channel& c, double t, bool force)
+{
+	if (!c.ended || (!force && t - c.ended->end < p_.merge_gap)) return;
+	auto& e = *c.ended;
+	if (e.cause != "stability_margin" &&
+	    (e.peak_residual >= 2 * p_.residual_raise || e.max_slip >= 2 * p_.slip_raise))
+		e.severity = "critical";
+	sink_(e, false);
+	c.ended.reset();
+}
+
+void SlideMonitor::finish()
+{
+	for (Channel* c : {&s_spike_, &slip_, &margin_})
+	{
+		if (c->open)
+		{
+			c->open->end = last_t_;
+			c->ended = c->open;
+			c->open.reset();
+		}
+		flushEnded(*c, last_t_, true);
+	}
+}
+}  // namespace skidloc::monitor

@@ -1,0 +1,243 @@
+// The slide monitor on synthetic series, and the scoring of alerts against true intervals.
+
+#include <skidloc/eval/slide_scoring.h>
+#include <skidloc/io/errors.h>
+#include <skidloc/monitor/alert_writer.h>
+#include <skidloc/monitor/hysteresis.h>
+#include <skidloc/monitor/slide_monitor.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace skidloc;
+using monitor::Hysteresis;
+using monitor::SlideEvent;
+using monitor::SlideMonitor;
+
+TEST(Hysteresis, RaisesAfterMinDurationWithTheFirstCrossingTime)
+{
+	Hysteresis h(1.0, 0.5, 0.1, 0.3);
+	EXPECT_FALSE(h.update(0.00, 2.0));  // above, but not for 0.1 s yet
+	EXPECT_FALSE(h.update(0.05, 2.0));
+	const auto r = h.update(0.10, 2.0);
+	ASSERT_TRUE(r);
+	EXPECT_TRUE(r->raised);
+	EXPECT_DOUBLE_EQ(r->t, 0.00);
+	EXPECT_TRUE(h.active());
+}
+
+TEST(Hysteresis, ShortBlipsDoNotRaise)
+{
+	Hysteresis h(1.0, 0.5, 0.1, 0.3);
+	for (double t = 0; t < 2; t += 0.01)
+		EXPECT_FALSE(h.update(t, std::fmod(t, 0.2) < 0.05 ? 2.0 : 0.0));
+}
+
+TEST(Hysteresis, ClearsOnlyBelowTheClearLevelForTheClearDuration)
+{
+	Hysteresis h(1.0, 0.5, 0.0, 0.3);
+	ASSERT_TRUE(h.update(0.0, 2.0));
+	for (double t = 0.01; t < 2; t += 0.01)
+		EXPECT_FALSE(h.update(t, 0.7));  // between: stays raised
+	EXPECT_FALSE(h.update(2.0, 0.1));
+	EXPECT_FALSE(h.update(2.2, 0.1));
+	const auto c = h.update(2.31, 0.1);
+	ASSERT_TRUE(c);
+	EXPECT_FALSE(c->raised);
+	EXPECT_DOUBLE_EQ(c->t, 2.0);
+}
+
+namespace
+{
+/** A turning robot at 125 Hz whose measured S follows `S(t)`; Ŝ = 7 cm. */
+std::vector<SlideEvent> run(const std::function<double(double)>& S, double seconds,
+                            std::size_t* skipped = nullptr, std::vector<bool>* flags = nullptr)
+{
+	std::vector<SlideEvent> ended;
+	SlideMonitor::Parameters p;
+	SlideMonitor m(p, 0.5,
+	               [&](const SlideEvent& e, bool started)
+	               {
+		               if (!started) ended.push_back(e);
+	               });
+	m.onWheels({0, 0.02, 8.38, 4.19}, 0.1075, 0.4);  // R = 0.6 m > 0.5 m: no margin warning
+	for (int k = 0; k < seconds * 125; ++k)
+	{
+		estimation::EstimatorState st;
+		st.t = k / 125.0;
+		st.velocity_body = {0.67, 0.07, 0};
+		st.yaw_rate = -1.05;
+		st.s_hat = 0.07;
+		st.s_measured = S(st.t);
+		st.slip_l = 0.02;
+		st.slip_r = -0.02;
+		st.innovation = {0, 0, 0};
+		if (k == 10) st.position.x() = NAN;  // a broken state: skipped, counted
+		const bool f = m.update(st);
+		if (flags) flags->push_back(f);
+	}
+	m.finish();
+	if (skipped) *skipped = m.skipped();
+	return ended;
+}
+}  // namespace
+
+TEST(SlideMonitor, SSpikesBecomeEvents)
+{
+	// Two spikes of S to 20 cm (residual 13 cm) at 2–3 s and 6–6.5 s.
+	std::size_t skipped = 0;
+	std::vector<bool> flags;
+	const auto ev =
+	    run([](double t) { return (t > 2 && t < 3) || (t > 6 && t < 6.5) ? 0.20 : 0.07; }, 10,
+	        &skipped, &flags);
+	ASSERT_EQ(ev.size(), 2u);
+	EXPECT_EQ(ev[0].cause, "S_spike");
+	EXPECT_NEAR(ev[0].start, 2.0, 0.05);  // the low-pass delays the crossing by ~τ·ln(...)
+	EXPECT_NEAR(ev[0].end, 3.0, 0.1);
+	EXPECT_NEAR(ev[0].peak_S, 0.20, 1e-9);
+	EXPECT_NEAR(ev[0].peak_residual, 0.13, 1e-9);
+	EXPECT_EQ(ev[0].severity, "critical");  // residual above twice the raise level
+	EXPECT_NEAR(ev[1].start, 6.0, 0.05);
+	EXPECT_EQ(skipped, 1u);
+	EXPECT_TRUE(flags[int(2.5 * 125)]);
+	EXPECT_FALSE(flags[int(4.5 * 125)]);
+}
+
+TEST(SlideMonitor, CloseEventsMergeAndShortOnesAreIgnored)
+{
+	// Spikes 0.2 s apart merge into one event; a 30 ms blip does not count.
+	const auto ev = run(
+	    [](double t)
+	    {
+		    if (t > 2 && t < 2.5) return 0.2;
+		    if (t > 2.7 && t < 3.2) return 0.2;
+		    if (t > 5 && t < 5.03) return 0.2;
+		    return 0.07;
+	    },
+	    8);
+	ASSERT_EQ(ev.size(), 1u);
+	EXPECT_NEAR(ev[0].start, 2.0, 0.05);
+	EXPECT_NEAR(ev[0].end, 3.2, 0.1);
+}
+
+TEST(SlideMonitor, QuietWhenSStaysNearTheModelOrTheRobotDoesNotTurn)
+{
+	EXPECT_TRUE(run([](double t) { return 0.07 + 0.02 * std::sin(t); }, 10).empty());
+	// A huge S while the yaw rate is tiny means nothing: gated, never divided by ψ̇ ≈ 0.
+	std::vector<SlideEvent> ended;
+	SlideMonitor m({}, 0.5,
+	               [&](const SlideEvent& e, bool s)
+	               {
+		               if (!s) ended.push_back(e);
+	               });
+	for (int k = 0; k < 500; ++k)
+	{
+		estimation::EstimatorState st;
+		st.t = k / 125.0;
+		st.velocity_body = {0.5, 0.0, 0};
+		st.yaw_rate = 1e-4;
+		st.s_hat = 0.07;
+		st.s_measured = 50.0;
+		m.update(st);
+	}
+	m.finish();
+	EXPECT_TRUE(ended.empty());
+}
+
+TEST(SlideMonitor, StabilityMarginWarnsBeforeAnySliding)
+{
+	std::vector<SlideEvent> started;
+	SlideMonitor m({}, 0.5,
+	               [&](const SlideEvent& e, bool s)
+	               {
+		               if (s) started.push_back(e);
+	               });
+	m.onWheels({0, 0.02, 8.38, 2.72}, 0.1075, 0.4);  // 80/26 rpm: R = 0.39 m < 0.5 m
+	for (int k = 0; k < 100; ++k)
+	{
+		estimation::EstimatorState st;
+		st.t = k / 125.0;
+		st.velocity_body = {0.6, 0.05, 0};
+		st.yaw_rate = -1.4;
+		st.s_hat = st.s_measured = 0.07;
+		m.update(st);
+	}
+	ASSERT_EQ(started.size(), 1u);
+	EXPECT_EQ(started[0].cause, "stability_margin");
+	EXPECT_EQ(started[0].severity, "warning");
+}
+
+TEST(SlideMonitor, NonsensicalThresholdsAreConfigErrors)
+{
+	const auto load = [](const std::string& yaml)
+	{
+		SlideMonitor::Parameters p;
+		io::YamlSection y(mrpt::containers::yaml::FromText(yaml), "cfg.yaml", "monitor");
+		p.loadFrom(y);
+	};
+	EXPECT_NO_THROW(load("{residual_raise: 0.06}"));
+	EXPECT_THROW(load("{residual_raise: 0.05, residual_clear: 0.08}"), io::ConfigError);
+	EXPECT_THROW(load("{min_duration: -1}"), io::ConfigError);
+	EXPECT_THROW(load("{slip_clear: 0.5}"), io::ConfigError);
+	EXPECT_THROW(load("{bogus: 1}"), io::ConfigError);
+}
+
+TEST(AlertWriter, OneLineAtStartAndOneAtEnd)
+{
+	const auto f = std::filesystem::temp_directory_path() /
+	               ("skidloc_alerts_" + std::to_string(::getpid()) + ".jsonl");
+	{
+		monitor::AlertWriter w(f.string());
+		SlideEvent e;
+		e.cause = "slip";
+		e.severity = "alert";
+		e.start = 10;
+		e.end = 11.5;
+		e.max_slip = 0.4;
+		w.write(e, true);
+		w.write(e, false);
+	}
+	std::ifstream in(f);
+	std::string a, b;
+	std::getline(in, a);
+	std::getline(in, b);
+	const auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
+	EXPECT_EQ(ja["event"], "start");
+	EXPECT_FALSE(ja.contains("end"));
+	EXPECT_EQ(jb["event"], "end");
+	EXPECT_EQ(jb["end"], 11.5);
+	EXPECT_EQ(jb["max_slip"], 0.4);
+	const auto alerts = eval::readAlerts(f.string());
+	ASSERT_EQ(alerts.size(), 1u);
+	EXPECT_EQ(alerts[0].cause, "slip");
+}
+
+TEST(SlideScoring, HandMadeIntervals)
+{
+	using eval::Interval;
+	const std::vector<Interval> truth = {{10, 12, ""}, {20, 21, ""}, {30, 31, ""}};
+	const std::vector<Interval> alerts = {
+	    {10.2, 11.0, "S_spike"},          // matches the first, latency 0.2
+	    {19.5, 20.5, "slip"},             // matches the second, latency −0.5 (early)
+	    {40, 41, "S_spike"},              // false alarm
+	    {29, 30.5, "stability_margin"}};  // a warning, not an alert
+	const auto s = eval::scoreSlides(truth, alerts, 60.0);
+	EXPECT_EQ(s.alerts, 3u);
+	EXPECT_EQ(s.warnings, 1u);
+	EXPECT_EQ(s.detected, 2u);
+	EXPECT_NEAR(s.recall, 2.0 / 3, 1e-12);
+	EXPECT_NEAR(s.precision, 2.0 / 3, 1e-12);
+	ASSERT_EQ(s.latencies.size(), 2u);
+	EXPECT_NEAR(s.latencies[0], 0.2, 1e-12);
+	EXPECT_NEAR(s.latencies[1], -0.5, 1e-12);
+	EXPECT_NEAR(s.false_alarms_per_minute, 1.0 / ((60.0 - 4.0) / 60.0), 1e-12);
+	EXPECT_EQ(s.warnings_before_or_during_slides, 1u);
+	// Nothing to detect and nothing raised: perfect by convention.
+	const auto quiet = eval::scoreSlides({}, {}, 60.0);
+	EXPECT_EQ(quiet.precision, 1.0);
+	EXPECT_EQ(quiet.recall, 1.0);
+}
