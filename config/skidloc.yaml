@@ -24,6 +24,23 @@ estimator:
     max_gap: 0.5            # an IMU gap longer than this inflates the covariance [s]
     alignment_time: 1.0     # static alignment while at rest at the start, at most [s]
 
+monitor:                    # slide alerts (every key optional; defaults shown)
+  min_yaw_rate: 0.3         # S = -v_Gy/yaw rate is only used above this |yaw rate| [rad/s]
+  min_speed: 0.1            # ... and this forward speed [m/s]
+  smoothing: 0.05           # low-pass of the evidence [s]
+  baseline: 1.0             # slow baseline subtracted from it [s]: slides are fast, drift is slow
+  residual_raise: 0.04      # alert when S - S_hat(gamma) rises this much above its baseline [m]
+  residual_clear: 0.02      # ... and clear below this [m] (<= residual_raise)
+  innovation_raise: 0.06    # or when the v_By innovation rises this much [m/s]
+  innovation_clear: 0.03    # [m/s]
+  slip_raise: 0.35          # alert when |slip| exceeds this [-]
+  slip_clear: 0.25          # [-]
+  margin_raise: 0.0         # warn when |commanded radius|/R_min(31) - 1 drops below this [-]
+  margin_clear: 0.05        # [-] (>= margin_raise)
+  min_duration: 0.1         # evidence must last this long to raise [s]
+  clear_duration: 0.3       # and stay below the clear level this long to end [s]
+  merge_gap: 0.5            # events of one cause closer than this are one event [s]
+
 reorder_window: 0.05        # samples of different sensors are put in time order within this [s]
 fallback_estimator: skidloc::WheelOdometry   # used, with a warning, when the data has no IMU
 

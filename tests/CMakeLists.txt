@@ -82,3 +82,9 @@ skidloc_add_test(eval_test
 skidloc_add_test(monitor_test
   SOURCES unit/monitor/monitor_test.cpp
   DEPS skidloc::monitor skidloc::eval)
+
+skidloc_add_test(monitor_integration_test
+  SOURCES integration/monitor_test.cpp
+  DEPS skidloc::io nlohmann_json::nlohmann_json skidloc_test_utils)
+target_compile_definitions(monitor_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(monitor_integration_test skidloc)

@@ -72,8 +72,12 @@ SlideScore scoreSlides(const std::vector<Interval>& truth, const std::vector<Int
 {
 	SlideScore s;
 	s.true_slides = truth.size();
-	std::vector<Interval> alerts, warnings;
-	for (const auto& a : all) (a.cause == "stability_margin" ? warnings : alerts).push_back(a);
+	// Every event counts: a stability-margin warning that comes before a slide and lasts into
+	// it has detected it (early).
+	const std::vector<Interval>& alerts = all;
+	std::vector<Interval> warnings;
+	for (const auto& a : all)
+		if (a.cause == "stability_margin") warnings.push_back(a);
 	s.alerts = alerts.size();
 	s.warnings = warnings.size();
 	for (const auto& t : truth)

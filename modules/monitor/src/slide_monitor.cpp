@@ -13,6 +13,8 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 	min_yaw_rate = p.number("min_yaw_rate", min_yaw_rate, pos);
 	min_speed = p.number("min_speed", min_speed, nonneg);
 	smoothing = p.number("smoothing", smoothing, nonneg);
+	baseline = p.number("baseline", baseline, pos);
+	if (baseline <= smoothing) p.fail("baseline", "must be longer than smoothing");
 	residual_raise = p.number("residual_raise", residual_raise, pos);
 	residual_clear = p.number("residual_clear", residual_clear, nonneg);
 	innovation_raise = p.number("innovation_raise", innovation_raise, pos);
@@ -77,24 +79,31 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 		return s_spike_.open.has_value() || slip_.open.has_value();
 	}
 	const double dt = smoothed_ ? std::max(0.0, st.t - last_t_) : 0.0;
-	const double a = p_.smoothing > 0 ? (smoothed_ ? dt / (p_.smoothing + dt) : 1.0) : 1.0;
+	const auto gain = [&](double tau)
+	{ return !smoothed_ ? 1.0 : (tau > 0 ? dt / (tau + dt) : 1.0); };
 	// S = −v_Gy/ψ̇ means nothing when the robot barely turns or moves: the monitor never
-	// divides by a small yaw rate, it ignores S there.
+	// divides by a small yaw rate, it ignores S there (and holds its baselines).
 	const bool s_valid = std::isfinite(st.s_measured) && std::isfinite(st.s_hat) &&
 	                     std::abs(st.yaw_rate) >= p_.min_yaw_rate &&
 	                     std::abs(st.velocity_body.x()) >= p_.min_speed;
-	const double res = s_valid ? std::max(0.0, st.s_measured - st.s_hat) : 0.0;
-	const double inn =
-	    std::isfinite(st.innovation.y()) && s_valid ? std::abs(st.innovation.y()) : 0.0;
-	residual_ += a * (res - residual_);
-	innovation_ += a * (inn - innovation_);
-	smoothed_ = true;
+	double rise_res = 0, rise_inn = 0, res = 0;
+	if (s_valid)
+	{
+		res = st.s_measured - st.s_hat;
+		const double inn = std::isfinite(st.innovation.y()) ? std::abs(st.innovation.y()) : 0.0;
+		residual_ += gain(p_.smoothing) * (res - residual_);
+		residual_base_ += gain(p_.baseline) * (res - residual_base_);
+		innovation_ += gain(p_.smoothing) * (inn - innovation_);
+		innovation_base_ += gain(p_.baseline) * (inn - innovation_base_);
+		rise_res = residual_ - residual_base_;
+		rise_inn = innovation_ - innovation_base_;
+		smoothed_ = true;
+	}
 	last_t_ = st.t;
-
 	const double slip = std::max(std::isfinite(st.slip_l) ? std::abs(st.slip_l) : 0.0,
 	                             std::isfinite(st.slip_r) ? std::abs(st.slip_r) : 0.0);
 	const double margin = std::abs(commanded_radius_) / r_min_ - 1.0;  // (31)
-	step(s_spike_, st, std::max(residual_ / p_.residual_raise, innovation_ / p_.innovation_raise));
+	step(s_spike_, st, std::max(rise_res / p_.residual_raise, rise_inn / p_.innovation_raise));
 	step(slip_, st, slip);
 	step(margin_, st, -margin);
 	for (Channel* c : {&s_spike_, &slip_, &margin_})

@@ -224,16 +224,17 @@ TEST(SlideScoring, HandMadeIntervals)
 	    {10.2, 11.0, "S_spike"},          // matches the first, latency 0.2
 	    {19.5, 20.5, "slip"},             // matches the second, latency −0.5 (early)
 	    {40, 41, "S_spike"},              // false alarm
-	    {29, 30.5, "stability_margin"}};  // a warning, not an alert
+	    {29, 30.5, "stability_margin"}};  // an early warning lasting into the third
 	const auto s = eval::scoreSlides(truth, alerts, 60.0);
-	EXPECT_EQ(s.alerts, 3u);
+	EXPECT_EQ(s.alerts, 4u);
 	EXPECT_EQ(s.warnings, 1u);
-	EXPECT_EQ(s.detected, 2u);
-	EXPECT_NEAR(s.recall, 2.0 / 3, 1e-12);
-	EXPECT_NEAR(s.precision, 2.0 / 3, 1e-12);
-	ASSERT_EQ(s.latencies.size(), 2u);
+	EXPECT_EQ(s.detected, 3u);
+	EXPECT_NEAR(s.recall, 1.0, 1e-12);
+	EXPECT_NEAR(s.precision, 3.0 / 4, 1e-12);
+	ASSERT_EQ(s.latencies.size(), 3u);
 	EXPECT_NEAR(s.latencies[0], 0.2, 1e-12);
 	EXPECT_NEAR(s.latencies[1], -0.5, 1e-12);
+	EXPECT_NEAR(s.latencies[2], -1.0, 1e-12);
 	EXPECT_NEAR(s.false_alarms_per_minute, 1.0 / ((60.0 - 4.0) / 60.0), 1e-12);
 	EXPECT_EQ(s.warnings_before_or_during_slides, 1u);
 	// Nothing to detect and nothing raised: perfect by convention.

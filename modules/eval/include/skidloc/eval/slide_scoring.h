@@ -33,7 +33,7 @@ std::vector<Interval> readSlides(const std::string& slides_json);
 /** The ended events of alerts.jsonl (an event that started but never ended ends at its start). */
 std::vector<Interval> readAlerts(const std::string& alerts_jsonl);
 
-/** Slide alerts are the causes S_spike and slip; stability_margin events are warnings and
+/** Every event counts as an alert (S_spike, slip and stability_margin); the warnings are also
  *  counted apart. `duration` is the length of the run [s]. */
 SlideScore scoreSlides(const std::vector<Interval>& truth, const std::vector<Interval>& alerts,
                        double duration);

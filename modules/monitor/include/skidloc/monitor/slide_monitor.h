@@ -37,9 +37,13 @@ public:
 		double min_yaw_rate = 0.3;  ///< S is only used above this |ψ̇| [rad/s]
 		double min_speed = 0.1;     ///< ... and this forward speed [m/s]
 		double smoothing = 0.05;    ///< time constant of the low-pass on the evidence [s]
-		double residual_raise = 0.05, residual_clear = 0.03;      ///< S − Ŝ(γ) [m]
-		double innovation_raise = 0.10, innovation_clear = 0.06;  ///< |v_By innovation| [m/s]
-		double slip_raise = 0.35, slip_clear = 0.25;              ///< |λ| [–]
+		/** Time constant of the slow baseline subtracted from the evidence [s]: a slide makes
+		 *  S jump within tenths of a second, while filter drift moves it over seconds. */
+		double baseline = 1.0;
+		double residual_raise = 0.04, residual_clear = 0.02;  ///< rise of S − Ŝ(γ) [m]
+		double innovation_raise = 0.06,
+		       innovation_clear = 0.03;                  ///< rise of |v_By innovation| [m/s]
+		double slip_raise = 0.35, slip_clear = 0.25;     ///< |λ| [–]
 		double margin_raise = 0.0, margin_clear = 0.05;  ///< |R|/R_min − 1 of (31) [–]: warn below
 		double min_duration = 0.1;    ///< evidence must last this long to raise [s]
 		double clear_duration = 0.3;  ///< and stay below the clear level this long to end [s]
@@ -74,7 +78,7 @@ private:
 	double r_min_;
 	Sink sink_;
 	Channel s_spike_, slip_, margin_;
-	double residual_ = 0, innovation_ = 0, last_t_ = 0;
+	double residual_ = 0, innovation_ = 0, residual_base_ = 0, innovation_base_ = 0, last_t_ = 0;
 	bool smoothed_ = false;
 	double commanded_radius_ = 1e9;
 	std::size_t skipped_ = 0;

@@ -1,0 +1,123 @@
+// The slide monitor end to end on the committed datasets: replay writes alerts.jsonl and the
+// slide flag, and `skidloc eval --slides --alerts` scores them.
+
+#include "../common/test_utils.h"
+
+#include <skidloc/io/csv_table.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <set>
+
+using namespace skidloc::test;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace
+{
+const std::string kSrc = SKIDLOC_SOURCE_DIR;
+
+struct Scored
+{
+	json summary, score;
+	fs::path out;
+};
+
+Scored replayAndScore(const std::string& name)
+{
+	Scored s;
+	s.out = freshDir("monitor_" + name);
+	const std::string base = kSrc + "/rawlogs/" + name;
+	const auto r = run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(base + ".rawlog") +
+	                   " --out " + quote(s.out.string()));
+	EXPECT_EQ(r.exit_code, 0) << r.output;
+	s.summary = json::parse(slurp(s.out / "summary.json"));
+	const auto e =
+	    run(quote(SKIDLOC_EXE) + " eval --json --gt " + quote(base + ".gt.tum") + " --est " +
+	        quote((s.out / "trajectory.tum").string()) + " --slides " +
+	        quote(base + ".slides.json") + " --alerts " + quote((s.out / "alerts.jsonl").string()));
+	EXPECT_EQ(e.exit_code, 0) << e.output;
+	s.score = json::parse(e.output.substr(0, e.output.rfind('}') + 1))["slides"];
+	return s;
+}
+}  // namespace
+
+TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)
+{
+	const auto s = replayAndScore("circle_sand");
+	EXPECT_EQ(s.score["true_slides"], 9);
+	EXPECT_EQ(s.score["recall"], 1.0);
+	EXPECT_EQ(s.score["precision"], 1.0);
+	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);  // measured 0.28 s
+	EXPECT_EQ(s.summary["alerts"], s.score["alerts"]);
+
+	// alerts.jsonl: a start line before each end line; the slide flag of states.csv is on
+	// inside the alerts and off outside them.
+	std::ifstream f(s.out / "alerts.jsonl");
+	std::vector<std::pair<double, double>> ended;
+	std::set<double> started;
+	for (std::string line; std::getline(f, line);)
+	{
+		const auto j = json::parse(line);
+		if (j["event"] == "start")
+			started.insert(j["start"].get<double>());
+		else
+		{
+			EXPECT_TRUE(started.count(j["start"].get<double>())) << line;
+			ended.emplace_back(j["start"], j["end"]);
+			EXPECT_GT(j["peak_S"].get<double>(), 0.1);
+		}
+	}
+	const auto t = skidloc::io::CsvTable::read((s.out / "states.csv").string());
+	const auto time = t.numbers("t"), slide = t.numbers("slide");
+	std::size_t on = 0;
+	for (std::size_t i = 0; i < time.size(); ++i)
+	{
+		bool inside = false;
+		for (const auto& [a, b] : ended) inside = inside || (time[i] >= a + 0.15 && time[i] <= b);
+		if (inside)
+		{
+			EXPECT_EQ(slide[i], 1) << time[i];
+		}
+		on += slide[i] != 0;
+	}
+	EXPECT_GT(on, 100u);
+}
+
+TEST(Monitor, NoAlertWhereTheRobotDoesNotSlide)
+{
+	for (const char* name : {"figure8", "straight", "random_mixed"})
+	{
+		const auto s = replayAndScore(name);
+		EXPECT_EQ(s.score["true_slides"], 0) << name;
+		EXPECT_EQ(s.score["alerts"], 0) << name;
+		EXPECT_EQ(s.summary["alerts"], 0) << name;
+	}
+}
+
+TEST(Monitor, TheSpiralIsWarnedBeforeItSlides)
+{
+	// The spiral tightens through the (31) limit: the stability-margin warning starts when
+	// the commanded radius drops below 0.50 m, 1.4 s before the inner rear wheel slides.
+	const auto s = replayAndScore("spiral");
+	EXPECT_EQ(s.score["recall"], 1.0);
+	EXPECT_EQ(s.score["precision"], 1.0);
+	EXPECT_EQ(s.score["stability_warnings"], 1);
+	EXPECT_LT(s.score["latency_median"].get<double>(), -1.0);
+}
+
+TEST(Monitor, BadThresholdsAreConfigErrors)
+{
+	const auto dir = freshDir("monitor_bad");
+	const auto cfg = dir / "cfg.yaml";
+	std::ofstream(cfg)
+	    << "robot: " << kSrc
+	    << "/config/robot.yaml\nmonitor: {residual_raise: 0.02, residual_clear: 0.05}\n";
+	const auto r = run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " +
+	                   quote(kSrc + "/rawlogs/straight.rawlog") + " --config " +
+	                   quote(cfg.string()) + " --out " + quote((dir / "out").string()));
+	EXPECT_NE(r.exit_code, 0);
+	EXPECT_NE(r.err.find("monitor.residual_clear"), std::string::npos) << r.err;
+}
