@@ -60,6 +60,19 @@ out="$tmp/tables.md"
     echo "Scheme order by ATE (9 states): $order (1: $s1 m, 2: $s2 m, 3: $s3 m)."
     unset ate
   done
+  echo
+  echo "### Slide alerts (default config: SlipAwareEKF scheme 3, 15 states, the monitor of config/skidloc.yaml)"
+  echo
+  echo "All events count as alerts (S_spike, slip, stability_margin); an alert matches a true"
+  echo "sliding interval of X.slides.json if they overlap; latency = alert start − true start."
+  echo
+  for ds in rawlogs/*.rawlog; do
+    name=$(basename "$ds" .rawlog)
+    dir="$tmp/alerts_$name"
+    $bin replay --quiet --rawlog "$ds" --out "$dir"
+    echo "- \`$name\`: $($bin eval --gt "rawlogs/$name.gt.tum" --est "$dir/trajectory.tum" \
+      --slides "rawlogs/$name.slides.json" --alerts "$dir/alerts.jsonl" | head -n 1)"
+  done
 } > "$out"
 
 if [ "${1:-}" = "--print" ]; then cat "$out"; exit 0; fi

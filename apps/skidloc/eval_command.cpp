@@ -123,9 +123,11 @@ int runEval(const EvalArgs& a)
 	{
 		eval::PlotInputs p{
 		    a.gt,    a.est,        names, a.est.empty() ? "" : statesBeside(a.est.front()),
-		    a.truth, gt.front().t, ""};
+		    a.truth, gt.front().t, "",    {}};
 		if (fs::exists(a.plot + "/velocity_error.csv"))
 			p.velocity_error_csv = a.plot + "/velocity_error.csv";
+		if (!a.alerts.empty())
+			for (const auto& e : eval::readAlerts(a.alerts)) p.alerts.emplace_back(e.start, e.end);
 		out["plots"] = eval::writeEvalPlots(p, a.plot);
 	}
 

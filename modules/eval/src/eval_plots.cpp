@@ -57,7 +57,14 @@ std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string&
 	{
 		const std::string png = dir + "/s.png";
 		std::ostringstream s;
-		s << header(png, "S = -v_Gy / yaw rate: estimated and true; shaded: true sliding") << csv
+		s << header(png, in.alerts.empty() ? "S = -v_Gy / yaw rate: estimated and true; shaded: true sliding"
+										   : "S = -v_Gy / yaw rate; shaded: true sliding; red band: alerts")
+		  << csv;
+		int n = 1;
+		for (const auto& [a, b] : in.alerts)
+			s << "set object " << n++ << " rect from " << a - in.t0 << ",-20 to " << b - in.t0
+			  << ",-14 fc rgb '#d00000' fs solid 0.7 noborder\n";
+		s
 		  << "set xlabel 't [s]'\nset ylabel 'S [cm]'\nset yrange [-20:60]\nset style fill "
 		     "transparent solid 0.25 noborder\n"
 		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0

@@ -4,6 +4,8 @@
 // (Fig. 5, 6(b)).
 
 #include <string>
+#include <utility>
+#include <utility>
 #include <vector>
 
 namespace skidloc::eval
@@ -16,6 +18,7 @@ struct PlotInputs
 	std::string truth_csv;                     ///< "" if none
 	double t0 = 0;                             ///< time origin of the time axes [s]
 	std::string velocity_error_csv;            ///< VelocityErrorSeries::writeCsv output, "" if none
+	std::vector<std::pair<double, double>> alerts;  ///< alerted intervals [s], drawn on s.png
 };
 
 /** Writes xy.png and, with states and truth, slips.png, s.png and velocity_error.png into
