@@ -10,6 +10,7 @@ if(mrpt-obs_VERSION VERSION_LESS 2.5)
 endif()
 
 skidloc_require(Eigen3 3.3 NO_MODULE DEBIAN libeigen3-dev)
+find_package(Threads REQUIRED)
 skidloc_require(octomap DEBIAN liboctomap-dev)
 skidloc_require(fastcdr DEBIAN libfastcdr-dev)
 skidloc_require(fastrtps DEBIAN libfastrtps-dev)

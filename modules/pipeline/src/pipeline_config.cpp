@@ -61,7 +61,8 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 	if (root.has("monitor"))
 	{
 		c.monitor = root.node("monitor");
-		if (!c.monitor.isMap()) root.fail("monitor", "expected a map of the slide monitor's parameters");
+		if (!c.monitor.isMap())
+			root.fail("monitor", "expected a map of the slide monitor's parameters");
 	}
 	if (root.has("plugins"))
 	{

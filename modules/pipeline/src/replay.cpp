@@ -8,6 +8,7 @@
 #include <skidloc/pipeline/estimator_gate.h>
 #include <skidloc/pipeline/observation_adapter.h>
 #include <skidloc/pipeline/progress.h>
+#include <skidloc/pipeline/read_ahead.h>
 #include <skidloc/pipeline/replay.h>
 #include <skidloc/pipeline/replay_outputs.h>
 #include <skidloc/pipeline/time_orderer.h>
@@ -95,6 +96,7 @@ public:
 
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj)
 	{
+		++objects_handled_;
 		out_.input(*obj);
 		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
 		{
@@ -128,7 +130,7 @@ public:
 		    gate_.fellBackTo().empty() ? opt_.config.estimator_class : gate_.fellBackTo();
 		if (!gate_.fellBackTo().empty()) s["estimator_requested"] = opt_.config.estimator_class;
 		if (opt_.config.scheme) s["scheme"] = *opt_.config.scheme;
-		s["objects_read"] = reader_.objectsRead();
+		s["objects_read"] = objects_handled_;  // read ahead but not handled (Ctrl-C) do not count
 		s["observations"] = observations_;
 		s["other_objects"] = other_objects_;
 		s["samples"] = {{"imu", gate_.imuSamples()},
@@ -184,7 +186,7 @@ private:
 	EstimatorGate gate_;
 	std::vector<Sample> pending_;  ///< samples waiting for a timestamp
 	double first_time_ = INFINITY, last_time_ = -INFINITY;
-	std::size_t observations_ = 0, other_objects_ = 0;
+	std::size_t observations_ = 0, other_objects_ = 0, objects_handled_ = 0;
 	std::string warning_;
 
 	// Built once: a std::function per sample would allocate in the per-sample path.
@@ -247,10 +249,12 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 	ReplayResult res;
 	try
 	{
-		while (auto obj = run.reader().next())
+		ReadAhead ahead(run.reader());
+		std::size_t objects = 0;
+		while (auto obj = ahead.next())
 		{
 			run.handle(obj);
-			progress.update(run.reader().objectsRead(), run.lastTime());
+			progress.update(++objects, run.lastTime());
 			if (stop.load())
 			{
 				res.interrupted = true;

@@ -20,7 +20,7 @@ struct PipelineConfig
 	std::vector<std::string> plugins;  ///< shared libraries to load before creating classes
 	std::optional<int> scheme;         ///< `scheme:` for the SlipAwareEKF family (1, 2, 3)
 	double reorder_window = 0.05;      ///< samples are put in time order within this [s]
-	std::string fallback_estimator = "skidloc::WheelOdometry";  ///< when there is no IMU
+	std::string fallback_estimator = "skidloc::WheelOdometry";       ///< when there is no IMU
 	mrpt::containers::yaml monitor = mrpt::containers::yaml::Map();  ///< SlideMonitor params
 
 	/** Loads and validates `file`. `robot:` is a path (relative to the file) or an inline
