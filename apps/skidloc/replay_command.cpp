@@ -50,8 +50,9 @@ int runReplayCommand(const ReplayArgs& a)
 	if (!res.error.empty()) throw std::runtime_error(res.error);
 	if (!a.quiet)
 		std::cerr << "[replay] " << res.summary["poses_written"] << " poses, "
-		          << res.summary["skipped_total"] << " samples skipped"
-		          << (res.interrupted ? " (interrupted)" : "") << "; outputs in " << a.out << "/\n";
+		          << res.summary["skipped_total"] << " samples skipped, " << res.summary["alerts"]
+		          << " slide alerts" << (res.interrupted ? " (interrupted)" : "") << "; outputs in "
+		          << a.out << "/\n";
 	return 0;
 }
 }  // namespace
