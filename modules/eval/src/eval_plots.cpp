@@ -57,15 +57,15 @@ std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string&
 	{
 		const std::string png = dir + "/s.png";
 		std::ostringstream s;
-		s << header(png, in.alerts.empty() ? "S = -v_Gy / yaw rate: estimated and true; shaded: true sliding"
-										   : "S = -v_Gy / yaw rate; shaded: true sliding; red band: alerts")
+		s << header(png, in.alerts.empty()
+		                     ? "S = -v_Gy / yaw rate: estimated and true; shaded: true sliding"
+		                     : "S = -v_Gy / yaw rate; shaded: true sliding; red band: alerts")
 		  << csv;
 		int n = 1;
 		for (const auto& [a, b] : in.alerts)
 			s << "set object " << n++ << " rect from " << a - in.t0 << ",-20 to " << b - in.t0
 			  << ",-14 fc rgb '#d00000' fs solid 0.7 noborder\n";
-		s
-		  << "set xlabel 't [s]'\nset ylabel 'S [cm]'\nset yrange [-20:60]\nset style fill "
+		s << "set xlabel 't [s]'\nset ylabel 'S [cm]'\nset yrange [-20:60]\nset style fill "
 		     "transparent solid 0.25 noborder\n"
 		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0
 		  << "):(column('sliding') > 0 ? 60 : -20) with filledcurves y1=-20 lc rgb '#ffa000' title "

@@ -5,7 +5,6 @@
 
 #include <string>
 #include <utility>
-#include <utility>
 #include <vector>
 
 namespace skidloc::eval
