@@ -72,7 +72,11 @@ void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
 	io::appendFixed(l, st.dt, 6);
 	l += '\n';
 	csv_.stream() << l;
-	if (archive_) *archive_ << *CObservationSkidSteerState::fromState(st, slide);
+	if (archive_)
+	{
+		state_obs_.assign(st, slide);
+		*archive_ << state_obs_;
+	}
 }
 
 void ReplayOutputs::commit()

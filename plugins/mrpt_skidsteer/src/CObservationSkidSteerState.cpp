@@ -41,23 +41,28 @@ CObservationSkidSteerState::Ptr CObservationSkidSteerState::fromState(
     const estimation::EstimatorState& st, bool slide)
 {
 	auto o = Create();
-	o->timestamp = mrpt::Clock::fromDouble(st.t);
-	o->position = {st.position.x(), st.position.y(), st.position.z()};
-	o->roll = st.euler.x();
-	o->pitch = st.euler.y();
-	o->yaw = st.euler.z();
-	o->velocity_body = {st.velocity_body.x(), st.velocity_body.y(), st.velocity_body.z()};
-	o->yaw_rate = st.yaw_rate;
-	for (int i = 0; i < 6; ++i)
-		for (int j = 0; j < 6; ++j) o->covariance(i, j) = st.pose_cov(i, j);
-	o->slip_left = st.slip_l;
-	o->slip_right = st.slip_r;
-	o->gamma = st.gamma;
-	o->s_hat = st.s_hat;
-	o->s_measured = st.s_measured;
-	o->innovation = {st.innovation.x(), st.innovation.y(), st.innovation.z()};
-	o->slide = slide;
+	o->assign(st, slide);
 	return o;
+}
+
+void CObservationSkidSteerState::assign(const estimation::EstimatorState& st, bool slide_flag)
+{
+	timestamp = mrpt::Clock::fromDouble(st.t);
+	position = {st.position.x(), st.position.y(), st.position.z()};
+	roll = st.euler.x();
+	pitch = st.euler.y();
+	yaw = st.euler.z();
+	velocity_body = {st.velocity_body.x(), st.velocity_body.y(), st.velocity_body.z()};
+	yaw_rate = st.yaw_rate;
+	for (int i = 0; i < 6; ++i)
+		for (int j = 0; j < 6; ++j) covariance(i, j) = st.pose_cov(i, j);
+	slip_left = st.slip_l;
+	slip_right = st.slip_r;
+	gamma = st.gamma;
+	s_hat = st.s_hat;
+	s_measured = st.s_measured;
+	innovation = {st.innovation.x(), st.innovation.y(), st.innovation.z()};
+	slide = slide_flag;
 }
 
 estimation::EstimatorState CObservationSkidSteerState::toState() const

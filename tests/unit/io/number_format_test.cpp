@@ -47,3 +47,26 @@ TEST(NumberFormat, SpecialValues)
 	appendFixed(s, 1700000031.25, 6);
 	EXPECT_EQ(s, "nan -inf 1000000000000000019884624838656.00 0.000 1700000031.250000");
 }
+
+TEST(NumberFormat, ScientificMatchesPrintf)
+{
+	std::mt19937 rng(11);
+	std::uniform_real_distribution<double> m(-9.99, 9.99);
+	std::uniform_int_distribution<int> e(-30, 30);
+	for (int i = 0; i < 20000; ++i)
+	{
+		const double v = m(rng) * std::pow(10.0, e(rng));
+		for (int p : {2, 4, 5})
+		{
+			std::string s;
+			skidloc::io::appendScientific(s, v, p);
+			char ref[64];
+			std::snprintf(ref, sizeof(ref), "%.*e", p, v);
+			EXPECT_NEAR(std::stod(s), std::stod(ref), std::abs(v) * std::pow(10.0, -p) * 1.01)
+			    << s << " vs " << ref;
+		}
+	}
+	std::string z;
+	skidloc::io::appendScientific(z, 0.0, 4);
+	EXPECT_EQ(z, "0.0000e+00");
+}

@@ -157,8 +157,15 @@ public:
 		const Vec K = HP.transpose() / S;
 		if (K_out) *K_out = K;
 		x += K * innovation;
-		P += -K * HP - HP.transpose() * K.transpose() + (S * K) * K.transpose();
-		P = 0.5 * (P + P.transpose());
+		// P_ij += −K_i HP_j − HP_i K_j + S K_i K_j, computed once per pair and mirrored: the
+		// result is exactly symmetric and costs half of the matrix products.
+		for (int j = 0; j < N; ++j)
+			for (int i = 0; i <= j; ++i)
+			{
+				const double v = P(i, j) - K[i] * HP[j] - HP[i] * K[j] + S * K[i] * K[j];
+				P(i, j) = v;
+				P(j, i) = v;
+			}
 		return innovation;
 	}
 

@@ -5,6 +5,7 @@
 #include <skidloc/estimation/estimator_state.h>
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/tum_writer.h>
+#include <skidloc/mrpt/CObservationSkidSteerState.h>
 
 #include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/serialization/CArchive.h>
@@ -39,6 +40,7 @@ private:
 	std::unique_ptr<io::AtomicPath> rawlog_path_;
 	std::unique_ptr<mrpt::io::CFileOutputStream> rawlog_;
 	std::unique_ptr<mrpt::serialization::CArchive> archive_;
-	std::string line_;  ///< reused: no allocation per estimate
+	std::string line_;                      ///< reused: no allocation per estimate
+	CObservationSkidSteerState state_obs_;  ///< reused likewise
 };
 }  // namespace skidloc::pipeline

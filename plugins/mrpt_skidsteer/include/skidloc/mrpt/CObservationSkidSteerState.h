@@ -18,6 +18,8 @@ public:
 	CObservationSkidSteerState() { sensorLabel = "skidloc_state"; }
 	/** From an estimator state stamped `st.t` [s since the epoch]. */
 	static Ptr fromState(const estimation::EstimatorState& st, bool slide = false);
+	/** Sets every field from an estimator state (reuse one object in a per-sample loop). */
+	void assign(const estimation::EstimatorState& st, bool slide);
 	estimation::EstimatorState toState() const;
 
 	mrpt::math::TPoint3D position;           ///< of G in the world [m]
