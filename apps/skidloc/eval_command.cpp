@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace skidloc::app
@@ -63,6 +64,8 @@ int runEval(const EvalArgs& a)
 	out["gt"] = a.gt;
 	out["alignment"] = a.align;
 	out["estimates"] = ordered_json::array();
+	std::optional<io::CsvTable> truth;  // read once, compared with every estimate
+	if (!a.truth.empty()) truth = io::CsvTable::read(a.truth);
 	for (std::size_t i = 0; i < a.est.size(); ++i)
 	{
 		const auto m = eval::compareTrajectories(gt, io::readTum(a.est[i]),
@@ -77,14 +80,15 @@ int runEval(const EvalArgs& a)
 		e["final_error"] = m.final_error;
 		e["final_drift_percent"] = m.final_drift_percent;
 		const std::string states = statesBeside(a.est[i]);
-		if (!a.truth.empty() && !states.empty())
+		if (truth && !states.empty())
 		{
-			const auto s = eval::compareStates(states, a.truth);
+			const auto table = io::CsvTable::read(states);
+			const auto s = eval::compareStates(table, *truth);
 			e["slip_rmse"] = {{"left", s.slip_left.rmse}, {"right", s.slip_right.rmse}};
 			e["s_rmse"] = s.s.n ? ordered_json(s.s.rmse) : ordered_json(nullptr);
-			if (io::CsvTable::read(states).header().back() == "dt")
+			if (table.has("dt"))  // states.csv of a filter that logs its gains
 			{
-				const auto v = eval::predictVelocityErrors(states, a.truth);
+				const auto v = eval::predictVelocityErrors(table, *truth);
 				e["velocity_error"] = {{"real_rmse", v.real.rmse},
 				                       {"predicted_rmse", v.predicted.rmse},
 				                       {"difference_rmse", v.difference.rmse}};

@@ -46,9 +46,9 @@ bool WheelOdometry::onWheelSpeeds(const estimation::WheelSpeedSample& s)
 {
 	const kinematics::WheelState w{s.omega_l, s.omega_r, 0.0, 0.0};  // no slip is observable
 	const auto inc = kinematics::skidSteerIncrement(geometry_, w, s.dt, params_.noise);
-	twist_ = kinematics::skidSteerTwist(geometry_, w);
-	gamma_ = kinematics::gammaFromWheels(w.omega_l, w.omega_r, 0.0, 0.0);
-	s_hat_ = geometry_.s_model(gamma_);
+	twist_ = inc.twist;
+	gamma_ = inc.gamma;
+	s_hat_ = inc.S;
 	compose(inc.delta, inc.cov);
 	t_ = s.t;
 	return true;

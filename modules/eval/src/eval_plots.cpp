@@ -15,6 +15,14 @@ std::string header(const std::string& png, const std::string& title)
 	return "set terminal pngcairo size 1000,700 noenhanced\nset output " + gnuplotQuote(png) +
 	       "\nset title " + gnuplotQuote(title) + "\nset grid\nset key outside right\n";
 }
+
+/** One curve of a CSV column (or expression `y`) against t − t0. */
+std::string overTime(const std::string& csv, const std::string& t0, const std::string& y,
+                     const std::string& style, const std::string& title)
+{
+	return gnuplotQuote(csv) + " using (column('t')-" + t0 + "):" + y + " with " + style +
+	       " title '" + title + "'";
+}
 }  // namespace
 
 std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string& dir)
@@ -43,14 +51,15 @@ std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string&
 		std::ostringstream s;
 		s << header(png, "Wheel slips: estimated (" + in.names.front() + ") and true") << csv
 		  << "set xlabel 't [s]'\nset ylabel 'slip'\nset yrange [-0.3:0.3]\n"
-		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0
-		  << "):'slip_l' with lines lw 2 lc rgb '#c00000' title 'true left', "
-		  << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0
-		  << "):'slip_r' with lines lw 2 lc rgb '#0050c0' title 'true right', "
-		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0
-		  << "):'slip_l' with lines lc rgb '#ff8080' title 'estimated left', "
-		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0
-		  << "):'slip_r' with lines lc rgb '#80a0ff' title 'estimated right'\n";
+		  << "plot "
+		  << overTime(in.truth_csv, t0, "'slip_l'", "lines lw 2 lc rgb '#c00000'", "true left")
+		  << ", "
+		  << overTime(in.truth_csv, t0, "'slip_r'", "lines lw 2 lc rgb '#0050c0'", "true right")
+		  << ", "
+		  << overTime(in.states_csv, t0, "'slip_l'", "lines lc rgb '#ff8080'", "estimated left")
+		  << ", "
+		  << overTime(in.states_csv, t0, "'slip_r'", "lines lc rgb '#80a0ff'", "estimated right")
+		  << "\n";
 		io::runGnuplot(s.str());
 		written.push_back(png);
 	}
@@ -67,33 +76,34 @@ std::vector<std::string> writeEvalPlots(const PlotInputs& in, const std::string&
 			  << ",-14 fc rgb '#d00000' fs solid 0.7 noborder\n";
 		s << "set xlabel 't [s]'\nset ylabel 'S [cm]'\nset yrange [-20:60]\nset style fill "
 		     "transparent solid 0.25 noborder\n"
-		  << "plot " << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0
-		  << "):(column('sliding') > 0 ? 60 : -20) with filledcurves y1=-20 lc rgb '#ffa000' title "
-		     "'true sliding', "
-		  << gnuplotQuote(in.truth_csv) << " using (column('t')-" << t0
-		  << "):(column('S')*100) with lines lw 2 lc rgb '#000000' title 'true S', "
-		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0
-		  << "):(column('s_measured')*100) with lines lc rgb '#c00000' title 'estimated S', "
-		  << gnuplotQuote(in.states_csv) << " using (column('t')-" << t0
-		  << "):(column('s_hat')*100) with lines dt 2 lc rgb '#0050c0' title 'S_hat(gamma)'\n";
+		  << "plot "
+		  << overTime(in.truth_csv, t0, "(column('sliding') > 0 ? 60 : -20)",
+		              "filledcurves y1=-20 lc rgb '#ffa000'", "true sliding")
+		  << ", "
+		  << overTime(in.truth_csv, t0, "(column('S')*100)", "lines lw 2 lc rgb '#000000'",
+		              "true S")
+		  << ", "
+		  << overTime(in.states_csv, t0, "(column('s_measured')*100)", "lines lc rgb '#c00000'",
+		              "estimated S")
+		  << ", "
+		  << overTime(in.states_csv, t0, "(column('s_hat')*100)", "lines dt 2 lc rgb '#0050c0'",
+		              "S_hat(gamma)")
+		  << "\n";
 		io::runGnuplot(s.str());
 		written.push_back(png);
 	}
 	if (!in.velocity_error_csv.empty())
 	{
 		const std::string png = dir + "/velocity_error.png";
+		const std::string& v = in.velocity_error_csv;
 		std::ostringstream s;
 		s << header(png,
 		            "Body-frame velocity error: real and predicted from the yaw error by (23)-(24)")
 		  << csv << "set xlabel 't [s]'\nset ylabel 'velocity error [m/s]'\n"
-		  << "plot " << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0
-		  << "):'real_x' with lines lw 2 lc rgb '#c00000' title 'real, x', "
-		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0
-		  << "):'pred_x' with lines lc rgb '#ff9090' title 'predicted, x', "
-		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0
-		  << "):'real_y' with lines lw 2 lc rgb '#0050c0' title 'real, y', "
-		  << gnuplotQuote(in.velocity_error_csv) << " using (column('t')-" << t0
-		  << "):'pred_y' with lines lc rgb '#90b0ff' title 'predicted, y'\n";
+		  << "plot " << overTime(v, t0, "'real_x'", "lines lw 2 lc rgb '#c00000'", "real, x")
+		  << ", " << overTime(v, t0, "'pred_x'", "lines lc rgb '#ff9090'", "predicted, x") << ", "
+		  << overTime(v, t0, "'real_y'", "lines lw 2 lc rgb '#0050c0'", "real, y") << ", "
+		  << overTime(v, t0, "'pred_y'", "lines lc rgb '#90b0ff'", "predicted, y") << "\n";
 		io::runGnuplot(s.str());
 		written.push_back(png);
 	}

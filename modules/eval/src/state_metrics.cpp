@@ -6,9 +6,8 @@
 
 namespace skidloc::eval
 {
-StateMetrics compareStates(const std::string& states_csv, const std::string& truth_csv)
+StateMetrics compareStates(const io::CsvTable& est, const io::CsvTable& tru)
 {
-	const auto est = io::CsvTable::read(states_csv), tru = io::CsvTable::read(truth_csv);
 	const auto te = est.numbers("t"), tt = tru.numbers("t");
 	const auto sl = est.numbers("slip_l"), sr = est.numbers("slip_r"),
 	           se = est.numbers("s_measured");

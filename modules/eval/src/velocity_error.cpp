@@ -11,7 +11,11 @@ namespace skidloc::eval
 VelocityErrorSeries predictVelocityErrors(const std::string& states_csv,
                                           const std::string& truth_csv)
 {
-	const auto est = io::CsvTable::read(states_csv), tru = io::CsvTable::read(truth_csv);
+	return predictVelocityErrors(io::CsvTable::read(states_csv), io::CsvTable::read(truth_csv));
+}
+
+VelocityErrorSeries predictVelocityErrors(const io::CsvTable& est, const io::CsvTable& tru)
+{
 	const auto te = est.numbers("t"), yaw = est.numbers("yaw"), vx = est.numbers("v_x"),
 	           vy = est.numbers("v_y");
 	const auto ax = est.numbers("a_x"), ay = est.numbers("a_y"), dt = est.numbers("dt");

@@ -1,6 +1,7 @@
 #include <skidloc/io/csv_table.h>
 #include <skidloc/io/errors.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -40,6 +41,11 @@ CsvTable CsvTable::read(const std::string& path)
 		t.cells_.push_back(std::move(cells));
 	}
 	return t;
+}
+
+bool CsvTable::has(const std::string& name) const
+{
+	return std::find(header_.begin(), header_.end(), name) != header_.end();
 }
 
 std::size_t CsvTable::column(const std::string& name) const

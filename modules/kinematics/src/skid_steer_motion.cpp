@@ -37,7 +37,7 @@ Eigen::Vector3d se2Exp(const Eigen::Vector3d& tau, Eigen::Matrix3d* J)
 }
 
 PlanarTwist skidSteerTwist(const SkidSteerGeometry& g, const WheelState& w, double e_S,
-                           Eigen::Matrix3d* J_u)
+                           Eigen::Matrix3d* J_u, double* gamma_out, double* S_out)
 {
 	const double r = g.wheel_radius, W = g.track_width;
 	double dg_dl = 0, dg_dr = 0, dS_dg = 0;
@@ -45,6 +45,8 @@ PlanarTwist skidSteerTwist(const SkidSteerGeometry& g, const WheelState& w, doub
 	    gammaFromWheels(w.omega_l, w.omega_r, w.lambda_l, w.lambda_r, &dg_dl, &dg_dr);
 	const double S = g.s_model(gamma, &dS_dg) + e_S;
 	const PlanarTwist t = twistFromWheels(r, W, w, S);
+	if (gamma_out) *gamma_out = gamma;
+	if (S_out) *S_out = S;
 
 	if (J_u)
 	{
@@ -68,8 +70,9 @@ PoseIncrement skidSteerIncrement(const SkidSteerGeometry& g, const WheelState& w
                                  const MotionNoise& n)
 {
 	Eigen::Matrix3d J_u, J_exp;
-	const PlanarTwist t = skidSteerTwist(g, w, 0.0, &J_u);
 	PoseIncrement inc;
+	const PlanarTwist t = skidSteerTwist(g, w, 0.0, &J_u, &inc.gamma, &inc.S);
+	inc.twist = t;
 	inc.delta = se2Exp(Eigen::Vector3d(t.v_x, t.v_y, t.yaw_rate) * dt, &J_exp);
 
 	const double sl = n.omega_rel * std::abs(w.omega_l) + n.omega_abs;

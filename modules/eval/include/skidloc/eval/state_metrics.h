@@ -2,6 +2,7 @@
 // Slip and S estimates (states.csv) against the simulator's truth (X.truth.csv).
 
 #include <skidloc/eval/trajectory_metrics.h>
+#include <skidloc/io/csv_table.h>
 
 #include <string>
 
@@ -13,6 +14,7 @@ struct StateMetrics
 	ErrorStats s;                      ///< |Ŝ_measured − S| where both exist
 };
 
-/** Matches rows by time (within 1 ms). Throws io::InputError for missing columns. */
-StateMetrics compareStates(const std::string& states_csv, const std::string& truth_csv);
+/** Matches rows of states.csv and X.truth.csv by time (within 1 ms). Throws io::InputError
+ *  for missing columns. */
+StateMetrics compareStates(const io::CsvTable& states, const io::CsvTable& truth);
 }  // namespace skidloc::eval

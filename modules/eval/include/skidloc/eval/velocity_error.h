@@ -3,6 +3,7 @@
 // error alone predicts through (23)–(24), beside the real error (Fig. 4(c)).
 
 #include <skidloc/eval/trajectory_metrics.h>
+#include <skidloc/io/csv_table.h>
 
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ struct VelocityErrorSeries
 /** Runs (23)–(24) over the rows of states.csv (which carry G = C_B0ᵀ W2, a_B and ΔT) with
  *  the yaw error Δψ = ψ_true − ψ̂ from the truth CSV at the same times. Throws
  *  io::InputError when a file lacks the needed columns. */
+VelocityErrorSeries predictVelocityErrors(const io::CsvTable& states, const io::CsvTable& truth);
+/** The same, reading the two files. */
 VelocityErrorSeries predictVelocityErrors(const std::string& states_csv,
                                           const std::string& truth_csv);
 }  // namespace skidloc::eval

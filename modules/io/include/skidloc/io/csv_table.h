@@ -14,6 +14,7 @@ public:
 
 	const std::vector<std::string>& header() const { return header_; }
 	std::size_t rows() const { return cells_.size(); }
+	bool has(const std::string& name) const;
 	/** Index of a column; throws InputError naming the file and column if absent. */
 	std::size_t column(const std::string& name) const;
 	/** A column as numbers ("nan" and empty cells give NaN). */

@@ -31,6 +31,9 @@ struct PoseIncrement
 {
 	Eigen::Vector3d delta = Eigen::Vector3d::Zero();  ///< [m, m, rad]
 	Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+	PlanarTwist twist;  ///< the constant twist of G that was integrated
+	double gamma = 0;   ///< eq. (9) of the wheel state
+	double S = 0;       ///< Ŝ(γ) of eq. (10) used for the lateral velocity [m]
 };
 
 /** Exponential map of SE(2): the increment of a constant body twist τ = (v_x, v_y, ψ̇)·dt.
@@ -40,7 +43,8 @@ Eigen::Vector3d se2Exp(const Eigen::Vector3d& tau, Eigen::Matrix3d* J = nullptr)
 /** Twist of G for wheel speeds and slips with S = Ŝ(γ) + e_S (eq. (9), (10), (6), (3)).
  *  J_u receives ∂(v_x, v_y, ψ̇)/∂(ω_L, ω_R, e_S) with slips held fixed. */
 PlanarTwist skidSteerTwist(const SkidSteerGeometry& g, const WheelState& w, double e_S = 0.0,
-                           Eigen::Matrix3d* J_u = nullptr);
+                           Eigen::Matrix3d* J_u = nullptr, double* gamma_out = nullptr,
+                           double* S_out = nullptr);
 
 /** Integrates a constant wheel state over dt [s] (> 0). */
 PoseIncrement skidSteerIncrement(const SkidSteerGeometry& g, const WheelState& w, double dt,
