@@ -53,13 +53,14 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 	                                          std::isfinite(o.velocityLocal.omega)));
 	if (!finite || o.timestamp == INVALID_TIMESTAMP) return skip("non_finite"), std::nullopt;
 
-	std::optional<mrpt::obs::CObservationOdometry> prev = last_odom_;
+	const std::optional<OdometryReading> prev = last_odom_;
 	if (prev && o.timestamp < prev->timestamp)
 	{
 		// A reading from the past: keep the newest as reference, drop this one.
 		return skip("non_positive_interval"), std::nullopt;
 	}
-	last_odom_ = o;
+	last_odom_ = OdometryReading{o.timestamp, o.hasEncodersInfo, o.encoderLeftTicks,
+	                             o.encoderRightTicks, o.odometry};
 	if (!prev) return std::nullopt;  // the first reading only sets the reference
 
 	const double t = toSeconds(o.timestamp);
@@ -67,7 +68,7 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 	if (!checkInterval(dt)) return std::nullopt;
 
 	const double r = robot_.wheel_radius, W = robot_.track_width;
-	if (o.hasEncodersInfo && prev->hasEncodersInfo)
+	if (o.hasEncodersInfo && prev->has_ticks)
 	{
 		// Absolute tick counts (CObservationOdometry's convention); int32 wrap-around handled
 		// by the unsigned difference.
@@ -75,8 +76,8 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 		{ return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b)); };
 		const double rad_per_tick = 2.0 * M_PI / static_cast<double>(robot_.encoder_ticks_per_rev);
 		WheelSpeedSample s{t, dt, 0, 0};
-		s.omega_l = diff(o.encoderLeftTicks, prev->encoderLeftTicks) * rad_per_tick / dt;
-		s.omega_r = diff(o.encoderRightTicks, prev->encoderRightTicks) * rad_per_tick / dt;
+		s.omega_l = diff(o.encoderLeftTicks, prev->ticks_l) * rad_per_tick / dt;
+		s.omega_r = diff(o.encoderRightTicks, prev->ticks_r) * rad_per_tick / dt;
 		return s;
 	}
 	if (o.hasVelocities)
@@ -89,7 +90,7 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 	OdometryIncrementSample s;
 	s.t = t;
 	s.dt = dt;
-	const mrpt::poses::CPose2D d = o.odometry - prev->odometry;
+	const mrpt::poses::CPose2D d = o.odometry - prev->pose;
 	s.delta = {d.x(), d.y(), d.phi()};
 	return s;
 }

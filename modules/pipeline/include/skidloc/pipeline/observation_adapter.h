@@ -40,7 +40,16 @@ public:
 
 private:
 	io::RobotConfig robot_;
-	std::optional<mrpt::obs::CObservationOdometry> last_odom_;
+	/** What the previous odometry reading contributes to the next interval (a copy of the
+	 *  whole observation would allocate its label string at every sample). */
+	struct OdometryReading
+	{
+		mrpt::Clock::time_point timestamp;
+		bool has_ticks = false;
+		int32_t ticks_l = 0, ticks_r = 0;
+		mrpt::poses::CPose2D pose;
+	};
+	std::optional<OdometryReading> last_odom_;
 	std::map<std::string, std::size_t> skipped_;
 
 	std::optional<Sample> fromOdometry(const mrpt::obs::CObservationOdometry& o);
