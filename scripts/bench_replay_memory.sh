@@ -12,7 +12,7 @@ printf '%-10s %-12s %-14s %-12s %-14s\n' objects file_MB peak_RSS_MB wall_s obje
 for n in "${sizes[@]}"; do
   build/tests/make_odometry_rawlog "$tmp/r.rawlog" "$n"
   mb=$(du -m "$tmp/r.rawlog" | cut -f1)
-  /usr/bin/time -f '%M %e' -o "$tmp/time" build/bin/skidloc replay --quiet --rawlog "$tmp/r.rawlog" --out "$tmp/out"
+  /usr/bin/time -f '%M %e' -o "$tmp/time" build/bin/skidloc replay --quiet --estimator skidloc::WheelOdometry --rawlog "$tmp/r.rawlog" --out "$tmp/out"
   read -r rss_kb wall < "$tmp/time"
   printf '%-10s %-12s %-14s %-12s %-14s\n' "$n" "$mb" "$((rss_kb / 1024))" "$wall" \
     "$(awk -v n="$n" -v w="$wall" 'BEGIN { printf "%.0f", n / w }')"
