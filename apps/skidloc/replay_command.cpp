@@ -18,9 +18,9 @@ namespace
 {
 struct ReplayArgs
 {
-	std::string rawlog, config, out = "out", estimator, plugins;
+	std::string rawlog, config, out = "out", estimator, plugins, map_poses;
 	std::optional<int> scheme;
-	bool quiet = false;
+	bool quiet = false, no_map = false, static_pose = false;
 };
 
 int runReplayCommand(const ReplayArgs& a)
@@ -42,6 +42,9 @@ int runReplayCommand(const ReplayArgs& a)
 	if (a.scheme) opt.config.scheme = a.scheme;
 	opt.out_dir = a.out;
 	opt.progress = !a.quiet;
+	opt.map = !a.no_map;
+	opt.static_pose = a.static_pose;
+	opt.map_poses = a.map_poses;
 
 	const auto res = pipeline::runReplay(opt, stopRequested());
 	if (res.summary.contains("warnings"))
@@ -51,8 +54,12 @@ int runReplayCommand(const ReplayArgs& a)
 	if (!a.quiet)
 		std::cerr << "[replay] " << res.summary["poses_written"] << " poses, "
 		          << res.summary["skipped_total"] << " samples skipped, " << res.summary["alerts"]
-		          << " slide alerts" << (res.interrupted ? " (interrupted)" : "") << "; outputs in "
-		          << a.out << "/\n";
+		          << " slide alerts"
+		          << (res.summary.contains("mapping")
+		                  ? ", " + res.summary["mapping"]["observations_inserted"].dump() +
+		                        " scans mapped"
+		                  : std::string())
+		          << (res.interrupted ? " (interrupted)" : "") << "; outputs in " << a.out << "/\n";
 	return 0;
 }
 }  // namespace
@@ -66,7 +73,10 @@ void addReplayCommand(CLI::App& app)
 	    "memory).\nWrites into OUT/: trajectory.tum (TUM: t x y z qx qy qz qw, pose of the body "
 	    "frame at G), states.csv (one row per estimate: pose, velocity, covariance, slips, "
 	    "gamma, S_hat, measured S, innovations), estimates.rawlog (the input interleaved with "
-	    "skidloc::CObservationSkidSteerState) and summary.json (counts, skips, events, timing).");
+	    "skidloc::CObservationSkidSteerState), alerts.jsonl (slide alerts), map.ot and map.bt "
+	    "(OctoMap of every range observation at the estimated pose), occupancy.csv (per scan: "
+	    "occupied voxels around the robot, nearest one) and summary.json (counts, skips, "
+	    "events, map statistics, timing).");
 	cmd->add_option("--rawlog", args->rawlog, "Input rawlog (.rawlog, plain or gzip)")->required();
 	cmd->add_option(
 	    "--config", args->config,
@@ -84,6 +94,16 @@ void addReplayCommand(CLI::App& app)
 	       "Measurement set of skidloc::SlipAwareEKF (paper §V): 1 = v_Bz = 0 and v_Bx "
 	       "without slip, 2 = ... with slip feedback, 3 = all three body velocities with S_hat")
 	    ->check(CLI::Range(1, 3));
+	cmd->add_flag("--no-map", args->no_map,
+	              "Do not build the OctoMap (no map.ot, map.bt, occupancy.csv)");
+	cmd->add_flag("--static-pose", args->static_pose,
+	              "Map every range observation at the identity pose (data without a motion "
+	              "source, e.g. single frames); no motion source is then required");
+	cmd->add_option("--map-poses", args->map_poses,
+	                "Map with the poses of this TUM trajectory (e.g. ground truth X.gt.tum) "
+	                "instead of the estimates")
+	    ->check(CLI::ExistingFile)
+	    ->excludes("--static-pose");
 	cmd->add_flag("--quiet", args->quiet, "No progress or summary line on stderr");
 	cmd->callback([args]() { throw ExitCode{runReplayCommand(*args)}; });
 }

@@ -64,6 +64,11 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 		if (!c.monitor.isMap())
 			root.fail("monitor", "expected a map of the slide monitor's parameters");
 	}
+	if (root.has("mapping"))
+	{
+		io::YamlSection m = root.section("mapping");
+		c.mapping = mapping::MappingConfig::fromYaml(m);
+	}
 	if (root.has("plugins"))
 	{
 		const auto pl = root.node("plugins");

@@ -3,6 +3,7 @@
 #include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/rawlog_reader.h>
+#include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/estimator_gate.h>
@@ -69,6 +70,22 @@ std::string prepareOut(const std::string& dir)
 	return dir;
 }
 
+std::unique_ptr<mapping::OccupancyMapper> makeMapper(const ReplayOptions& o)
+{
+	if (!o.map || !o.config.mapping.enabled) return nullptr;
+	auto m = std::make_unique<mapping::OccupancyMapper>(o.config.mapping, o.out_dir,
+	                                                    mapping::OccupancyMapper::WhenBehind::Wait);
+	if (o.static_pose)
+		m->useStaticPose();
+	else if (!o.map_poses.empty())
+	{
+		mapping::PoseHistory h(-1);
+		for (const auto& p : io::readTum(o.map_poses)) h.push(p);
+		m->usePoses(std::move(h));
+	}
+	return m;
+}
+
 /** The per-run state of one replay: reader → adapter → time order → estimator → outputs. */
 class ReplayRun
 {
@@ -78,6 +95,7 @@ public:
 	      adapter_(o.config.robot),
 	      reader_(o.rawlog),
 	      out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
+	      mapper_(makeMapper(o)),
 	      orderer_(o.config.reorder_window),
 	      alerts_(o.out_dir + "/alerts.jsonl"),
 	      monitor_(monitorParams(o.config), minStableRadius(o.config.robot),
@@ -100,7 +118,7 @@ public:
 		out_.input(*obj);
 		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
 		{
-			for (const auto& o : *sf) handleObservation(*o);
+			for (const auto& o : *sf) handleObservation(o);
 		}
 		else if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj))
 		{
@@ -108,7 +126,7 @@ public:
 				if (auto s = adapter_.fromAction(*a)) route(*s);
 		}
 		else if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
-			handleObservation(*o);
+			handleObservation(o);
 		else
 			++other_objects_;
 	}
@@ -119,6 +137,12 @@ public:
 		orderer_.flush(release());
 		gate_.finish(sink());
 		monitor_.finish();
+	}
+
+	/** Writes the map files; throws naming a file that cannot be written. */
+	void finishMap()
+	{
+		if (mapper_) mapper_->finish();
 	}
 
 	json summary(double wall_time, const std::string& status, const std::string& error) const
@@ -165,7 +189,12 @@ public:
 		                   {"yaw", st.euler.z()}};
 		s["status"] = status;
 		if (!error.empty()) s["error"] = error;
-		if (!warning_.empty()) s["warnings"] = json::array({warning_});
+		if (mapper_) s["mapping"] = mapper_->summary();
+		json warnings = json::array();
+		if (!warning_.empty()) warnings.push_back(warning_);
+		if (mapper_)
+			for (const auto& w : mapper_->warnings()) warnings.push_back(w);
+		if (!warnings.empty()) s["warnings"] = warnings;
 		return s;
 	}
 
@@ -180,6 +209,7 @@ private:
 	ObservationAdapter adapter_;
 	io::RawlogReader reader_;
 	ReplayOutputs out_;
+	std::unique_ptr<mapping::OccupancyMapper> mapper_;  ///< null with --no-map
 	TimeOrderer orderer_;
 	monitor::AlertWriter alerts_;
 	monitor::SlideMonitor monitor_;
@@ -191,7 +221,10 @@ private:
 
 	// Built once: a std::function per sample would allocate in the per-sample path.
 	const EstimatorGate::OnEstimate sink_ = [this](const estimation::EstimatorState& st)
-	{ out_.estimate(st, monitor_.update(st)); };
+	{
+		out_.estimate(st, monitor_.update(st));
+		if (mapper_) mapper_->onPose(bodyPose(st));
+	};
 	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
 	{
 		if (const auto* w = std::get_if<estimation::WheelSpeedSample>(&s))
@@ -205,12 +238,13 @@ private:
 	const EstimatorGate::OnEstimate& sink() const { return sink_; }
 	const std::function<void(const Sample&)>& release() const { return release_; }
 
-	void handleObservation(const mrpt::obs::CObservation& o)
+	void handleObservation(const mrpt::obs::CObservation::Ptr& o)
 	{
 		++observations_;
-		const double t = toSeconds(o.timestamp);
+		const double t = toSeconds(o->timestamp);
 		if (t != kUnknownTime && std::isfinite(t)) flushPending(t), noteTime(t);
-		if (auto s = adapter_.fromObservation(o)) route(*s);
+		if (mapper_ && mapper_->observe(o)) return;
+		if (auto s = adapter_.fromObservation(*o)) route(*s);
 	}
 
 	void noteTime(double t)
@@ -262,15 +296,24 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 			}
 		}
 		run.finish();
-		if (!res.interrupted && !run.hasMotionSource())
+		run.finishMap();
+		if (!res.interrupted && !run.hasMotionSource() && !opt.static_pose)
 			res.error = opt.rawlog +
 			            ": no motion source: the rawlog holds no CObservationOdometry, "
 			            "CActionSkidSteerMovement or CActionRobotMovement2D";
 	}
 	catch (const std::exception& e)
 	{
-		run.finish();
 		res.error = io::oneLine(e);  // reader errors already name the file and object
+		try
+		{
+			run.finish();
+			run.finishMap();
+		}
+		catch (const std::exception&)
+		{
+			// the first error is the one to report
+		}
 	}
 	progress.done();
 	res.fallback = run.fellBackTo();

@@ -39,7 +39,7 @@ void ReplayOutputs::input(const mrpt::serialization::CSerializable& obj)
 	if (archive_) *archive_ << obj;
 }
 
-void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
+io::StampedPose bodyPose(const estimation::EstimatorState& st)
 {
 	io::StampedPose p;
 	p.t = st.t;
@@ -47,7 +47,12 @@ void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
 	p.orientation = Eigen::AngleAxisd(st.euler.z(), Eigen::Vector3d::UnitZ()) *
 	                Eigen::AngleAxisd(st.euler.y(), Eigen::Vector3d::UnitY()) *
 	                Eigen::AngleAxisd(st.euler.x(), Eigen::Vector3d::UnitX());
-	tum_.write(p);
+	return p;
+}
+
+void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
+{
+	tum_.write(bodyPose(st));
 
 	// t, pose, velocity, variances, slips, γ, S, innovations, slide (statesCsvHeader()).
 	auto& l = line_;

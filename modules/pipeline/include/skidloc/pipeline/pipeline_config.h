@@ -2,6 +2,7 @@
 // The top-level YAML of a run (config/skidloc.yaml): robot, estimator and plugins.
 
 #include <skidloc/io/robot_config.h>
+#include <skidloc/mapping/mapping_config.h>
 
 #include <mrpt/containers/yaml.h>
 
@@ -22,6 +23,7 @@ struct PipelineConfig
 	double reorder_window = 0.05;      ///< samples are put in time order within this [s]
 	std::string fallback_estimator = "skidloc::WheelOdometry";       ///< when there is no IMU
 	mrpt::containers::yaml monitor = mrpt::containers::yaml::Map();  ///< SlideMonitor params
+	mapping::MappingConfig mapping;  ///< `mapping:`: OctoMap occupancy along the trajectory
 
 	/** Loads and validates `file`. `robot:` is a path (relative to the file) or an inline
 	 *  map; `estimator:` is a class name or {class_name, params}. */

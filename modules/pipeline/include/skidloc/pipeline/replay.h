@@ -17,6 +17,9 @@ struct ReplayOptions
 	std::string out_dir = "out";
 	bool progress = false;               ///< progress line on stderr
 	bool write_estimates_rawlog = true;  ///< estimates.rawlog (input + state observations)
+	bool map = true;                     ///< OctoMap of the range observations (--no-map)
+	bool static_pose = false;  ///< map every scan at the identity pose; no motion source needed
+	std::string map_poses;     ///< TUM trajectory to map with instead of the estimates
 };
 
 struct ReplayResult
@@ -29,7 +32,7 @@ struct ReplayResult
 
 /** Runs the replay until the end of the rawlog, an error, or `stop` becoming true. Outputs
  *  written so far are always committed (trajectory.tum, states.csv, estimates.rawlog,
- *  summary.json in out_dir). Throws only
+ *  alerts.jsonl, occupancy.csv, map.ot, map.bt, summary.json in out_dir). Throws only
  *  when the run cannot start (bad estimator, unwritable output folder, missing rawlog). */
 ReplayResult runReplay(const ReplayOptions& options, const std::atomic<bool>& stop);
 

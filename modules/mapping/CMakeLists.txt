@@ -1,0 +1,10 @@
+# The only module that includes OctoMap headers (its public occupancy_mapper.h does not).
+skidloc_add_module(mapping
+  SOURCES
+    src/mapping_config.cpp
+    src/range_points.cpp
+    src/pose_history.cpp
+    src/scan_inserter.cpp
+    src/occupancy_mapper.cpp
+  DEPS skidloc::io nlohmann_json::nlohmann_json ${SKIDLOC_MRPT_OBS} mrpt::maps Eigen3::Eigen
+       octomap Threads::Threads)

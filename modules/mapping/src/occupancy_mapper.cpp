@@ -1,0 +1,488 @@
+#include <skidloc/io/atomic_file.h>
+#include <skidloc/io/number_format.h>
+#include <skidloc/mapping/occupancy_mapper.h>
+#include <skidloc/mapping/range_points.h>
+#include <skidloc/mapping/scan_inserter.h>
+
+#include <mrpt/system/datetime.h>
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace skidloc::mapping
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+struct Job
+{
+	mrpt::obs::CObservation::Ptr obs;
+	StampedPose pose;  ///< of B at the observation's time
+};
+
+bool endsWith(const std::string& s, const std::string& tail)
+{
+	return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+/** OcTree::writeBinaryConst() without its progress text on stderr: the same header, then the
+ *  tree's own binary node encoding. Const: the non-const writeBinary() would prune in place. */
+void writeBinaryTree(const octomap::OcTree& tree, std::ostream& s)
+{
+	s << "# Octomap OcTree binary file\n"
+	  << "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+	  << "id " << tree.getTreeType() << "\nsize " << tree.size() << "\nres " << tree.getResolution()
+	  << "\ndata\n";
+	if (tree.getRoot()) tree.writeBinaryNode(s, tree.getRoot());
+}
+
+/** map.bt (maximum likelihood) or map.ot (full probabilities), atomically. */
+void writeTree(const octomap::OcTree& tree, const std::string& path)
+{
+	io::AtomicFile f(path, /*binary=*/true);
+	bool ok = true;
+	if (endsWith(path, ".bt"))
+		writeBinaryTree(tree, f.stream());
+	else
+		ok = tree.write(f.stream());
+	if (!ok || !f.stream()) throw std::runtime_error("cannot write map '" + path + "'");
+	f.commit();
+}
+}  // namespace
+
+class OccupancyMapper::Impl
+{
+public:
+	Impl(const MappingConfig& c, const std::string& out_dir, WhenBehind wb)
+	    : cfg_(c),
+	      dir_(out_dir),
+	      when_behind_(wb),
+	      tree_(c.resolution),
+	      inserter_(c.threads),
+	      csv_(out_dir + "/occupancy.csv")
+	{
+		tree_.setProbHit(c.prob_hit);
+		tree_.setProbMiss(c.prob_miss);
+		tree_.setClampingThresMin(c.clamping_min);
+		tree_.setClampingThresMax(c.clamping_max);
+		tree_.setOccupancyThres(c.occupancy_threshold);
+		csv_.stream() << occupancyCsvHeader() << '\n';
+		worker_ = std::thread([this] { run(); });
+	}
+
+	~Impl() { stopWorker(); }
+
+	void useStaticPose() { static_pose_ = true; }
+	void usePoses(PoseHistory p)
+	{
+		poses_ = std::move(p);
+		external_poses_ = true;
+	}
+
+	bool observe(const mrpt::obs::CObservation::Ptr& o)
+	{
+		if (!o || !isRangeObservation(*o)) return false;
+		if (!cfg_.sensor_labels.empty() &&
+		    std::find(cfg_.sensor_labels.begin(), cfg_.sensor_labels.end(), o->sensorLabel) ==
+		        cfg_.sensor_labels.end())
+		{
+			++skipped_["other_sensor_label"];
+			return false;
+		}
+		++observations_;
+		if (o->timestamp == INVALID_TIMESTAMP && !static_pose_)
+		{
+			++skipped_["no_timestamp"];
+			return true;
+		}
+		if (static_pose_)
+			enqueue({o, StampedPose{mrpt::Clock::toDouble(o->timestamp), {}, {}}});
+		else
+		{
+			pending_.push_back(o);
+			release(external_poses_ || finishing_);
+		}
+		return true;
+	}
+
+	void onPose(const StampedPose& p)
+	{
+		if (external_poses_ || static_pose_) return;
+		poses_.push(p);
+		release(false);
+	}
+
+	void finish()
+	{
+		finishing_ = true;
+		release(true);
+		stopWorker();
+		if (worker_error_) std::rethrow_exception(worker_error_);
+		csv_.commit();
+		writeTree(tree_, dir_ + "/map.ot");  // .ot first: nothing prunes the tree in between
+		writeTree(tree_, dir_ + "/map.bt");
+		finished_ = true;
+	}
+
+	nlohmann::json summary() const
+	{
+		using nlohmann::json;
+		json s;
+		s["resolution"] = cfg_.resolution;
+		s["insertion"] = cfg_.fast_insertion ? "fast" : "octomap";
+		s["observations"] = observations_;
+		s["observations_inserted"] = inserted_;
+		json sk = json::object();
+		std::size_t total = 0;
+		for (const auto& [k, v] : skipped_) sk[k] = v, total += v;
+		s["observations_skipped"] = sk;
+		s["observations_skipped_total"] = total;
+		s["points_inserted"] = points_;
+		s["points_skipped"] = {{"non_finite", non_finite_}, {"z_limits", z_limited_}};
+		s["max_range_rays"] = max_range_rays_;
+		std::size_t occ = 0, fr = 0;
+		double occ_v = 0, free_v = 0;
+		for (auto it = tree_.begin_leafs(), end = tree_.end_leafs(); it != end; ++it)
+		{
+			const double v = std::pow(it.getSize(), 3);
+			if (tree_.isNodeOccupied(*it))
+				++occ, occ_v += v;
+			else
+				++fr, free_v += v;
+		}
+		s["leaves_occupied"] = occ;
+		s["leaves_free"] = fr;
+		s["voxels_occupied"] = std::llround(occ_v / std::pow(cfg_.resolution, 3));
+		s["voxels_free"] = std::llround(free_v / std::pow(cfg_.resolution, 3));
+		s["volume_occupied_m3"] = occ_v;
+		s["volume_free_m3"] = free_v;
+		s["tree_nodes"] = tree_.size();
+		s["memory_bytes"] = tree_.memoryUsage();
+		double x0, y0, z0, x1, y1, z1;
+		tree_.getMetricMin(x0, y0, z0);
+		tree_.getMetricMax(x1, y1, z1);
+		s["bbox_min"] = tree_.size() ? json::array({x0, y0, z0}) : json(nullptr);
+		s["bbox_max"] = tree_.size() ? json::array({x1, y1, z1}) : json(nullptr);
+		s["insertion_seconds"] = busy_seconds_;
+		s["points_per_second"] = busy_seconds_ > 0 ? json(points_ / busy_seconds_) : json(nullptr);
+		s["snapshots"] = snapshots_;
+		if (finished_) s["files"] = {"map.ot", "map.bt", "occupancy.csv"};
+		return s;
+	}
+
+	std::vector<std::string> warnings() const
+	{
+		static const std::map<std::string, std::string> what = {
+		    {"outside_trajectory", "range observations outside the trajectory's time span"},
+		    {"no_timestamp", "range observations without a timestamp"},
+		    {"bad_sensor_pose", "range observations with a non-finite sensor pose"},
+		    {"dropped_behind", "range observations dropped: the mapping thread was behind"},
+		    {"outside_tree", "range observations whose sensor lies outside the map's extent"}};
+		std::vector<std::string> w;
+		for (const auto& [k, v] : skipped_)
+			if (what.count(k))
+				w.push_back("mapping: skipped " + std::to_string(v) + " " + what.at(k));
+		if (non_finite_)
+			w.push_back("mapping: skipped " + std::to_string(non_finite_) +
+			            " NaN or infinite points");
+		return w;
+	}
+
+private:
+	const MappingConfig cfg_;
+	const std::string dir_;
+	const WhenBehind when_behind_;
+	octomap::OcTree tree_;
+	ScanInserter inserter_;
+	io::AtomicFile csv_;
+	std::string line_;
+
+	// Producer side (the pipeline's thread).
+	PoseHistory poses_;
+	bool static_pose_ = false, external_poses_ = false, finishing_ = false, finished_ = false;
+	std::deque<mrpt::obs::CObservation::Ptr> pending_;  ///< waiting for the trajectory
+	std::size_t observations_ = 0;
+	std::map<std::string, std::size_t> skipped_;  // both threads: guarded by mutex_
+
+	// The queue.
+	std::mutex mutex_;
+	std::condition_variable wake_worker_, wake_producer_;
+	std::deque<Job> queue_;
+	bool stop_ = false;
+	std::thread worker_;
+	std::exception_ptr worker_error_;
+
+	// Worker side.
+	std::size_t inserted_ = 0, points_ = 0, non_finite_ = 0, z_limited_ = 0, max_range_rays_ = 0;
+	std::size_t snapshots_ = 0;
+	double busy_seconds_ = 0, next_snapshot_ = NAN;
+	octomap::Pointcloud cloud_;
+
+	void skip(const std::string& why)
+	{
+		std::lock_guard<std::mutex> l(mutex_);
+		++skipped_[why];
+	}
+
+	/** Sends the waiting observations whose time the trajectory has reached; with `all`, the
+	 *  others are outside it. */
+	void release(bool all)
+	{
+		for (auto it = pending_.begin(); it != pending_.end();)
+		{
+			const double t = mrpt::Clock::toDouble((*it)->timestamp);
+			if (!poses_.empty() && t <= poses_.last())
+			{
+				if (auto p = poses_.at(t))
+					enqueue({*it, *p});
+				else
+					skip("outside_trajectory");  // before the first pose
+				it = pending_.erase(it);
+			}
+			else if (all)
+			{
+				skip("outside_trajectory");
+				it = pending_.erase(it);
+			}
+			else
+				++it;
+		}
+	}
+
+	void enqueue(Job j)
+	{
+		std::unique_lock<std::mutex> l(mutex_);
+		if (queue_.size() >= cfg_.queue_size)
+		{
+			if (when_behind_ == WhenBehind::Drop)
+			{
+				++skipped_["dropped_behind"];
+				return;
+			}
+			wake_producer_.wait(l, [&] { return queue_.size() < cfg_.queue_size || stop_; });
+		}
+		queue_.push_back(std::move(j));
+		wake_worker_.notify_one();
+	}
+
+	void stopWorker()
+	{
+		{
+			std::lock_guard<std::mutex> l(mutex_);
+			stop_ = true;
+		}
+		wake_worker_.notify_all();
+		wake_producer_.notify_all();
+		if (worker_.joinable()) worker_.join();
+	}
+
+	void run()
+	{
+		for (;;)
+		{
+			Job j;
+			{
+				std::unique_lock<std::mutex> l(mutex_);
+				wake_worker_.wait(l, [&] { return !queue_.empty() || stop_; });
+				if (queue_.empty()) return;  // stopped and drained
+				j = std::move(queue_.front());
+				queue_.pop_front();
+			}
+			wake_producer_.notify_one();
+			try
+			{
+				insert(j);
+			}
+			catch (const std::exception& e)
+			{
+				if (std::string(e.what()).find("non-finite sensor pose") != std::string::npos)
+					skip("bad_sensor_pose");
+				else
+				{
+					worker_error_ = std::current_exception();
+					std::lock_guard<std::mutex> l(mutex_);
+					queue_.clear();
+					return;
+				}
+			}
+		}
+	}
+
+	void insert(const Job& j)
+	{
+		const auto t0 = std::chrono::steady_clock::now();
+		auto pts = extractRangePoints(*j.obs, cfg_.decimation);
+		if (!pts) return;
+		non_finite_ += pts->non_finite;
+		const Eigen::Matrix3f R = j.pose.orientation.toRotationMatrix().cast<float>();
+		const Eigen::Vector3f T = j.pose.position.cast<float>();
+		cloud_.clear();
+		cloud_.reserve(pts->points.size());
+		for (const auto& p : pts->points)
+		{
+			const Eigen::Vector3f w = R * p + T;
+			if (w.z() < cfg_.z_min || w.z() > cfg_.z_max)
+			{
+				++z_limited_;
+				continue;
+			}
+			cloud_.push_back(w.x(), w.y(), w.z());
+		}
+		const Eigen::Vector3d o = j.pose.orientation * pts->origin + j.pose.position;
+		const octomap::point3d origin(float(o.x()), float(o.y()), float(o.z()));
+		octomap::OcTreeKey k;
+		if (!tree_.coordToKeyChecked(origin, k))
+		{
+			skip("outside_tree");
+			return;
+		}
+		if (cfg_.fast_insertion)
+			max_range_rays_ +=
+			    inserter_.insert(tree_, cloud_, origin, cfg_.max_range).max_range_rays;
+		else
+			tree_.insertPointCloud(cloud_, origin, cfg_.max_range, /*lazy_eval=*/false);
+		++inserted_;
+		points_ += cloud_.size();
+		busy_seconds_ +=
+		    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+		logOccupancy(j.pose, cloud_.size());
+		snapshot(j.pose.t);
+	}
+
+	void logOccupancy(const StampedPose& p, std::size_t points)
+	{
+		const double b = cfg_.occupancy_box;
+		const octomap::point3d lo(float(p.position.x() - b), float(p.position.y() - b),
+		                          float(p.position.z() + cfg_.occupancy_z_min));
+		const octomap::point3d hi(float(p.position.x() + b), float(p.position.y() + b),
+		                          float(p.position.z() + cfg_.occupancy_z_max));
+		std::size_t occupied = 0;
+		double nearest = INFINITY;
+		for (auto it = tree_.begin_leafs_bbx(lo, hi), end = tree_.end_leafs_bbx(); it != end; ++it)
+		{
+			if (!tree_.isNodeOccupied(*it)) continue;
+			occupied += std::lround(std::pow(it.getSize() / cfg_.resolution, 3));
+			const auto c = it.getCoordinate();
+			nearest = std::min(nearest, (Eigen::Vector3d(c.x(), c.y(), c.z()) - p.position).norm());
+		}
+		line_.clear();
+		io::appendFixed(line_, p.t, 6);
+		for (double v : {p.position.x(), p.position.y(), p.position.z()})
+			line_ += ',', io::appendFixed(line_, v, 4);
+		line_ += ',' + std::to_string(points) + ',' + std::to_string(occupied) + ',';
+		if (std::isfinite(nearest)) io::appendFixed(line_, nearest, 4);
+		line_ += '\n';
+		csv_.stream() << line_;
+	}
+
+	void snapshot(double t)
+	{
+		if (cfg_.snapshot_period <= 0) return;
+		if (std::isnan(next_snapshot_)) next_snapshot_ = t + cfg_.snapshot_period;
+		if (t < next_snapshot_) return;
+		next_snapshot_ +=
+		    cfg_.snapshot_period * std::floor((t - next_snapshot_) / cfg_.snapshot_period + 1);
+		fs::create_directories(dir_ + "/snapshots");
+		char name[64];
+		std::snprintf(name, sizeof name, "/snapshots/map_%.3f.bt", t);
+		writeTree(tree_, dir_ + name);
+		++snapshots_;
+	}
+};
+
+OccupancyMapper::OccupancyMapper(const MappingConfig& c, const std::string& out_dir, WhenBehind wb)
+    : impl_(std::make_unique<Impl>(c, out_dir, wb))
+{
+}
+OccupancyMapper::~OccupancyMapper() = default;
+void OccupancyMapper::useStaticPose()
+{
+	impl_->useStaticPose();
+}
+void OccupancyMapper::usePoses(PoseHistory p)
+{
+	impl_->usePoses(std::move(p));
+}
+bool OccupancyMapper::observe(const mrpt::obs::CObservation::Ptr& o)
+{
+	return impl_->observe(o);
+}
+void OccupancyMapper::onPose(const StampedPose& p)
+{
+	impl_->onPose(p);
+}
+void OccupancyMapper::finish()
+{
+	impl_->finish();
+}
+nlohmann::json OccupancyMapper::summary() const
+{
+	return impl_->summary();
+}
+std::vector<std::string> OccupancyMapper::warnings() const
+{
+	return impl_->warnings();
+}
+
+const char* OccupancyMapper::occupancyCsvHeader()
+{
+	return "t,x,y,z,points,occupied_voxels_in_box,nearest_occupied";
+}
+
+MapQuality evaluateMap(
+    const std::string& map_file,
+    const std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>& overlaps)
+{
+	std::unique_ptr<octomap::OcTree> tree;
+	if (endsWith(map_file, ".bt"))
+	{
+		tree = std::make_unique<octomap::OcTree>(0.1);
+		if (!fs::is_regular_file(map_file) || !tree->readBinary(map_file))
+			throw std::runtime_error("cannot read OctoMap binary map '" + map_file + "'");
+	}
+	else
+	{
+		std::unique_ptr<octomap::AbstractOcTree> t(
+		    fs::is_regular_file(map_file) ? octomap::AbstractOcTree::read(map_file) : nullptr);
+		tree.reset(dynamic_cast<octomap::OcTree*>(t.get()));
+		if (!tree) throw std::runtime_error("cannot read OctoMap map '" + map_file + "'");
+		t.release();
+	}
+	MapQuality q;
+	const double r = q.resolution = tree->getResolution();
+	for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
+	{
+		const bool occupied = tree->isNodeOccupied(*it);
+		// A pruned leaf stands for n³ voxels of the map's resolution: each is tested.
+		const int n = static_cast<int>(std::lround(it.getSize() / r));
+		const auto c = it.getCoordinate();
+		const Eigen::Vector3d corner =
+		    Eigen::Vector3d(c.x(), c.y(), c.z()) - Eigen::Vector3d::Constant(it.getSize() / 2);
+		for (int i = 0; i < n; ++i)
+			for (int j = 0; j < n; ++j)
+				for (int k = 0; k < n; ++k)
+				{
+					const Eigen::Vector3d lo = corner + r * Eigen::Vector3d(i, j, k);
+					const bool surface = overlaps(lo, lo + Eigen::Vector3d::Constant(r));
+					q.occupied += occupied;
+					q.true_positive += occupied && surface;
+					q.known_surface += surface;
+				}
+	}
+	q.precision = q.occupied ? double(q.true_positive) / q.occupied : 0.0;
+	q.recall = q.known_surface ? double(q.true_positive) / q.known_surface : 0.0;
+	return q;
+}
+
+}  // namespace skidloc::mapping
