@@ -88,3 +88,13 @@ skidloc_add_test(monitor_integration_test
   DEPS skidloc::io nlohmann_json::nlohmann_json skidloc_test_utils)
 target_compile_definitions(monitor_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(monitor_integration_test skidloc)
+
+skidloc_add_test(mapping_test
+  SOURCES unit/mapping/scan_inserter_test.cpp unit/mapping/mapper_test.cpp
+  DEPS skidloc::mapping skidloc_test_utils)
+
+skidloc_add_test(mapping_integration_test
+  SOURCES integration/mapping_test.cpp
+  DEPS nlohmann_json::nlohmann_json skidloc_test_utils)
+target_compile_definitions(mapping_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(mapping_integration_test skidloc)

@@ -1,6 +1,7 @@
 // skidloc: one program, one subcommand per job. Thin: parse, build, run, catch once here.
 
 #include "eval_command.h"
+#include "eval_map_command.h"
 #include "fit_command.h"
 #include "replay_command.h"
 #include "signals.h"
@@ -30,6 +31,7 @@ int main(int argc, char** argv)
 	app::addStabilityCommand(app);
 	app::addFitCommand(app);
 	app::addEvalCommand(app);
+	app::addEvalMapCommand(app);
 	app::installStopHandlers();
 
 	try

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -107,7 +108,11 @@ public:
 			return true;
 		}
 		if (static_pose_)
-			enqueue({o, StampedPose{mrpt::Clock::toDouble(o->timestamp), {}, {}}});
+		{
+			StampedPose identity;  // io::StampedPose initialises to the identity
+			identity.t = mrpt::Clock::toDouble(o->timestamp);
+			enqueue({o, identity});
+		}
 		else
 		{
 			pending_.push_back(o);
@@ -442,8 +447,15 @@ const char* OccupancyMapper::occupancyCsvHeader()
 
 MapQuality evaluateMap(
     const std::string& map_file,
-    const std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>& overlaps)
+    const std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>& overlaps,
+    double tolerance)
 {
+	// OctoMap's readers report on std::cerr ("Reading binary octree type ..."): silenced here.
+	struct QuietCerr
+	{
+		std::streambuf* saved = std::cerr.rdbuf(nullptr);
+		~QuietCerr() { std::cerr.rdbuf(saved); }
+	} quiet;
 	std::unique_ptr<octomap::OcTree> tree;
 	if (endsWith(map_file, ".bt"))
 	{
@@ -461,6 +473,9 @@ MapQuality evaluateMap(
 	}
 	MapQuality q;
 	const double r = q.resolution = tree->getResolution();
+	const double tol = q.tolerance = tolerance < 0 ? r / 2 : tolerance;
+	const Eigen::Vector3d grow = Eigen::Vector3d::Constant(tol);
+	const Eigen::Vector3d shrink = Eigen::Vector3d::Constant(1e-6 * r);  // the interior
 	for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
 	{
 		const bool occupied = tree->isNodeOccupied(*it);
@@ -474,14 +489,17 @@ MapQuality evaluateMap(
 				for (int k = 0; k < n; ++k)
 				{
 					const Eigen::Vector3d lo = corner + r * Eigen::Vector3d(i, j, k);
-					const bool surface = overlaps(lo, lo + Eigen::Vector3d::Constant(r));
-					q.occupied += occupied;
-					q.true_positive += occupied && surface;
-					q.known_surface += surface;
+					const Eigen::Vector3d hi = lo + Eigen::Vector3d::Constant(r);
+					const bool solid = overlaps(lo + shrink, hi - shrink);
+					q.solid += solid;
+					q.solid_occupied += solid && occupied;
+					if (!occupied) continue;
+					++q.occupied;
+					q.true_positive += overlaps(lo - grow, hi + grow);
 				}
 	}
 	q.precision = q.occupied ? double(q.true_positive) / q.occupied : 0.0;
-	q.recall = q.known_surface ? double(q.true_positive) / q.known_surface : 0.0;
+	q.recall = q.solid ? double(q.solid_occupied) / q.solid : 0.0;
 	return q;
 }
 

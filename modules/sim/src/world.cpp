@@ -39,6 +39,20 @@ double World::raycast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
 	return best <= max_range ? best : -1.0;
 }
 
+bool World::overlaps(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const
+{
+	for (const auto& b : boxes)
+		if ((lo.array() <= b.max.array()).all() && (hi.array() >= b.min.array()).all()) return true;
+	for (const auto& pl : planes)
+	{
+		// The corner furthest against the normal is the deepest one behind the plane.
+		Eigen::Vector3d c;
+		for (int i = 0; i < 3; ++i) c[i] = pl.normal[i] >= 0 ? lo[i] : hi[i];
+		if (pl.normal.dot(c - pl.point) <= 0) return true;
+	}
+	return false;
+}
+
 bool World::occupied(const Eigen::Vector3d& p) const
 {
 	for (const auto& b : boxes)

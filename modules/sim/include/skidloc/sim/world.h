@@ -28,6 +28,9 @@ struct World
 	               double max_range) const;
 	/** True if p lies inside or on the surface of any box (for map evaluation). */
 	bool occupied(const Eigen::Vector3d& p) const;
+	/** True if the closed axis-aligned box [lo, hi] overlaps a box or lies partly behind a
+	 *  plane (the ground's solid side), for comparing maps with the world. */
+	bool overlaps(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
 };
 
 }  // namespace skidloc::sim
