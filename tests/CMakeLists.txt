@@ -73,6 +73,11 @@ if(SKIDLOC_BUILD_BENCHMARKS)
   target_link_libraries(skidloc_benchmarks PRIVATE skidloc::pipeline skidloc::skidloc_mrpt benchmark::benchmark)
   target_compile_definitions(skidloc_benchmarks PRIVATE SKIDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(skidloc_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+
+  add_executable(skidloc_mapping_benchmarks benchmarks/mapping_benchmark.cpp)
+  target_link_libraries(skidloc_mapping_benchmarks PRIVATE skidloc::mapping skidloc::sim benchmark::benchmark)
+  target_compile_definitions(skidloc_mapping_benchmarks PRIVATE SKIDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(skidloc_mapping_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 endif()
 
 skidloc_add_test(eval_test

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 namespace skidloc::mapping
@@ -91,9 +92,7 @@ std::uint64_t mortonCode(const OcTreeKey& k)
 
 ScanInserter::ScanInserter(unsigned threads) : threads_(std::max(1u, threads))
 {
-	found_.resize(threads_);
-	touched_.resize(threads_);
-	rays_.resize(threads_);
+	workers_.resize(threads_);
 }
 
 bool ScanInserter::firstVisit(const OcTreeKey& k, unsigned worker)
@@ -106,7 +105,7 @@ bool ScanInserter::firstVisit(const OcTreeKey& k, unsigned worker)
 	const std::uint64_t bit = std::uint64_t(1) << (cell & 63);
 	if (w.load(std::memory_order_relaxed) & bit) return false;  // the common case near the sensor
 	const std::uint64_t before = w.fetch_or(bit, std::memory_order_relaxed);
-	if (before == 0) touched_[worker].push_back(cell >> 6);
+	if (before == 0) workers_[worker].touched.push_back(cell >> 6);
 	return !(before & bit);
 }
 
@@ -125,24 +124,99 @@ void ScanInserter::prepareBitmap()
 
 void ScanInserter::clearBitmap()
 {
-	for (auto& t : touched_)
+	for (auto& wk : workers_)
 	{
-		for (auto w : t) bitmap_[w].store(0, std::memory_order_relaxed);
-		t.clear();
+		for (auto w : wk.touched) bitmap_[w].store(0, std::memory_order_relaxed);
+		wk.touched.clear();
+	}
+}
+
+void ScanInserter::traceRay(const OcTree& tree, const octomap::point3d& origin,
+                            const octomap::point3d& end, Worker& w)
+{
+	// The arithmetic below is OcTreeBaseImpl::computeRayKeys()'s (OctoMap 1.9, after Amanatides
+	// & Woo), operation for operation and type for type, so that the voxels are the same; only
+	// the keys are not stored in a KeyRay but looked up in the bitmap as they come, with the
+	// bitmap index stepped along with the key.
+	OcTreeKey key_origin, key_end;
+	if (!tree.coordToKeyChecked(origin, key_origin) || !tree.coordToKeyChecked(end, key_end))
+		return;
+	if (key_origin == key_end) return;
+
+	OcTreeKey current_key = key_origin;
+	int local[3] = {current_key[0] - window_.x0, current_key[1] - window_.y0,
+	                current_key[2] - window_.z0};
+	const int size[3] = {window_.nx, window_.ny, window_.nz};
+	const long stride[3] = {1, long(window_.nx), long(window_.nx) * window_.ny};
+	long cell = local[0] + local[1] * stride[1] + local[2] * stride[2];
+	const auto visit = [&]()
+	{
+		const bool inside = use_bitmap_ && unsigned(local[0]) < unsigned(size[0]) &&
+		                    unsigned(local[1]) < unsigned(size[1]) &&
+		                    unsigned(local[2]) < unsigned(size[2]);
+		if (inside)
+		{
+			std::atomic<std::uint64_t>& word = bitmap_[std::size_t(cell) >> 6];
+			const std::uint64_t bit = std::uint64_t(1) << (cell & 63);
+			if (word.load(std::memory_order_relaxed) & bit) return;
+			const std::uint64_t before = word.fetch_or(bit, std::memory_order_relaxed);
+			if (before == 0) w.touched.push_back(std::size_t(cell) >> 6);
+			if (before & bit) return;
+		}
+		w.found.push_back(mortonCode(current_key) << 1);  // outside: duplicates go when sorted
+	};
+	visit();
+
+	octomap::point3d direction = (end - origin);
+	float length = (float)direction.norm();
+	direction /= length;
+	int step[3];
+	double tMax[3];
+	double tDelta[3];
+	const double resolution = tree.getResolution();
+	for (unsigned int i = 0; i < 3; ++i)
+	{
+		if (direction(i) > 0.0)
+			step[i] = 1;
+		else if (direction(i) < 0.0)
+			step[i] = -1;
+		else
+			step[i] = 0;
+		if (step[i] != 0)
+		{
+			double voxelBorder = tree.keyToCoord(current_key[i]);
+			voxelBorder += (float)(step[i] * resolution * 0.5);
+			tMax[i] = (voxelBorder - origin(i)) / direction(i);
+			tDelta[i] = resolution / std::fabs(direction(i));
+		}
+		else
+		{
+			tMax[i] = std::numeric_limits<double>::max();
+			tDelta[i] = std::numeric_limits<double>::max();
+		}
+	}
+	for (;;)
+	{
+		unsigned int dim;
+		if (tMax[0] < tMax[1])
+			dim = tMax[0] < tMax[2] ? 0 : 2;
+		else
+			dim = tMax[1] < tMax[2] ? 1 : 2;
+		current_key[dim] += step[dim];
+		tMax[dim] += tDelta[dim];
+		local[dim] += step[dim];
+		cell += step[dim] * stride[dim];
+		if (current_key == key_end) return;
+		const double dist_from_origin = std::min(std::min(tMax[0], tMax[1]), tMax[2]);
+		if (dist_from_origin > length) return;  // missed the end voxel by rounding: stop
+		visit();
 	}
 }
 
 void ScanInserter::trace(const OcTree& tree, const octomap::point3d& origin, std::size_t begin,
                          std::size_t end, unsigned worker)
 {
-	auto& found = found_[worker];
-	auto& ray = rays_[worker];
-	for (std::size_t i = begin; i < end; ++i)
-	{
-		if (!tree.computeRayKeys(origin, ends_[i], ray)) continue;
-		for (const OcTreeKey& k : ray)
-			if (firstVisit(k, worker)) found.push_back(mortonCode(k) << 1);
-	}
+	for (std::size_t i = begin; i < end; ++i) traceRay(tree, origin, ends_[i], workers_[worker]);
 }
 
 ScanInserter::Stats ScanInserter::insert(OcTree& tree, const octomap::Pointcloud& scan,
@@ -182,14 +256,14 @@ ScanInserter::Stats ScanInserter::insert(OcTree& tree, const octomap::Pointcloud
 	           hi[1] - lo[1] + 1 + 2 * pad,
 	           hi[2] - lo[2] + 1 + 2 * pad};
 	prepareBitmap();
-	for (auto& f : found_) f.clear();
+	for (auto& w : workers_) w.found.clear();
 
 	// Endpoints first, so that a voxel both crossed and hit counts as occupied (OctoMap's rule).
 	for (std::size_t i = 0; i < ends_.size(); ++i)
 		if (hit_[i])
 		{
 			const OcTreeKey k = tree.coordToKey(ends_[i]);
-			if (firstVisit(k, 0)) found_[0].push_back((mortonCode(k) << 1) | 1);
+			if (firstVisit(k, 0)) workers_[0].found.push_back((mortonCode(k) << 1) | 1);
 		}
 
 	// Free space, traced in parallel.
@@ -205,7 +279,7 @@ ScanInserter::Stats ScanInserter::insert(OcTree& tree, const octomap::Pointcloud
 
 	// One sorted list, each voxel once: of equal voxels the last, occupied sorting after free.
 	all_.clear();
-	for (auto& f : found_) all_.insert(all_.end(), f.begin(), f.end());
+	for (const auto& w : workers_) all_.insert(all_.end(), w.found.begin(), w.found.end());
 	radixSort(all_, scratch_, 49);
 	std::size_t out = 0;
 	for (std::size_t i = 0; i < all_.size(); ++i)

@@ -1,18 +1,19 @@
 #pragma once
 // Inserting one range scan into an octomap::OcTree, fast. The result is the same map that
 // OcTree::insertPointCloud() builds from the same scan, voxel for voxel:
-//  - the same voxels: rays are traced by OctoMap's own computeRayKeys(), endpoints are
-//    occupied, voxels crossed by a ray and by no endpoint are free, one update per voxel per
-//    scan, maximum-range rays clear free space only (OctoMap's rules);
+//  - the same voxels: rays are traced by OctoMap's computeRayKeys() algorithm with its exact
+//    arithmetic (the tests compare with OctoMap itself), endpoints are occupied, voxels crossed by
+//    a ray and by no endpoint are free, one update per voxel per scan, maximum-range rays clear
+//    free space only (OctoMap's rules);
 //  - the same update per voxel: updateNodeLogOdds() with the tree's hit/miss log-odds and
 //    clamping, pruned nodes expanded only when an update changes them.
 // What differs is the cost. Rays are traced on several threads into one shared bitmap over
-// the scan's bounding box (the voxels near the sensor, which every ray crosses, are found in
-// it instead of a std::unordered_set), and the unique voxels are applied in Morton order by
-// one descent of the tree instead of one root-to-leaf search per voxel. Inner nodes are kept
-// up to date and pruned on the way back up, as insertPointCloud() without lazy evaluation
-// does, so the tree is byte-identical to OctoMap's and saturated free space, pruned, is
-// skipped by the next scan's descent.
+// the scan's bounding box, each voxel looked up as the ray reaches it (the voxels near the
+// sensor, which every ray crosses, are found in it instead of a std::unordered_set), and the unique
+// voxels are applied in Morton order by one descent of the tree instead of one root-to-leaf search
+// per voxel. Inner nodes are kept up to date and pruned on the way back up, as insertPointCloud()
+// without lazy evaluation does, so the tree is byte-identical to OctoMap's and saturated free
+// space, pruned, is skipped by the next scan's descent.
 //
 // Internal to modules/mapping: the only skidloc header besides the mapper's sources that
 // includes OctoMap; tests and benchmarks of this module use it directly.
@@ -76,12 +77,20 @@ private:
 	bool use_bitmap_ = false;
 	std::unique_ptr<std::atomic<std::uint64_t>[]> bitmap_;
 	std::size_t bitmap_words_ = 0;
-	std::vector<octomap::point3d> ends_;             ///< ray ends (clipped to max_range)
-	std::vector<std::uint8_t> hit_;                  ///< 1: the end is an occupied endpoint
-	std::vector<std::vector<Code>> found_;           ///< per worker: voxels it found first
-	std::vector<std::vector<std::size_t>> touched_;  ///< per worker: bitmap words it set first
+	std::vector<octomap::point3d> ends_;  ///< ray ends (clipped to max_range)
+	std::vector<std::uint8_t> hit_;       ///< 1: the end is an occupied endpoint
+	/** What one tracing thread writes, on cache lines of its own: the ray's end pointer and
+	 *  the lists' sizes change at every voxel, and shared lines would bounce between cores. */
+	struct alignas(64) Worker
+	{
+		std::vector<Code> found;           ///< voxels it found first
+		std::vector<std::size_t> touched;  ///< bitmap words it set first
+	};
+	/** OcTreeBaseImpl::computeRayKeys(), step for step, each voxel visited as it is reached. */
+	void traceRay(const octomap::OcTree& tree, const octomap::point3d& origin,
+	              const octomap::point3d& end, Worker& w);
+	std::vector<Worker> workers_;
 	std::vector<Code> all_, scratch_;
-	std::vector<octomap::KeyRay> rays_;
 };
 
 /** Morton code of an OctoMap key: the child index of OcTree's depth d in bits 3(15−d)..+2. */
