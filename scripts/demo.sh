@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled default dataset: builds skidloc, replays rawlogs/figure8.rawlog
 # (the paper's figure-eight experiment, simulated with ground truth) with the slip-aware EKF,
-# and compares the estimate with the ground truth (numbers and plots).
+# maps its LiDAR scans into an OctoMap, and compares the estimate and the map with the ground
+# truth (numbers and plots).
 # Usage: scripts/demo.sh [RAWLOG]   (a rawlog without X.gt.tum beside it is only replayed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,4 +23,10 @@ if [ -f "$base.gt.tum" ]; then
   echo
   echo "Accuracy against the ground truth ($base.gt.tum), plots in $OUT/plots/:"
   build/bin/skidloc eval --gt "$base.gt.tum" --est "$OUT/trajectory.tum" "${truth[@]}" --plot "$OUT/plots"
+fi
+name=$(basename "$RAWLOG" .rawlog)
+if [ -f "config/scenarios/$name.yaml" ] && [ -f "$OUT/map.bt" ]; then
+  echo
+  echo "Map $OUT/map.bt against the simulated world (config/scenarios/$name.yaml):"
+  build/bin/skidloc eval-map --world "$name" --map "$OUT/map.bt" --names "$name"
 fi

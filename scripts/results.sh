@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the estimation tables of docs/results.md: every estimator and scheme on every
-# dataset in rawlogs/ (replay, then eval against the ground truth). Needs a build
+# dataset in rawlogs/ (replay, then eval against the ground truth, and eval-map of the maps). Needs a build
 # (scripts/build.sh). Usage: scripts/results.sh [--print]   (--print: stdout only)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -58,6 +58,22 @@ out="$tmp/tables.md"
     order=$(awk -v a="$s1" -v b="$s2" -v c="$s3" 'BEGIN { print (c < b && b < a) ? "3 < 2 < 1, as in the paper" : ((c < a) ? "3 best, but 2 not between" : "NOT the paper'"'"'s order") }')
     echo
     echo "Scheme order by ATE (9 states): $order (1: $s1 m, 2: $s2 m, 3: $s3 m)."
+    # The maps of the same runs, and one built from the ground-truth poses.
+    gtdir="$tmp/$name/ground_truth"
+    $bin replay --quiet --rawlog "$ds" --out "$gtdir" --estimator skidloc::WheelOdometry \
+      --map-poses "rawlogs/$name.gt.tum" 2> /dev/null
+    maps=("$gtdir/map.bt"); names="ground-truth poses"
+    for r in "${runs[@]}"; do
+      label=${r%%|*}
+      maps+=("$tmp/$name/$(echo "$label" | tr -c 'A-Za-z0-9' '_')/map.bt"); names+=",$label"
+    done
+    echo
+    echo "OctoMap (0.1 m) of the LiDAR scans at each run's poses, against the world of"
+    echo "config/scenarios/$name.yaml (\`skidloc eval-map\`):"
+    echo
+    echo "| poses | occupied voxels | precision | recall |"
+    echo "|---|---:|---:|---:|"
+    $bin eval-map --markdown --world "$name" --map "${maps[@]}" --names "$names"
     unset ate
   done
   echo

@@ -26,7 +26,7 @@ struct EvalMapArgs
 	std::string world, names;
 	RobotChoice robot;
 	double tolerance = -1;
-	bool json = false;
+	bool json = false, markdown = false;
 };
 
 int runEvalMap(const EvalMapArgs& a)
@@ -59,7 +59,10 @@ int runEvalMap(const EvalMapArgs& a)
 		               {"solid_observed", q.solid},
 		               {"solid_occupied", q.solid_occupied},
 		               {"recall", q.recall}});
-		if (!a.json)
+		if (a.markdown)
+			std::printf("| %s | %zu | %.3f | %.3f |\n", name.c_str(), q.occupied, q.precision,
+			            q.recall);
+		else if (!a.json)
 			std::printf(
 			    "%s: %zu occupied voxels, precision %.3f, recall %.3f (of %zu observed "
 			    "solid voxels; tolerance %.3f m)\n",
@@ -91,6 +94,8 @@ void addEvalMapCommand(CLI::App& app)
 	                "[m] (default: half a voxel)");
 	a->robot.addOptions(cmd);
 	cmd->add_flag("--json", a->json, "Print a JSON array, one object per map");
+	cmd->add_flag("--markdown", a->markdown,
+	              "Print one Markdown table row per map: name, occupied voxels, precision, recall");
 	cmd->callback([a]() { throw ExitCode{runEvalMap(*a)}; });
 }
 }  // namespace skidloc::app

@@ -90,9 +90,9 @@ INSTANTIATE_TEST_SUITE_P(ThreadsRangesResolutions, Equivalence,
                          ::testing::Values(Case{1, 20.0, 0.1}, Case{2, 20.0, 0.1},
                                            Case{2, -1.0, 0.1}, Case{2, 20.0, 0.05},
                                            Case{3, 8.0, 0.25}),
-                         [](const auto& info)
+                         [](const ::testing::TestParamInfo<Case>& param_info)
                          {
-	                         const Case& c = info.param;
+	                         const Case& c = param_info.param;
 	                         return "threads" + std::to_string(c.threads) + "_range" +
 	                                (c.max_range < 0 ? std::string("Unlimited")
 	                                                 : std::to_string(int(c.max_range))) +
