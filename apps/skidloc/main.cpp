@@ -1,6 +1,7 @@
 // skidloc: one program, one subcommand per job. Thin: parse, build, run, catch once here.
 
 #include "eval_command.h"
+#include "dds_commands.h"
 #include "eval_map_command.h"
 #include "fit_command.h"
 #include "replay_command.h"
@@ -32,6 +33,9 @@ int main(int argc, char** argv)
 	app::addFitCommand(app);
 	app::addEvalCommand(app);
 	app::addEvalMapCommand(app);
+	app::addPlayCommand(app);
+	app::addLiveCommand(app);
+	app::addEchoCommand(app);
 	app::installStopHandlers();
 
 	try

@@ -2,13 +2,17 @@
 
 #include "replay_command.h"
 
+#include "dds_commands.h"
 #include "signals.h"
 
+#include <skidloc/dds/state_publisher.h>
 #include <skidloc/io/errors.h>
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>
 
+#include <chrono>
 #include <iostream>
+#include <thread>
 #include <memory>
 #include <optional>
 
@@ -20,7 +24,9 @@ struct ReplayArgs
 {
 	std::string rawlog, config, out = "out", estimator, plugins, map_poses;
 	std::optional<int> scheme;
-	bool quiet = false, no_map = false, static_pose = false;
+	bool quiet = false, no_map = false, static_pose = false, dds = false;
+	double rate = 0, linger = 0;
+	DdsArgs dds_args;
 };
 
 int runReplayCommand(const ReplayArgs& a)
@@ -45,8 +51,26 @@ int runReplayCommand(const ReplayArgs& a)
 	opt.map = !a.no_map;
 	opt.static_pose = a.static_pose;
 	opt.map_poses = a.map_poses;
+	opt.rate = a.rate;
+	std::unique_ptr<dds::StatePublisher> pub;
+	if (a.dds)
+	{
+		pub = std::make_unique<dds::StatePublisher>(a.dds_args.resolve(opt.config.dds, opt.config.file));
+		opt.on_estimate = [p = pub.get()](const estimation::EstimatorState& s) { p->publish(s); };
+		opt.on_alert = [p = pub.get()](const monitor::SlideEvent& e, bool started)
+		{ p->publishAlert(e, started); };
+	}
 
 	const auto res = pipeline::runReplay(opt, stopRequested());
+	if (pub)
+	{
+		pub->flush(5.0);
+		// Late subscribers get the current alerts from the writers' transient-local history
+		// while they live.
+		const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.linger);
+		while (std::chrono::steady_clock::now() < end && !stopRequested().load())
+			std::this_thread::sleep_for(std::chrono::milliseconds(20));
+	}
 	if (res.summary.contains("warnings"))
 		for (const auto& w : res.summary["warnings"])
 			std::cerr << "skidloc: warning: " << w.get<std::string>() << "\n";
@@ -104,6 +128,19 @@ void addReplayCommand(CLI::App& app)
 	                "instead of the estimates")
 	    ->check(CLI::ExistingFile)
 	    ->excludes("--static-pose");
+	cmd->add_flag("--dds", args->dds,
+	              "Publish every estimate (nav_msgs/Odometry on rt/skidloc/odom, "
+	              "geometry_msgs/PoseStamped on rt/skidloc/pose) and slide alert "
+	              "(skidloc_msgs/SlideAlert on rt/skidloc/slide_alert) over DDS");
+	cmd->add_option("--rate", args->rate,
+	                "Pace to the data's time: 1 = real time, 2 = twice as fast; 0 (default) = as "
+	                "fast as possible")
+	    ->check(CLI::NonNegativeNumber);
+	cmd->add_option("--linger", args->linger,
+	                "With --dds: keep publishing this long after the end [s], so that late "
+	                "subscribers still get the current alerts (transient-local)")
+	    ->check(CLI::NonNegativeNumber);
+	args->dds_args.addOptions(cmd);
 	cmd->add_flag("--quiet", args->quiet, "No progress or summary line on stderr");
 	cmd->callback([args]() { throw ExitCode{runReplayCommand(*args)}; });
 }

@@ -69,6 +69,11 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 		io::YamlSection m = root.section("mapping");
 		c.mapping = mapping::MappingConfig::fromYaml(m);
 	}
+	if (root.has("dds"))
+	{
+		c.dds = root.node("dds");
+		if (!c.dds.isMap()) root.fail("dds", "expected a map of DDS settings");
+	}
 	if (root.has("plugins"))
 	{
 		const auto pl = root.node("plugins");

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <thread>
 #include <vector>
 
 namespace skidloc::pipeline
@@ -73,8 +74,10 @@ std::string prepareOut(const std::string& dir)
 std::unique_ptr<mapping::OccupancyMapper> makeMapper(const ReplayOptions& o)
 {
 	if (!o.map || !o.config.mapping.enabled) return nullptr;
-	auto m = std::make_unique<mapping::OccupancyMapper>(o.config.mapping, o.out_dir,
-	                                                    mapping::OccupancyMapper::WhenBehind::Wait);
+	auto m = std::make_unique<mapping::OccupancyMapper>(
+	    o.config.mapping, o.out_dir,
+	    o.live ? mapping::OccupancyMapper::WhenBehind::Drop
+	           : mapping::OccupancyMapper::WhenBehind::Wait);
 	if (o.static_pose)
 		m->useStaticPose();
 	else if (!o.map_poses.empty())
@@ -86,21 +89,25 @@ std::unique_ptr<mapping::OccupancyMapper> makeMapper(const ReplayOptions& o)
 	return m;
 }
 
-/** The per-run state of one replay: reader → adapter → time order → estimator → outputs. */
-class ReplayRun
+}  // namespace
+
+/** The per-run state: adapter → time order → estimator → monitor → mapper → outputs. */
+class PipelineRun::Impl
 {
 public:
-	explicit ReplayRun(const ReplayOptions& o)
+	explicit Impl(const ReplayOptions& o)
 	    : opt_(o),
 	      adapter_(o.config.robot),
-	      reader_(o.rawlog),
 	      out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
 	      mapper_(makeMapper(o)),
 	      orderer_(o.config.reorder_window),
 	      alerts_(o.out_dir + "/alerts.jsonl"),
 	      monitor_(monitorParams(o.config), minStableRadius(o.config.robot),
 	               [this](const monitor::SlideEvent& e, bool started)
-	               { alerts_.write(e, started); }),
+	               {
+		               alerts_.write(e, started);
+		               if (opt_.on_alert) opt_.on_alert(e, started);
+	               }),
 	      gate_(makeEstimator(o.config, o.config.estimator_class, o.config.estimator_params),
 	            o.config.fallback_estimator,
 	            [&](const std::string& cls)
@@ -148,7 +155,7 @@ public:
 	json summary(double wall_time, const std::string& status, const std::string& error) const
 	{
 		json s;
-		s["rawlog"] = opt_.rawlog;
+		s[opt_.live ? "source" : "rawlog"] = opt_.rawlog;
 		s["config"] = opt_.config.file;
 		s["estimator"] =
 		    gate_.fellBackTo().empty() ? opt_.config.estimator_class : gate_.fellBackTo();
@@ -199,7 +206,6 @@ public:
 	}
 
 	bool hasMotionSource() const { return gate_.wheelSamples() + gate_.odometrySamples() > 0; }
-	io::RawlogReader& reader() { return reader_; }
 	void commitOutputs() { out_.commit(); }
 	double lastTime() const { return last_time_; }
 	const std::string& fellBackTo() const { return gate_.fellBackTo(); }
@@ -207,7 +213,6 @@ public:
 private:
 	const ReplayOptions& opt_;
 	ObservationAdapter adapter_;
-	io::RawlogReader reader_;
 	ReplayOutputs out_;
 	std::unique_ptr<mapping::OccupancyMapper> mapper_;  ///< null with --no-map
 	TimeOrderer orderer_;
@@ -224,6 +229,7 @@ private:
 	{
 		out_.estimate(st, monitor_.update(st));
 		if (mapper_) mapper_->onPose(bodyPose(st));
+		if (opt_.on_estimate) opt_.on_estimate(st);
 	};
 	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
 	{
@@ -272,23 +278,65 @@ private:
 		orderer_.push(s, release());
 	}
 };
-}  // namespace
+
+PipelineRun::PipelineRun(const ReplayOptions& o) : impl_(std::make_unique<Impl>(o)) {}
+PipelineRun::~PipelineRun() = default;
+void PipelineRun::handle(const mrpt::serialization::CSerializable::Ptr& obj)
+{
+	impl_->handle(obj);
+}
+void PipelineRun::finish()
+{
+	impl_->finish();
+	impl_->finishMap();
+}
+nlohmann::json PipelineRun::summary(double wall, const std::string& status,
+                                    const std::string& error) const
+{
+	return impl_->summary(wall, status, error);
+}
+void PipelineRun::commitOutputs()
+{
+	impl_->commitOutputs();
+}
+bool PipelineRun::hasMotionSource() const
+{
+	return impl_->hasMotionSource();
+}
+double PipelineRun::lastTime() const
+{
+	return impl_->lastTime();
+}
+const std::string& PipelineRun::fellBackTo() const
+{
+	return impl_->fellBackTo();
+}
 
 ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 {
 	const auto t0 = std::chrono::steady_clock::now();
-	ReplayRun run(opt);
+	io::RawlogReader reader(opt.rawlog);
+	PipelineRun run(opt);
 	Progress progress(opt.progress, "replay");
 
 	ReplayResult res;
 	try
 	{
-		ReadAhead ahead(run.reader());
+		ReadAhead ahead(reader);
 		std::size_t objects = 0;
+		double first_t = NAN;
 		while (auto obj = ahead.next())
 		{
 			run.handle(obj);
 			progress.update(++objects, run.lastTime());
+			if (opt.rate > 0 && std::isfinite(run.lastTime()))
+			{
+				// Paced: data time / rate since the first timestamp.
+				if (std::isnan(first_t)) first_t = run.lastTime();
+				std::this_thread::sleep_until(
+				    t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+				             std::chrono::duration<double>((run.lastTime() - first_t) / opt.rate)));
+			}
 			if (stop.load())
 			{
 				res.interrupted = true;
@@ -296,7 +344,6 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 			}
 		}
 		run.finish();
-		run.finishMap();
 		if (!res.interrupted && !run.hasMotionSource() && !opt.static_pose)
 			res.error = opt.rawlog +
 			            ": no motion source: the rawlog holds no CObservationOdometry, "
@@ -308,7 +355,6 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 		try
 		{
 			run.finish();
-			run.finishMap();
 		}
 		catch (const std::exception&)
 		{

@@ -24,6 +24,7 @@ struct PipelineConfig
 	std::string fallback_estimator = "skidloc::WheelOdometry";       ///< when there is no IMU
 	mrpt::containers::yaml monitor = mrpt::containers::yaml::Map();  ///< SlideMonitor params
 	mapping::MappingConfig mapping;  ///< `mapping:`: OctoMap occupancy along the trajectory
+	mrpt::containers::yaml dds;      ///< `dds:` (read by the DDS commands); null if absent
 
 	/** Loads and validates `file`. `robot:` is a path (relative to the file) or an inline
 	 *  map; `estimator:` is a class name or {class_name, params}. */

@@ -1,11 +1,17 @@
 #pragma once
 // `skidloc replay`: streams a rawlog through the estimator and writes the outputs.
 
+#include <skidloc/estimation/estimator_state.h>
+#include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/pipeline_config.h>
+
+#include <mrpt/serialization/CSerializable.h>
 
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <functional>
+#include <memory>
 #include <string>
 
 namespace skidloc::pipeline
@@ -20,6 +26,11 @@ struct ReplayOptions
 	bool map = true;                     ///< OctoMap of the range observations (--no-map)
 	bool static_pose = false;  ///< map every scan at the identity pose; no motion source needed
 	std::string map_poses;     ///< TUM trajectory to map with instead of the estimates
+	double rate = 0;           ///< pace to data time / rate (1: real time); 0: as fast as possible
+	bool live = false;         ///< a live source: the mapper drops scans when behind
+	/** Called for every estimate and for every alert start/end (e.g. DDS publishers). */
+	std::function<void(const estimation::EstimatorState&)> on_estimate;
+	std::function<void(const monitor::SlideEvent&, bool started)> on_alert;
 };
 
 struct ReplayResult
@@ -28,6 +39,31 @@ struct ReplayResult
 	std::string error;       ///< empty on success; one line otherwise
 	bool interrupted = false;
 	std::string fallback;  ///< the estimator used instead of the requested one, if any
+};
+
+/** The pipeline without its source: objects in (rawlog objects, or the MRPT observations a
+ *  live source makes), estimator → monitor → mapper → outputs. What `replay` and `live` share.
+ *  Throws like runReplay() when the run cannot start. */
+class PipelineRun
+{
+public:
+	explicit PipelineRun(const ReplayOptions& o);
+	~PipelineRun();
+	void handle(const mrpt::serialization::CSerializable::Ptr& obj);
+	/** Flushes the time orderer, the estimator and the monitor, then writes the map files
+	 *  (throws naming a map file that cannot be written). */
+	void finish();
+	nlohmann::json summary(double wall_time, const std::string& status,
+	                       const std::string& error) const;
+	/** Renames the streamed outputs onto their final names. */
+	void commitOutputs();
+	bool hasMotionSource() const;
+	double lastTime() const;
+	const std::string& fellBackTo() const;
+
+private:
+	class Impl;
+	std::unique_ptr<Impl> impl_;
 };
 
 /** Runs the replay until the end of the rawlog, an error, or `stop` becoming true. Outputs

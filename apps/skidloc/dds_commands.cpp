@@ -1,0 +1,376 @@
+// `skidloc play`, `skidloc live`, `skidloc echo`: skidloc over DDS (ROS 2 wire-compatible).
+
+#include "dds_commands.h"
+
+#include "signals.h"
+
+#include <skidloc/dds/sensor_io.h>
+#include <skidloc/dds/state_publisher.h>
+#include <skidloc/dds/topic_echo.h>
+#include <skidloc/io/atomic_file.h>
+#include <skidloc/io/errors.h>
+#include <skidloc/io/rawlog_reader.h>
+#include <skidloc/io/robot_config.h>
+#include <skidloc/io/yaml_section.h>
+#include <skidloc/pipeline/plugins.h>
+#include <skidloc/pipeline/replay.h>
+
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CObservation.h>
+#include <mrpt/obs/CSensoryFrame.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace skidloc::app
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+pipeline::PipelineConfig loadConfig(const std::string& file)
+{
+	return pipeline::PipelineConfig::load(file.empty() ? pipeline::defaultConfigPath() : file);
+}
+
+bool sleepUntil(Clock::time_point t)
+{
+	while (Clock::now() < t)
+	{
+		if (stopRequested().load()) return false;
+		std::this_thread::sleep_for(std::min<Clock::duration>(t - Clock::now(),
+		                                                       std::chrono::milliseconds(20)));
+	}
+	return !stopRequested().load();
+}
+
+// ---------------------------------------------------------------------------------- play
+struct PlayArgs
+{
+	std::string rawlog, config, sent_log;
+	double rate = 1.0, wait = 10.0, from = 0.0;
+	DdsArgs dds;
+};
+
+int runPlay(const PlayArgs& a)
+{
+	const auto cfg = loadConfig(a.config);
+	const auto opt = a.dds.resolve(cfg.dds, cfg.file);
+	dds::SensorPublisher pub(opt, cfg.robot.encoder_ticks_per_rev);
+	if (!pub.waitForSubscribers(a.wait))
+		std::cerr << "[play] no subscriber on " << opt.topic_imu << " and " << opt.topic_joints
+		          << " after " << a.wait << " s: publishing anyway\n";
+	std::ofstream sent;
+	if (!a.sent_log.empty())
+	{
+		sent.open(a.sent_log);
+		if (!sent) throw std::runtime_error("cannot write '" + a.sent_log + "'");
+		sent << "stamp,sent_ns\n";
+	}
+	io::RawlogReader reader(a.rawlog);
+	std::optional<double> first;
+	const auto t0 = Clock::now();
+	std::size_t skipped_before = 0;
+	bool stopped = false;
+	const auto publishAt = [&](double t, auto&& publish)
+	{
+		if (!first) first = t;
+		if (t < *first + a.from) return ++skipped_before, true;
+		if (a.rate > 0 &&
+		    !sleepUntil(t0 + std::chrono::duration_cast<Clock::duration>(
+		                         std::chrono::duration<double>((t - *first - a.from) / a.rate))))
+			return false;
+		long long ns = 0;
+		if (publish(&ns) && sent) sent << std::fixed << t << ',' << ns << '\n';
+		return true;
+	};
+	while (!stopped)
+	{
+		auto obj = reader.next();
+		if (!obj) break;
+		const auto handleObs = [&](const mrpt::obs::CObservation& o)
+		{
+			return publishAt(mrpt::Clock::toDouble(o.timestamp),
+			                 [&](long long* ns) { return pub.publish(o, ns); });
+		};
+		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
+		{
+			for (const auto& o : *sf)
+				if (!handleObs(*o)) stopped = true;
+		}
+		else if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj))
+		{
+			for (const auto& act : *acts)
+				if (!publishAt(mrpt::Clock::toDouble(act->timestamp),
+				               [&](long long* ns) { return pub.publish(*act, ns); }))
+					stopped = true;
+		}
+		else if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
+			stopped = !handleObs(*o);
+		if (stopRequested().load()) stopped = true;
+	}
+	const bool acked = pub.flush(5.0);
+	std::cerr << "[play] " << pub.published() << " samples published"
+	          << (stopped ? " (interrupted)" : "") << (acked ? "" : "; not all acknowledged")
+	          << "\n";
+	return 0;
+}
+
+// ---------------------------------------------------------------------------------- live
+struct LiveArgs
+{
+	std::string config, out = "out/live", estimator;
+	std::optional<int> scheme;
+	bool no_map = false, quiet = false;
+	double idle_exit = 0;
+	DdsArgs dds;
+};
+
+/** Samples from the DDS threads to the pipeline's thread. */
+class SampleQueue
+{
+public:
+	void push(const mrpt::serialization::CSerializable::Ptr& o)
+	{
+		{
+			std::lock_guard<std::mutex> l(m_);
+			q_.push_back(o);
+			last_ = Clock::now();
+		}
+		cv_.notify_one();
+	}
+	mrpt::serialization::CSerializable::Ptr pop(std::chrono::milliseconds wait)
+	{
+		std::unique_lock<std::mutex> l(m_);
+		if (!cv_.wait_for(l, wait, [&] { return !q_.empty(); })) return nullptr;
+		auto o = q_.front();
+		q_.pop_front();
+		return o;
+	}
+	std::optional<Clock::time_point> last() const
+	{
+		std::lock_guard<std::mutex> l(m_);
+		return last_;
+	}
+
+private:
+	mutable std::mutex m_;
+	std::condition_variable cv_;
+	std::deque<mrpt::serialization::CSerializable::Ptr> q_;
+	std::optional<Clock::time_point> last_;
+};
+
+int runLive(const LiveArgs& a)
+{
+	pipeline::ReplayOptions opt;
+	opt.config = loadConfig(a.config);
+	pipeline::loadPlugins(opt.config.plugins);
+	if (!a.estimator.empty() && a.estimator != opt.config.estimator_class)
+	{
+		opt.config.estimator_class = a.estimator;
+		opt.config.estimator_params = mrpt::containers::yaml::Map();
+	}
+	if (a.scheme) opt.config.scheme = a.scheme;
+	opt.rawlog = "dds";
+	opt.live = true;
+	opt.out_dir = a.out;
+	opt.map = !a.no_map;
+	const auto dopt = a.dds.resolve(opt.config.dds, opt.config.file);
+
+	dds::StatePublisher pub(dopt);
+	opt.on_estimate = [&pub](const estimation::EstimatorState& s) { pub.publish(s); };
+	opt.on_alert = [&pub](const monitor::SlideEvent& e, bool started) { pub.publishAlert(e, started); };
+	const auto t0 = Clock::now();
+	pipeline::PipelineRun run(opt);
+
+	SampleQueue queue;
+	std::mutex report_mutex;
+	dds::SensorSubscriber sub(
+	    dopt, opt.config.robot.encoder_ticks_per_rev,
+	    [&queue](const mrpt::serialization::CSerializable::Ptr& o) { queue.push(o); },
+	    [&](const std::string& line)
+	    {
+		    std::lock_guard<std::mutex> l(report_mutex);
+		    std::cerr << "[live] " << line << "\n";
+	    });
+	if (!a.quiet)
+		std::cerr << "[live] listening on " << dopt.topic_imu << " and " << dopt.topic_joints
+		          << " (domain " << dopt.domain_id << ", profile " << dopt.profile_file
+		          << "); Ctrl-C stops\n";
+
+	std::string error;
+	try
+	{
+		while (!stopRequested().load())
+		{
+			if (auto o = queue.pop(std::chrono::milliseconds(50)))
+			{
+				run.handle(o);
+				continue;
+			}
+			const auto last = queue.last();
+			if (a.idle_exit > 0 && last &&
+			    Clock::now() - *last > std::chrono::duration<double>(a.idle_exit))
+				break;
+		}
+		// What arrived before the stop is still handled.
+		while (auto o = queue.pop(std::chrono::milliseconds(0))) run.handle(o);
+		run.finish();
+	}
+	catch (const std::exception& e)
+	{
+		error = io::oneLine(e);
+	}
+	pub.flush(2.0);
+	const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+	auto summary = run.summary(wall, !error.empty() ? "error"
+	                                 : stopRequested().load() ? "interrupted"
+	                                                          : "ok",
+	                           error);
+	summary["dds"] = sub.stats();
+	summary["dds"]["published_estimates"] = pub.published();
+	run.commitOutputs();
+	io::writeFileAtomically(a.out + "/summary.json", summary.dump(2) + "\n");
+	if (!error.empty()) throw std::runtime_error(error);
+	if (!a.quiet)
+		std::cerr << "[live] " << summary["poses_written"] << " poses, " << summary["alerts"]
+		          << " slide alerts; outputs in " << a.out << "/\n";
+	return 0;
+}
+
+// ---------------------------------------------------------------------------------- echo
+struct EchoArgs
+{
+	std::string topic, config;
+	long count = 0;
+	double timeout = 0, discover = 0;
+	DdsArgs dds;
+};
+
+int runEcho(const EchoArgs& a)
+{
+	const auto cfg = loadConfig(a.config);
+	const auto opt = a.dds.resolve(cfg.dds, cfg.file);
+	if (a.discover > 0)
+	{
+		for (const auto& e : dds::discoverEndpoints(opt, a.discover))
+			std::cout << nlohmann::json{{"topic", e.topic}, {"type", e.type}, {"kind", e.kind}}.dump()
+			          << std::endl;
+		return 0;
+	}
+	if (a.topic.empty()) throw std::runtime_error("echo: --topic odom|pose|alerts is required");
+	std::mutex m;
+	std::condition_variable cv;
+	long received = 0;
+	dds::TopicEcho echo(opt, a.topic,
+	                    [&](const nlohmann::json& j)
+	                    {
+		                    std::lock_guard<std::mutex> l(m);
+		                    if (a.count > 0 && received >= a.count) return;
+		                    std::cout << j.dump() << "\n" << std::flush;
+		                    ++received;
+		                    cv.notify_one();
+	                    });
+	const auto end = Clock::now() + std::chrono::duration<double>(a.timeout > 0 ? a.timeout : 1e9);
+	std::unique_lock<std::mutex> l(m);
+	while (!stopRequested().load() && !(a.count > 0 && received >= a.count) && Clock::now() < end)
+		cv.wait_for(l, std::chrono::milliseconds(50));
+	return (a.count > 0 && received < a.count && !stopRequested().load()) ? 3 : 0;
+}
+}  // namespace
+
+void DdsArgs::addOptions(CLI::App* cmd)
+{
+	cmd->add_option("--dds-profile", profile,
+	                "Fast DDS XML profiles, loaded explicitly (default: the config's dds.profile, "
+	                "else config/dds/loopback.xml: loopback only)");
+	cmd->add_option("--domain", domain, "DDS domain id (ROS_DOMAIN_ID; default: the config's, 0)")
+	    ->check(CLI::Range(0, 232));
+	cmd->add_option("--robot-id", robot_id, "Key of the slide alerts (default: skidloc)");
+}
+
+dds::DdsOptions DdsArgs::resolve(const mrpt::containers::yaml& section, const std::string& file) const
+{
+	dds::DdsOptions o;
+	if (!section.isNullNode() && section.isMap())
+	{
+		io::YamlSection y(section, file, "dds");
+		o = dds::DdsOptions::fromYaml(y);
+	}
+	if (!profile.empty()) o.profile_file = profile;
+	if (o.profile_file.empty()) o.profile_file = dds::defaultProfilePath();
+	if (domain >= 0) o.domain_id = domain;
+	if (!robot_id.empty()) o.robot_id = robot_id;
+	return o;
+}
+
+void addPlayCommand(CLI::App& app)
+{
+	auto a = std::make_shared<PlayArgs>();
+	auto* cmd = app.add_subcommand(
+	    "play",
+	    "Publish a rawlog's IMU and wheel data over DDS as a ROS 2 robot would: sensor_msgs/Imu "
+	    "on rt/imu/data and sensor_msgs/JointState (wheel angles from the encoder ticks) on "
+	    "rt/joint_states, paced to the data's time.");
+	cmd->add_option("--rawlog", a->rawlog, "Input rawlog")->required()->check(CLI::ExistingFile);
+	cmd->add_option("--rate", a->rate, "Pace: 1 = real time, 2 = twice as fast, 0 = as fast as possible")
+	    ->capture_default_str()
+	    ->check(CLI::NonNegativeNumber);
+	cmd->add_option("--config", a->config,
+	                "Pipeline YAML: the robot (encoder ticks per revolution) and `dds:`");
+	cmd->add_option("--wait", a->wait, "Wait this long for a subscriber before starting [s]")
+	    ->capture_default_str();
+	cmd->add_option("--from", a->from, "Start this far into the data [s]")->capture_default_str();
+	cmd->add_option("--sent-log", a->sent_log,
+	                "CSV of each sample's stamp and monotonic send time [ns] (latency benchmark)");
+	a->dds.addOptions(cmd);
+	cmd->callback([a]() { throw ExitCode{runPlay(*a)}; });
+}
+
+void addLiveCommand(CLI::App& app)
+{
+	auto a = std::make_shared<LiveArgs>();
+	auto* cmd = app.add_subcommand(
+	    "live",
+	    "Subscribe to sensor_msgs/Imu (rt/imu/data) and sensor_msgs/JointState (rt/joint_states), "
+	    "run the same pipeline as replay (estimator, slide monitor, mapping), publish odometry, "
+	    "pose and slide alerts, and write replay's outputs. Stops cleanly on SIGINT/SIGTERM.");
+	cmd->add_option("--config", a->config, "Pipeline YAML (robot, estimator, monitor, mapping, dds)");
+	cmd->add_option("--out", a->out, "Output folder")->capture_default_str();
+	cmd->add_option("--estimator", a->estimator, "Estimator class name, overriding the config");
+	cmd->add_option("--scheme", a->scheme, "Measurement set of skidloc::SlipAwareEKF (1, 2, 3)")
+	    ->check(CLI::Range(1, 3));
+	cmd->add_flag("--no-map", a->no_map, "Do not build the OctoMap");
+	cmd->add_option("--idle-exit", a->idle_exit,
+	                "Stop this many seconds after the last sample (0: only on a signal) [s]");
+	cmd->add_flag("--quiet", a->quiet, "No status lines on stderr");
+	a->dds.addOptions(cmd);
+	cmd->callback([a]() { throw ExitCode{runLive(*a)}; });
+}
+
+void addEchoCommand(CLI::App& app)
+{
+	auto a = std::make_shared<EchoArgs>();
+	auto* cmd = app.add_subcommand(
+	    "echo", "Print what arrives on skidloc's output topics, one JSON line per sample.");
+	cmd->add_option("--topic", a->topic, "odom, pose or alerts")
+	    ->check(CLI::IsMember({"odom", "pose", "alerts"}));
+	cmd->add_option("--count", a->count, "Exit after this many samples (exit 3 if fewer arrive "
+	                                     "before --timeout)");
+	cmd->add_option("--timeout", a->timeout, "Exit after this long [s] (0: only on a signal)");
+	cmd->add_option("--discover", a->discover,
+	                "Instead: list the topics and types other participants announce within this "
+	                "many seconds");
+	cmd->add_option("--config", a->config, "Pipeline YAML (its `dds:` section)");
+	a->dds.addOptions(cmd);
+	cmd->callback([a]() { throw ExitCode{runEcho(*a)}; });
+}
+
+}  // namespace skidloc::app

@@ -1,0 +1,35 @@
+#pragma once
+// How skidloc talks DDS: the profile file, domain, robot id, topic names and frames. Topic
+// and type names follow ROS 2's DDS mapping (topic rt/<name>, type <pkg>::msg::dds_::<T>_),
+// so ROS 2 nodes on the same domain see ordinary ROS topics. No Fast DDS header here.
+
+#include <skidloc/io/yaml_section.h>
+
+#include <string>
+
+namespace skidloc::dds
+{
+struct DdsOptions
+{
+	std::string profile_file;            ///< Fast DDS XML profiles (default: loopback.xml)
+	std::string participant_profile = "skidloc";  ///< <participant profile_name=...>
+	int domain_id = 0;                   ///< the DDS domain (ROS_DOMAIN_ID)
+	std::string robot_id = "skidloc";    ///< key of the slide alerts
+	std::string odom_frame = "odom", base_frame = "base_link", imu_frame = "imu_link";
+	std::string left_joint = "wheel_left_joint", right_joint = "wheel_right_joint";
+	std::string topic_odom = "rt/skidloc/odom";
+	std::string topic_pose = "rt/skidloc/pose";
+	std::string topic_alert = "rt/skidloc/slide_alert";
+	std::string topic_imu = "rt/imu/data";
+	std::string topic_joints = "rt/joint_states";
+	int sensor_queue_depth = 2000;  ///< reliable keep-last depth of the sensor topics
+	int fleet_size = 1000;          ///< alert instances (robots) a reader or writer keeps
+
+	/** The keys of a `dds:` YAML section (all optional). */
+	static DdsOptions fromYaml(io::YamlSection& y);
+};
+
+/** config/dds/loopback.xml of the source tree. */
+std::string defaultProfilePath();
+
+}  // namespace skidloc::dds

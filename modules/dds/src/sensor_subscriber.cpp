@@ -1,0 +1,236 @@
+#include "participant.h"
+#include "time_conv.h"
+
+#include <skidloc/dds/sensor_io.h>
+#include <skidloc/mrpt/CActionSkidSteerMovement.h>
+
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CObservationIMU.h>
+#include <mrpt/obs/CObservationOdometry.h>
+
+#include <sensor_msgsPubSubTypes.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <optional>
+
+namespace skidloc::dds
+{
+class SensorSubscriber::Impl
+{
+public:
+	Impl(const DdsOptions& o, long ticks, Sink sink, Report report)
+	    : o_(o), ticks_per_rad_(double(ticks) / (2 * M_PI)), sink_(std::move(sink)),
+	      report_(std::move(report)), p_(o)
+	{
+		imu_ = p_.reader(p_.topic<sensor_msgs::msg::dds_::Imu_PubSubType>(o.topic_imu),
+		                 TopicKind::Sensor, &imu_listener_);
+		joints_ = p_.reader(
+		    p_.topic<sensor_msgs::msg::dds_::JointState_PubSubType>(o.topic_joints),
+		    TopicKind::Sensor, &joint_listener_);
+	}
+
+	~Impl()
+	{
+		// Readers first (their listeners point into this object), then the participant.
+		imu_->set_listener(nullptr);
+		joints_->set_listener(nullptr);
+	}
+
+	nlohmann::json stats() const
+	{
+		std::lock_guard<std::mutex> l(mutex_);
+		nlohmann::json s;
+		s["received"] = {{"imu", received_imu_}, {"joint_states", received_joints_}};
+		s["skipped"] = nlohmann::json::object();
+		for (const auto& [k, v] : skipped_) s["skipped"][k] = v;
+		s["publishers_lost"] = lost_;
+		s["publishers_back"] = back_;
+		return s;
+	}
+
+	int matched() const { return matched_imu_.load() + matched_joints_.load(); }
+
+private:
+	struct Listener : fdds::DataReaderListener
+	{
+		Impl* self;
+		bool imu;
+		Listener(Impl* s, bool i) : self(s), imu(i) {}
+		void on_data_available(fdds::DataReader* r) override
+		{
+			imu ? self->takeImu(r) : self->takeJoints(r);
+		}
+		void on_subscription_matched(fdds::DataReader*,
+		                             const fdds::SubscriptionMatchedStatus& s) override
+		{
+			self->matchedChanged(imu, s);
+		}
+	};
+
+	DdsOptions o_;
+	double ticks_per_rad_;
+	Sink sink_;
+	Report report_;
+	Listener imu_listener_{this, true}, joint_listener_{this, false};
+	Participant p_;
+	fdds::DataReader *imu_ = nullptr, *joints_ = nullptr;
+	mutable std::mutex mutex_;
+	std::size_t received_imu_ = 0, received_joints_ = 0, lost_ = 0, back_ = 0;
+	std::map<std::string, std::size_t> skipped_;
+	bool said_joints_ = false, ever_matched_[2] = {false, false};
+	std::atomic<int> matched_imu_{0}, matched_joints_{0};
+	std::optional<mrpt::Clock::time_point> last_joint_stamp_;
+
+	void skip(const std::string& why)
+	{
+		std::lock_guard<std::mutex> l(mutex_);
+		++skipped_[why];
+	}
+
+	void matchedChanged(bool imu, const fdds::SubscriptionMatchedStatus& s)
+	{
+		(imu ? matched_imu_ : matched_joints_) = s.current_count;
+		if (s.current_count_change < 0 && s.current_count == 0)
+		{
+			{
+				std::lock_guard<std::mutex> l(mutex_);
+				++lost_;
+			}
+			report_(std::string("sensor publisher lost on ") + (imu ? o_.topic_imu : o_.topic_joints) +
+			        ": waiting for it to come back");
+		}
+		else if (s.current_count_change > 0 && s.current_count == 1)
+		{
+			bool again;
+			{
+				std::lock_guard<std::mutex> l(mutex_);
+				again = ever_matched_[imu];
+				ever_matched_[imu] = true;
+				if (again) ++back_;
+			}
+			if (again)
+				report_(std::string("sensor publisher back on ") + (imu ? o_.topic_imu : o_.topic_joints));
+		}
+	}
+
+	void takeImu(fdds::DataReader* r)
+	{
+		sensor_msgs::msg::dds_::Imu_ m;
+		fdds::SampleInfo info;
+		while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
+		{
+			if (!info.valid_data) continue;
+			{
+				std::lock_guard<std::mutex> l(mutex_);
+				++received_imu_;
+			}
+			const auto& w = m.angular_velocity();
+			const auto& a = m.linear_acceleration();
+			for (double v : {w.x(), w.y(), w.z(), a.x(), a.y(), a.z()})
+				if (!std::isfinite(v))
+				{
+					skip("imu_non_finite");
+					goto next;
+				}
+			{
+				using namespace mrpt::obs;
+				auto obs = CObservationIMU::Create();
+				obs->sensorLabel = "imu";
+				obs->timestamp = toMrpt(m.header().stamp());
+				obs->set(IMU_WX, w.x()), obs->set(IMU_WY, w.y()), obs->set(IMU_WZ, w.z());
+				obs->set(IMU_X_ACC, a.x()), obs->set(IMU_Y_ACC, a.y()), obs->set(IMU_Z_ACC, a.z());
+				sink_(obs);
+			}
+		next:;
+		}
+	}
+
+	void takeJoints(fdds::DataReader* r)
+	{
+		sensor_msgs::msg::dds_::JointState_ m;
+		fdds::SampleInfo info;
+		while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
+		{
+			if (!info.valid_data) continue;
+			{
+				std::lock_guard<std::mutex> l(mutex_);
+				++received_joints_;
+			}
+			const auto& names = m.name();
+			const auto li = std::find(names.begin(), names.end(), o_.left_joint) - names.begin();
+			const auto ri = std::find(names.begin(), names.end(), o_.right_joint) - names.begin();
+			if (li == long(names.size()) || ri == long(names.size()))
+			{
+				skip("joint_states_without_wheel_joints");
+				bool say;
+				{
+					std::lock_guard<std::mutex> l(mutex_);
+					say = !said_joints_;
+					said_joints_ = true;
+				}
+				if (say)
+				{
+					std::string has;
+					for (const auto& n : names) has += (has.empty() ? "" : ", ") + n;
+					report_("JointState on " + o_.topic_joints + " without the wheel joints '" +
+					        o_.left_joint + "' and '" + o_.right_joint + "' (has: " +
+					        (has.empty() ? "none" : has) + "); such samples are skipped and counted");
+				}
+				continue;
+			}
+			const auto stamp = toMrpt(m.header().stamp());
+			const auto& pos = m.position();
+			const auto& vel = m.velocity();
+			if (pos.size() == names.size())
+			{
+				if (!std::isfinite(pos[li]) || !std::isfinite(pos[ri]))
+				{
+					skip("joint_states_non_finite");
+					continue;
+				}
+				auto obs = mrpt::obs::CObservationOdometry::Create();
+				obs->sensorLabel = "odometry";
+				obs->timestamp = stamp;
+				obs->hasEncodersInfo = true;
+				obs->encoderLeftTicks = static_cast<int32_t>(std::llround(pos[li] * ticks_per_rad_));
+				obs->encoderRightTicks = static_cast<int32_t>(std::llround(pos[ri] * ticks_per_rad_));
+				sink_(obs);
+			}
+			else if (vel.size() == names.size())
+			{
+				if (!std::isfinite(vel[li]) || !std::isfinite(vel[ri]))
+				{
+					skip("joint_states_non_finite");
+					continue;
+				}
+				const auto prev = last_joint_stamp_;
+				last_joint_stamp_ = stamp;
+				if (!prev || !(stamp > *prev)) continue;  // needs an interval
+				auto act = std::make_shared<CActionSkidSteerMovement>();
+				act->timestamp = stamp;
+				act->dt = mrpt::Clock::toDouble(stamp) - mrpt::Clock::toDouble(*prev);
+				act->omega_left = vel[li];
+				act->omega_right = vel[ri];
+				auto acts = mrpt::obs::CActionCollection::Create();
+				acts->insertPtr(act);
+				sink_(acts);
+			}
+			else
+				skip("joint_states_without_positions_or_velocities");
+		}
+	}
+};
+
+SensorSubscriber::SensorSubscriber(const DdsOptions& o, long ticks, Sink sink, Report report)
+    : impl_(std::make_unique<Impl>(o, ticks, std::move(sink), std::move(report)))
+{
+}
+SensorSubscriber::~SensorSubscriber() = default;
+nlohmann::json SensorSubscriber::stats() const { return impl_->stats(); }
+int SensorSubscriber::matchedPublishers() const { return impl_->matched(); }
+
+}  // namespace skidloc::dds

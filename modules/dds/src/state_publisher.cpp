@@ -1,0 +1,114 @@
+#include "participant.h"
+
+#include <skidloc/dds/state_publisher.h>
+
+#include <geometry_msgsPubSubTypes.h>
+#include <nav_msgsPubSubTypes.h>
+#include <skidloc_msgsPubSubTypes.h>
+
+#include <Eigen/Geometry>
+
+namespace skidloc::dds
+{
+namespace
+{
+template <class Q>
+void setQuaternion(Q& q, const Eigen::Vector3d& euler)
+{
+	const Eigen::Quaterniond r = Eigen::AngleAxisd(euler.z(), Eigen::Vector3d::UnitZ()) *
+	                             Eigen::AngleAxisd(euler.y(), Eigen::Vector3d::UnitY()) *
+	                             Eigen::AngleAxisd(euler.x(), Eigen::Vector3d::UnitX());
+	q.x(r.x()), q.y(r.y()), q.z(r.z()), q.w(r.w());
+}
+}  // namespace
+
+class StatePublisher::Impl
+{
+public:
+	explicit Impl(const DdsOptions& o) : p_(o)
+	{
+		odom_ = p_.writer(p_.topic<nav_msgs::msg::dds_::Odometry_PubSubType>(o.topic_odom),
+		                  TopicKind::Stream);
+		pose_ = p_.writer(p_.topic<geometry_msgs::msg::dds_::PoseStamped_PubSubType>(o.topic_pose),
+		                  TopicKind::Stream);
+		alert_ = p_.writer(p_.topic<skidloc_msgs::msg::dds_::SlideAlert_PubSubType>(o.topic_alert),
+		                   TopicKind::Alert);
+		odom_msg_.header().frame_id(o.odom_frame);
+		odom_msg_.child_frame_id(o.base_frame);
+		pose_msg_.header().frame_id(o.odom_frame);
+	}
+
+	void publish(const estimation::EstimatorState& st)
+	{
+		// Odometry: pose in the odom frame with the filter's 6x6 covariance (x, y, z, roll,
+		// pitch, yaw: ROS's order), twist in the body frame (REP 103/105: child frame).
+		toTime(st.t, odom_msg_.header().stamp());
+		auto& pose = odom_msg_.pose().pose();
+		pose.position().x(st.position.x());
+		pose.position().y(st.position.y());
+		pose.position().z(st.position.z());
+		setQuaternion(pose.orientation(), st.euler);
+		auto& cov = odom_msg_.pose().covariance();
+		for (int i = 0; i < 6; ++i)
+			for (int j = 0; j < 6; ++j) cov[6 * i + j] = st.pose_cov(i, j);
+		auto& tw = odom_msg_.twist().twist();
+		tw.linear().x(st.velocity_body.x());
+		tw.linear().y(st.velocity_body.y());
+		tw.linear().z(st.velocity_body.z());
+		tw.angular().z(st.yaw_rate);
+		odom_->write(&odom_msg_);
+
+		pose_msg_.header().stamp() = odom_msg_.header().stamp();
+		pose_msg_.pose() = pose;
+		pose_->write(&pose_msg_);
+		++published_;
+	}
+
+	void publishAlert(const monitor::SlideEvent& e, bool started)
+	{
+		skidloc_msgs::msg::dds_::SlideAlert_ a;
+		a.robot_id(p_.options().robot_id);
+		a.header().frame_id(p_.options().odom_frame);
+		toTime(started ? e.start : e.end, a.header().stamp());
+		a.active(started);
+		a.cause(e.cause);
+		a.severity(e.severity);
+		toTime(e.start, a.start());
+		if (!started) toTime(e.end, a.end());
+		a.peak_s(e.peak_S);
+		a.peak_residual(e.peak_residual);
+		a.max_slip(e.max_slip);
+		a.position().x(e.x);
+		a.position().y(e.y);
+		alert_->write(&a);
+	}
+
+	bool flush(double timeout)
+	{
+		const eprosima::fastrtps::Duration_t d(timeout);
+		bool ok = true;
+		for (auto* w : {odom_, pose_, alert_})
+			ok = w->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK && ok;
+		return ok;
+	}
+
+	std::size_t published_ = 0;
+
+private:
+	Participant p_;
+	fdds::DataWriter *odom_, *pose_, *alert_;
+	nav_msgs::msg::dds_::Odometry_ odom_msg_;
+	geometry_msgs::msg::dds_::PoseStamped_ pose_msg_;
+};
+
+StatePublisher::StatePublisher(const DdsOptions& o) : impl_(std::make_unique<Impl>(o)) {}
+StatePublisher::~StatePublisher() = default;
+void StatePublisher::publish(const estimation::EstimatorState& st) { impl_->publish(st); }
+void StatePublisher::publishAlert(const monitor::SlideEvent& e, bool started)
+{
+	impl_->publishAlert(e, started);
+}
+std::size_t StatePublisher::published() const { return impl_->published_; }
+bool StatePublisher::flush(double timeout) { return impl_->flush(timeout); }
+
+}  // namespace skidloc::dds
