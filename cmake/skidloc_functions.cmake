@@ -42,10 +42,11 @@ function(skidloc_add_app name)
   _skidloc_common_target_settings(${name})
 endfunction()
 
-# skidloc_add_test(NAME SOURCES ... DEPS ... [LABELS ...])
-# A GoogleTest executable registered with ctest (one ctest entry per TEST).
+# skidloc_add_test(NAME SOURCES ... DEPS ... [LABELS ...] [EXECUTOR program])
+# A GoogleTest executable registered with ctest (one ctest entry per TEST). EXECUTOR runs
+# each test through a wrapper (e.g. tests/tools/loopback_netns.sh for the DDS tests).
 function(skidloc_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "EXECUTOR" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -53,6 +54,10 @@ function(skidloc_add_test name)
     SKIDLOC_BINARY_DIR="${PROJECT_BINARY_DIR}")
   _skidloc_common_target_settings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  if(T_EXECUTOR)
+    # Read by gtest_discover_tests() when it is called: set first.
+    set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR ${T_EXECUTOR})
+  endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
     DISCOVERY_TIMEOUT 60

@@ -63,6 +63,9 @@ mapping:                    # OctoMap of every range observation at the estimate
   queue_size: 64            # scans waiting for the mapping thread [-]
 
 reorder_window: 0.05        # samples of different sensors are put in time order within this [s]
+live_reorder_window: 0.0    # the same for `skidloc live` [s]: 0 = each sample at once (lowest
+                            # latency); a sample older than one already used is still passed on
+                            # (a late wheel reading stays the newest the estimator has) and counted
 fallback_estimator: skidloc::WheelOdometry   # used, with a warning, when the data has no IMU
 
 # plugins: [path/to/libother.so]   # extra libraries to load (same as --plugins)

@@ -103,3 +103,17 @@ skidloc_add_test(mapping_integration_test
   DEPS nlohmann_json::nlohmann_json skidloc_test_utils)
 target_compile_definitions(mapping_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(mapping_integration_test skidloc)
+
+# The DDS tests run inside a loopback-only network namespace (tests/tools/loopback_netns.sh).
+set(SKIDLOC_NETNS ${PROJECT_SOURCE_DIR}/tests/tools/loopback_netns.sh)
+skidloc_add_test(dds_test
+  SOURCES unit/dds/dds_test.cpp
+  DEPS skidloc::dds
+  EXECUTOR ${SKIDLOC_NETNS})
+
+skidloc_add_test(dds_integration_test
+  SOURCES integration/dds_test.cpp
+  DEPS nlohmann_json::nlohmann_json skidloc_test_utils
+  EXECUTOR ${SKIDLOC_NETNS})
+target_compile_definitions(dds_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(dds_integration_test skidloc)

@@ -45,8 +45,8 @@ bool sleepUntil(Clock::time_point t)
 	while (Clock::now() < t)
 	{
 		if (stopRequested().load()) return false;
-		std::this_thread::sleep_for(std::min<Clock::duration>(t - Clock::now(),
-		                                                       std::chrono::milliseconds(20)));
+		std::this_thread::sleep_for(
+		    std::min<Clock::duration>(t - Clock::now(), std::chrono::milliseconds(20)));
 	}
 	return !stopRequested().load();
 }
@@ -56,6 +56,7 @@ struct PlayArgs
 {
 	std::string rawlog, config, sent_log;
 	double rate = 1.0, wait = 10.0, from = 0.0;
+	int subscribers = 1;
 	DdsArgs dds;
 };
 
@@ -64,9 +65,10 @@ int runPlay(const PlayArgs& a)
 	const auto cfg = loadConfig(a.config);
 	const auto opt = a.dds.resolve(cfg.dds, cfg.file);
 	dds::SensorPublisher pub(opt, cfg.robot.encoder_ticks_per_rev);
-	if (!pub.waitForSubscribers(a.wait))
-		std::cerr << "[play] no subscriber on " << opt.topic_imu << " and " << opt.topic_joints
-		          << " after " << a.wait << " s: publishing anyway\n";
+	if (!pub.waitForSubscribers(a.wait, a.subscribers))
+		std::cerr << "[play] fewer than " << a.subscribers << " subscriber(s) on " << opt.topic_imu
+		          << " and " << opt.topic_joints << " after " << a.wait
+		          << " s: publishing anyway\n";
 	std::ofstream sent;
 	if (!a.sent_log.empty())
 	{
@@ -186,7 +188,8 @@ int runLive(const LiveArgs& a)
 
 	dds::StatePublisher pub(dopt);
 	opt.on_estimate = [&pub](const estimation::EstimatorState& s) { pub.publish(s); };
-	opt.on_alert = [&pub](const monitor::SlideEvent& e, bool started) { pub.publishAlert(e, started); };
+	opt.on_alert = [&pub](const monitor::SlideEvent& e, bool started)
+	{ pub.publishAlert(e, started); };
 	const auto t0 = Clock::now();
 	pipeline::PipelineRun run(opt);
 
@@ -230,9 +233,10 @@ int runLive(const LiveArgs& a)
 	}
 	pub.flush(2.0);
 	const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-	auto summary = run.summary(wall, !error.empty() ? "error"
-	                                 : stopRequested().load() ? "interrupted"
-	                                                          : "ok",
+	auto summary = run.summary(wall,
+	                           !error.empty()           ? "error"
+	                           : stopRequested().load() ? "interrupted"
+	                                                    : "ok",
 	                           error);
 	summary["dds"] = sub.stats();
 	summary["dds"]["published_estimates"] = pub.published();
@@ -261,8 +265,9 @@ int runEcho(const EchoArgs& a)
 	if (a.discover > 0)
 	{
 		for (const auto& e : dds::discoverEndpoints(opt, a.discover))
-			std::cout << nlohmann::json{{"topic", e.topic}, {"type", e.type}, {"kind", e.kind}}.dump()
-			          << std::endl;
+			std::cout
+			    << nlohmann::json{{"topic", e.topic}, {"type", e.type}, {"kind", e.kind}}.dump()
+			    << std::endl;
 		return 0;
 	}
 	if (a.topic.empty()) throw std::runtime_error("echo: --topic odom|pose|alerts is required");
@@ -296,7 +301,8 @@ void DdsArgs::addOptions(CLI::App* cmd)
 	cmd->add_option("--robot-id", robot_id, "Key of the slide alerts (default: skidloc)");
 }
 
-dds::DdsOptions DdsArgs::resolve(const mrpt::containers::yaml& section, const std::string& file) const
+dds::DdsOptions DdsArgs::resolve(const mrpt::containers::yaml& section,
+                                 const std::string& file) const
 {
 	dds::DdsOptions o;
 	if (!section.isNullNode() && section.isMap())
@@ -320,13 +326,18 @@ void addPlayCommand(CLI::App& app)
 	    "on rt/imu/data and sensor_msgs/JointState (wheel angles from the encoder ticks) on "
 	    "rt/joint_states, paced to the data's time.");
 	cmd->add_option("--rawlog", a->rawlog, "Input rawlog")->required()->check(CLI::ExistingFile);
-	cmd->add_option("--rate", a->rate, "Pace: 1 = real time, 2 = twice as fast, 0 = as fast as possible")
+	cmd->add_option("--rate", a->rate,
+	                "Pace: 1 = real time, 2 = twice as fast, 0 = as fast as possible")
 	    ->capture_default_str()
 	    ->check(CLI::NonNegativeNumber);
 	cmd->add_option("--config", a->config,
 	                "Pipeline YAML: the robot (encoder ticks per revolution) and `dds:`");
 	cmd->add_option("--wait", a->wait, "Wait this long for a subscriber before starting [s]")
 	    ->capture_default_str();
+	cmd->add_option("--subscribers", a->subscribers,
+	                "Wait for this many subscribers (e.g. several `live`) before starting")
+	    ->capture_default_str()
+	    ->check(CLI::PositiveNumber);
 	cmd->add_option("--from", a->from, "Start this far into the data [s]")->capture_default_str();
 	cmd->add_option("--sent-log", a->sent_log,
 	                "CSV of each sample's stamp and monotonic send time [ns] (latency benchmark)");
@@ -342,7 +353,8 @@ void addLiveCommand(CLI::App& app)
 	    "Subscribe to sensor_msgs/Imu (rt/imu/data) and sensor_msgs/JointState (rt/joint_states), "
 	    "run the same pipeline as replay (estimator, slide monitor, mapping), publish odometry, "
 	    "pose and slide alerts, and write replay's outputs. Stops cleanly on SIGINT/SIGTERM.");
-	cmd->add_option("--config", a->config, "Pipeline YAML (robot, estimator, monitor, mapping, dds)");
+	cmd->add_option("--config", a->config,
+	                "Pipeline YAML (robot, estimator, monitor, mapping, dds)");
 	cmd->add_option("--out", a->out, "Output folder")->capture_default_str();
 	cmd->add_option("--estimator", a->estimator, "Estimator class name, overriding the config");
 	cmd->add_option("--scheme", a->scheme, "Measurement set of skidloc::SlipAwareEKF (1, 2, 3)")
@@ -362,8 +374,9 @@ void addEchoCommand(CLI::App& app)
 	    "echo", "Print what arrives on skidloc's output topics, one JSON line per sample.");
 	cmd->add_option("--topic", a->topic, "odom, pose or alerts")
 	    ->check(CLI::IsMember({"odom", "pose", "alerts"}));
-	cmd->add_option("--count", a->count, "Exit after this many samples (exit 3 if fewer arrive "
-	                                     "before --timeout)");
+	cmd->add_option("--count", a->count,
+	                "Exit after this many samples (exit 3 if fewer arrive "
+	                "before --timeout)");
 	cmd->add_option("--timeout", a->timeout, "Exit after this long [s] (0: only on a signal)");
 	cmd->add_option("--discover", a->discover,
 	                "Instead: list the topics and types other participants announce within this "

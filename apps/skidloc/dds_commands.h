@@ -3,8 +3,8 @@
 
 #include <skidloc/dds/dds_options.h>
 
-#include <CLI/CLI.hpp>
 #include <mrpt/containers/yaml.h>
+#include <CLI/CLI.hpp>
 
 #include <string>
 

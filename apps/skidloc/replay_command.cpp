@@ -12,9 +12,9 @@
 
 #include <chrono>
 #include <iostream>
-#include <thread>
 #include <memory>
 #include <optional>
+#include <thread>
 
 namespace skidloc::app
 {
@@ -55,7 +55,8 @@ int runReplayCommand(const ReplayArgs& a)
 	std::unique_ptr<dds::StatePublisher> pub;
 	if (a.dds)
 	{
-		pub = std::make_unique<dds::StatePublisher>(a.dds_args.resolve(opt.config.dds, opt.config.file));
+		pub = std::make_unique<dds::StatePublisher>(
+		    a.dds_args.resolve(opt.config.dds, opt.config.file));
 		opt.on_estimate = [p = pub.get()](const estimation::EstimatorState& s) { p->publish(s); };
 		opt.on_alert = [p = pub.get()](const monitor::SlideEvent& e, bool started)
 		{ p->publishAlert(e, started); };

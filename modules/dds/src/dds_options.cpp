@@ -6,14 +6,18 @@
 
 namespace skidloc::dds
 {
-std::string defaultProfilePath() { return SKIDLOC_DEFAULT_DDS_PROFILE; }
+std::string defaultProfilePath()
+{
+	return SKIDLOC_DEFAULT_DDS_PROFILE;
+}
 
 DdsOptions DdsOptions::fromYaml(io::YamlSection& y)
 {
 	DdsOptions o;
 	o.profile_file = y.string("profile", o.profile_file);
 	o.participant_profile = y.string("participant_profile", o.participant_profile);
-	o.domain_id = static_cast<int>(y.integer("domain_id", o.domain_id, io::YamlSection::between(0, 232)));
+	o.domain_id =
+	    static_cast<int>(y.integer("domain_id", o.domain_id, io::YamlSection::between(0, 232)));
 	o.robot_id = y.string("robot_id", o.robot_id);
 	o.odom_frame = y.string("odom_frame", o.odom_frame);
 	o.base_frame = y.string("base_frame", o.base_frame);
@@ -22,7 +26,8 @@ DdsOptions DdsOptions::fromYaml(io::YamlSection& y)
 	o.right_joint = y.string("right_joint", o.right_joint);
 	o.sensor_queue_depth = static_cast<int>(
 	    y.integer("sensor_queue_depth", o.sensor_queue_depth, io::YamlSection::between(1, 1e6)));
-	o.fleet_size = static_cast<int>(y.integer("fleet_size", o.fleet_size, io::YamlSection::between(1, 1e6)));
+	o.fleet_size =
+	    static_cast<int>(y.integer("fleet_size", o.fleet_size, io::YamlSection::between(1, 1e6)));
 	y.rejectUnknownKeys();
 	return o;
 }

@@ -30,7 +30,8 @@ Participant::Participant(const DdsOptions& opt, fdds::DomainParticipantListener*
 		                         opt_.participant_profile + "'");
 	publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
 	subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-	if (!publisher_ || !subscriber_) throw std::runtime_error("DDS: cannot create publisher/subscriber");
+	if (!publisher_ || !subscriber_)
+		throw std::runtime_error("DDS: cannot create publisher/subscriber");
 }
 
 Participant::~Participant()
@@ -46,7 +47,8 @@ fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport& type
 	if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK &&
 	    !participant_->find_type(type.get_type_name()))
 		throw std::runtime_error("DDS: cannot register type " + type.get_type_name());
-	fdds::Topic* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+	fdds::Topic* t =
+	    participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
 	if (!t) throw std::runtime_error("DDS: cannot create topic " + name);
 	topics_[name] = t;
 	return t;
@@ -88,6 +90,8 @@ fdds::DataWriter* Participant::writer(fdds::Topic* t, TopicKind k, fdds::DataWri
 {
 	fdds::DataWriterQos q = publisher_->get_default_datawriter_qos();
 	applyKind(q, k, opt_);
+	// A lost packet is repaired after the next heartbeat: 50 ms, not Fast DDS's default 3 s.
+	q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50000000);
 	fdds::DataWriter* w = publisher_->create_datawriter(t, q, l);
 	if (!w) throw std::runtime_error("DDS: cannot create a writer on " + t->get_name());
 	return w;

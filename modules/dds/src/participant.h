@@ -42,7 +42,8 @@ public:
 	/** Loads opt.profile_file explicitly and creates the participant of its profile. Throws
 	 *  std::runtime_error naming the file when it is missing, does not parse, or lacks the
 	 *  participant profile. */
-	explicit Participant(const DdsOptions& opt, fdds::DomainParticipantListener* listener = nullptr);
+	explicit Participant(const DdsOptions& opt,
+	                     fdds::DomainParticipantListener* listener = nullptr);
 	~Participant();
 	Participant(const Participant&) = delete;
 	Participant& operator=(const Participant&) = delete;

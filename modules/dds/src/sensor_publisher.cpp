@@ -30,9 +30,8 @@ public:
 	{
 		imu_ = p_.writer(p_.topic<sensor_msgs::msg::dds_::Imu_PubSubType>(o.topic_imu),
 		                 TopicKind::Sensor);
-		joints_ = p_.writer(
-		    p_.topic<sensor_msgs::msg::dds_::JointState_PubSubType>(o.topic_joints),
-		    TopicKind::Sensor);
+		joints_ = p_.writer(p_.topic<sensor_msgs::msg::dds_::JointState_PubSubType>(o.topic_joints),
+		                    TopicKind::Sensor);
 		imu_msg_.header().frame_id(o.imu_frame);
 		imu_msg_.orientation_covariance()[0] = -1;  // no orientation (REP 145)
 		joint_msg_.name({o.left_joint, o.right_joint});
@@ -85,7 +84,7 @@ public:
 		return ++published_, true;
 	}
 
-	bool waitForSubscribers(double timeout)
+	bool waitForSubscribers(double timeout, int n)
 	{
 		const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
 		for (;;)
@@ -93,7 +92,7 @@ public:
 			fdds::PublicationMatchedStatus a, b;
 			imu_->get_publication_matched_status(a);
 			joints_->get_publication_matched_status(b);
-			if (a.current_count > 0 && b.current_count > 0) return true;
+			if (a.current_count >= n && b.current_count >= n) return true;
 			if (std::chrono::steady_clock::now() > end) return false;
 			std::this_thread::sleep_for(std::chrono::milliseconds(20));
 		}
@@ -135,8 +134,17 @@ bool SensorPublisher::publish(const mrpt::obs::CAction& a, long long* s)
 {
 	return impl_->publish(a, s);
 }
-bool SensorPublisher::waitForSubscribers(double t) { return impl_->waitForSubscribers(t); }
-bool SensorPublisher::flush(double t) { return impl_->flush(t); }
-std::size_t SensorPublisher::published() const { return impl_->published_; }
+bool SensorPublisher::waitForSubscribers(double t, int n)
+{
+	return impl_->waitForSubscribers(t, n);
+}
+bool SensorPublisher::flush(double t)
+{
+	return impl_->flush(t);
+}
+std::size_t SensorPublisher::published() const
+{
+	return impl_->published_;
+}
 
 }  // namespace skidloc::dds

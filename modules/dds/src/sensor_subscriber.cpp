@@ -23,14 +23,16 @@ class SensorSubscriber::Impl
 {
 public:
 	Impl(const DdsOptions& o, long ticks, Sink sink, Report report)
-	    : o_(o), ticks_per_rad_(double(ticks) / (2 * M_PI)), sink_(std::move(sink)),
-	      report_(std::move(report)), p_(o)
+	    : o_(o),
+	      ticks_per_rad_(double(ticks) / (2 * M_PI)),
+	      sink_(std::move(sink)),
+	      report_(std::move(report)),
+	      p_(o)
 	{
 		imu_ = p_.reader(p_.topic<sensor_msgs::msg::dds_::Imu_PubSubType>(o.topic_imu),
 		                 TopicKind::Sensor, &imu_listener_);
-		joints_ = p_.reader(
-		    p_.topic<sensor_msgs::msg::dds_::JointState_PubSubType>(o.topic_joints),
-		    TopicKind::Sensor, &joint_listener_);
+		joints_ = p_.reader(p_.topic<sensor_msgs::msg::dds_::JointState_PubSubType>(o.topic_joints),
+		                    TopicKind::Sensor, &joint_listener_);
 	}
 
 	~Impl()
@@ -100,8 +102,8 @@ private:
 				std::lock_guard<std::mutex> l(mutex_);
 				++lost_;
 			}
-			report_(std::string("sensor publisher lost on ") + (imu ? o_.topic_imu : o_.topic_joints) +
-			        ": waiting for it to come back");
+			report_(std::string("sensor publisher lost on ") +
+			        (imu ? o_.topic_imu : o_.topic_joints) + ": waiting for it to come back");
 		}
 		else if (s.current_count_change > 0 && s.current_count == 1)
 		{
@@ -113,7 +115,8 @@ private:
 				if (again) ++back_;
 			}
 			if (again)
-				report_(std::string("sensor publisher back on ") + (imu ? o_.topic_imu : o_.topic_joints));
+				report_(std::string("sensor publisher back on ") +
+				        (imu ? o_.topic_imu : o_.topic_joints));
 		}
 	}
 
@@ -177,8 +180,9 @@ private:
 					std::string has;
 					for (const auto& n : names) has += (has.empty() ? "" : ", ") + n;
 					report_("JointState on " + o_.topic_joints + " without the wheel joints '" +
-					        o_.left_joint + "' and '" + o_.right_joint + "' (has: " +
-					        (has.empty() ? "none" : has) + "); such samples are skipped and counted");
+					        o_.left_joint + "' and '" + o_.right_joint +
+					        "' (has: " + (has.empty() ? "none" : has) +
+					        "); such samples are skipped and counted");
 				}
 				continue;
 			}
@@ -196,8 +200,10 @@ private:
 				obs->sensorLabel = "odometry";
 				obs->timestamp = stamp;
 				obs->hasEncodersInfo = true;
-				obs->encoderLeftTicks = static_cast<int32_t>(std::llround(pos[li] * ticks_per_rad_));
-				obs->encoderRightTicks = static_cast<int32_t>(std::llround(pos[ri] * ticks_per_rad_));
+				obs->encoderLeftTicks =
+				    static_cast<int32_t>(std::llround(pos[li] * ticks_per_rad_));
+				obs->encoderRightTicks =
+				    static_cast<int32_t>(std::llround(pos[ri] * ticks_per_rad_));
 				sink_(obs);
 			}
 			else if (vel.size() == names.size())
@@ -230,7 +236,13 @@ SensorSubscriber::SensorSubscriber(const DdsOptions& o, long ticks, Sink sink, R
 {
 }
 SensorSubscriber::~SensorSubscriber() = default;
-nlohmann::json SensorSubscriber::stats() const { return impl_->stats(); }
-int SensorSubscriber::matchedPublishers() const { return impl_->matched(); }
+nlohmann::json SensorSubscriber::stats() const
+{
+	return impl_->stats();
+}
+int SensorSubscriber::matchedPublishers() const
+{
+	return impl_->matched();
+}
 
 }  // namespace skidloc::dds

@@ -103,12 +103,21 @@ private:
 
 StatePublisher::StatePublisher(const DdsOptions& o) : impl_(std::make_unique<Impl>(o)) {}
 StatePublisher::~StatePublisher() = default;
-void StatePublisher::publish(const estimation::EstimatorState& st) { impl_->publish(st); }
+void StatePublisher::publish(const estimation::EstimatorState& st)
+{
+	impl_->publish(st);
+}
 void StatePublisher::publishAlert(const monitor::SlideEvent& e, bool started)
 {
 	impl_->publishAlert(e, started);
 }
-std::size_t StatePublisher::published() const { return impl_->published_; }
-bool StatePublisher::flush(double timeout) { return impl_->flush(timeout); }
+std::size_t StatePublisher::published() const
+{
+	return impl_->published_;
+}
+bool StatePublisher::flush(double timeout)
+{
+	return impl_->flush(timeout);
+}
 
 }  // namespace skidloc::dds

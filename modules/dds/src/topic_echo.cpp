@@ -35,14 +35,10 @@ json toJson(const nav_msgs::msg::dds_::Odometry_& m)
 	const auto& p = m.pose().pose();
 	const auto& t = m.twist().twist();
 	std::vector<double> cov(m.pose().covariance().begin(), m.pose().covariance().end());
-	return {{"stamp", fromTime(m.header().stamp())},
-	        {"frame_id", m.header().frame_id()},
-	        {"child_frame_id", m.child_frame_id()},
-	        {"position", point(p.position())},
-	        {"orientation", quat(p.orientation())},
-	        {"pose_covariance", cov},
-	        {"linear", point(t.linear())},
-	        {"angular", point(t.angular())}};
+	return {{"stamp", fromTime(m.header().stamp())}, {"frame_id", m.header().frame_id()},
+	        {"child_frame_id", m.child_frame_id()},  {"position", point(p.position())},
+	        {"orientation", quat(p.orientation())},  {"pose_covariance", cov},
+	        {"linear", point(t.linear())},           {"angular", point(t.angular())}};
 }
 json toJson(const geometry_msgs::msg::dds_::PoseStamped_& m)
 {
@@ -93,12 +89,13 @@ public:
 	Impl(const DdsOptions& o, const std::string& topic, std::function<void(const json&)> cb)
 	{
 		if (topic == "odom")
-			listener_ = make<nav_msgs::msg::dds_::Odometry_, nav_msgs::msg::dds_::Odometry_PubSubType>(
-			    o, o.topic_odom, TopicKind::Stream, cb);
+			listener_ =
+			    make<nav_msgs::msg::dds_::Odometry_, nav_msgs::msg::dds_::Odometry_PubSubType>(
+			        o, o.topic_odom, TopicKind::Stream, cb);
 		else if (topic == "pose")
 			listener_ = make<geometry_msgs::msg::dds_::PoseStamped_,
-			                 geometry_msgs::msg::dds_::PoseStamped_PubSubType>(o, o.topic_pose,
-			                                                                   TopicKind::Stream, cb);
+			                 geometry_msgs::msg::dds_::PoseStamped_PubSubType>(
+			    o, o.topic_pose, TopicKind::Stream, cb);
 		else if (topic == "alerts")
 			listener_ = make<skidloc_msgs::msg::dds_::SlideAlert_,
 			                 skidloc_msgs::msg::dds_::SlideAlert_PubSubType>(o, o.topic_alert,

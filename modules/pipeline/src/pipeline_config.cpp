@@ -57,6 +57,8 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 		c.scheme = static_cast<int>(root.integer("scheme", io::YamlSection::between(1, 3)));
 	c.reorder_window =
 	    root.number("reorder_window", c.reorder_window, io::YamlSection::between(0, 10));
+	c.live_reorder_window =
+	    root.number("live_reorder_window", c.live_reorder_window, io::YamlSection::between(0, 10));
 	c.fallback_estimator = root.string("fallback_estimator", c.fallback_estimator);
 	if (root.has("monitor"))
 	{

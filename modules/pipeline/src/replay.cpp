@@ -100,7 +100,7 @@ public:
 	      adapter_(o.config.robot),
 	      out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
 	      mapper_(makeMapper(o)),
-	      orderer_(o.config.reorder_window),
+	      orderer_(o.live ? o.config.live_reorder_window : o.config.reorder_window, o.live),
 	      alerts_(o.out_dir + "/alerts.jsonl"),
 	      monitor_(monitorParams(o.config), minStableRadius(o.config.robot),
 	               [this](const monitor::SlideEvent& e, bool started)
@@ -171,6 +171,7 @@ public:
 		json sk = json::object();
 		for (const auto& [k, v] : adapter_.skipped()) sk[k] = v, total += v;
 		if (orderer_.late()) sk["late"] = orderer_.late(), total += orderer_.late();
+		if (orderer_.passedLate()) s["samples_out_of_order"] = orderer_.passedLate();
 		s["skipped"] = sk;
 		s["skipped_total"] = total;
 		s["estimator_events"] = json::object();

@@ -14,7 +14,10 @@ void TimeOrderer::push(const Sample& s, const std::function<void(const Sample&)>
 	const double t = sampleTime(s);
 	if (t < released_)
 	{
-		++late_;
+		if (pass_late_)
+			++passed_late_, out(s);
+		else
+			++late_;
 		return;
 	}
 	const int rank = std::holds_alternative<estimation::ImuSample>(s) ? 1 : 0;

@@ -11,10 +11,10 @@ namespace skidloc::dds
 {
 struct DdsOptions
 {
-	std::string profile_file;            ///< Fast DDS XML profiles (default: loopback.xml)
+	std::string profile_file;                     ///< Fast DDS XML profiles (default: loopback.xml)
 	std::string participant_profile = "skidloc";  ///< <participant profile_name=...>
-	int domain_id = 0;                   ///< the DDS domain (ROS_DOMAIN_ID)
-	std::string robot_id = "skidloc";    ///< key of the slide alerts
+	int domain_id = 0;                            ///< the DDS domain (ROS_DOMAIN_ID)
+	std::string robot_id = "skidloc";             ///< key of the slide alerts
 	std::string odom_frame = "odom", base_frame = "base_link", imu_frame = "imu_link";
 	std::string left_joint = "wheel_left_joint", right_joint = "wheel_right_joint";
 	std::string topic_odom = "rt/skidloc/odom";

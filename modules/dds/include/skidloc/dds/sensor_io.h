@@ -34,8 +34,8 @@ public:
 	 *  `sent_ns` receives the steady-clock time of the write [ns]. */
 	bool publish(const mrpt::obs::CObservation& o, long long* sent_ns = nullptr);
 	bool publish(const mrpt::obs::CAction& a, long long* sent_ns = nullptr);
-	/** Waits until both topics have a matched reader (at most `timeout` s). */
-	bool waitForSubscribers(double timeout);
+	/** Waits until both topics have at least `n` matched readers (at most `timeout` s). */
+	bool waitForSubscribers(double timeout, int n = 1);
 	/** Waits until every sample is acknowledged by the matched readers (at most `timeout` s). */
 	bool flush(double timeout);
 	std::size_t published() const;

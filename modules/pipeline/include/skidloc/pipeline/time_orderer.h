@@ -2,7 +2,9 @@
 // Puts samples from several sensors back into time order: samples are held for a short
 // window and released oldest first, so an IMU sample that arrives after a later wheel reading
 // (different rates, different latencies) is still processed in its place. A sample older than
-// what was already released is late: it is dropped and counted.
+// what was already released is late: it is dropped and counted (replay), or passed on at once
+// and counted (live, where the window is kept short for latency and a wheel reading a few
+// milliseconds late is still the newest one the estimator has).
 
 #include <skidloc/pipeline/observation_adapter.h>
 
@@ -15,7 +17,10 @@ namespace skidloc::pipeline
 class TimeOrderer
 {
 public:
-	explicit TimeOrderer(double window_s) : window_(window_s) {}
+	explicit TimeOrderer(double window_s, bool pass_late = false)
+	    : window_(window_s), pass_late_(pass_late)
+	{
+	}
 
 	/** Adds a sample; calls `out` for every sample that is now older than the newest minus
 	 *  the window. */
@@ -23,7 +28,8 @@ public:
 	/** Releases everything still held. */
 	void flush(const std::function<void(const Sample&)>& out);
 
-	std::size_t late() const { return late_; }
+	std::size_t late() const { return late_; }               ///< dropped
+	std::size_t passedLate() const { return passed_late_; }  ///< passed on out of order
 
 private:
 	struct Item
@@ -40,9 +46,10 @@ private:
 		}
 	};
 	double window_;
+	bool pass_late_;
 	std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q_;
 	double newest_ = -1e300, released_ = -1e300;
-	std::size_t seq_ = 0, late_ = 0;
+	std::size_t seq_ = 0, late_ = 0, passed_late_ = 0;
 };
 
 /** The time of a sample. */
