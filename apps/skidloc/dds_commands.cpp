@@ -19,6 +19,7 @@
 #include <mrpt/obs/CObservation.h>
 #include <mrpt/obs/CSensoryFrame.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -135,40 +136,6 @@ struct LiveArgs
 	DdsArgs dds;
 };
 
-/** Samples from the DDS threads to the pipeline's thread. */
-class SampleQueue
-{
-public:
-	void push(const mrpt::serialization::CSerializable::Ptr& o)
-	{
-		{
-			std::lock_guard<std::mutex> l(m_);
-			q_.push_back(o);
-			last_ = Clock::now();
-		}
-		cv_.notify_one();
-	}
-	mrpt::serialization::CSerializable::Ptr pop(std::chrono::milliseconds wait)
-	{
-		std::unique_lock<std::mutex> l(m_);
-		if (!cv_.wait_for(l, wait, [&] { return !q_.empty(); })) return nullptr;
-		auto o = q_.front();
-		q_.pop_front();
-		return o;
-	}
-	std::optional<Clock::time_point> last() const
-	{
-		std::lock_guard<std::mutex> l(m_);
-		return last_;
-	}
-
-private:
-	mutable std::mutex m_;
-	std::condition_variable cv_;
-	std::deque<mrpt::serialization::CSerializable::Ptr> q_;
-	std::optional<Clock::time_point> last_;
-};
-
 int runLive(const LiveArgs& a)
 {
 	pipeline::ReplayOptions opt;
@@ -193,11 +160,32 @@ int runLive(const LiveArgs& a)
 	const auto t0 = Clock::now();
 	pipeline::PipelineRun run(opt);
 
-	SampleQueue queue;
-	std::mutex report_mutex;
-	dds::SensorSubscriber sub(
+	// Each sample goes through the pipeline on the DDS thread that delivered it, under one
+	// lock: no hand-over to another thread, whose wake-up would add to the latency.
+	std::mutex run_mutex, report_mutex;
+	std::string error;
+	std::optional<Clock::time_point> last_sample;
+	std::vector<float> handling_us;  // per sample: pipeline + publication, inside skidloc
+	handling_us.reserve(1 << 16);
+	auto sub = std::make_unique<dds::SensorSubscriber>(
 	    dopt, opt.config.robot.encoder_ticks_per_rev,
-	    [&queue](const mrpt::serialization::CSerializable::Ptr& o) { queue.push(o); },
+	    [&](const mrpt::serialization::CSerializable::Ptr& o)
+	    {
+		    std::lock_guard<std::mutex> l(run_mutex);
+		    last_sample = Clock::now();
+		    if (!error.empty()) return;
+		    try
+		    {
+			    const auto t = Clock::now();
+			    run.handle(o);
+			    handling_us.push_back(
+			        std::chrono::duration<float, std::micro>(Clock::now() - t).count());
+		    }
+		    catch (const std::exception& e)
+		    {
+			    error = io::oneLine(e);
+		    }
+	    },
 	    [&](const std::string& line)
 	    {
 		    std::lock_guard<std::mutex> l(report_mutex);
@@ -208,24 +196,20 @@ int runLive(const LiveArgs& a)
 		          << " (domain " << dopt.domain_id << ", profile " << dopt.profile_file
 		          << "); Ctrl-C stops\n";
 
-	std::string error;
+	while (!stopRequested().load())
+	{
+		std::this_thread::sleep_for(std::chrono::milliseconds(20));
+		std::lock_guard<std::mutex> l(run_mutex);
+		if (!error.empty()) break;
+		if (a.idle_exit > 0 && last_sample &&
+		    Clock::now() - *last_sample > std::chrono::duration<double>(a.idle_exit))
+			break;
+	}
+	const auto dds_stats = sub->stats();
+	sub.reset();  // no more callbacks from here on
 	try
 	{
-		while (!stopRequested().load())
-		{
-			if (auto o = queue.pop(std::chrono::milliseconds(50)))
-			{
-				run.handle(o);
-				continue;
-			}
-			const auto last = queue.last();
-			if (a.idle_exit > 0 && last &&
-			    Clock::now() - *last > std::chrono::duration<double>(a.idle_exit))
-				break;
-		}
-		// What arrived before the stop is still handled.
-		while (auto o = queue.pop(std::chrono::milliseconds(0))) run.handle(o);
-		run.finish();
+		if (error.empty()) run.finish();
 	}
 	catch (const std::exception& e)
 	{
@@ -238,7 +222,16 @@ int runLive(const LiveArgs& a)
 	                           : stopRequested().load() ? "interrupted"
 	                                                    : "ok",
 	                           error);
-	summary["dds"] = sub.stats();
+	summary["dds"] = dds_stats;
+	if (!handling_us.empty())
+	{
+		// How long skidloc itself takes per sample (estimator, monitor, outputs, publication).
+		std::sort(handling_us.begin(), handling_us.end());
+		const auto q = [&](double p)
+		{ return handling_us[std::size_t(p * (handling_us.size() - 1))]; };
+		summary["dds"]["handling_us"] = {
+		    {"median", q(0.5)}, {"p99", q(0.99)}, {"max", handling_us.back()}};
+	}
 	summary["dds"]["published_estimates"] = pub.published();
 	run.commitOutputs();
 	io::writeFileAtomically(a.out + "/summary.json", summary.dump(2) + "\n");
