@@ -62,6 +62,21 @@ mapping:                    # OctoMap of every range observation at the estimate
   fast_insertion: true      # false: OctoMap's own insertPointCloud (the same map, slower)
   queue_size: 64            # scans waiting for the mapping thread [-]
 
+dds:                        # `replay --dds`, `play`, `live`, `echo` (every key optional; defaults shown)
+  # profile: dds/loopback.xml   # Fast DDS XML profiles [path]; default: config/dds/loopback.xml
+                            # (loopback only). For a real network: dds/lan.xml or
+                            # dds/discovery_server.xml (edit the addresses first). --dds-profile overrides.
+  participant_profile: skidloc  # the <participant profile_name=...> used
+  domain_id: 0              # DDS domain (ROS_DOMAIN_ID), 0..232; --domain overrides
+  robot_id: skidloc         # key of the slide alerts (one instance per robot); --robot-id overrides
+  odom_frame: odom          # frame_id of odometry, pose and alerts
+  base_frame: base_link     # child_frame_id of the odometry
+  imu_frame: imu_link       # frame_id of the IMU messages `play` publishes
+  left_joint: wheel_left_joint    # JointState names of the wheels `live` reads and `play` writes
+  right_joint: wheel_right_joint
+  sensor_queue_depth: 2000  # reliable keep-last depth of rt/imu/data and rt/joint_states [samples]
+  fleet_size: 1000          # alert instances (robots) a reader or writer keeps [-]
+
 reorder_window: 0.05        # samples of different sensors are put in time order within this [s]
 live_reorder_window: 0.0    # the same for `skidloc live` [s]: 0 = each sample at once (lowest
                             # latency); a sample older than one already used is still passed on

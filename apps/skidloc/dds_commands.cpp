@@ -23,6 +23,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -302,6 +303,10 @@ dds::DdsOptions DdsArgs::resolve(const mrpt::containers::yaml& section,
 	{
 		io::YamlSection y(section, file, "dds");
 		o = dds::DdsOptions::fromYaml(y);
+		// A relative profile path is relative to the config file, as robot: is.
+		if (!o.profile_file.empty() && std::filesystem::path(o.profile_file).is_relative())
+			o.profile_file =
+			    (std::filesystem::path(file).parent_path() / o.profile_file).lexically_normal().string();
 	}
 	if (!profile.empty()) o.profile_file = profile;
 	if (o.profile_file.empty()) o.profile_file = dds::defaultProfilePath();
