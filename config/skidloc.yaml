@@ -33,8 +33,11 @@ monitor:                    # slide alerts (every key optional; defaults shown)
   residual_clear: 0.02      # ... and clear below this [m] (<= residual_raise)
   innovation_raise: 0.06    # or when the v_By innovation rises this much [m/s]
   innovation_clear: 0.03    # [m/s]
+  innovation_min_residual: 0.02  # the innovation counts only while S - S_hat has risen this much too [m]
   slip_raise: 0.35          # alert when |slip| exceeds this [-]
   slip_clear: 0.25          # [-]
+  slip_settle: 1.0          # slip counts only after this long in motion (the estimate overshoots
+                            # while the wheels spin up from rest) [s]
   margin_raise: 0.0         # warn when |commanded radius|/R_min(31) - 1 drops below this [-]
   margin_clear: 0.05        # [-] (>= margin_raise)
   min_duration: 0.1         # evidence must last this long to raise [s]

@@ -42,7 +42,90 @@ Scored replayAndScore(const std::string& name)
 	s.score = json::parse(e.output.substr(0, e.output.rfind('}') + 1))["slides"];
 	return s;
 }
+
+/** Simulates `scenario` with another seed (and robot), then replays and scores it with the
+ *  default thresholds. */
+Scored simulateAndScore(const std::string& scenario, int seed, const std::string& robot = "")
+{
+	const auto dir = freshDir("monitor_sim_" + scenario + "_" + std::to_string(seed) +
+	                          (robot.empty() ? "" : "_robot2"));
+	const std::string base = (dir / "x").string();
+	const auto r = run(quote(SKIDLOC_EXE) + " sim --quiet --scenario " + scenario + " --seed " +
+	                   std::to_string(seed) + " --out " + quote(base + ".rawlog") +
+	                   (robot.empty() ? "" : " --robot " + quote(robot)));
+	EXPECT_EQ(r.exit_code, 0) << r.output;
+	std::string config;
+	if (!robot.empty())
+	{
+		// The default pipeline (estimator, monitor thresholds) with the other robot.
+		std::ofstream(dir / "pipeline.yaml")
+		    << "robot: " << robot << "\n"
+		    << "estimator: {class_name: skidloc::SlipAwareEKF, params: {estimate_biases: true}}\n";
+		config = " --config " + quote((dir / "pipeline.yaml").string());
+	}
+	Scored s;
+	s.out = dir / "out";
+	const auto p = run(quote(SKIDLOC_EXE) + " replay --quiet --no-map --rawlog " +
+	                   quote(base + ".rawlog") + " --out " + quote(s.out.string()) + config);
+	EXPECT_EQ(p.exit_code, 0) << p.output;
+	s.summary = json::parse(slurp(s.out / "summary.json"));
+	const auto e =
+	    run(quote(SKIDLOC_EXE) + " eval --json --gt " + quote(base + ".gt.tum") + " --est " +
+	        quote((s.out / "trajectory.tum").string()) + " --slides " +
+	        quote(base + ".slides.json") + " --alerts " + quote((s.out / "alerts.jsonl").string()));
+	EXPECT_EQ(e.exit_code, 0) << e.output;
+	s.score = json::parse(e.output.substr(0, e.output.rfind('}') + 1))["slides"];
+	return s;
+}
+
+const std::string kRobot2 = kSrc + "/config/robots/jackal_like.yaml";
 }  // namespace
+
+TEST(MonitorOtherSeeds, ConcreteRunsStayQuiet)
+{
+	// The same thresholds on runs simulated with other seeds: no alert where nothing slides.
+	for (int seed : {2, 3})
+		for (const std::string sc : {"figure8", "straight"})
+		{
+			const auto s = simulateAndScore(sc, seed);
+			EXPECT_EQ(s.score["true_slides"], 0) << sc << " seed " << seed;
+			EXPECT_EQ(s.score["alerts"], 0) << sc << " seed " << seed;
+		}
+}
+
+TEST(MonitorOtherSeeds, EverySandSlideOfCircleSandIsAlerted)
+{
+	for (int seed : {2, 3})
+	{
+		const auto s = simulateAndScore("circle_sand", seed);
+		EXPECT_GT(s.score["true_slides"].get<int>(), 5) << seed;
+		EXPECT_EQ(s.score["recall"], 1.0) << seed;
+		EXPECT_EQ(s.score["precision"], 1.0) << seed;
+		EXPECT_LT(s.score["latency_median"].get<double>(), 0.3) << seed;
+	}
+}
+
+TEST(MonitorSecondRobot, ConcreteRunsStayQuiet)
+{
+	for (const std::string sc : {"figure8", "straight"})
+	{
+		const auto s = simulateAndScore(sc, 1, kRobot2);
+		EXPECT_EQ(s.score["true_slides"], 0) << sc;
+		EXPECT_EQ(s.score["alerts"], 0) << sc;
+	}
+}
+
+TEST(MonitorSecondRobot, SandSlidesAlertedWithoutFalseAlarms)
+{
+	// The heavier robot with its mass centre behind G, with the first robot's thresholds: no
+	// false alarm and all but its last, 0.3 s slide alerted (measured: 7 of 8, latency
+	// 0.85 s median; the recall target of 1.0 and the 0.3 s latency are not met for it).
+	const auto s = simulateAndScore("circle_sand", 1, kRobot2);
+	EXPECT_GT(s.score["true_slides"].get<int>(), 5);
+	EXPECT_EQ(s.score["precision"], 1.0);
+	EXPECT_GE(s.score["recall"].get<double>(), 0.85);
+	EXPECT_LT(s.score["latency_median"].get<double>(), 1.0);
+}
 
 TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)
 {

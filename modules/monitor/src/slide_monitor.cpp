@@ -19,7 +19,9 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 	residual_clear = p.number("residual_clear", residual_clear, nonneg);
 	innovation_raise = p.number("innovation_raise", innovation_raise, pos);
 	innovation_clear = p.number("innovation_clear", innovation_clear, nonneg);
+	innovation_min_residual = p.number("innovation_min_residual", innovation_min_residual, nonneg);
 	slip_raise = p.number("slip_raise", slip_raise, pos);
+	slip_settle = p.number("slip_settle", slip_settle, nonneg);
 	slip_clear = p.number("slip_clear", slip_clear, nonneg);
 	margin_raise = p.number("margin_raise", margin_raise, YamlSection::between(-1, 10));
 	margin_clear = p.number("margin_clear", margin_clear, YamlSection::between(-1, 10));
@@ -91,6 +93,12 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	{
 		res = st.s_measured - st.s_hat;
 		const double inn = std::isfinite(st.innovation.y()) ? std::abs(st.innovation.y()) : 0.0;
+		// After S went unobserved (a straight stretch, a stop) for longer than the smoothing,
+		// the baselines belong to another turn: the evidence starts afresh against the model
+		// itself (baseline 0: S = Ŝ(γ), innovation 0), not against what S was then.
+		if (smoothed_ && st.t - last_valid_t_ > std::max(0.2, 4 * p_.smoothing))
+			residual_ = res, innovation_ = inn, residual_base_ = innovation_base_ = 0.0;
+		last_valid_t_ = st.t;
 		residual_ += gain(p_.smoothing) * (res - residual_);
 		residual_base_ += gain(p_.baseline) * (res - residual_base_);
 		innovation_ += gain(p_.smoothing) * (inn - innovation_);
@@ -100,11 +108,20 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 		smoothed_ = true;
 	}
 	last_t_ = st.t;
+	const bool moving = std::abs(st.velocity_body.x()) >= p_.min_speed;
+	if (!moving)
+		moving_since_ = NAN;
+	else if (std::isnan(moving_since_))
+		moving_since_ = st.t;
+	const bool settled = moving && st.t - moving_since_ >= p_.slip_settle;
 	const double slip = std::max(std::isfinite(st.slip_l) ? std::abs(st.slip_l) : 0.0,
 	                             std::isfinite(st.slip_r) ? std::abs(st.slip_r) : 0.0);
 	const double margin = std::abs(commanded_radius_) / r_min_ - 1.0;  // (31)
-	step(s_spike_, st, std::max(rise_res / p_.residual_raise, rise_inn / p_.innovation_raise));
-	step(slip_, st, slip);
+	const bool corroborated = rise_res >= p_.innovation_min_residual;
+	step(s_spike_, st,
+	     std::max(rise_res / p_.residual_raise,
+	              corroborated ? rise_inn / p_.innovation_raise : 0.0));
+	step(slip_, st, settled ? slip : 0.0);
 	step(margin_, st, -margin);
 	for (Channel* c : {&s_spike_, &slip_, &margin_})
 		if (c->open)

@@ -9,6 +9,7 @@
 #include <skidloc/io/yaml_section.h>
 #include <skidloc/monitor/hysteresis.h>
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <optional>
@@ -42,8 +43,14 @@ public:
 		double baseline = 1.0;
 		double residual_raise = 0.04, residual_clear = 0.02;  ///< rise of S − Ŝ(γ) [m]
 		double innovation_raise = 0.06,
-		       innovation_clear = 0.03;                  ///< rise of |v_By innovation| [m/s]
-		double slip_raise = 0.35, slip_clear = 0.25;     ///< |λ| [–]
+		       innovation_clear = 0.03;  ///< rise of |v_By innovation| [m/s]
+		/** The innovation counts only while S − Ŝ(γ) has risen at least this much too [m]:
+		 *  a filter pulled by the v_By constraint moves S a little as well (0: no such test). */
+		double innovation_min_residual = 0.02;
+		double slip_raise = 0.35, slip_clear = 0.25;  ///< |λ| [–]
+		/** Slip counts only after the robot has been moving (|v_x| ≥ min_speed) this long: the
+		 *  low-passed slip estimates overshoot while the wheels spin up from rest [s]. */
+		double slip_settle = 1.0;
 		double margin_raise = 0.0, margin_clear = 0.05;  ///< |R|/R_min − 1 of (31) [–]: warn below
 		double min_duration = 0.1;    ///< evidence must last this long to raise [s]
 		double clear_duration = 0.3;  ///< and stay below the clear level this long to end [s]
@@ -83,6 +90,8 @@ private:
 	double commanded_radius_ = 1e9;
 	std::size_t skipped_ = 0;
 	std::map<std::string, std::size_t> counts_;
+	double moving_since_ = NAN;  ///< since when |v_x| ≥ min_speed (NaN: not moving)
+	double last_valid_t_ = NAN;  ///< last time S was observed
 
 	void step(Channel& c, const estimation::EstimatorState& st, double value);
 	void flushEnded(Channel& c, double t, bool force);
