@@ -90,6 +90,7 @@ void BM_Replay(benchmark::State& state)
 	    pipeline::PipelineConfig::load(std::string(SKIDLOC_SOURCE_DIR) + "/config/skidloc.yaml");
 	o.out_dir = (std::filesystem::temp_directory_path() / "skidloc_bench_replay").string();
 	o.write_estimates_rawlog = state.range(0) != 0;
+	o.map = false;  // `replay --no-map`: the mapping benchmark measures the map
 	std::atomic<bool> stop{false};
 	std::size_t imu = 0;
 	for (auto _ : state)
