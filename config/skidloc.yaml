@@ -70,7 +70,7 @@ dds:                        # `replay --dds`, `play`, `live`, `echo` (every key 
                             # (loopback only). For a real network: dds/lan.xml or
                             # dds/discovery_server.xml (edit the addresses first). --dds-profile overrides.
   participant_profile: skidloc  # the <participant profile_name=...> used
-  domain_id: 0              # DDS domain (ROS_DOMAIN_ID), 0..232; --domain overrides
+  # domain_id: 0            # DDS domain, 0..232 (default: $ROS_DOMAIN_ID, else 0); --domain overrides
   robot_id: skidloc         # key of the slide alerts (one instance per robot); --robot-id overrides
   odom_frame: odom          # frame_id of odometry, pose and alerts
   base_frame: base_link     # child_frame_id of the odometry

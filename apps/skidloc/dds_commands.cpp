@@ -290,7 +290,8 @@ void DdsArgs::addOptions(CLI::App* cmd)
 	cmd->add_option("--dds-profile", profile,
 	                "Fast DDS XML profiles, loaded explicitly (default: the config's dds.profile, "
 	                "else config/dds/loopback.xml: loopback only)");
-	cmd->add_option("--domain", domain, "DDS domain id (ROS_DOMAIN_ID; default: the config's, 0)")
+	cmd->add_option("--domain", domain,
+	                "DDS domain id (default: the config's, else $ROS_DOMAIN_ID, else 0)")
 	    ->check(CLI::Range(0, 232));
 	cmd->add_option("--robot-id", robot_id, "Key of the slide alerts (default: skidloc)");
 }
@@ -305,8 +306,9 @@ dds::DdsOptions DdsArgs::resolve(const mrpt::containers::yaml& section,
 		o = dds::DdsOptions::fromYaml(y);
 		// A relative profile path is relative to the config file, as robot: is.
 		if (!o.profile_file.empty() && std::filesystem::path(o.profile_file).is_relative())
-			o.profile_file =
-			    (std::filesystem::path(file).parent_path() / o.profile_file).lexically_normal().string();
+			o.profile_file = (std::filesystem::path(file).parent_path() / o.profile_file)
+			                     .lexically_normal()
+			                     .string();
 	}
 	if (!profile.empty()) o.profile_file = profile;
 	if (o.profile_file.empty()) o.profile_file = dds::defaultProfilePath();

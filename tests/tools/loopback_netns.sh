@@ -6,4 +6,8 @@
 if [ "$(id -u)" = 0 ] && unshare -n true 2>/dev/null; then
   exec unshare -n sh -c 'ip link set lo up && exec "$@"' sh "$@"
 fi
+# No namespace: a domain of its own per test process, so that tests running in parallel on the
+# same loopback do not hear each other (skidloc reads ROS_DOMAIN_ID, as ROS 2 does).
+ROS_DOMAIN_ID=$(( $$ % 200 + 20 ))
+export ROS_DOMAIN_ID
 exec "$@"

@@ -1,5 +1,7 @@
 #include <skidloc/dds/dds_options.h>
 
+#include <cstdlib>
+
 #ifndef SKIDLOC_DEFAULT_DDS_PROFILE
 #define SKIDLOC_DEFAULT_DDS_PROFILE "config/dds/loopback.xml"
 #endif
@@ -9,6 +11,15 @@ namespace skidloc::dds
 std::string defaultProfilePath()
 {
 	return SKIDLOC_DEFAULT_DDS_PROFILE;
+}
+
+int DdsOptions::defaultDomain()
+{
+	const char* e = std::getenv("ROS_DOMAIN_ID");
+	if (!e || !*e) return 0;
+	char* end = nullptr;
+	const long d = std::strtol(e, &end, 10);
+	return (*end == '\0' && d >= 0 && d <= 232) ? static_cast<int>(d) : 0;
 }
 
 DdsOptions DdsOptions::fromYaml(io::YamlSection& y)

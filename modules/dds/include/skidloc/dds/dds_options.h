@@ -13,7 +13,7 @@ struct DdsOptions
 {
 	std::string profile_file;                     ///< Fast DDS XML profiles (default: loopback.xml)
 	std::string participant_profile = "skidloc";  ///< <participant profile_name=...>
-	int domain_id = 0;                            ///< the DDS domain (ROS_DOMAIN_ID)
+	int domain_id = defaultDomain();              ///< the DDS domain: $ROS_DOMAIN_ID, else 0
 	std::string robot_id = "skidloc";             ///< key of the slide alerts
 	std::string odom_frame = "odom", base_frame = "base_link", imu_frame = "imu_link";
 	std::string left_joint = "wheel_left_joint", right_joint = "wheel_right_joint";
@@ -27,6 +27,8 @@ struct DdsOptions
 
 	/** The keys of a `dds:` YAML section (all optional). */
 	static DdsOptions fromYaml(io::YamlSection& y);
+	/** $ROS_DOMAIN_ID if it is a number in [0, 232] (ROS 2's convention), else 0. */
+	static int defaultDomain();
 };
 
 /** config/dds/loopback.xml of the source tree. */
