@@ -17,6 +17,8 @@
 
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CObservation.h>
+#include <mrpt/obs/CObservationIMU.h>
+#include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CSensoryFrame.h>
 
 #include <algorithm>
@@ -71,6 +73,9 @@ int runPlay(const PlayArgs& a)
 		std::cerr << "[play] fewer than " << a.subscribers << " subscriber(s) on " << opt.topic_imu
 		          << " and " << opt.topic_joints << " after " << a.wait
 		          << " s: publishing anyway\n";
+	// Discovery is two-way: this writer may know a reader before that reader knows it, and
+	// what the reader gets from an unknown writer waits for a heartbeat to be repaired.
+	std::this_thread::sleep_for(std::chrono::milliseconds(500));
 	std::ofstream sent;
 	if (!a.sent_log.empty())
 	{
@@ -95,31 +100,63 @@ int runPlay(const PlayArgs& a)
 		if (publish(&ns) && sent) sent << std::fixed << t << ',' << ns << '\n';
 		return true;
 	};
+	// Samples of one instant go out wheel data first, then the IMU: the order replay's time
+	// orderer gives them, so that a live estimator sees the same sequence.
+	struct Pending
+	{
+		double t;
+		int rank;  ///< 0 wheel data, 1 IMU, 2 other
+		mrpt::serialization::CSerializable::Ptr obj;
+	};
+	std::vector<Pending> group;
+	const auto flushGroup = [&]()
+	{
+		std::stable_sort(group.begin(), group.end(),
+		                 [](const Pending& x, const Pending& y) { return x.rank < y.rank; });
+		for (const auto& p : group)
+		{
+			if (stopped) break;
+			const bool ok =
+			    publishAt(p.t,
+			              [&](long long* ns)
+			              {
+				              if (auto act = std::dynamic_pointer_cast<mrpt::obs::CAction>(p.obj))
+					              return pub.publish(*act, ns);
+				              return pub.publish(
+				                  *std::static_pointer_cast<mrpt::obs::CObservation>(p.obj), ns);
+			              });
+			if (!ok) stopped = true;
+		}
+		group.clear();
+	};
+	const auto add = [&](double t, int rank, const mrpt::serialization::CSerializable::Ptr& o)
+	{
+		if (!group.empty() && t != group.front().t) flushGroup();
+		group.push_back({t, rank, o});
+	};
+	const auto rankOf = [](const mrpt::obs::CObservation& o)
+	{
+		if (dynamic_cast<const mrpt::obs::CObservationIMU*>(&o)) return 1;
+		if (dynamic_cast<const mrpt::obs::CObservationOdometry*>(&o)) return 0;
+		return 2;
+	};
 	while (!stopped)
 	{
 		auto obj = reader.next();
 		if (!obj) break;
-		const auto handleObs = [&](const mrpt::obs::CObservation& o)
-		{
-			return publishAt(mrpt::Clock::toDouble(o.timestamp),
-			                 [&](long long* ns) { return pub.publish(o, ns); });
-		};
 		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
 		{
-			for (const auto& o : *sf)
-				if (!handleObs(*o)) stopped = true;
+			for (const auto& o : *sf) add(mrpt::Clock::toDouble(o->timestamp), rankOf(*o), o);
 		}
 		else if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj))
 		{
-			for (const auto& act : *acts)
-				if (!publishAt(mrpt::Clock::toDouble(act->timestamp),
-				               [&](long long* ns) { return pub.publish(*act, ns); }))
-					stopped = true;
+			for (const auto& act : *acts) add(mrpt::Clock::toDouble(act->timestamp), 0, act.get_ptr());
 		}
 		else if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
-			stopped = !handleObs(*o);
+			add(mrpt::Clock::toDouble(o->timestamp), rankOf(*o), o);
 		if (stopRequested().load()) stopped = true;
 	}
+	if (!stopped) flushGroup();
 	const bool acked = pub.flush(5.0);
 	std::cerr << "[play] " << pub.published() << " samples published"
 	          << (stopped ? " (interrupted)" : "") << (acked ? "" : "; not all acknowledged")

@@ -100,7 +100,8 @@ public:
 	      adapter_(o.config.robot),
 	      out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
 	      mapper_(makeMapper(o)),
-	      orderer_(o.live ? o.config.live_reorder_window : o.config.reorder_window, o.live),
+	      orderer_(o.live ? o.config.live_reorder_window : o.config.reorder_window, o.live,
+	               o.live ? std::max(1.0, o.config.reorder_window) : -1.0),
 	      alerts_(o.out_dir + "/alerts.jsonl"),
 	      monitor_(monitorParams(o.config), minStableRadius(o.config.robot),
 	               [this](const monitor::SlideEvent& e, bool started)

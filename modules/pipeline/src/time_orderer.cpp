@@ -23,7 +23,9 @@ void TimeOrderer::push(const Sample& s, const std::function<void(const Sample&)>
 	const int rank = std::holds_alternative<estimation::ImuSample>(s) ? 1 : 0;
 	q_.push({t, rank, seq_++, s});
 	newest_ = std::max(newest_, t);
-	while (!q_.empty() && q_.top().t <= newest_ - window_)
+	seen_[rank] = true;
+	const double window = (start_window_ >= 0 && !(seen_[0] && seen_[1])) ? start_window_ : window_;
+	while (!q_.empty() && q_.top().t <= newest_ - window)
 	{
 		released_ = q_.top().t;
 		out(q_.top().s);

@@ -17,8 +17,11 @@ namespace skidloc::pipeline
 class TimeOrderer
 {
 public:
-	explicit TimeOrderer(double window_s, bool pass_late = false)
-	    : window_(window_s), pass_late_(pass_late)
+	/** `start_window_s`: until both wheel and IMU samples have been seen, samples are held
+	 *  within this window instead (live mode: the first samples of two topics may arrive in
+	 *  any order, and the estimator's start must not depend on it). */
+	explicit TimeOrderer(double window_s, bool pass_late = false, double start_window_s = -1)
+	    : window_(window_s), pass_late_(pass_late), start_window_(start_window_s)
 	{
 	}
 
@@ -47,6 +50,8 @@ private:
 	};
 	double window_;
 	bool pass_late_;
+	double start_window_;
+	bool seen_[2] = {false, false};  ///< wheel (rank 0), IMU (rank 1) samples seen
 	std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q_;
 	double newest_ = -1e300, released_ = -1e300;
 	std::size_t seq_ = 0, late_ = 0, passed_late_ = 0;
