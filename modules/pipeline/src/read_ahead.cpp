@@ -24,8 +24,9 @@ void ReadAhead::push(Item item)
 	not_full_.wait(lk, [&] { return stopping_ || queue_.size() < capacity_; });
 	if (stopping_) return;
 	queue_.push_back(std::move(item));
+	const bool was_empty = queue_.size() == 1;
 	lk.unlock();
-	not_empty_.notify_one();
+	if (was_empty) not_empty_.notify_one();  // the consumer waits only on an empty queue
 }
 
 void ReadAhead::produce()
@@ -52,12 +53,17 @@ void ReadAhead::produce()
 
 mrpt::serialization::CSerializable::Ptr ReadAhead::next()
 {
-	std::unique_lock<std::mutex> lk(m_);
-	not_empty_.wait(lk, [&] { return !queue_.empty(); });
-	Item item = std::move(queue_.front());
-	queue_.pop_front();
-	lk.unlock();
-	not_full_.notify_one();
+	if (taken_.empty())
+	{
+		// Everything read so far at once: one lock and one wake-up per batch, not per object.
+		std::unique_lock<std::mutex> lk(m_);
+		not_empty_.wait(lk, [&] { return !queue_.empty(); });
+		taken_.swap(queue_);
+		lk.unlock();
+		not_full_.notify_one();
+	}
+	Item item = std::move(taken_.front());
+	taken_.pop_front();
 	if (!item.error.empty()) throw io::InputError(item.error);
 	return item.obj;
 }

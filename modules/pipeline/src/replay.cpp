@@ -123,7 +123,7 @@ public:
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj)
 	{
 		++objects_handled_;
-		out_.input(*obj);
+		out_.input(obj);
 		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
 		{
 			for (const auto& o : *sf) handleObservation(o);

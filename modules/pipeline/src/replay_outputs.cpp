@@ -34,9 +34,90 @@ ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
 	}
 }
 
-void ReplayOutputs::input(const mrpt::serialization::CSerializable& obj)
+namespace
 {
-	if (archive_) *archive_ << obj;
+constexpr std::size_t kBatch = 256;           // jobs handed over at once
+constexpr std::size_t kBatchesInFlight = 16;  // the writer's queue, bounded
+}  // namespace
+
+ReplayOutputs::~ReplayOutputs()
+{
+	stopWriter();
+}
+
+void ReplayOutputs::input(const mrpt::serialization::CSerializable::Ptr& obj)
+{
+	if (!archive_) return;
+	batch_.emplace_back(obj);
+	if (batch_.size() >= kBatch) handOver();
+}
+
+void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
+{
+	++estimates_;
+	batch_.emplace_back(Estimate{st, slide});
+	if (batch_.size() >= kBatch) handOver();
+}
+
+void ReplayOutputs::handOver()
+{
+	if (batch_.empty()) return;
+	std::unique_lock<std::mutex> l(mutex_);
+	if (!writer_.joinable()) writer_ = std::thread([this] { run(); });
+	cv_.wait(l, [&] { return queue_.size() < kBatchesInFlight || error_; });
+	queue_.push_back(std::move(batch_));
+	batch_.clear();
+	batch_.reserve(kBatch);
+	cv_.notify_all();
+}
+
+void ReplayOutputs::run()
+{
+	for (;;)
+	{
+		std::vector<Job> jobs;
+		{
+			std::unique_lock<std::mutex> l(mutex_);
+			cv_.wait(l, [&] { return !queue_.empty() || stop_; });
+			if (queue_.empty()) return;
+			jobs = std::move(queue_.front());
+			queue_.pop_front();
+			cv_.notify_all();
+		}
+		try
+		{
+			for (const auto& j : jobs) write(j);
+		}
+		catch (...)
+		{
+			std::lock_guard<std::mutex> l(mutex_);
+			error_ = std::current_exception();
+			queue_.clear();
+			cv_.notify_all();
+			return;
+		}
+	}
+}
+
+void ReplayOutputs::stopWriter()
+{
+	{
+		std::lock_guard<std::mutex> l(mutex_);
+		stop_ = true;
+	}
+	cv_.notify_all();
+	if (writer_.joinable()) writer_.join();
+}
+
+void ReplayOutputs::write(const Job& j)
+{
+	if (const auto* obj = std::get_if<mrpt::serialization::CSerializable::Ptr>(&j))
+		*archive_ << **obj;
+	else
+	{
+		const auto& e = std::get<Estimate>(j);
+		writeEstimate(e.st, e.slide);
+	}
 }
 
 io::StampedPose bodyPose(const estimation::EstimatorState& st)
@@ -50,7 +131,7 @@ io::StampedPose bodyPose(const estimation::EstimatorState& st)
 	return p;
 }
 
-void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
+void ReplayOutputs::writeEstimate(const estimation::EstimatorState& st, bool slide)
 {
 	tum_.write(bodyPose(st));
 
@@ -86,6 +167,9 @@ void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
 
 void ReplayOutputs::commit()
 {
+	handOver();
+	stopWriter();
+	if (error_) std::rethrow_exception(error_);
 	tum_.commit();
 	csv_.commit();
 	if (rawlog_)

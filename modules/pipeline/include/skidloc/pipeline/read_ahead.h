@@ -35,6 +35,7 @@ private:
 	io::RawlogReader& reader_;
 	std::size_t capacity_;
 	std::deque<Item> queue_;
+	std::deque<Item> taken_;  ///< the consumer's batch, outside the lock
 	std::mutex m_;
 	std::condition_variable not_empty_, not_full_;
 	bool stopping_ = false;

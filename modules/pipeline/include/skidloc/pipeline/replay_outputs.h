@@ -1,6 +1,7 @@
 #pragma once
 // What a run writes for each estimate: trajectory.tum, states.csv and estimates.rawlog (the
-// input objects interleaved with CObservationSkidSteerState), all written atomically.
+// input objects interleaved with CObservationSkidSteerState), all written atomically, on a
+// thread of their own: the estimator's thread only hands over batches of what to write.
 
 #include <skidloc/estimation/estimator_state.h>
 #include <skidloc/io/atomic_file.h>
@@ -11,8 +12,15 @@
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/serialization/CSerializable.h>
 
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <variant>
+#include <vector>
 
 namespace skidloc::pipeline
 {
@@ -25,14 +33,18 @@ public:
 	/** Opens the three files in `dir` (which must exist). `with_rawlog` false skips
 	 *  estimates.rawlog. Throws std::runtime_error naming an unwritable file. */
 	ReplayOutputs(const std::string& dir, bool with_rawlog);
+	~ReplayOutputs();
+	ReplayOutputs(const ReplayOutputs&) = delete;
+	ReplayOutputs& operator=(const ReplayOutputs&) = delete;
 
-	/** An input object, copied to estimates.rawlog. */
-	void input(const mrpt::serialization::CSerializable& obj);
+	/** An input object, copied to estimates.rawlog (kept until written: not to be changed). */
+	void input(const mrpt::serialization::CSerializable::Ptr& obj);
 	/** One estimate: a TUM pose, a states.csv row, a state observation. */
 	void estimate(const estimation::EstimatorState& st, bool slide);
-	std::size_t estimates() const { return tum_.count(); }
+	std::size_t estimates() const { return estimates_; }
 
-	/** Flushes and renames all files onto their final names. */
+	/** Writes what is pending, then flushes and renames all files onto their final names.
+	 *  Throws the first I/O error of the writing thread. */
 	void commit();
 
 	static const char* statesCsvHeader();
@@ -45,5 +57,26 @@ private:
 	std::unique_ptr<mrpt::serialization::CArchive> archive_;
 	std::string line_;                      ///< reused: no allocation per estimate
 	CObservationSkidSteerState state_obs_;  ///< reused likewise
+
+	struct Estimate
+	{
+		estimation::EstimatorState st;
+		bool slide;
+	};
+	using Job = std::variant<mrpt::serialization::CSerializable::Ptr, Estimate>;
+	std::vector<Job> batch_;  ///< filled by the estimator's thread
+	std::size_t estimates_ = 0;
+	std::mutex mutex_;
+	std::condition_variable cv_;
+	std::deque<std::vector<Job>> queue_;
+	bool stop_ = false;
+	std::exception_ptr error_;
+	std::thread writer_;
+
+	void handOver();
+	void run();
+	void write(const Job& j);
+	void writeEstimate(const estimation::EstimatorState& st, bool slide);
+	void stopWriter();
 };
 }  // namespace skidloc::pipeline
