@@ -157,3 +157,26 @@ TEST(DdsEndToEnd, BadProfileIsOneClearLine)
 	EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 }  // namespace
+
+namespace
+{
+TEST(DdsEndToEnd, DiscoveryServerProfileForFleets)
+{
+	// config/dds/discovery_server.xml with Fast DDS's own server on 127.0.0.1:11811.
+	if (run("command -v fast-discovery-server").exit_code != 0) GTEST_SKIP() << "no fastdds-tools";
+	const auto dir = freshDir("dds_discovery_server");
+	const std::string profile = quote(kSrc + "/config/dds/discovery_server.xml");
+	const auto r =
+	    run("fast-discovery-server -i 0 -l 127.0.0.1 -p 11811 > /dev/null 2>&1 & s=$!; "
+	        "sleep 1; " +
+	        kExe + " echo --topic odom --count 2 --timeout 20 --dds-profile " + profile + " > " +
+	        quote((dir / "echo.jsonl").string()) + " & e=$!; sleep 0.5; " + kExe +
+	        " replay --dds --rate 4 --no-map --quiet --dds-profile " + profile + " --rawlog " +
+	        quote(kSrc + "/rawlogs/straight.rawlog") + " --out " + quote((dir / "out").string()) +
+	        "; wait $e; c=$?; kill $s; exit $c");
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const auto lines = slurp(dir / "echo.jsonl");
+	EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 2) << lines;
+	EXPECT_NE(lines.find("\"child_frame_id\":\"base_link\""), std::string::npos);
+}
+}  // namespace
