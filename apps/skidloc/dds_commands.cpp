@@ -4,29 +4,23 @@
 
 #include "signals.h"
 
+#include <skidloc/dds/rawlog_player.h>
 #include <skidloc/dds/sensor_io.h>
 #include <skidloc/dds/state_publisher.h>
 #include <skidloc/dds/topic_echo.h>
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/errors.h>
-#include <skidloc/io/rawlog_reader.h>
 #include <skidloc/io/robot_config.h>
 #include <skidloc/io/yaml_section.h>
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>
 
-#include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CObservation.h>
-#include <mrpt/obs/CObservationIMU.h>
-#include <mrpt/obs/CObservationOdometry.h>
-#include <mrpt/obs/CSensoryFrame.h>
 
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
-#include <deque>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -42,17 +36,6 @@ using Clock = std::chrono::steady_clock;
 pipeline::PipelineConfig loadConfig(const std::string& file)
 {
 	return pipeline::PipelineConfig::load(file.empty() ? pipeline::defaultConfigPath() : file);
-}
-
-bool sleepUntil(Clock::time_point t)
-{
-	while (Clock::now() < t)
-	{
-		if (stopRequested().load()) return false;
-		std::this_thread::sleep_for(
-		    std::min<Clock::duration>(t - Clock::now(), std::chrono::milliseconds(20)));
-	}
-	return !stopRequested().load();
 }
 
 // ---------------------------------------------------------------------------------- play
@@ -76,87 +59,11 @@ int runPlay(const PlayArgs& a)
 	// Discovery is two-way: this writer may know a reader before that reader knows it, and
 	// what the reader gets from an unknown writer waits for a heartbeat to be repaired.
 	std::this_thread::sleep_for(std::chrono::milliseconds(500));
-	std::ofstream sent;
-	if (!a.sent_log.empty())
-	{
-		sent.open(a.sent_log);
-		if (!sent) throw std::runtime_error("cannot write '" + a.sent_log + "'");
-		sent << "stamp,sent_ns\n";
-	}
-	io::RawlogReader reader(a.rawlog);
-	std::optional<double> first;
-	const auto t0 = Clock::now();
-	std::size_t skipped_before = 0;
-	bool stopped = false;
-	const auto publishAt = [&](double t, auto&& publish)
-	{
-		if (!first) first = t;
-		if (t < *first + a.from) return ++skipped_before, true;
-		if (a.rate > 0 &&
-		    !sleepUntil(t0 + std::chrono::duration_cast<Clock::duration>(
-		                         std::chrono::duration<double>((t - *first - a.from) / a.rate))))
-			return false;
-		long long ns = 0;
-		if (publish(&ns) && sent) sent << std::fixed << t << ',' << ns << '\n';
-		return true;
-	};
-	// Samples of one instant go out wheel data first, then the IMU: the order replay's time
-	// orderer gives them, so that a live estimator sees the same sequence.
-	struct Pending
-	{
-		double t;
-		int rank;  ///< 0 wheel data, 1 IMU, 2 other
-		mrpt::serialization::CSerializable::Ptr obj;
-	};
-	std::vector<Pending> group;
-	const auto flushGroup = [&]()
-	{
-		std::stable_sort(group.begin(), group.end(),
-		                 [](const Pending& x, const Pending& y) { return x.rank < y.rank; });
-		for (const auto& p : group)
-		{
-			if (stopped) break;
-			const bool ok =
-			    publishAt(p.t,
-			              [&](long long* ns)
-			              {
-				              if (auto act = std::dynamic_pointer_cast<mrpt::obs::CAction>(p.obj))
-					              return pub.publish(*act, ns);
-				              return pub.publish(
-				                  *std::static_pointer_cast<mrpt::obs::CObservation>(p.obj), ns);
-			              });
-			if (!ok) stopped = true;
-		}
-		group.clear();
-	};
-	const auto add = [&](double t, int rank, const mrpt::serialization::CSerializable::Ptr& o)
-	{
-		if (!group.empty() && t != group.front().t) flushGroup();
-		group.push_back({t, rank, o});
-	};
-	const auto rankOf = [](const mrpt::obs::CObservation& o)
-	{
-		if (dynamic_cast<const mrpt::obs::CObservationIMU*>(&o)) return 1;
-		if (dynamic_cast<const mrpt::obs::CObservationOdometry*>(&o)) return 0;
-		return 2;
-	};
-	while (!stopped)
-	{
-		auto obj = reader.next();
-		if (!obj) break;
-		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
-		{
-			for (const auto& o : *sf) add(mrpt::Clock::toDouble(o->timestamp), rankOf(*o), o);
-		}
-		else if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj))
-		{
-			for (const auto& act : *acts) add(mrpt::Clock::toDouble(act->timestamp), 0, act.get_ptr());
-		}
-		else if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
-			add(mrpt::Clock::toDouble(o->timestamp), rankOf(*o), o);
-		if (stopRequested().load()) stopped = true;
-	}
-	if (!stopped) flushGroup();
+	dds::PlayOptions po;
+	po.rate = a.rate;
+	po.from = a.from;
+	po.sent_log = a.sent_log;
+	const bool stopped = dds::playRawlog(pub, a.rawlog, po, stopRequested());
 	const bool acked = pub.flush(5.0);
 	std::cerr << "[play] " << pub.published() << " samples published"
 	          << (stopped ? " (interrupted)" : "") << (acked ? "" : "; not all acknowledged")

@@ -5,7 +5,7 @@
 #include "robot_option.h"
 #include "signals.h"
 
-#include <skidloc/mapping/occupancy_mapper.h>
+#include <skidloc/mapping/map_quality.h>
 #include <skidloc/sim/scenario.h>
 
 #include <nlohmann/json.hpp>

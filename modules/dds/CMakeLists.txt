@@ -36,6 +36,7 @@ skidloc_add_module(dds
     src/sensor_publisher.cpp
     src/sensor_subscriber.cpp
     src/topic_echo.cpp
+    src/rawlog_player.cpp
   DEPS skidloc::io skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS}
   PRIVATE_DEPS skidloc_dds_types)

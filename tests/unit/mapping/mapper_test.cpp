@@ -3,6 +3,7 @@
 #include "../../common/test_utils.h"
 
 #include <skidloc/io/errors.h>
+#include <skidloc/mapping/map_quality.h>
 #include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/mapping/pose_history.h>
 #include <skidloc/mapping/range_points.h>
