@@ -1,7 +1,7 @@
 # The only module that includes Fast DDS headers. The ROS 2 message types are compiled from
 # idl/*.idl by fastddsgen at build time (-cs: its IDL parser is case-insensitive otherwise).
 
-set(_idls builtin_interfaces std_msgs geometry_msgs nav_msgs sensor_msgs skidloc_msgs)
+set(_idls builtin_interfaces std_msgs geometry_msgs nav_msgs sensor_msgs tf2_msgs skidloc_msgs)
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(_gen_sources)
 set(_idl_files)

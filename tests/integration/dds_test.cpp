@@ -58,18 +58,17 @@ TEST(DdsEndToEnd, PlayIntoLiveGivesReplaysTrajectoryWithoutLoss)
 	const std::string rawlog = quote(kSrc + "/rawlogs/figure8.rawlog");
 	const auto live = [&](const std::string& name)
 	{
-		return kExe + " live --no-map --quiet --idle-exit 2 --config " +
+		return kExe + " live --quiet --idle-exit 2 --config " +
 		       quote((dir / (name + ".yaml")).string()) + " --out " + quote((dir / name).string()) +
 		       " & ";
 	};
 	const auto r = run(live("default") + live("exact") + kExe +
 	                   " play --rate 2 --subscribers 2 --rawlog " + rawlog + " && wait");
 	ASSERT_EQ(r.exit_code, 0) << r.output;
-	ASSERT_EQ(
-	    run(kExe + " replay --no-map --quiet --config " + quote((dir / "default.yaml").string()) +
-	        " --rawlog " + rawlog + " --out " + quote((dir / "replay").string()))
-	        .exit_code,
-	    0);
+	ASSERT_EQ(run(kExe + " replay --quiet --config " + quote((dir / "default.yaml").string()) +
+	              " --rawlog " + rawlog + " --out " + quote((dir / "replay").string()))
+	              .exit_code,
+	          0);
 	const auto replay = readTum(dir / "replay" / "trajectory.tum");
 	const auto rs = json::parse(slurp(dir / "replay" / "summary.json"));
 	ASSERT_GT(replay.size(), 3000u);  // 31 s at 125 Hz
@@ -85,8 +84,14 @@ TEST(DdsEndToEnd, PlayIntoLiveGivesReplaysTrajectoryWithoutLoss)
 		EXPECT_EQ(s["skipped_total"], 0) << name;
 		EXPECT_EQ(s["status"], "ok");
 		const double d = maxPositionDifference(tum, replay);
+		// The LiDAR too (sensor_msgs/PointCloud2, its mount on tf_static): the same map.
+		EXPECT_EQ(s["dds"]["received"]["point_clouds"], rs["mapping"]["observations"]) << name;
+		EXPECT_EQ(s["mapping"]["observations_inserted"], rs["mapping"]["observations_inserted"]);
 		if (name == "exact")
+		{
 			EXPECT_LT(d, 1e-9);  // the same samples in the same order: the same numbers
+			EXPECT_EQ(slurp(dir / name / "map.bt"), slurp(dir / "replay" / "map.bt"));
+		}
 		else
 			EXPECT_LT(d, 0.05) << "wheel readings delivered after a later IMU sample: "
 			                   << s.value("samples_out_of_order", 0);

@@ -72,6 +72,10 @@ void applyKind(Qos& q, TopicKind k, const DdsOptions& o)
 			q.history().depth = o.sensor_queue_depth;
 			q.resource_limits().max_samples = std::max(5000, o.sensor_queue_depth);
 			break;
+		case TopicKind::Latched:
+			q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+			q.history().depth = 1;
+			break;
 		case TopicKind::Alert:
 			q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
 			q.history().depth = 1;

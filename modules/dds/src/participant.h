@@ -33,7 +33,8 @@ enum class TopicKind
 {
 	Stream,  ///< odometry, pose: reliable, volatile, keep-last 100
 	Sensor,  ///< IMU, joint states: reliable, volatile, keep-last sensor_queue_depth
-	Alert    ///< slide alerts: reliable, transient-local, keep-last 1 per robot (key)
+	Alert,   ///< slide alerts: reliable, transient-local, keep-last 1 per robot (key)
+	Latched  ///< tf_static: reliable, transient-local, keep-last 1
 };
 
 class Participant

@@ -9,6 +9,14 @@
 #include <mrpt/obs/CObservationOdometry.h>
 
 #include <sensor_msgsPubSubTypes.h>
+#include <tf2_msgsPubSubTypes.h>
+
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/obs/CObservationPointCloud.h>
+#include <mrpt/poses/CPose3D.h>
+
+#include <cstring>
+#include <deque>
 
 #include <algorithm>
 #include <atomic>
@@ -33,20 +41,26 @@ public:
 		                 TopicKind::Sensor, &imu_listener_);
 		joints_ = p_.reader(p_.topic<sensor_msgs::msg::dds_::JointState_PubSubType>(o.topic_joints),
 		                    TopicKind::Sensor, &joint_listener_);
+		points_ = p_.reader(
+		    p_.topic<sensor_msgs::msg::dds_::PointCloud2_PubSubType>(o.topic_points),
+		    TopicKind::Sensor, &points_listener_);
+		tf_ = p_.reader(p_.topic<tf2_msgs::msg::dds_::TFMessage_PubSubType>(o.topic_tf_static),
+		                TopicKind::Latched, &tf_listener_);
 	}
 
 	~Impl()
 	{
 		// Readers first (their listeners point into this object), then the participant.
-		imu_->set_listener(nullptr);
-		joints_->set_listener(nullptr);
+		for (auto* r : {imu_, joints_, points_, tf_}) r->set_listener(nullptr);
 	}
 
 	nlohmann::json stats() const
 	{
 		std::lock_guard<std::mutex> l(mutex_);
 		nlohmann::json s;
-		s["received"] = {{"imu", received_imu_}, {"joint_states", received_joints_}};
+		s["received"] = {{"imu", received_imu_},
+		                 {"joint_states", received_joints_},
+		                 {"point_clouds", received_clouds_}};
 		s["skipped"] = nlohmann::json::object();
 		for (const auto& [k, v] : skipped_) s["skipped"][k] = v;
 		s["publishers_lost"] = lost_;
@@ -57,19 +71,33 @@ public:
 	int matched() const { return matched_imu_.load() + matched_joints_.load(); }
 
 private:
+	enum class Topic
+	{
+		Imu,
+		Joints,
+		Points,
+		Tf
+	};
 	struct Listener : fdds::DataReaderListener
 	{
 		Impl* self;
-		bool imu;
-		Listener(Impl* s, bool i) : self(s), imu(i) {}
+		Topic topic;
+		Listener(Impl* s, Topic t) : self(s), topic(t) {}
 		void on_data_available(fdds::DataReader* r) override
 		{
-			imu ? self->takeImu(r) : self->takeJoints(r);
+			switch (topic)
+			{
+				case Topic::Imu: return self->takeImu(r);
+				case Topic::Joints: return self->takeJoints(r);
+				case Topic::Points: return self->takePoints(r);
+				case Topic::Tf: return self->takeTf(r);
+			}
 		}
 		void on_subscription_matched(fdds::DataReader*,
 		                             const fdds::SubscriptionMatchedStatus& s) override
 		{
-			self->matchedChanged(imu, s);
+			if (topic == Topic::Imu || topic == Topic::Joints)
+				self->matchedChanged(topic == Topic::Imu, s);
 		}
 	};
 
@@ -77,9 +105,15 @@ private:
 	double ticks_per_rad_;
 	Sink sink_;
 	Report report_;
-	Listener imu_listener_{this, true}, joint_listener_{this, false};
+	Listener imu_listener_{this, Topic::Imu}, joint_listener_{this, Topic::Joints};
+	Listener points_listener_{this, Topic::Points}, tf_listener_{this, Topic::Tf};
 	Participant p_;
-	fdds::DataReader *imu_ = nullptr, *joints_ = nullptr;
+	fdds::DataReader *imu_ = nullptr, *joints_ = nullptr, *points_ = nullptr, *tf_ = nullptr;
+	std::map<std::string, mrpt::poses::CPose3D> mounts_;  ///< from tf_static, by frame
+	/** Clouds whose frame's mounting pose has not arrived yet (at most kMaxWaiting). */
+	std::deque<mrpt::obs::CObservationPointCloud::Ptr> waiting_;
+	static constexpr std::size_t kMaxWaiting = 32;
+	std::size_t received_clouds_ = 0;
 	mutable std::mutex mutex_;
 	std::size_t received_imu_ = 0, received_joints_ = 0, lost_ = 0, back_ = 0;
 	std::map<std::string, std::size_t> skipped_;
@@ -150,6 +184,100 @@ private:
 			}
 		next:;
 		}
+	}
+
+	void takeTf(fdds::DataReader* r)
+	{
+		tf2_msgs::msg::dds_::TFMessage_ m;
+		fdds::SampleInfo info;
+		std::vector<mrpt::obs::CObservationPointCloud::Ptr> ready;
+		while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
+		{
+			if (!info.valid_data) continue;
+			std::lock_guard<std::mutex> l(mutex_);
+			for (const auto& t : m.transforms())
+			{
+				const auto& tr = t.transform().translation();
+				const auto& q = t.transform().rotation();
+				mounts_[t.child_frame_id()] = mrpt::poses::CPose3D(
+				    mrpt::math::CQuaternionDouble(q.w(), q.x(), q.y(), q.z()), tr.x(), tr.y(), tr.z());
+			}
+			for (auto it = waiting_.begin(); it != waiting_.end();)
+				if (auto f = mounts_.find((*it)->sensorLabel); f != mounts_.end())
+				{
+					(*it)->sensorPose = f->second;
+					ready.push_back(*it);
+					it = waiting_.erase(it);
+				}
+				else
+					++it;
+		}
+		for (const auto& c : ready) sink_(c);
+	}
+
+	void takePoints(fdds::DataReader* r)
+	{
+		sensor_msgs::msg::dds_::PointCloud2_ m;
+		fdds::SampleInfo info;
+		while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
+		{
+			if (!info.valid_data) continue;
+			{
+				std::lock_guard<std::mutex> l(mutex_);
+				++received_clouds_;
+			}
+			auto obs = toCloud(m);
+			if (!obs) continue;
+			std::optional<mrpt::poses::CPose3D> mount;
+			{
+				std::lock_guard<std::mutex> l(mutex_);
+				if (auto f = mounts_.find(obs->sensorLabel); f != mounts_.end())
+					mount = f->second;
+				else if (waiting_.size() < kMaxWaiting)
+				{
+					waiting_.push_back(obs);  // its tf_static has not arrived yet
+					continue;
+				}
+			}
+			if (!mount)
+			{
+				skip("point_clouds_without_tf_static");
+				continue;
+			}
+			obs->sensorPose = *mount;
+			sink_(obs);
+		}
+	}
+
+	/** x, y, z FLOAT32 fields of a little-endian cloud → CObservationPointCloud (sensor
+	 *  frame, sensorPose still to set); nullptr (counted) for another layout. */
+	mrpt::obs::CObservationPointCloud::Ptr toCloud(const sensor_msgs::msg::dds_::PointCloud2_& m)
+	{
+		int off[3] = {-1, -1, -1};
+		for (const auto& f : m.fields())
+			if (f.name().size() == 1 && f.name()[0] >= 'x' && f.name()[0] <= 'z' && f.datatype() == 7)
+				off[f.name()[0] - 'x'] = static_cast<int>(f.offset());
+		const std::size_t n = std::size_t(m.width()) * m.height();
+		if (off[0] < 0 || off[1] < 0 || off[2] < 0 || m.is_bigendian() ||
+		    m.data().size() < n * m.point_step())
+		{
+			skip("point_clouds_unsupported_layout");
+			return nullptr;
+		}
+		auto pts = mrpt::maps::CSimplePointsMap::Create();
+		pts->reserve(n);
+		for (std::size_t i = 0; i < n; ++i)
+		{
+			float v[3];
+			for (int k = 0; k < 3; ++k)
+				std::memcpy(&v[k], m.data().data() + i * m.point_step() + off[k], 4);
+			pts->insertPoint(v[0], v[1], v[2]);
+		}
+		auto obs = mrpt::obs::CObservationPointCloud::Create();
+		obs->timestamp = toMrpt(m.header().stamp());
+		obs->sensorLabel = m.header().frame_id();
+		obs->pointcloud = pts;
+		return obs;
 	}
 
 	void takeJoints(fdds::DataReader* r)

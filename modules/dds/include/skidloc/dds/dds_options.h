@@ -22,6 +22,8 @@ struct DdsOptions
 	std::string topic_alert = "rt/skidloc/slide_alert";
 	std::string topic_imu = "rt/imu/data";
 	std::string topic_joints = "rt/joint_states";
+	std::string topic_points = "rt/lidar/points";  ///< sensor_msgs/PointCloud2, sensor frame
+	std::string topic_tf_static = "rt/tf_static";  ///< the sensors' mounting poses
 	int sensor_queue_depth = 2000;  ///< reliable keep-last depth of the sensor topics
 	int fleet_size = 1000;          ///< alert instances (robots) a reader or writer keeps
 
