@@ -1,7 +1,7 @@
 // skidloc: one program, one subcommand per job. Thin: parse, build, run, catch once here.
 
-#include "eval_command.h"
 #include "dds_commands.h"
+#include "eval_command.h"
 #include "eval_map_command.h"
 #include "fit_command.h"
 #include "replay_command.h"

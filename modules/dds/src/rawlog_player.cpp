@@ -53,8 +53,8 @@ bool playRawlog(SensorPublisher& pub, const std::string& rawlog, const PlayOptio
 		if (!first) first = t;
 		if (t < *first + opt.from) return ++skipped_before, true;
 		if (opt.rate > 0 && !sleepUntil(stop, t0 + std::chrono::duration_cast<Clock::duration>(
-		                                             std::chrono::duration<double>(
-		                                                 (t - *first - opt.from) / opt.rate))))
+		                                               std::chrono::duration<double>(
+		                                                   (t - *first - opt.from) / opt.rate))))
 			return false;
 		long long ns = 0;
 		if (publish(&ns) && sent) sent << std::fixed << t << ',' << ns << '\n';

@@ -40,9 +40,9 @@ public:
 		                 TopicKind::Sensor);
 		joints_ = p_.writer(p_.topic<sensor_msgs::msg::dds_::JointState_PubSubType>(o.topic_joints),
 		                    TopicKind::Sensor);
-		points_ = p_.writer(
-		    p_.topic<sensor_msgs::msg::dds_::PointCloud2_PubSubType>(o.topic_points),
-		    TopicKind::Sensor);
+		points_ =
+		    p_.writer(p_.topic<sensor_msgs::msg::dds_::PointCloud2_PubSubType>(o.topic_points),
+		              TopicKind::Sensor);
 		tf_ = p_.writer(p_.topic<tf2_msgs::msg::dds_::TFMessage_PubSubType>(o.topic_tf_static),
 		                TopicKind::Latched);
 		imu_msg_.header().frame_id(o.imu_frame);

@@ -41,9 +41,9 @@ public:
 		                 TopicKind::Sensor, &imu_listener_);
 		joints_ = p_.reader(p_.topic<sensor_msgs::msg::dds_::JointState_PubSubType>(o.topic_joints),
 		                    TopicKind::Sensor, &joint_listener_);
-		points_ = p_.reader(
-		    p_.topic<sensor_msgs::msg::dds_::PointCloud2_PubSubType>(o.topic_points),
-		    TopicKind::Sensor, &points_listener_);
+		points_ =
+		    p_.reader(p_.topic<sensor_msgs::msg::dds_::PointCloud2_PubSubType>(o.topic_points),
+		              TopicKind::Sensor, &points_listener_);
 		tf_ = p_.reader(p_.topic<tf2_msgs::msg::dds_::TFMessage_PubSubType>(o.topic_tf_static),
 		                TopicKind::Latched, &tf_listener_);
 	}
@@ -87,10 +87,14 @@ private:
 		{
 			switch (topic)
 			{
-				case Topic::Imu: return self->takeImu(r);
-				case Topic::Joints: return self->takeJoints(r);
-				case Topic::Points: return self->takePoints(r);
-				case Topic::Tf: return self->takeTf(r);
+				case Topic::Imu:
+					return self->takeImu(r);
+				case Topic::Joints:
+					return self->takeJoints(r);
+				case Topic::Points:
+					return self->takePoints(r);
+				case Topic::Tf:
+					return self->takeTf(r);
 			}
 		}
 		void on_subscription_matched(fdds::DataReader*,
@@ -199,8 +203,9 @@ private:
 			{
 				const auto& tr = t.transform().translation();
 				const auto& q = t.transform().rotation();
-				mounts_[t.child_frame_id()] = mrpt::poses::CPose3D(
-				    mrpt::math::CQuaternionDouble(q.w(), q.x(), q.y(), q.z()), tr.x(), tr.y(), tr.z());
+				mounts_[t.child_frame_id()] =
+				    mrpt::poses::CPose3D(mrpt::math::CQuaternionDouble(q.w(), q.x(), q.y(), q.z()),
+				                         tr.x(), tr.y(), tr.z());
 			}
 			for (auto it = waiting_.begin(); it != waiting_.end();)
 				if (auto f = mounts_.find((*it)->sensorLabel); f != mounts_.end())
@@ -255,7 +260,8 @@ private:
 	{
 		int off[3] = {-1, -1, -1};
 		for (const auto& f : m.fields())
-			if (f.name().size() == 1 && f.name()[0] >= 'x' && f.name()[0] <= 'z' && f.datatype() == 7)
+			if (f.name().size() == 1 && f.name()[0] >= 'x' && f.name()[0] <= 'z' &&
+			    f.datatype() == 7)
 				off[f.name()[0] - 'x'] = static_cast<int>(f.offset());
 		const std::size_t n = std::size_t(m.width()) * m.height();
 		if (off[0] < 0 || off[1] < 0 || off[2] < 0 || m.is_bigendian() ||
