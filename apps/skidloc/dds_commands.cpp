@@ -86,12 +86,7 @@ int runLive(const LiveArgs& a)
 	pipeline::ReplayOptions opt;
 	opt.config = loadConfig(a.config);
 	pipeline::loadPlugins(opt.config.plugins);
-	if (!a.estimator.empty() && a.estimator != opt.config.estimator_class)
-	{
-		opt.config.estimator_class = a.estimator;
-		opt.config.estimator_params = mrpt::containers::yaml::Map();
-	}
-	if (a.scheme) opt.config.scheme = a.scheme;
+	opt.config.overrideEstimator(a.estimator, a.scheme);
 	opt.rawlog = "dds";
 	opt.live = true;
 	opt.out_dir = a.out;

@@ -38,14 +38,7 @@ int runReplayCommand(const ReplayArgs& a)
 	opt.config =
 	    pipeline::PipelineConfig::load(a.config.empty() ? pipeline::defaultConfigPath() : a.config);
 	pipeline::loadPlugins(opt.config.plugins);
-	if (!a.estimator.empty() && a.estimator != opt.config.estimator_class)
-	{
-		// The config's params belong to the config's class: another class starts from its
-		// own defaults.
-		opt.config.estimator_class = a.estimator;
-		opt.config.estimator_params = mrpt::containers::yaml::Map();
-	}
-	if (a.scheme) opt.config.scheme = a.scheme;
+	opt.config.overrideEstimator(a.estimator, a.scheme);
 	opt.out_dir = a.out;
 	opt.progress = !a.quiet;
 	opt.map = !a.no_map;

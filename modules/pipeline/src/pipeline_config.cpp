@@ -15,6 +15,16 @@ std::string defaultConfigPath()
 	return SKIDLOC_DEFAULT_CONFIG;
 }
 
+void PipelineConfig::overrideEstimator(const std::string& cls, std::optional<int> scheme_override)
+{
+	if (!cls.empty() && cls != estimator_class)
+	{
+		estimator_class = cls;
+		estimator_params = mrpt::containers::yaml::Map();
+	}
+	if (scheme_override) scheme = scheme_override;
+}
+
 PipelineConfig PipelineConfig::load(const std::string& file)
 {
 	PipelineConfig c;
