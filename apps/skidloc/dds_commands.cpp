@@ -56,9 +56,6 @@ int runPlay(const PlayArgs& a)
 		std::cerr << "[play] fewer than " << a.subscribers << " subscriber(s) on " << opt.topic_imu
 		          << " and " << opt.topic_joints << " after " << a.wait
 		          << " s: publishing anyway\n";
-	// Discovery is two-way: this writer may know a reader before that reader knows it, and
-	// what the reader gets from an unknown writer waits for a heartbeat to be repaired.
-	std::this_thread::sleep_for(std::chrono::milliseconds(500));
 	dds::PlayOptions po;
 	po.rate = a.rate;
 	po.from = a.from;

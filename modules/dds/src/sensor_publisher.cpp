@@ -168,7 +168,11 @@ public:
 			fdds::PublicationMatchedStatus a, b;
 			imu_->get_publication_matched_status(a);
 			joints_->get_publication_matched_status(b);
-			if (a.current_count >= n && b.current_count >= n) return true;
+			if (a.current_count >= n && b.current_count >= n)
+			{
+				std::this_thread::sleep_for(std::chrono::milliseconds(500));
+				return true;
+			}
 			if (std::chrono::steady_clock::now() > end) return false;
 			std::this_thread::sleep_for(std::chrono::milliseconds(20));
 		}

@@ -34,7 +34,9 @@ public:
 	 *  `sent_ns` receives the steady-clock time of the write [ns]. */
 	bool publish(const mrpt::obs::CObservation& o, long long* sent_ns = nullptr);
 	bool publish(const mrpt::obs::CAction& a, long long* sent_ns = nullptr);
-	/** Waits until both topics have at least `n` matched readers (at most `timeout` s). */
+	/** Waits until both topics have at least `n` matched readers (at most `timeout` s), then
+	 *  0.5 s more: discovery is two-way, this writer may know a reader before the reader
+	 *  knows it, and what a reader gets from an unknown writer waits for a heartbeat. */
 	bool waitForSubscribers(double timeout, int n = 1);
 	/** Waits until every sample is acknowledged by the matched readers (at most `timeout` s). */
 	bool flush(double timeout);
