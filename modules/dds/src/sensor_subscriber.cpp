@@ -158,100 +158,107 @@ private:
 		}
 	}
 
-	void takeImu(fdds::DataReader* r)
+	/** Takes every sample waiting on `r`, counts the valid ones in `received` (if given) and
+	 *  hands each to `handle`. */
+	template <class Msg, class Handle>
+	void takeEach(fdds::DataReader* r, std::size_t* received, Handle&& handle)
 	{
-		sensor_msgs::msg::dds_::Imu_ m;
+		Msg m;
 		fdds::SampleInfo info;
 		while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
 		{
 			if (!info.valid_data) continue;
+			if (received)
 			{
 				std::lock_guard<std::mutex> l(mutex_);
-				++received_imu_;
+				++*received;
 			}
-			const auto& w = m.angular_velocity();
-			const auto& a = m.linear_acceleration();
-			for (double v : {w.x(), w.y(), w.z(), a.x(), a.y(), a.z()})
-				if (!std::isfinite(v))
-				{
-					skip("imu_non_finite");
-					goto next;
-				}
-			{
-				using namespace mrpt::obs;
-				auto obs = CObservationIMU::Create();
-				obs->sensorLabel = "imu";
-				obs->timestamp = toMrpt(m.header().stamp());
-				obs->set(IMU_WX, w.x()), obs->set(IMU_WY, w.y()), obs->set(IMU_WZ, w.z());
-				obs->set(IMU_X_ACC, a.x()), obs->set(IMU_Y_ACC, a.y()), obs->set(IMU_Z_ACC, a.z());
-				sink_(obs);
-			}
-		next:;
+			handle(m);
 		}
+	}
+
+	void takeImu(fdds::DataReader* r)
+	{
+		takeEach<sensor_msgs::msg::dds_::Imu_>(
+		    r, &received_imu_,
+		    [&](const sensor_msgs::msg::dds_::Imu_& m)
+		    {
+			    const auto& w = m.angular_velocity();
+			    const auto& a = m.linear_acceleration();
+			    for (double v : {w.x(), w.y(), w.z(), a.x(), a.y(), a.z()})
+				    if (!std::isfinite(v))
+				    {
+					    return skip("imu_non_finite");
+				    }
+			    {
+				    using namespace mrpt::obs;
+				    auto obs = CObservationIMU::Create();
+				    obs->sensorLabel = "imu";
+				    obs->timestamp = toMrpt(m.header().stamp());
+				    obs->set(IMU_WX, w.x()), obs->set(IMU_WY, w.y()), obs->set(IMU_WZ, w.z());
+				    obs->set(IMU_X_ACC, a.x()), obs->set(IMU_Y_ACC, a.y()),
+				        obs->set(IMU_Z_ACC, a.z());
+				    sink_(obs);
+			    }
+		    });
 	}
 
 	void takeTf(fdds::DataReader* r)
 	{
-		tf2_msgs::msg::dds_::TFMessage_ m;
-		fdds::SampleInfo info;
 		std::vector<mrpt::obs::CObservationPointCloud::Ptr> ready;
-		while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
-		{
-			if (!info.valid_data) continue;
-			std::lock_guard<std::mutex> l(mutex_);
-			for (const auto& t : m.transforms())
-			{
-				const auto& tr = t.transform().translation();
-				const auto& q = t.transform().rotation();
-				mounts_[t.child_frame_id()] =
-				    mrpt::poses::CPose3D(mrpt::math::CQuaternionDouble(q.w(), q.x(), q.y(), q.z()),
-				                         tr.x(), tr.y(), tr.z());
-			}
-			for (auto it = waiting_.begin(); it != waiting_.end();)
-				if (auto f = mounts_.find((*it)->sensorLabel); f != mounts_.end())
-				{
-					(*it)->sensorPose = f->second;
-					ready.push_back(*it);
-					it = waiting_.erase(it);
-				}
-				else
-					++it;
-		}
+		takeEach<tf2_msgs::msg::dds_::TFMessage_>(
+		    r, nullptr,
+		    [&](const tf2_msgs::msg::dds_::TFMessage_& m)
+		    {
+			    std::lock_guard<std::mutex> l(mutex_);
+			    for (const auto& t : m.transforms())
+			    {
+				    const auto& tr = t.transform().translation();
+				    const auto& q = t.transform().rotation();
+				    mounts_[t.child_frame_id()] = mrpt::poses::CPose3D(
+				        mrpt::math::CQuaternionDouble(q.w(), q.x(), q.y(), q.z()), tr.x(), tr.y(),
+				        tr.z());
+			    }
+			    for (auto it = waiting_.begin(); it != waiting_.end();)
+				    if (auto f = mounts_.find((*it)->sensorLabel); f != mounts_.end())
+				    {
+					    (*it)->sensorPose = f->second;
+					    ready.push_back(*it);
+					    it = waiting_.erase(it);
+				    }
+				    else
+					    ++it;
+		    });
 		for (const auto& c : ready) sink_(c);
 	}
 
 	void takePoints(fdds::DataReader* r)
 	{
-		sensor_msgs::msg::dds_::PointCloud2_ m;
-		fdds::SampleInfo info;
-		while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
-		{
-			if (!info.valid_data) continue;
-			{
-				std::lock_guard<std::mutex> l(mutex_);
-				++received_clouds_;
-			}
-			auto obs = toCloud(m);
-			if (!obs) continue;
-			std::optional<mrpt::poses::CPose3D> mount;
-			{
-				std::lock_guard<std::mutex> l(mutex_);
-				if (auto f = mounts_.find(obs->sensorLabel); f != mounts_.end())
-					mount = f->second;
-				else if (waiting_.size() < kMaxWaiting)
-				{
-					waiting_.push_back(obs);  // its tf_static has not arrived yet
-					continue;
-				}
-			}
-			if (!mount)
-			{
-				skip("point_clouds_without_tf_static");
-				continue;
-			}
-			obs->sensorPose = *mount;
-			sink_(obs);
-		}
+		takeEach<sensor_msgs::msg::dds_::PointCloud2_>(
+		    r, &received_clouds_,
+		    [&](const sensor_msgs::msg::dds_::PointCloud2_& m)
+		    {
+			    auto obs = toCloud(m);
+			    if (!obs) return;
+			    std::optional<mrpt::poses::CPose3D> mount;
+			    {
+				    std::lock_guard<std::mutex> l(mutex_);
+				    if (auto f = mounts_.find(obs->sensorLabel); f != mounts_.end())
+					    mount = f->second;
+				    else if (waiting_.size() < kMaxWaiting)
+				    {
+					    waiting_.push_back(obs);  // its tf_static has not arrived yet
+					    return;
+				    }
+			    }
+			    if (!mount)
+			    {
+				    skip("point_clouds_without_tf_static");
+				    return;
+			    }
+			    obs->sensorPose = *mount;
+			    sink_(obs);
+		    });
 	}
 
 	/** x, y, z FLOAT32 fields of a little-endian cloud → CObservationPointCloud (sensor
@@ -288,80 +295,77 @@ private:
 
 	void takeJoints(fdds::DataReader* r)
 	{
-		sensor_msgs::msg::dds_::JointState_ m;
-		fdds::SampleInfo info;
-		while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
-		{
-			if (!info.valid_data) continue;
-			{
-				std::lock_guard<std::mutex> l(mutex_);
-				++received_joints_;
-			}
-			const auto& names = m.name();
-			const auto li = std::find(names.begin(), names.end(), o_.left_joint) - names.begin();
-			const auto ri = std::find(names.begin(), names.end(), o_.right_joint) - names.begin();
-			if (li == long(names.size()) || ri == long(names.size()))
-			{
-				skip("joint_states_without_wheel_joints");
-				bool say;
-				{
-					std::lock_guard<std::mutex> l(mutex_);
-					say = !said_joints_;
-					said_joints_ = true;
-				}
-				if (say)
-				{
-					std::string has;
-					for (const auto& n : names) has += (has.empty() ? "" : ", ") + n;
-					report_("JointState on " + o_.topic_joints + " without the wheel joints '" +
-					        o_.left_joint + "' and '" + o_.right_joint +
-					        "' (has: " + (has.empty() ? "none" : has) +
-					        "); such samples are skipped and counted");
-				}
-				continue;
-			}
-			const auto stamp = toMrpt(m.header().stamp());
-			const auto& pos = m.position();
-			const auto& vel = m.velocity();
-			if (pos.size() == names.size())
-			{
-				if (!std::isfinite(pos[li]) || !std::isfinite(pos[ri]))
-				{
-					skip("joint_states_non_finite");
-					continue;
-				}
-				auto obs = mrpt::obs::CObservationOdometry::Create();
-				obs->sensorLabel = "odometry";
-				obs->timestamp = stamp;
-				obs->hasEncodersInfo = true;
-				obs->encoderLeftTicks =
-				    static_cast<int32_t>(std::llround(pos[li] * ticks_per_rad_));
-				obs->encoderRightTicks =
-				    static_cast<int32_t>(std::llround(pos[ri] * ticks_per_rad_));
-				sink_(obs);
-			}
-			else if (vel.size() == names.size())
-			{
-				if (!std::isfinite(vel[li]) || !std::isfinite(vel[ri]))
-				{
-					skip("joint_states_non_finite");
-					continue;
-				}
-				const auto prev = last_joint_stamp_;
-				last_joint_stamp_ = stamp;
-				if (!prev || !(stamp > *prev)) continue;  // needs an interval
-				auto act = std::make_shared<CActionSkidSteerMovement>();
-				act->timestamp = stamp;
-				act->dt = mrpt::Clock::toDouble(stamp) - mrpt::Clock::toDouble(*prev);
-				act->omega_left = vel[li];
-				act->omega_right = vel[ri];
-				auto acts = mrpt::obs::CActionCollection::Create();
-				acts->insertPtr(act);
-				sink_(acts);
-			}
-			else
-				skip("joint_states_without_positions_or_velocities");
-		}
+		takeEach<sensor_msgs::msg::dds_::JointState_>(
+		    r, &received_joints_,
+		    [&](const sensor_msgs::msg::dds_::JointState_& m)
+		    {
+			    const auto& names = m.name();
+			    const auto li =
+			        std::find(names.begin(), names.end(), o_.left_joint) - names.begin();
+			    const auto ri =
+			        std::find(names.begin(), names.end(), o_.right_joint) - names.begin();
+			    if (li == long(names.size()) || ri == long(names.size()))
+			    {
+				    skip("joint_states_without_wheel_joints");
+				    bool say;
+				    {
+					    std::lock_guard<std::mutex> l(mutex_);
+					    say = !said_joints_;
+					    said_joints_ = true;
+				    }
+				    if (say)
+				    {
+					    std::string has;
+					    for (const auto& n : names) has += (has.empty() ? "" : ", ") + n;
+					    report_("JointState on " + o_.topic_joints + " without the wheel joints '" +
+					            o_.left_joint + "' and '" + o_.right_joint +
+					            "' (has: " + (has.empty() ? "none" : has) +
+					            "); such samples are skipped and counted");
+				    }
+				    return;
+			    }
+			    const auto stamp = toMrpt(m.header().stamp());
+			    const auto& pos = m.position();
+			    const auto& vel = m.velocity();
+			    if (pos.size() == names.size())
+			    {
+				    if (!std::isfinite(pos[li]) || !std::isfinite(pos[ri]))
+				    {
+					    skip("joint_states_non_finite");
+					    return;
+				    }
+				    auto obs = mrpt::obs::CObservationOdometry::Create();
+				    obs->sensorLabel = "odometry";
+				    obs->timestamp = stamp;
+				    obs->hasEncodersInfo = true;
+				    obs->encoderLeftTicks =
+				        static_cast<int32_t>(std::llround(pos[li] * ticks_per_rad_));
+				    obs->encoderRightTicks =
+				        static_cast<int32_t>(std::llround(pos[ri] * ticks_per_rad_));
+				    sink_(obs);
+			    }
+			    else if (vel.size() == names.size())
+			    {
+				    if (!std::isfinite(vel[li]) || !std::isfinite(vel[ri]))
+				    {
+					    skip("joint_states_non_finite");
+					    return;
+				    }
+				    const auto prev = last_joint_stamp_;
+				    last_joint_stamp_ = stamp;
+				    if (!prev || !(stamp > *prev)) return;  // needs an interval
+				    auto act = std::make_shared<CActionSkidSteerMovement>();
+				    act->timestamp = stamp;
+				    act->dt = mrpt::Clock::toDouble(stamp) - mrpt::Clock::toDouble(*prev);
+				    act->omega_left = vel[li];
+				    act->omega_right = vel[ri];
+				    auto acts = mrpt::obs::CActionCollection::Create();
+				    acts->insertPtr(act);
+				    sink_(acts);
+			    }
+			    else
+				    skip("joint_states_without_positions_or_velocities");
+		    });
 	}
 };
 
