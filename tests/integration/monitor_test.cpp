@@ -25,13 +25,14 @@ struct Scored
 	fs::path out;
 };
 
-Scored replayAndScore(const std::string& name)
+/** Replays `base`.rawlog into `out` (with `extra` replay options) and scores its alerts
+ *  against `base`.slides.json. */
+Scored replayAndScoreAt(const std::string& base, const fs::path& out, const std::string& extra = "")
 {
 	Scored s;
-	s.out = freshDir("monitor_" + name);
-	const std::string base = kSrc + "/rawlogs/" + name;
+	s.out = out;
 	const auto r = run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(base + ".rawlog") +
-	                   " --out " + quote(s.out.string()));
+	                   " --out " + quote(s.out.string()) + extra);
 	EXPECT_EQ(r.exit_code, 0) << r.output;
 	s.summary = json::parse(slurp(s.out / "summary.json"));
 	const auto e =
@@ -41,6 +42,11 @@ Scored replayAndScore(const std::string& name)
 	EXPECT_EQ(e.exit_code, 0) << e.output;
 	s.score = json::parse(e.output.substr(0, e.output.rfind('}') + 1))["slides"];
 	return s;
+}
+
+Scored replayAndScore(const std::string& name)
+{
+	return replayAndScoreAt(kSrc + "/rawlogs/" + name, freshDir("monitor_" + name));
 }
 
 /** Simulates `scenario` with another seed (and robot), then replays and scores it with the
@@ -63,19 +69,7 @@ Scored simulateAndScore(const std::string& scenario, int seed, const std::string
 		    << "estimator: {class_name: skidloc::SlipAwareEKF, params: {estimate_biases: true}}\n";
 		config = " --config " + quote((dir / "pipeline.yaml").string());
 	}
-	Scored s;
-	s.out = dir / "out";
-	const auto p = run(quote(SKIDLOC_EXE) + " replay --quiet --no-map --rawlog " +
-	                   quote(base + ".rawlog") + " --out " + quote(s.out.string()) + config);
-	EXPECT_EQ(p.exit_code, 0) << p.output;
-	s.summary = json::parse(slurp(s.out / "summary.json"));
-	const auto e =
-	    run(quote(SKIDLOC_EXE) + " eval --json --gt " + quote(base + ".gt.tum") + " --est " +
-	        quote((s.out / "trajectory.tum").string()) + " --slides " +
-	        quote(base + ".slides.json") + " --alerts " + quote((s.out / "alerts.jsonl").string()));
-	EXPECT_EQ(e.exit_code, 0) << e.output;
-	s.score = json::parse(e.output.substr(0, e.output.rfind('}') + 1))["slides"];
-	return s;
+	return replayAndScoreAt(base, dir / "out", " --no-map" + config);
 }
 
 const std::string kRobot2 = kSrc + "/config/robots/jackal_like.yaml";
