@@ -53,13 +53,14 @@ TEST(Hysteresis, ClearsOnlyBelowTheClearLevelForTheClearDuration)
 
 namespace
 {
-/** A turning robot at 125 Hz whose measured S follows `S(t)`; Ŝ = 7 cm. */
-std::vector<SlideEvent> run(const std::function<double(double)>& S, double seconds,
-                            std::size_t* skipped = nullptr, std::vector<bool>* flags = nullptr)
+/** A turning robot at 125 Hz (S = Ŝ = 7 cm, small slips) for `seconds`; `f(k, st)` changes
+ *  sample k's fields. Returns the ended events; the slide flags and skipped count if asked. */
+std::vector<SlideEvent> drive(double seconds,
+                              const std::function<void(int, estimation::EstimatorState&)>& f,
+                              std::size_t* skipped = nullptr, std::vector<bool>* flags = nullptr)
 {
 	std::vector<SlideEvent> ended;
-	SlideMonitor::Parameters p;
-	SlideMonitor m(p, 0.5,
+	SlideMonitor m({}, 0.5,
 	               [&](const SlideEvent& e, bool started)
 	               {
 		               if (!started) ended.push_back(e);
@@ -72,17 +73,31 @@ std::vector<SlideEvent> run(const std::function<double(double)>& S, double secon
 		st.velocity_body = {0.67, 0.07, 0};
 		st.yaw_rate = -1.05;
 		st.s_hat = 0.07;
-		st.s_measured = S(st.t);
+		st.s_measured = 0.07;
 		st.slip_l = 0.02;
 		st.slip_r = -0.02;
 		st.innovation = {0, 0, 0};
-		if (k == 10) st.position.x() = NAN;  // a broken state: skipped, counted
-		const bool f = m.update(st);
-		if (flags) flags->push_back(f);
+		f(k, st);
+		const bool flag = m.update(st);
+		if (flags) flags->push_back(flag);
 	}
 	m.finish();
 	if (skipped) *skipped = m.skipped();
 	return ended;
+}
+
+/** The same robot whose measured S follows `S(t)`, with one broken state (sample 10). */
+std::vector<SlideEvent> run(const std::function<double(double)>& S, double seconds,
+                            std::size_t* skipped = nullptr, std::vector<bool>* flags = nullptr)
+{
+	return drive(
+	    seconds,
+	    [&](int k, estimation::EstimatorState& st)
+	    {
+		    st.s_measured = S(st.t);
+		    if (k == 10) st.position.x() = NAN;  // a broken state: skipped, counted
+	    },
+	    skipped, flags);
 }
 }  // namespace
 
@@ -243,45 +258,14 @@ TEST(SlideScoring, HandMadeIntervals)
 	EXPECT_EQ(quiet.recall, 1.0);
 }
 
-namespace
-{
-/** A general 125 Hz drive: `f(t, st)` sets the state's fields; returns the ended events. */
-std::vector<SlideEvent> drive(double seconds,
-                              const std::function<void(double, estimation::EstimatorState&)>& f)
-{
-	std::vector<SlideEvent> ended;
-	SlideMonitor m({}, 0.5,
-	               [&](const SlideEvent& e, bool started)
-	               {
-		               if (!started) ended.push_back(e);
-	               });
-	m.onWheels({0, 0.02, 8.38, 4.19}, 0.1075, 0.4);  // no margin warning
-	for (int k = 0; k < seconds * 125; ++k)
-	{
-		estimation::EstimatorState st;
-		st.t = k / 125.0;
-		st.velocity_body = {0.67, 0.07, 0};
-		st.yaw_rate = -1.05;
-		st.s_hat = 0.07;
-		st.s_measured = 0.07;
-		st.slip_l = 0.02;
-		st.slip_r = -0.02;
-		st.innovation = {0, 0, 0};
-		f(st.t, st);
-		m.update(st);
-	}
-	m.finish();
-	return ended;
-}
-}  // namespace
-
 TEST(SlideMonitor, SlipRightAfterStartingFromRestIsNotASlide)
 {
 	// At rest for 2 s, then driving: the slip estimate overshoots to 0.5 for 0.5 s while the
 	// wheels spin up. Only slip that lasts past slip_settle (1 s of motion) counts.
 	const auto ev = drive(6,
-	                      [](double t, estimation::EstimatorState& st)
+	                      [](int, estimation::EstimatorState& st)
 	                      {
+		                      const double t = st.t;
 		                      if (t < 2) st.velocity_body.x() = 0, st.yaw_rate = 0;
 		                      if (t >= 2 && t < 2.5) st.slip_l = 0.5;
 		                      if (t >= 4 && t < 5) st.slip_l = 0.5;  // a real one, later
@@ -296,16 +280,18 @@ TEST(SlideMonitor, ANewTurnIsJudgedAgainstTheModelNotTheLastTurn)
 	// One turn with S 6 cm below the model, a straight stretch (S unobserved), then a turn
 	// with S at the model: no spike, although S rose 6 cm from the last value seen.
 	const auto quiet = drive(8,
-	                         [](double t, estimation::EstimatorState& st)
+	                         [](int, estimation::EstimatorState& st)
 	                         {
+		                         const double t = st.t;
 		                         if (t < 3) st.s_measured = 0.01;
 		                         if (t >= 3 && t < 5) st.yaw_rate = 0.0, st.s_measured = NAN;
 	                         });
 	EXPECT_TRUE(quiet.empty());
 	// The same, but the new turn starts 10 cm above the model: a slide, from the first sample.
 	const auto ev = drive(8,
-	                      [](double t, estimation::EstimatorState& st)
+	                      [](int, estimation::EstimatorState& st)
 	                      {
+		                      const double t = st.t;
 		                      if (t < 3) st.s_measured = 0.01;
 		                      if (t >= 3 && t < 5) st.yaw_rate = 0.0, st.s_measured = NAN;
 		                      if (t >= 5 && t < 6) st.s_measured = 0.17;
@@ -319,15 +305,17 @@ TEST(SlideMonitor, InnovationNeedsSToMoveToo)
 	// The v_By innovation jumps by 0.1 m/s while S stays on the model: the filter is being
 	// corrected, the robot is not sliding (innovation_min_residual).
 	EXPECT_TRUE(drive(6,
-	                  [](double t, estimation::EstimatorState& st)
+	                  [](int, estimation::EstimatorState& st)
 	                  {
+		                  const double t = st.t;
 		                  if (t > 3 && t < 4) st.innovation.y() = 0.1;
 	                  })
 	                .empty());
 	// With S rising 3 cm as well (below residual_raise alone), the innovation raises.
 	const auto ev = drive(6,
-	                      [](double t, estimation::EstimatorState& st)
+	                      [](int, estimation::EstimatorState& st)
 	                      {
+		                      const double t = st.t;
 		                      if (t > 3 && t < 4) st.innovation.y() = 0.1, st.s_measured = 0.10;
 	                      });
 	ASSERT_EQ(ev.size(), 1u);
