@@ -309,17 +309,16 @@ private:
 			{
 				insert(j);
 			}
-			catch (const std::exception& e)
+			catch (const BadSensorPose&)
 			{
-				if (std::string(e.what()).find("non-finite sensor pose") != std::string::npos)
-					skip("bad_sensor_pose");
-				else
-				{
-					worker_error_ = std::current_exception();
-					std::lock_guard<std::mutex> l(mutex_);
-					queue_.clear();
-					return;
-				}
+				skip("bad_sensor_pose");
+			}
+			catch (const std::exception&)
+			{
+				worker_error_ = std::current_exception();
+				std::lock_guard<std::mutex> l(mutex_);
+				queue_.clear();
+				return;
 			}
 		}
 	}

@@ -67,8 +67,7 @@ std::optional<RangePoints> extractRangePoints(const mrpt::obs::CObservation& o, 
 	mrpt::poses::CPose3D sensor;
 	o.getSensorPose(sensor);
 	if (!finitePose(sensor))
-		throw std::runtime_error("observation '" + o.sensorLabel +
-		                         "' has a non-finite sensor pose");
+		throw BadSensorPose("observation '" + o.sensorLabel + "' has a non-finite sensor pose");
 
 	RangePoints out;
 	out.origin = Eigen::Vector3d(sensor.x(), sensor.y(), sensor.z());

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,11 +26,17 @@ struct RangePoints
 	std::size_t non_finite = 0;                        ///< points dropped: NaN or infinite
 };
 
+/** A range observation whose sensor pose is not finite: the scan is skipped and counted. */
+struct BadSensorPose : std::runtime_error
+{
+	using std::runtime_error::runtime_error;
+};
+
 /** True for the four range observation types above. */
 bool isRangeObservation(const mrpt::obs::CObservation& o);
 
 /** The points of `o`, every `decimation`-th one; std::nullopt if `o` is not a range type.
- *  Throws std::runtime_error when the sensor pose is not finite. */
+ *  Throws BadSensorPose when the sensor pose is not finite. */
 std::optional<RangePoints> extractRangePoints(const mrpt::obs::CObservation& o, int decimation);
 
 }  // namespace skidloc::mapping
