@@ -33,11 +33,6 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-pipeline::PipelineConfig loadConfig(const std::string& file)
-{
-	return pipeline::PipelineConfig::load(file.empty() ? pipeline::defaultConfigPath() : file);
-}
-
 // ---------------------------------------------------------------------------------- play
 struct PlayArgs
 {
@@ -49,7 +44,7 @@ struct PlayArgs
 
 int runPlay(const PlayArgs& a)
 {
-	const auto cfg = loadConfig(a.config);
+	const auto cfg = pipeline::PipelineConfig::loadOrDefault(a.config);
 	const auto opt = a.dds.resolve(cfg.dds, cfg.file);
 	dds::SensorPublisher pub(opt, cfg.robot.encoder_ticks_per_rev);
 	if (!pub.waitForSubscribers(a.wait, a.subscribers))
@@ -81,7 +76,7 @@ struct LiveArgs
 int runLive(const LiveArgs& a)
 {
 	pipeline::ReplayOptions opt;
-	opt.config = loadConfig(a.config);
+	opt.config = pipeline::PipelineConfig::loadOrDefault(a.config);
 	pipeline::loadPlugins(opt.config.plugins);
 	opt.config.overrideEstimator(a.estimator, a.scheme);
 	opt.rawlog = "dds";
@@ -190,7 +185,7 @@ struct EchoArgs
 
 int runEcho(const EchoArgs& a)
 {
-	const auto cfg = loadConfig(a.config);
+	const auto cfg = pipeline::PipelineConfig::loadOrDefault(a.config);
 	const auto opt = a.dds.resolve(cfg.dds, cfg.file);
 	if (a.discover > 0)
 	{

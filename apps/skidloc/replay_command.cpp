@@ -35,8 +35,7 @@ int runReplayCommand(const ReplayArgs& a)
 
 	pipeline::ReplayOptions opt;
 	opt.rawlog = a.rawlog;
-	opt.config =
-	    pipeline::PipelineConfig::load(a.config.empty() ? pipeline::defaultConfigPath() : a.config);
+	opt.config = pipeline::PipelineConfig::loadOrDefault(a.config);
 	pipeline::loadPlugins(opt.config.plugins);
 	opt.config.overrideEstimator(a.estimator, a.scheme);
 	opt.out_dir = a.out;

@@ -14,7 +14,6 @@ void RobotChoice::addOptions(CLI::App* cmd)
 io::RobotConfig RobotChoice::load() const
 {
 	if (!robot.empty()) return io::RobotConfig::load(robot);
-	return pipeline::PipelineConfig::load(config.empty() ? pipeline::defaultConfigPath() : config)
-	    .robot;
+	return pipeline::PipelineConfig::loadOrDefault(config).robot;
 }
 }  // namespace skidloc::app

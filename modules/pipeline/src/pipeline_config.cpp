@@ -25,6 +25,11 @@ void PipelineConfig::overrideEstimator(const std::string& cls, std::optional<int
 	if (scheme_override) scheme = scheme_override;
 }
 
+PipelineConfig PipelineConfig::loadOrDefault(const std::string& file)
+{
+	return load(file.empty() ? defaultConfigPath() : file);
+}
+
 PipelineConfig PipelineConfig::load(const std::string& file)
 {
 	PipelineConfig c;

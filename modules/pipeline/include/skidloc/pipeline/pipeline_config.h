@@ -30,6 +30,8 @@ struct PipelineConfig
 	/** Loads and validates `file`. `robot:` is a path (relative to the file) or an inline
 	 *  map; `estimator:` is a class name or {class_name, params}. */
 	static PipelineConfig load(const std::string& file);
+	/** load(file), or the default config (config/skidloc.yaml) when `file` is empty. */
+	static PipelineConfig loadOrDefault(const std::string& file);
 
 	/** Command-line overrides: another estimator class (which then starts from its own
 	 *  defaults: the config's params belong to the config's class) and a scheme. */
