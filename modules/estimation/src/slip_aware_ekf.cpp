@@ -287,14 +287,18 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 	const Eigen::Vector3d w = last_gyro_ - gyro_offset_ - c.gyroBias();
 	st.velocity_body = C.transpose() * c.velocity() - w.cross(M);
 	st.yaw_rate = yaw_rate_;
-	Eigen::Matrix<double, 6, Core::Vec::RowsAtCompileTime> J;
-	J.setZero();
-	J.template block<3, 3>(0, estimation::kP).setIdentity();
-	J.template block<3, 1>(0, estimation::kTh) = -d.d_roll * M;
-	J.template block<3, 1>(0, estimation::kTh + 1) = -d.d_pitch * M;
-	J.template block<3, 1>(0, estimation::kTh + 2) = -d.d_yaw * M;
-	J.template block<3, 3>(3, estimation::kTh).setIdentity();
-	st.pose_cov = J * c.P * J.transpose();
+	// pose_cov = J P Jᵀ with J = ∂[G, Θ]/∂X non-zero in the P and Θ columns only: on those six
+	// states, J = [I A; 0 I] with A = −[∂C/∂φ M, ∂C/∂θ M, ∂C/∂ψ M].
+	Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Identity(), P6;
+	J.block<3, 1>(0, 3) = -d.d_roll * M;
+	J.block<3, 1>(0, 4) = -d.d_pitch * M;
+	J.block<3, 1>(0, 5) = -d.d_yaw * M;
+	P6.block<3, 3>(0, 0) = c.P.template block<3, 3>(estimation::kP, estimation::kP);
+	P6.block<3, 3>(0, 3) = c.P.template block<3, 3>(estimation::kP, estimation::kTh);
+	P6.block<3, 3>(3, 0) = c.P.template block<3, 3>(estimation::kTh, estimation::kP);
+	P6.block<3, 3>(3, 3) = c.P.template block<3, 3>(estimation::kTh, estimation::kTh);
+	const Eigen::Matrix<double, 6, 6> JP = J.lazyProduct(P6);
+	st.pose_cov = JP.lazyProduct(J.transpose());
 	st.slip_l = slip_l_;
 	st.slip_r = slip_r_;
 	if (wheels_)

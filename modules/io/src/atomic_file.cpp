@@ -28,8 +28,15 @@ void AtomicPath::commit()
 	committed_ = true;
 }
 
-AtomicFile::AtomicFile(std::string path, bool binary) : target_(std::move(path))
+AtomicFile::AtomicFile(std::string path, bool binary, std::size_t buffer_bytes)
+    : target_(std::move(path))
 {
+	if (buffer_bytes > kDefaultBuffer)
+	{
+		// libstdc++ uses a buffer given before open(); its own is kDefaultBuffer bytes.
+		buffer_ = std::make_unique<char[]>(buffer_bytes);
+		out_.rdbuf()->pubsetbuf(buffer_.get(), static_cast<std::streamsize>(buffer_bytes));
+	}
 	out_.open(tempPath(), binary ? std::ios::out | std::ios::binary | std::ios::trunc
 	                             : std::ios::out | std::ios::trunc);
 	if (!out_)

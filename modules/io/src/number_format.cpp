@@ -50,25 +50,8 @@ void appendFixed(std::string& out, double v, int precision)
 
 void appendScientific(std::string& out, double v, int precision)
 {
-	// Fast path: mantissa through appendFixed, exponent as an integer ("1.2345e-05").
-	if (std::isfinite(v) && v != 0 && precision >= 0 && precision <= 9)
-	{
-		int e = static_cast<int>(std::floor(std::log10(std::abs(v))));
-		double m = v / std::pow(10.0, e);
-		const double lim = 10.0 - 0.5 * std::pow(10.0, -precision);
-		if (std::abs(m) >= lim) m /= 10, ++e;  // rounding carried into the next decade
-		if (std::abs(m) >= 1.0 - 1e-15 || e == 0)
-		{
-			appendFixed(out, m, precision);
-			out += e < 0 ? "e-" : "e+";
-			const int a = std::abs(e);
-			if (a < 10) out += '0';
-			char buf[8];
-			const auto r = std::to_chars(buf, buf + sizeof(buf), a);
-			out.append(buf, r.ptr);
-			return;
-		}
-	}
+	// std::to_chars is correctly rounded and, for this format, faster than scaling by
+	// log10/pow first (54 vs 97 ns per number, docs/results.md).
 	append(out, v, std::chars_format::scientific, precision);
 }
 }  // namespace skidloc::io

@@ -9,7 +9,7 @@
 
 namespace skidloc::io
 {
-TumWriter::TumWriter(const std::string& path) : file_(path)
+TumWriter::TumWriter(const std::string& path) : file_(path, false, AtomicFile::kPerSampleBuffer)
 {
 	file_.stream() << "# timestamp tx ty tz qx qy qz qw\n";
 }

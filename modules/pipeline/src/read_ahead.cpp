@@ -3,8 +3,11 @@
 
 namespace skidloc::pipeline
 {
-ReadAhead::ReadAhead(io::RawlogReader& reader, std::size_t capacity)
-    : reader_(reader), capacity_(capacity), thread_([this] { produce(); })
+ReadAhead::ReadAhead(io::RawlogReader& reader, std::size_t batch, std::size_t batches)
+    : reader_(reader),
+      batch_size_(std::max<std::size_t>(1, batch)),
+      capacity_(std::max<std::size_t>(1, batches)),
+      thread_([this] { produce(); })
 {
 }
 
@@ -18,53 +21,78 @@ ReadAhead::~ReadAhead()
 	thread_.join();
 }
 
-void ReadAhead::push(Item item)
+bool ReadAhead::push(Batch&& b, std::vector<Ptr>& garbage)
 {
 	std::unique_lock<std::mutex> lk(m_);
 	not_full_.wait(lk, [&] { return stopping_ || queue_.size() < capacity_; });
-	if (stopping_) return;
-	queue_.push_back(std::move(item));
+	if (stopping_) return false;
+	queue_.push_back(std::move(b));
 	const bool was_empty = queue_.size() == 1;
+	garbage.swap(garbage_);
 	lk.unlock();
 	if (was_empty) not_empty_.notify_one();  // the consumer waits only on an empty queue
+	return true;
 }
 
 void ReadAhead::produce()
 {
+	std::vector<Ptr> garbage;
+	Batch b;
+	b.objs.reserve(batch_size_);
 	try
 	{
 		for (;;)
 		{
-			{
-				std::lock_guard<std::mutex> lk(m_);
-				if (stopping_) return;
-			}
 			auto obj = reader_.next();
-			const bool end = !obj;
-			push({std::move(obj), {}});
-			if (end) return;
+			b.end = !obj;
+			if (obj) b.objs.push_back(std::move(obj));
+			if (b.end || b.objs.size() >= batch_size_)
+			{
+				if (!push(std::move(b), garbage) || b.end) return;
+				garbage.clear();  // destroyed here, in the thread that allocated them
+				b = Batch{};
+				b.objs.reserve(batch_size_);
+			}
 		}
 	}
 	catch (const std::exception& e)
 	{
-		push({nullptr, io::oneLine(e)});
+		b.error = io::oneLine(e);
+		push(std::move(b), garbage);
 	}
 }
 
 mrpt::serialization::CSerializable::Ptr ReadAhead::next()
 {
-	if (taken_.empty())
+	if (finished_) return nullptr;
+	while (batch_pos_ == taken_.size() || obj_pos_ == taken_[batch_pos_].objs.size())
 	{
+		if (batch_pos_ < taken_.size())
+		{
+			// The current batch is used up: its end or error comes before the next batch.
+			const Batch& b = taken_[batch_pos_];
+			if (!b.error.empty() || b.end)
+			{
+				finished_ = true;
+				if (!b.error.empty()) throw io::InputError(b.error);
+				return nullptr;
+			}
+			++batch_pos_, obj_pos_ = 0;
+			continue;
+		}
 		// Everything read so far at once: one lock and one wake-up per batch, not per object.
+		taken_.clear(), batch_pos_ = 0, obj_pos_ = 0;
 		std::unique_lock<std::mutex> lk(m_);
 		not_empty_.wait(lk, [&] { return !queue_.empty(); });
 		taken_.swap(queue_);
+		for (auto& p : done_) garbage_.push_back(std::move(p));
 		lk.unlock();
+		done_.clear();
 		not_full_.notify_one();
 	}
-	Item item = std::move(taken_.front());
-	taken_.pop_front();
-	if (!item.error.empty()) throw io::InputError(item.error);
-	return item.obj;
+	Ptr& slot = taken_[batch_pos_].objs[obj_pos_++];
+	Ptr obj = slot;
+	done_.push_back(std::move(slot));
+	return obj;
 }
 }  // namespace skidloc::pipeline

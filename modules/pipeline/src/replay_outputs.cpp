@@ -17,7 +17,8 @@ const char* ReplayOutputs::statesCsvHeader()
 }
 
 ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
-    : tum_(dir + "/trajectory.tum"), csv_(dir + "/states.csv")
+    : tum_(dir + "/trajectory.tum"),
+      csv_(dir + "/states.csv", false, io::AtomicFile::kPerSampleBuffer)
 {
 	csv_.stream() << statesCsvHeader();
 	if (with_rawlog)

@@ -152,7 +152,8 @@ public:
 	{
 		Row H;
 		const double innovation = y - bodyVelocity(x, axis, &H);
-		const Row HP = H * P;
+		// H is non-zero in its V and Θ segments only (16): HP touches 6 rows of P.
+		const Row HP = H.template segment<6>(kV).lazyProduct(P.template middleRows<6>(kV));
 		const double S = HP.dot(H) + R;
 		const Vec K = HP.transpose() / S;
 		if (K_out) *K_out = K;
@@ -169,22 +170,26 @@ public:
 		return innovation;
 	}
 
-	/** out = E M with E = F − I (see propagateCovariance). */
+	/** out = E M with E = F − I (see propagateCovariance). The 3×3 by 3×N products are
+	 *  coefficient-based (lazyProduct): at N = 15 Eigen would otherwise send them through its
+	 *  blocked GEMM, whose packing costs more than the arithmetic. */
 	static void leftMultiplyByE(const Mat& F, const Mat& M, Mat& out)
 	{
 		out.setZero();
 		out.template middleRows<3>(kP).noalias() =
-		    F.template block<3, 3>(kP, kV) * M.template middleRows<3>(kV);
+		    F.template block<3, 3>(kP, kV).lazyProduct(M.template middleRows<3>(kV));
 		out.template middleRows<3>(kV).noalias() =
-		    F.template block<3, 3>(kV, kTh) * M.template middleRows<3>(kTh);
-		Eigen::Matrix3d E_thth = F.template block<3, 3>(kTh, kTh) - Eigen::Matrix3d::Identity();
-		out.template middleRows<3>(kTh).noalias() = E_thth * M.template middleRows<3>(kTh);
+		    F.template block<3, 3>(kV, kTh).lazyProduct(M.template middleRows<3>(kTh));
+		const Eigen::Matrix3d E_thth =
+		    F.template block<3, 3>(kTh, kTh) - Eigen::Matrix3d::Identity();
+		out.template middleRows<3>(kTh).noalias() =
+		    E_thth.lazyProduct(M.template middleRows<3>(kTh));
 		if constexpr (kBiases)
 		{
 			out.template middleRows<3>(kV).noalias() +=
-			    F.template block<3, 3>(kV, kBa) * M.template middleRows<3>(kBa);
+			    F.template block<3, 3>(kV, kBa).lazyProduct(M.template middleRows<3>(kBa));
 			out.template middleRows<3>(kTh).noalias() +=
-			    F.template block<3, 3>(kTh, kBg) * M.template middleRows<3>(kBg);
+			    F.template block<3, 3>(kTh, kBg).lazyProduct(M.template middleRows<3>(kBg));
 		}
 	}
 

@@ -3,6 +3,7 @@
 // same folder and renamed onto the final name by commit().
 
 #include <fstream>
+#include <memory>
 #include <string>
 
 namespace skidloc::io
@@ -28,9 +29,13 @@ private:
 class AtomicFile
 {
 public:
-	/** Opens `path.tmp-PID` for writing. Throws std::runtime_error naming `path` when the
-	 *  folder is not writable. */
-	explicit AtomicFile(std::string path, bool binary = false);
+	/** Opens `path.tmp-PID` for writing, through a buffer of `buffer_bytes` (large for
+	 *  per-sample outputs: each flush is a system call). Throws std::runtime_error naming
+	 *  `path` when the folder is not writable. */
+	explicit AtomicFile(std::string path, bool binary = false,
+	                    std::size_t buffer_bytes = kDefaultBuffer);
+	static constexpr std::size_t kDefaultBuffer = 8192;
+	static constexpr std::size_t kPerSampleBuffer = 1 << 18;  ///< for files of one row per sample
 	/** Removes the temporary file if commit() was never called. */
 	~AtomicFile();
 	AtomicFile(const AtomicFile&) = delete;
@@ -45,6 +50,7 @@ public:
 
 private:
 	AtomicPath target_;
+	std::unique_ptr<char[]> buffer_;  ///< before out_: it outlives the stream using it
 	std::ofstream out_;
 };
 

@@ -2,46 +2,64 @@
 // Reads a rawlog in its own thread, a bounded number of objects ahead of the consumer, so
 // that decompressing and deserialising overlaps with estimation on a multi-core machine.
 // Objects, the end of the file and read errors arrive in file order.
+//
+// Two costs of a naive queue are avoided (docs/results.md, "Replay speed"): objects cross in
+// batches, one lock and at most one wake-up per batch; and objects the consumer is done with
+// go back to the reading thread to be destroyed there, so that glibc's allocator frees them
+// into the arena they came from without taking its lock against the thread allocating in it.
 
 #include <skidloc/io/rawlog_reader.h>
 
 #include <condition_variable>
-#include <deque>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace skidloc::pipeline
 {
 class ReadAhead
 {
 public:
-	ReadAhead(io::RawlogReader& reader, std::size_t capacity = 64);
+	/** Reads up to `batches` batches of `batch` objects ahead. */
+	explicit ReadAhead(io::RawlogReader& reader, std::size_t batch = 64, std::size_t batches = 4);
 	/** Stops the reading thread (if still running) and joins it. */
 	~ReadAhead();
 	ReadAhead(const ReadAhead&) = delete;
 	ReadAhead& operator=(const ReadAhead&) = delete;
 
 	/** The next object, nullptr at a clean end; rethrows the reader's error as io::InputError
-	 *  when it reaches the object where reading failed. */
+	 *  when it reaches the object where reading failed. The previous object's reference held
+	 *  here is released to the reading thread. */
 	mrpt::serialization::CSerializable::Ptr next();
 
 private:
-	struct Item
+	using Ptr = mrpt::serialization::CSerializable::Ptr;
+	struct Batch
 	{
-		mrpt::serialization::CSerializable::Ptr obj;
-		std::string error;  ///< non-empty: reading failed here
+		std::vector<Ptr> objs;
+		bool end = false;   ///< the file ends after objs
+		std::string error;  ///< non-empty: reading failed after objs
 	};
 	io::RawlogReader& reader_;
-	std::size_t capacity_;
-	std::deque<Item> queue_;
-	std::deque<Item> taken_;  ///< the consumer's batch, outside the lock
+	const std::size_t batch_size_, capacity_;
+
 	std::mutex m_;
 	std::condition_variable not_empty_, not_full_;
-	bool stopping_ = false;
-	std::thread thread_;
+	std::vector<Batch> queue_;  ///< guarded by m_
+	std::vector<Ptr> garbage_;  ///< handed back to the reading thread; guarded by m_
+	bool stopping_ = false;     ///< guarded by m_
+
+	// The consumer's side, outside the lock.
+	std::vector<Batch> taken_;
+	std::size_t batch_pos_ = 0, obj_pos_ = 0;
+	std::vector<Ptr> done_;  ///< references the consumer has finished with
+	bool finished_ = false;
+
+	std::thread thread_;  ///< last: started once everything above is constructed
 
 	void produce();
-	void push(Item item);
+	/** False when stopping. Takes the garbage for the reading thread to destroy. */
+	bool push(Batch&& b, std::vector<Ptr>& garbage);
 };
 }  // namespace skidloc::pipeline
