@@ -95,6 +95,11 @@ void BM_Replay(benchmark::State& state)
 	std::size_t imu = 0;
 	for (auto _ : state)
 	{
+		// Into a new folder each time, as a user's run would: replacing the files of the
+		// previous run makes ext4 write them back at the rename (auto_da_alloc).
+		state.PauseTiming();
+		std::filesystem::remove_all(o.out_dir);
+		state.ResumeTiming();
 		const auto r = pipeline::runReplay(o, stop);
 		imu += r.summary["samples"]["imu"].get<std::size_t>();
 	}

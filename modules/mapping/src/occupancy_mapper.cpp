@@ -8,6 +8,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <pthread.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -294,6 +295,7 @@ private:
 
 	void run()
 	{
+		pthread_setname_np(pthread_self(), "skidloc-map");  // for top -H, perf, gdb
 		for (;;)
 		{
 			Job j;

@@ -1,6 +1,8 @@
 #include <skidloc/io/errors.h>
 #include <skidloc/pipeline/read_ahead.h>
 
+#include <pthread.h>
+
 namespace skidloc::pipeline
 {
 ReadAhead::ReadAhead(io::RawlogReader& reader, std::size_t batch, std::size_t batches)
@@ -36,6 +38,7 @@ bool ReadAhead::push(Batch&& b, std::vector<Ptr>& garbage)
 
 void ReadAhead::produce()
 {
+	pthread_setname_np(pthread_self(), "skidloc-read");  // for top -H, perf, gdb
 	std::vector<Ptr> garbage;
 	Batch b;
 	b.objs.reserve(batch_size_);

@@ -2,6 +2,7 @@
 #include <skidloc/mrpt/CObservationSkidSteerState.h>
 #include <skidloc/pipeline/replay_outputs.h>
 
+#include <pthread.h>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
@@ -23,15 +24,12 @@ ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
 	csv_.stream() << statesCsvHeader();
 	if (with_rawlog)
 	{
-		rawlog_path_ = std::make_unique<io::AtomicPath>(dir + "/estimates.rawlog");
 		// Uncompressed: estimates.rawlog repeats the input, and compressing it again would
 		// cost several times the whole estimation (docs/results.md). MRPT reads both forms.
-		rawlog_ = std::make_unique<mrpt::io::CFileOutputStream>();
-		if (!rawlog_->open(rawlog_path_->tempPath()))
-			throw std::runtime_error("cannot write '" + rawlog_path_->path() + "'");
+		rawlog_ = std::make_unique<io::AtomicFile>(dir + "/estimates.rawlog", true,
+		                                           io::AtomicFile::kPerSampleBuffer);
 		archive_ =
-		    std::make_unique<mrpt::serialization::CArchiveStreamBase<mrpt::io::CFileOutputStream>>(
-		        *rawlog_);
+		    std::make_unique<mrpt::serialization::CArchiveStreamBase<io::ByteSink>>(rawlog_block_);
 	}
 }
 
@@ -67,18 +65,29 @@ void ReplayOutputs::handOver()
 	if (!writer_.joinable()) writer_ = std::thread([this] { run(); });
 	cv_.wait(l, [&] { return queue_.size() < kBatchesInFlight || error_; });
 	queue_.push_back(std::move(batch_));
-	batch_.clear();
-	batch_.reserve(kBatch);
+	if (!spare_.empty())
+	{
+		batch_ = std::move(spare_.back());
+		spare_.pop_back();
+	}
+	else
+	{
+		batch_ = {};
+		batch_.reserve(kBatch);
+	}
 	cv_.notify_all();
 }
 
 void ReplayOutputs::run()
 {
+	pthread_setname_np(pthread_self(), "skidloc-write");  // for top -H, perf, gdb
+	std::vector<Job> jobs;
 	for (;;)
 	{
-		std::vector<Job> jobs;
+		jobs.clear();  // releases the input objects written
 		{
 			std::unique_lock<std::mutex> l(mutex_);
+			if (jobs.capacity()) spare_.push_back(std::move(jobs));
 			cv_.wait(l, [&] { return !queue_.empty() || stop_; });
 			if (queue_.empty()) return;
 			jobs = std::move(queue_.front());
@@ -88,6 +97,12 @@ void ReplayOutputs::run()
 		try
 		{
 			for (const auto& j : jobs) write(j);
+			if (rawlog_)
+			{
+				const auto& b = rawlog_block_.bytes();
+				rawlog_->stream().write(b.data(), static_cast<std::streamsize>(b.size()));
+				rawlog_block_.clear();
+			}
 		}
 		catch (...)
 		{
@@ -173,11 +188,6 @@ void ReplayOutputs::commit()
 	if (error_) std::rethrow_exception(error_);
 	tum_.commit();
 	csv_.commit();
-	if (rawlog_)
-	{
-		archive_.reset();
-		rawlog_->close();
-		rawlog_path_->commit();
-	}
+	if (rawlog_) rawlog_->commit();
 }
 }  // namespace skidloc::pipeline

@@ -27,8 +27,14 @@ TEST(NumberFormat, FixedMatchesPrintf)
 			if (r == "-0" ||
 			    (r.rfind("-0.", 0) == 0 && r.find_first_not_of("-0.") == std::string::npos))
 				r = r.substr(1);  // printf keeps the sign of a negative zero; we drop it
-			// Rounding of exact halves may differ by one unit in the last place.
-			EXPECT_NEAR(std::stod(s), std::stod(r), std::pow(10.0, -p) * 1.01) << v << " p=" << p;
+			// The same text, but where v is (nearly) half-way between two outputs: printf rounds
+			// the exact binary value, we round the scaled one, one unit apart at most.
+			const double scaled = std::abs(v) * std::pow(10.0, p);
+			const bool near_half = std::abs(scaled - std::floor(scaled) - 0.5) < 1e-6;
+			if (near_half)
+				EXPECT_NEAR(std::stod(s), std::stod(r), std::pow(10.0, -p) * 1.01) << v;
+			else
+				EXPECT_EQ(s, r) << v << " p=" << p;
 		}
 	}
 }
@@ -62,8 +68,7 @@ TEST(NumberFormat, ScientificMatchesPrintf)
 			skidloc::io::appendScientific(s, v, p);
 			char ref[64];
 			std::snprintf(ref, sizeof(ref), "%.*e", p, v);
-			EXPECT_NEAR(std::stod(s), std::stod(ref), std::abs(v) * std::pow(10.0, -p) * 1.01)
-			    << s << " vs " << ref;
+			EXPECT_EQ(s, ref) << v;  // to_chars rounds correctly, as glibc's printf
 		}
 	}
 	std::string z;

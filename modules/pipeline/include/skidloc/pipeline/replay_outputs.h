@@ -5,10 +5,10 @@
 
 #include <skidloc/estimation/estimator_state.h>
 #include <skidloc/io/atomic_file.h>
+#include <skidloc/io/byte_sink.h>
 #include <skidloc/io/tum_writer.h>
 #include <skidloc/mrpt/CObservationSkidSteerState.h>
 
-#include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/serialization/CSerializable.h>
 
@@ -52,9 +52,9 @@ public:
 private:
 	io::TumWriter tum_;
 	io::AtomicFile csv_;
-	std::unique_ptr<io::AtomicPath> rawlog_path_;
-	std::unique_ptr<mrpt::io::CFileOutputStream> rawlog_;
-	std::unique_ptr<mrpt::serialization::CArchive> archive_;
+	std::unique_ptr<io::AtomicFile> rawlog_;  ///< null without estimates.rawlog
+	io::ByteSink rawlog_block_;  ///< a batch's objects, serialised, then written at once
+	std::unique_ptr<mrpt::serialization::CArchive> archive_;  ///< into rawlog_block_
 	std::string line_;                      ///< reused: no allocation per estimate
 	CObservationSkidSteerState state_obs_;  ///< reused likewise
 
@@ -69,6 +69,9 @@ private:
 	std::mutex mutex_;
 	std::condition_variable cv_;
 	std::deque<std::vector<Job>> queue_;
+	/** Written batches, emptied, for the estimator's thread to fill again: a batch is too
+	 *  large for glibc to recycle cheaply across threads (docs/results.md). */
+	std::vector<std::vector<Job>> spare_;
 	bool stop_ = false;
 	std::exception_ptr error_;
 	std::thread writer_;
