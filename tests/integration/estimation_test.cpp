@@ -137,11 +137,17 @@ TEST(Estimation, StatesCsvAndEstimatesRawlog)
 	skidloc::io::RawlogReader reader((out / "estimates.rawlog").string());
 	std::size_t states = 0, n = 0;
 	skidloc::CObservationSkidSteerState::Ptr last;
+	double latest_input = -INFINITY;  // interleaved: a state follows the sample it estimates
 	while (auto obj = reader.next())
 	{
 		++n;
 		if (auto st = std::dynamic_pointer_cast<skidloc::CObservationSkidSteerState>(obj))
+		{
 			++states, last = st;
+			ASSERT_LE(mrpt::Clock::toDouble(st->timestamp), latest_input) << "state " << states;
+		}
+		else if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
+			latest_input = std::max(latest_input, mrpt::Clock::toDouble(o->timestamp));
 	}
 	EXPECT_EQ(states, poses);
 	EXPECT_EQ(n, s["objects_read"].get<std::size_t>() + poses);

@@ -47,20 +47,21 @@ ReplayOutputs::~ReplayOutputs()
 void ReplayOutputs::input(const mrpt::serialization::CSerializable::Ptr& obj)
 {
 	if (!archive_) return;
-	batch_.emplace_back(obj);
+	batch_.inputs.push_back(obj);
 	if (batch_.size() >= kBatch) handOver();
 }
 
 void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
 {
 	++estimates_;
-	batch_.emplace_back(Estimate{st, slide});
+	batch_.estimates.push_back({st, slide});
+	batch_.inputs_before.push_back(batch_.inputs.size());
 	if (batch_.size() >= kBatch) handOver();
 }
 
 void ReplayOutputs::handOver()
 {
-	if (batch_.empty()) return;
+	if (!batch_.size()) return;
 	std::unique_lock<std::mutex> l(mutex_);
 	if (!writer_.joinable()) writer_ = std::thread([this] { run(); });
 	cv_.wait(l, [&] { return queue_.size() < kBatchesInFlight || error_; });
@@ -71,23 +72,21 @@ void ReplayOutputs::handOver()
 		spare_.pop_back();
 	}
 	else
-	{
 		batch_ = {};
-		batch_.reserve(kBatch);
-	}
 	cv_.notify_all();
 }
 
 void ReplayOutputs::run()
 {
 	pthread_setname_np(pthread_self(), "skidloc-write");  // for top -H, perf, gdb
-	std::vector<Job> jobs;
+	Batch jobs;
 	for (;;)
 	{
 		jobs.clear();  // releases the input objects written
 		{
 			std::unique_lock<std::mutex> l(mutex_);
-			if (jobs.capacity()) spare_.push_back(std::move(jobs));
+			if (jobs.estimates.capacity() || jobs.inputs.capacity())
+				spare_.push_back(std::move(jobs));
 			cv_.wait(l, [&] { return !queue_.empty() || stop_; });
 			if (queue_.empty()) return;
 			jobs = std::move(queue_.front());
@@ -96,7 +95,7 @@ void ReplayOutputs::run()
 		}
 		try
 		{
-			for (const auto& j : jobs) write(j);
+			write(jobs);
 			if (rawlog_)
 			{
 				const auto& b = rawlog_block_.bytes();
@@ -125,15 +124,20 @@ void ReplayOutputs::stopWriter()
 	if (writer_.joinable()) writer_.join();
 }
 
-void ReplayOutputs::write(const Job& j)
+void ReplayOutputs::write(const Batch& b)
 {
-	if (const auto* obj = std::get_if<mrpt::serialization::CSerializable::Ptr>(&j))
-		*archive_ << **obj;
-	else
+	std::size_t in = 0;
+	const auto inputsUpTo = [&](std::size_t n)
 	{
-		const auto& e = std::get<Estimate>(j);
-		writeEstimate(e.st, e.slide);
+		if (archive_)
+			for (; in < n; ++in) *archive_ << *b.inputs[in];
+	};
+	for (std::size_t k = 0; k < b.estimates.size(); ++k)
+	{
+		inputsUpTo(b.inputs_before[k]);
+		writeEstimate(b.estimates[k].st, b.estimates[k].slide);
 	}
+	inputsUpTo(b.inputs.size());
 }
 
 io::StampedPose bodyPose(const estimation::EstimatorState& st)

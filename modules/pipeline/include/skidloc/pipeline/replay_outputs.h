@@ -19,7 +19,6 @@
 #include <mutex>
 #include <string>
 #include <thread>
-#include <variant>
 #include <vector>
 
 namespace skidloc::pipeline
@@ -63,22 +62,32 @@ private:
 		estimation::EstimatorState st;
 		bool slide;
 	};
-	using Job = std::variant<mrpt::serialization::CSerializable::Ptr, Estimate>;
-	std::vector<Job> batch_;  ///< filled by the estimator's thread
+	/** What the writer gets at once, in order: estimate k comes after the first
+	 *  inputs_before[k] inputs. Inputs and estimates are kept apart so that an input costs a
+	 *  pointer, not the room of an estimate. */
+	struct Batch
+	{
+		std::vector<mrpt::serialization::CSerializable::Ptr> inputs;
+		std::vector<Estimate> estimates;
+		std::vector<std::size_t> inputs_before;
+		std::size_t size() const { return inputs.size() + estimates.size(); }
+		void clear() { inputs.clear(), estimates.clear(), inputs_before.clear(); }
+	};
+	Batch batch_;  ///< filled by the estimator's thread
 	std::size_t estimates_ = 0;
 	std::mutex mutex_;
 	std::condition_variable cv_;
-	std::deque<std::vector<Job>> queue_;
+	std::deque<Batch> queue_;
 	/** Written batches, emptied, for the estimator's thread to fill again: a batch is too
 	 *  large for glibc to recycle cheaply across threads (docs/results.md). */
-	std::vector<std::vector<Job>> spare_;
+	std::vector<Batch> spare_;
 	bool stop_ = false;
 	std::exception_ptr error_;
 	std::thread writer_;
 
 	void handOver();
 	void run();
-	void write(const Job& j);
+	void write(const Batch& b);
 	void writeEstimate(const estimation::EstimatorState& st, bool slide);
 	void stopWriter();
 };
