@@ -2,11 +2,18 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 namespace skidloc::io
 {
 namespace
 {
+// Exact powers of ten (all up to 1e22 are representable doubles).
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr std::uint64_t kPow10u[] = {
+    1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000, 10000000000ULL};
+
 void append(std::string& out, double v, std::chars_format f, int precision)
 {
 	if (std::isnan(v)) return out.append("nan"), void();
@@ -15,6 +22,22 @@ void append(std::string& out, double v, std::chars_format f, int precision)
 	const auto r = std::to_chars(buf, buf + sizeof(buf), v, f, precision);
 	out.append(buf, r.ptr);
 }
+
+/** Writes the `n` lowest decimal digits of `f` (zero-padded) ending at `end`. */
+void digitsBackwards(char* end, std::uint64_t f, std::size_t n)
+{
+	static constexpr char kPairs[] =
+	    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+	    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+	    "8081828384858687888990919293949596979899";
+	for (; n >= 2; n -= 2, f /= 100)
+	{
+		const auto* p = kPairs + 2 * (f % 100);
+		*--end = p[1];
+		*--end = p[0];
+	}
+	if (n) *--end = static_cast<char>('0' + f % 10);
+}
 }  // namespace
 
 void appendFixed(std::string& out, double v, int precision)
@@ -22,24 +45,22 @@ void appendFixed(std::string& out, double v, int precision)
 	// Fast path: scale to an integer, print its integer part and its `precision` fraction
 	// digits (the common case for poses, speeds and slips); to_chars' general fixed
 	// formatting is slower (docs/results.md, "Replay speed").
-	static constexpr double kPow10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
-	static constexpr unsigned long long kPow10u[] = {
-	    1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000};
 	const double a = std::abs(v);
 	if (precision >= 0 && precision <= 9 && a < 1e17 / kPow10[precision])
 	{
 		// Rounds half away from zero, as std::round, without a libm call per number.
-		const auto n = static_cast<unsigned long long>(a * kPow10[precision] + 0.5);
-		if (v < 0 && n != 0) out += '-';
+		const auto n = static_cast<std::uint64_t>(a * kPow10[precision] + 0.5);
 		const auto p = static_cast<std::size_t>(precision);
 		char buf[32];
-		auto* end = std::to_chars(buf, buf + sizeof(buf), n / kPow10u[p]).ptr;
+		char* end = buf;
+		if (v < 0 && n != 0) *end++ = '-';
+		const std::uint64_t ip = n / kPow10u[p];
+		end = std::to_chars(end, buf + sizeof(buf), ip).ptr;
 		if (p)
 		{
 			*end++ = '.';
-			unsigned long long f = n % kPow10u[p];
-			for (std::size_t i = p; i-- > 0; f /= 10) end[i] = static_cast<char>('0' + f % 10);
 			end += p;
+			digitsBackwards(end, n - ip * kPow10u[p], p);
 		}
 		out.append(buf, end);
 		return;
@@ -49,8 +70,40 @@ void appendFixed(std::string& out, double v, int precision)
 
 void appendScientific(std::string& out, double v, int precision)
 {
-	// std::to_chars is correctly rounded and, for this format, faster than scaling by
-	// log10/pow first (54 vs 97 ns per number, docs/results.md).
+	// Fast path for decimal exponents within ±21: the mantissa by one multiplication or
+	// division by an exact power of ten, then as appendFixed does. Elsewhere std::to_chars.
+	const double a = std::abs(v);
+	if (std::isfinite(v) && a != 0 && precision >= 0 && precision <= 9)
+	{
+		int e2 = 0;
+		std::frexp(a, &e2);  // a ∈ [2^(e2−1), 2^e2)
+		int e = static_cast<int>(std::floor((e2 - 1) * 0.30102999566398120));  // e or e − 1
+		if (e >= -21 && e <= 21)
+		{
+			if ((e + 1 >= 0 ? a >= kPow10[e + 1] : a * kPow10[-(e + 1)] >= 1.0)) ++e;
+			const double m = e >= 0 ? a / kPow10[e] : a * kPow10[-e];  // [1, 10)
+			const auto p = static_cast<std::size_t>(precision);
+			auto n = static_cast<std::uint64_t>(m * kPow10[p] + 0.5);
+			if (n >= kPow10u[p + 1]) n /= 10, ++e;  // 9.99995 → 1.0000e+01
+			char buf[32];
+			char* end = buf;
+			if (v < 0) *end++ = '-';
+			const std::uint64_t lead = n / kPow10u[p];
+			*end++ = static_cast<char>('0' + lead);
+			if (p)
+			{
+				*end++ = '.';
+				end += p;
+				digitsBackwards(end, n - lead * kPow10u[p], p);
+			}
+			*end++ = 'e';
+			*end++ = e < 0 ? '-' : '+';
+			end += 2;
+			digitsBackwards(end, static_cast<std::uint64_t>(std::abs(e)), 2);
+			out.append(buf, end);
+			return;
+		}
+	}
 	append(out, v, std::chars_format::scientific, precision);
 }
 }  // namespace skidloc::io

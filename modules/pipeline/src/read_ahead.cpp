@@ -52,6 +52,7 @@ void ReadAhead::produce()
 			if (b.end || b.objs.size() >= batch_size_)
 			{
 				if (!push(std::move(b), garbage) || b.end) return;
+				recycler_->takeAll(garbage);
 				garbage.clear();  // destroyed here, in the thread that allocated them
 				b = Batch{};
 				b.objs.reserve(batch_size_);

@@ -208,6 +208,7 @@ public:
 	}
 
 	bool hasMotionSource() const { return gate_.wheelSamples() + gate_.odometrySamples() > 0; }
+	void recycleInputsTo(std::shared_ptr<ObjectRecycler> r) { out_.recycleInputsTo(std::move(r)); }
 	void commitOutputs() { out_.commit(); }
 	double lastTime() const { return last_time_; }
 	const std::string& fellBackTo() const { return gate_.fellBackTo(); }
@@ -287,6 +288,10 @@ void PipelineRun::handle(const mrpt::serialization::CSerializable::Ptr& obj)
 {
 	impl_->handle(obj);
 }
+void PipelineRun::recycleInputsTo(std::shared_ptr<ObjectRecycler> r)
+{
+	impl_->recycleInputsTo(std::move(r));
+}
 void PipelineRun::finish()
 {
 	impl_->finish();
@@ -325,6 +330,7 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 	try
 	{
 		ReadAhead ahead(reader);
+		run.recycleInputsTo(ahead.recycler());
 		std::size_t objects = 0;
 		double first_t = NAN;
 		while (auto obj = ahead.next())

@@ -9,6 +9,19 @@
 
 namespace skidloc::pipeline
 {
+namespace
+{
+constexpr std::size_t kBatch = 256;          // jobs handed over at once
+constexpr std::size_t kBatchesInFlight = 4;  // the writer's queue, bounded
+}  // namespace
+
+void ReplayOutputs::Batch::reserve()
+{
+	inputs.reserve(kBatch);
+	estimates.reserve(kBatch);
+	inputs_before.reserve(kBatch);
+}
+
 const char* ReplayOutputs::statesCsvHeader()
 {
 	return "t,x,y,z,roll,pitch,yaw,v_x,v_y,v_z,yaw_rate,var_x,var_y,var_yaw,slip_l,slip_r,gamma,"
@@ -21,6 +34,7 @@ ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
     : tum_(dir + "/trajectory.tum"),
       csv_(dir + "/states.csv", false, io::AtomicFile::kPerSampleBuffer)
 {
+	batch_.reserve();
 	csv_.stream() << statesCsvHeader();
 	if (with_rawlog)
 	{
@@ -32,12 +46,6 @@ ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
 		    std::make_unique<mrpt::serialization::CArchiveStreamBase<io::ByteSink>>(rawlog_block_);
 	}
 }
-
-namespace
-{
-constexpr std::size_t kBatch = 256;           // jobs handed over at once
-constexpr std::size_t kBatchesInFlight = 16;  // the writer's queue, bounded
-}  // namespace
 
 ReplayOutputs::~ReplayOutputs()
 {
@@ -72,7 +80,10 @@ void ReplayOutputs::handOver()
 		spare_.pop_back();
 	}
 	else
+	{
 		batch_ = {};
+		batch_.reserve();
+	}
 	cv_.notify_all();
 }
 
@@ -82,7 +93,8 @@ void ReplayOutputs::run()
 	Batch jobs;
 	for (;;)
 	{
-		jobs.clear();  // releases the input objects written
+		if (recycler_) recycler_->put(jobs.inputs);
+		jobs.clear();  // releases the input objects written (unless recycled)
 		{
 			std::unique_lock<std::mutex> l(mutex_);
 			if (jobs.estimates.capacity() || jobs.inputs.capacity())

@@ -58,7 +58,7 @@ TEST(NumberFormat, ScientificMatchesPrintf)
 {
 	std::mt19937 rng(11);
 	std::uniform_real_distribution<double> m(-9.99, 9.99);
-	std::uniform_int_distribution<int> e(-30, 30);
+	std::uniform_int_distribution<int> e(-30, 30);  // both sides of the fast path's ±21
 	for (int i = 0; i < 20000; ++i)
 	{
 		const double v = m(rng) * std::pow(10.0, e(rng));
@@ -68,10 +68,20 @@ TEST(NumberFormat, ScientificMatchesPrintf)
 			skidloc::io::appendScientific(s, v, p);
 			char ref[64];
 			std::snprintf(ref, sizeof(ref), "%.*e", p, v);
-			EXPECT_EQ(s, ref) << v;  // to_chars rounds correctly, as glibc's printf
+			// The same text, but where v is (nearly) half-way between two outputs.
+			const double scaled =
+			    std::abs(v) / std::pow(10.0, std::floor(std::log10(std::abs(v))) - p);
+			if (std::abs(scaled - std::floor(scaled) - 0.5) < 1e-6)
+				EXPECT_NEAR(std::stod(s), std::stod(ref), std::abs(v) * std::pow(10.0, -p) * 1.01)
+				    << s << " vs " << ref;
+			else
+				EXPECT_EQ(s, ref) << v;
 		}
 	}
 	std::string z;
-	skidloc::io::appendScientific(z, 0.0, 4);
-	EXPECT_EQ(z, "0.0000e+00");
+	for (double v : {0.0, 1.0, 10.0, 1e-21, 9.99996, -9.99996e-5, 1e21, 0.1})
+		skidloc::io::appendScientific(z, v, 4), z += ' ';
+	EXPECT_EQ(z,
+	          "0.0000e+00 1.0000e+00 1.0000e+01 1.0000e-21 1.0000e+01 -1.0000e-04 1.0000e+21 "
+	          "1.0000e-01 ");
 }

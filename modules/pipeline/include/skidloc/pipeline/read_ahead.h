@@ -11,6 +11,7 @@
 #include <skidloc/io/rawlog_reader.h>
 
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -18,6 +19,36 @@
 
 namespace skidloc::pipeline
 {
+/** Objects handed back, by any thread, to be destroyed on the reading thread. Shared, as a
+ *  writer may hold objects after the ReadAhead is gone: what is left then is destroyed with
+ *  the last owner of the recycler. */
+class ObjectRecycler
+{
+public:
+	using Ptr = mrpt::serialization::CSerializable::Ptr;
+	/** Moves `objs` in, leaving it empty. */
+	void put(std::vector<Ptr>& objs)
+	{
+		std::lock_guard<std::mutex> lk(m_);
+		if (bin_.empty())
+			bin_.swap(objs);
+		else
+			for (auto& p : objs) bin_.push_back(std::move(p));
+		objs.clear();
+	}
+	/** Appends everything handed back so far to `out`. */
+	void takeAll(std::vector<Ptr>& out)
+	{
+		std::lock_guard<std::mutex> lk(m_);
+		for (auto& p : bin_) out.push_back(std::move(p));
+		bin_.clear();
+	}
+
+private:
+	std::mutex m_;
+	std::vector<Ptr> bin_;
+};
+
 class ReadAhead
 {
 public:
@@ -32,6 +63,10 @@ public:
 	 *  when it reaches the object where reading failed. The previous object's reference held
 	 *  here is released to the reading thread. */
 	mrpt::serialization::CSerializable::Ptr next();
+
+	/** Where others holding objects from next() hand them back when done, so that they too
+	 *  are destroyed on the reading thread. */
+	std::shared_ptr<ObjectRecycler> recycler() const { return recycler_; }
 
 private:
 	using Ptr = mrpt::serialization::CSerializable::Ptr;
@@ -55,6 +90,7 @@ private:
 	std::size_t batch_pos_ = 0, obj_pos_ = 0;
 	std::vector<Ptr> done_;  ///< references the consumer has finished with
 	bool finished_ = false;
+	const std::shared_ptr<ObjectRecycler> recycler_ = std::make_shared<ObjectRecycler>();
 
 	std::thread thread_;  ///< last: started once everything above is constructed
 

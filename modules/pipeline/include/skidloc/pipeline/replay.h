@@ -44,12 +44,16 @@ struct ReplayResult
 /** The pipeline without its source: objects in (rawlog objects, or the MRPT observations a
  *  live source makes), estimator → monitor → mapper → outputs. What `replay` and `live` share.
  *  Throws like runReplay() when the run cannot start. */
+class ObjectRecycler;
+
 class PipelineRun
 {
 public:
 	explicit PipelineRun(const ReplayOptions& o);
 	~PipelineRun();
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj);
+	/** Input objects copied to estimates.rawlog are handed back there once written. */
+	void recycleInputsTo(std::shared_ptr<ObjectRecycler> r);
 	/** Flushes the time orderer, the estimator and the monitor, then writes the map files
 	 *  (throws naming a map file that cannot be written). */
 	void finish();

@@ -8,6 +8,7 @@
 #include <skidloc/io/byte_sink.h>
 #include <skidloc/io/tum_writer.h>
 #include <skidloc/mrpt/CObservationSkidSteerState.h>
+#include <skidloc/pipeline/read_ahead.h>
 
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/serialization/CSerializable.h>
@@ -41,6 +42,8 @@ public:
 	/** One estimate: a TUM pose, a states.csv row, a state observation. */
 	void estimate(const estimation::EstimatorState& st, bool slide);
 	std::size_t estimates() const { return estimates_; }
+	/** Input objects, once written, go back there instead of being destroyed here. */
+	void recycleInputsTo(std::shared_ptr<ObjectRecycler> r) { recycler_ = std::move(r); }
 
 	/** Writes what is pending, then flushes and renames all files onto their final names.
 	 *  Throws the first I/O error of the writing thread. */
@@ -72,6 +75,7 @@ private:
 		std::vector<std::size_t> inputs_before;
 		std::size_t size() const { return inputs.size() + estimates.size(); }
 		void clear() { inputs.clear(), estimates.clear(), inputs_before.clear(); }
+		void reserve();  ///< room for a whole batch: no reallocation while filling
 	};
 	Batch batch_;  ///< filled by the estimator's thread
 	std::size_t estimates_ = 0;
@@ -81,6 +85,7 @@ private:
 	/** Written batches, emptied, for the estimator's thread to fill again: a batch is too
 	 *  large for glibc to recycle cheaply across threads (docs/results.md). */
 	std::vector<Batch> spare_;
+	std::shared_ptr<ObjectRecycler> recycler_;  ///< set before the first hand-over
 	bool stop_ = false;
 	std::exception_ptr error_;
 	std::thread writer_;
