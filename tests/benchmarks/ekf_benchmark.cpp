@@ -3,12 +3,14 @@
 
 #include <skidloc/estimation/ekf_core.h>
 #include <skidloc/estimation/slip_aware_ekf.h>
+#include <skidloc/io/number_format.h>
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/mrpt/register.h>
 #include <skidloc/pipeline/replay.h>
 
 #include <benchmark/benchmark.h>
 
+#include <charconv>
 #include <filesystem>
 #include <random>
 
@@ -107,6 +109,51 @@ void BM_Replay(benchmark::State& state)
 	state.SetLabel(o.write_estimates_rawlog ? "with estimates.rawlog" : "without estimates.rawlog");
 }
 BENCHMARK(BM_Replay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The number formatting of states.csv and trajectory.tum against std::to_chars.
+std::vector<double> formatValues()
+{
+	std::mt19937 g(1);
+	std::lognormal_distribution<double> d(-8, 3);  // variances, gains: many decades
+	std::vector<double> v(4096);
+	for (auto& x : v) x = d(g);
+	return v;
+}
+
+void BM_Format(benchmark::State& state)
+{
+	const auto v = formatValues();
+	std::string out;
+	char buf[64];
+	std::size_t i = 0;
+	const int kind = static_cast<int>(state.range(0));
+	for (auto _ : state)
+	{
+		const double x = v[i++ & 4095];
+		out.clear();
+		switch (kind)
+		{
+			case 0:
+				io::appendFixed(out, x * 1e4, 5);
+				break;
+			case 1:
+				out.append(buf,
+				           std::to_chars(buf, buf + 64, x * 1e4, std::chars_format::fixed, 5).ptr);
+				break;
+			case 2:
+				io::appendScientific(out, x, 4);
+				break;
+			default:
+				out.append(buf,
+				           std::to_chars(buf, buf + 64, x, std::chars_format::scientific, 4).ptr);
+		}
+		benchmark::DoNotOptimize(out.data());
+	}
+	static const char* kNames[] = {"appendFixed", "to_chars fixed", "appendScientific",
+	                               "to_chars scientific"};
+	state.SetLabel(kNames[kind]);
+}
+BENCHMARK(BM_Format)->DenseRange(0, 3);
 }  // namespace
 
 BENCHMARK_MAIN();
