@@ -8,6 +8,9 @@
 #include <skidloc/mrpt/register.h>
 #include <skidloc/pipeline/replay.h>
 
+#include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/serialization/CArchive.h>
+
 #include <benchmark/benchmark.h>
 
 #include <charconv>
@@ -82,6 +85,28 @@ void BM_PlainRawlogRead(benchmark::State& state)
 	state.SetItemsProcessed(imu);  // IMU samples of the file, for comparison with replay
 }
 BENCHMARK(BM_PlainRawlogRead)->Unit(benchmark::kMillisecond);
+
+void BM_MrptRawlogRead(benchmark::State& state)
+{
+	// What any MRPT program does: CFileGZInputStream and CArchive::ReadObject, nothing else.
+	registerAllClasses_skidloc_mrpt();
+	std::size_t imu = 0;
+	for (auto _ : state)
+	{
+		mrpt::io::CFileGZInputStream f(kRawlog);
+		auto a = mrpt::serialization::archiveFrom(f);
+		try
+		{
+			for (;;) benchmark::DoNotOptimize(a.ReadObject());
+		}
+		catch (const mrpt::serialization::CExceptionEOF&)
+		{
+		}
+		imu += 3876;
+	}
+	state.SetItemsProcessed(imu);
+}
+BENCHMARK(BM_MrptRawlogRead)->Unit(benchmark::kMillisecond);
 
 void BM_Replay(benchmark::State& state)
 {

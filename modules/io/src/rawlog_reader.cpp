@@ -16,11 +16,10 @@ RawlogReader::RawlogReader(const std::string& file) : file_(file)
 	file_size_ = std::filesystem::file_size(file_, ec);
 	if (file_size_ == 0) throw InputError(file_ + ": rawlog file is empty");
 
-	in_ = std::make_unique<mrpt::io::CFileGZInputStream>();
-	if (!in_->open(file_)) throw InputError(file_ + ": cannot open rawlog");
-	archive_ =
-	    std::make_unique<mrpt::serialization::CArchiveStreamBase<mrpt::io::CFileGZInputStream>>(
-	        *in_);
+	file_in_ = std::make_unique<mrpt::io::CFileGZInputStream>();
+	if (!file_in_->open(file_)) throw InputError(file_ + ": cannot open rawlog");
+	in_ = std::make_unique<BufferedInput>(*file_in_);
+	archive_ = std::make_unique<mrpt::serialization::CArchiveStreamBase<BufferedInput>>(*in_);
 }
 
 void RawlogReader::throwTruncated() const

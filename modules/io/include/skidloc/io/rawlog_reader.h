@@ -2,6 +2,7 @@
 // Streams an MRPT rawlog one object at a time, in constant memory, in either format
 // (actions/sensory-frame pairs or observations only), plain or gzip-compressed.
 
+#include <skidloc/io/buffered_input.h>
 #include <skidloc/io/errors.h>
 
 #include <mrpt/io/CFileGZInputStream.h>
@@ -36,7 +37,8 @@ public:
 private:
 	std::string file_;
 	std::uint64_t file_size_ = 0;
-	std::unique_ptr<mrpt::io::CFileGZInputStream> in_;
+	std::unique_ptr<mrpt::io::CFileGZInputStream> file_in_;
+	std::unique_ptr<BufferedInput> in_;  ///< in front of file_in_
 	std::unique_ptr<mrpt::serialization::CArchive> archive_;
 	std::size_t index_ = 0;
 
