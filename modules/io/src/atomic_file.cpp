@@ -34,7 +34,7 @@ AtomicFile::AtomicFile(std::string path, bool binary, std::size_t buffer_bytes)
 	if (buffer_bytes > kDefaultBuffer)
 	{
 		// libstdc++ uses a buffer given before open(); its own is kDefaultBuffer bytes.
-		buffer_ = std::make_unique<char[]>(buffer_bytes);
+		buffer_.reset(new char[buffer_bytes]);  // not value-initialised: nothing to zero
 		out_.rdbuf()->pubsetbuf(buffer_.get(), static_cast<std::streamsize>(buffer_bytes));
 	}
 	out_.open(tempPath(), binary ? std::ios::out | std::ios::binary | std::ios::trunc

@@ -35,7 +35,7 @@ public:
 	explicit AtomicFile(std::string path, bool binary = false,
 	                    std::size_t buffer_bytes = kDefaultBuffer);
 	static constexpr std::size_t kDefaultBuffer = 8192;
-	static constexpr std::size_t kPerSampleBuffer = 1 << 18;  ///< for files of one row per sample
+	static constexpr std::size_t kPerSampleBuffer = 1 << 16;  ///< for files of one row per sample
 	/** Removes the temporary file if commit() was never called. */
 	~AtomicFile();
 	AtomicFile(const AtomicFile&) = delete;
