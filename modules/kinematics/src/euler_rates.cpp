@@ -4,11 +4,12 @@
 
 namespace skidloc::kinematics
 {
-Eigen::Vector3d eulerRates(const Euler& e, const Eigen::Vector3d& w, Eigen::Matrix3d* J_euler,
-                           Eigen::Matrix3d* J_omega)
+namespace
 {
-	const double sf = std::sin(e[0]), cf = std::cos(e[0]);
-	const double ct = std::cos(e[1]), tt = std::tan(e[1]);
+/** (4c)–(4e) from sin φ, cos φ, cos θ, tan θ. */
+Eigen::Vector3d ratesFrom(double sf, double cf, double ct, double tt, const Eigen::Vector3d& w,
+                          Eigen::Matrix3d* J_euler, Eigen::Matrix3d* J_omega)
+{
 	const double sec2 = 1.0 / (ct * ct);
 
 	const double a = sf * w[1] + cf * w[2];  // appears in (4c) and (4e)
@@ -33,6 +34,21 @@ Eigen::Vector3d eulerRates(const Euler& e, const Eigen::Vector3d& w, Eigen::Matr
 		    0, sf / ct, cf / ct;
 	}
 	return rates;
+}
+}  // namespace
+
+Eigen::Vector3d eulerRates(const Euler& e, const Eigen::Vector3d& w, Eigen::Matrix3d* J_euler,
+                           Eigen::Matrix3d* J_omega)
+{
+	// Roll and pitch only: cheaper than the three sincos of an EulerTrig.
+	return ratesFrom(std::sin(e[0]), std::cos(e[0]), std::cos(e[1]), std::tan(e[1]), w, J_euler,
+	                 J_omega);
+}
+
+Eigen::Vector3d eulerRates(const EulerTrig& t, const Eigen::Vector3d& w, Eigen::Matrix3d* J_euler,
+                           Eigen::Matrix3d* J_omega)
+{
+	return ratesFrom(t.sf, t.cf, t.ct, t.st / t.ct, w, J_euler, J_omega);
 }
 
 }  // namespace skidloc::kinematics

@@ -4,11 +4,24 @@
 
 namespace skidloc::kinematics
 {
+EulerTrig::EulerTrig(const Euler& e)
+    : sf(std::sin(e[0])),
+      cf(std::cos(e[0])),
+      st(std::sin(e[1])),
+      ct(std::cos(e[1])),
+      sp(std::sin(e[2])),
+      cp(std::cos(e[2]))
+{
+}
+
 Eigen::Matrix3d rotationBodyToInertial(const Euler& e, RotationDerivatives* d)
 {
-	const double sf = std::sin(e[0]), cf = std::cos(e[0]);
-	const double st = std::sin(e[1]), ct = std::cos(e[1]);
-	const double sp = std::sin(e[2]), cp = std::cos(e[2]);
+	return rotationBodyToInertial(EulerTrig(e), d);
+}
+
+Eigen::Matrix3d rotationBodyToInertial(const EulerTrig& t, RotationDerivatives* d)
+{
+	const double sf = t.sf, cf = t.cf, st = t.st, ct = t.ct, sp = t.sp, cp = t.cp;
 
 	// eq. (1)
 	Eigen::Matrix3d C;
@@ -35,8 +48,14 @@ Eigen::Matrix3d rotationBodyToInertial(const Euler& e, RotationDerivatives* d)
 Eigen::Vector3d bodyToInertial(const Euler& euler, const Eigen::Vector3d& v_body,
                                Eigen::Matrix3d* J_euler)
 {
+	return bodyToInertial(EulerTrig(euler), v_body, J_euler);
+}
+
+Eigen::Vector3d bodyToInertial(const EulerTrig& t, const Eigen::Vector3d& v_body,
+                               Eigen::Matrix3d* J_euler)
+{
 	RotationDerivatives d;
-	const Eigen::Matrix3d C = rotationBodyToInertial(euler, J_euler ? &d : nullptr);
+	const Eigen::Matrix3d C = rotationBodyToInertial(t, J_euler ? &d : nullptr);
 	if (J_euler)
 	{
 		J_euler->col(0) = d.d_roll * v_body;
@@ -49,8 +68,14 @@ Eigen::Vector3d bodyToInertial(const Euler& euler, const Eigen::Vector3d& v_body
 Eigen::Vector3d inertialToBody(const Euler& euler, const Eigen::Vector3d& v_world,
                                Eigen::Matrix3d* J_euler, Eigen::Matrix3d* J_v)
 {
+	return inertialToBody(EulerTrig(euler), v_world, J_euler, J_v);
+}
+
+Eigen::Vector3d inertialToBody(const EulerTrig& t, const Eigen::Vector3d& v_world,
+                               Eigen::Matrix3d* J_euler, Eigen::Matrix3d* J_v)
+{
 	RotationDerivatives d;
-	const Eigen::Matrix3d C = rotationBodyToInertial(euler, J_euler ? &d : nullptr);
+	const Eigen::Matrix3d C = rotationBodyToInertial(t, J_euler ? &d : nullptr);
 	if (J_euler)
 	{
 		J_euler->col(0) = d.d_roll.transpose() * v_world;

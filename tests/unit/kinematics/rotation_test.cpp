@@ -139,3 +139,21 @@ TEST(EulerRates, IntegratingRatesReproducesRotation)
 	    C0 * Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
 	EXPECT_TRUE(rotationBodyToInertial(e).isApprox(expected, 1e-9));
 }
+
+TEST(EulerTrig, PrecomputedTrigGivesTheSameResults)
+{
+	// The EKF evaluates (1), (4b), (4c)–(4e) and (11) from one EulerTrig per attitude.
+	const Euler e(0.3, -0.4, 2.5);
+	const EulerTrig t(e);
+	const Eigen::Vector3d v(0.7, -0.2, 0.1), w(0.05, -0.3, 1.1);
+	Eigen::Matrix3d J1, J2, K1, K2;
+	EXPECT_TRUE(eulerRates(e, w, &J1, &K1).isApprox(eulerRates(t, w, &J2, &K2), 1e-14));
+	EXPECT_TRUE(J1.isApprox(J2, 1e-14));
+	EXPECT_TRUE(K1.isApprox(K2, 1e-14));
+	EXPECT_TRUE(bodyToInertial(e, v, &J1).isApprox(bodyToInertial(t, v, &J2), 1e-15));
+	EXPECT_TRUE(J1.isApprox(J2, 1e-15));
+	EXPECT_TRUE(inertialToBody(e, v, &J1, &K1).isApprox(inertialToBody(t, v, &J2, &K2), 1e-15));
+	EXPECT_TRUE(J1.isApprox(J2, 1e-15) && K1.isApprox(K2, 1e-15));
+	EXPECT_DOUBLE_EQ(t.sp, std::sin(2.5));
+	EXPECT_DOUBLE_EQ(t.ct, std::cos(-0.4));
+}

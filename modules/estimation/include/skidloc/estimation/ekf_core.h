@@ -63,7 +63,7 @@ public:
 			a -= x.template segment<3>(kBa);
 			w -= x.template segment<3>(kBg);
 		}
-		const kinematics::Euler th = x.template segment<3>(kTh);
+		const kinematics::EulerTrig th(x.template segment<3>(kTh));
 		Eigen::Matrix3d F_V, F_Th, J_w;
 		const Eigen::Vector3d f_V = kinematics::bodyToInertial(th, a, F ? &F_V : nullptr) +
 		                            Eigen::Vector3d(0, 0, -kGravity);

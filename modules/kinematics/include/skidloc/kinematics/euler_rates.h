@@ -10,5 +10,7 @@ namespace skidloc::kinematics
  *  Singular at θ = ±π/2 (gimbal lock); callers keep |θ| well below that. */
 Eigen::Vector3d eulerRates(const Euler& euler, const Eigen::Vector3d& omega_body,
                            Eigen::Matrix3d* J_euler = nullptr, Eigen::Matrix3d* J_omega = nullptr);
+Eigen::Vector3d eulerRates(const EulerTrig& t, const Eigen::Vector3d& omega_body,
+                           Eigen::Matrix3d* J_euler = nullptr, Eigen::Matrix3d* J_omega = nullptr);
 
 }  // namespace skidloc::kinematics
