@@ -5,12 +5,14 @@
 # machine's monotonic clock). At 125 Hz (real time) and 1 kHz (8 x real time). Loopback profile;
 # as root inside a loopback-only network namespace. Needs a build (scripts/build.sh).
 # Usage: scripts/bench_dds_latency.sh [--inside]
+# Environment: LIVE_ARGS (extra options of `skidloc live`, e.g. --no-map); RUN_PREFIX (a command
+# in front of all three programs, e.g. "chrt -f 20" for SCHED_FIFO, as root).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" != "--inside" ] && [ "$(id -u)" = 0 ] && unshare -n true 2> /dev/null; then
   exec unshare -n sh -c 'ip link set lo up && exec bash "$0" --inside' "$0"
 fi
-bin=build/bin/skidloc
+bin="${RUN_PREFIX:-} build/bin/skidloc"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
