@@ -110,8 +110,8 @@ void ReplayOutputs::run()
 			write(jobs);
 			if (rawlog_)
 			{
-				const auto& b = rawlog_block_.bytes();
-				rawlog_->stream().write(b.data(), static_cast<std::streamsize>(b.size()));
+				rawlog_->stream().write(rawlog_block_.data(),
+				                        static_cast<std::streamsize>(rawlog_block_.size()));
 				rawlog_block_.clear();
 			}
 		}

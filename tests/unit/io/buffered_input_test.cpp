@@ -1,7 +1,9 @@
-// BufferedInput hands out exactly the bytes of the stream behind it, whatever the read sizes,
-// reports the bytes handed out as its position, and ends where the stream ends.
+// BufferedInput and ByteSink, the byte buffers around MRPT streams. BufferedInput hands out exactly
+// the bytes of the stream behind it, whatever the read sizes, reports the bytes handed out as its
+// position, and ends where the stream ends.
 
 #include <skidloc/io/buffered_input.h>
+#include <skidloc/io/byte_sink.h>
 
 #include <mrpt/io/CMemoryStream.h>
 
@@ -31,4 +33,28 @@ TEST(BufferedInput, SameBytesForAnyReadSizes)
 	unsigned char c;
 	EXPECT_EQ(in.Read(&c, 1), 0u);  // the end stays the end
 	EXPECT_EQ(in.getPosition(), data.size());
+}
+
+TEST(ByteSink, KeepsEveryByteInOrderAcrossGrowthAndClear)
+{
+	skidloc::io::ByteSink sink;
+	std::vector<unsigned char> expect;
+	for (int i = 0; i < 5000; ++i)
+	{
+		const unsigned char b[3] = {static_cast<unsigned char>(i),
+		                            static_cast<unsigned char>(i >> 8), 7};
+		const size_t n = 1 + i % 3;
+		EXPECT_EQ(sink.Write(b, n), n);
+		expect.insert(expect.end(), b, b + n);
+	}
+	ASSERT_EQ(sink.size(), expect.size());
+	EXPECT_EQ(sink.getPosition(), expect.size());
+	EXPECT_TRUE(std::equal(expect.begin(), expect.end(),
+	                       reinterpret_cast<const unsigned char*>(sink.data())));
+	sink.clear();
+	EXPECT_EQ(sink.size(), 0u);
+	const char z[2] = {'o', 'k'};
+	sink.Write(z, 2);
+	EXPECT_EQ(std::string(sink.data(), sink.size()), "ok");
+	EXPECT_THROW(sink.Read(nullptr, 1), std::logic_error);
 }
