@@ -7,6 +7,9 @@
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/mrpt/register.h>
 #include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/replay_outputs.h>
+
+#include <mrpt/obs/CObservationIMU.h>
 
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/serialization/CArchive.h>
@@ -134,6 +137,46 @@ void BM_Replay(benchmark::State& state)
 	state.SetLabel(o.write_estimates_rawlog ? "with estimates.rawlog" : "without estimates.rawlog");
 }
 BENCHMARK(BM_Replay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_ReplayOutputs(benchmark::State& state)
+{
+	// The writer's side of a replay of figure8 alone: 3,876 estimates (trajectory.tum,
+	// states.csv) and, with Arg(1), estimates.rawlog with its 5,459 input objects.
+	registerAllClasses_skidloc_mrpt();
+	std::vector<mrpt::serialization::CSerializable::Ptr> inputs;
+	io::RawlogReader reader(kRawlog);
+	while (auto o = reader.next()) inputs.push_back(o);
+	estimation::EstimatorState st;
+	st.pose_cov.setIdentity();
+	st.pose_cov *= 1e-4;
+	st.velocity_gain.setConstant(0.0123);
+	st.accel_horizontal.setConstant(0.4);
+	st.slip_l = st.slip_r = 0.05, st.gamma = 0.3, st.s_hat = 0.02, st.dt = 0.008;
+	st.innovation.setConstant(0.01);
+	const std::string dir = (std::filesystem::temp_directory_path() / "skidloc_bench_out").string();
+	for (auto _ : state)
+	{
+		state.PauseTiming();
+		std::filesystem::remove_all(dir);
+		std::filesystem::create_directories(dir);
+		state.ResumeTiming();
+		pipeline::ReplayOutputs out(dir, state.range(0) != 0);
+		std::size_t k = 0;
+		for (const auto& o : inputs)
+		{
+			out.input(o);
+			if (std::dynamic_pointer_cast<mrpt::obs::CObservationIMU>(o))
+			{
+				st.t = 1.7e9 + 0.008 * k++;
+				st.position.x() = 0.001 * k, st.euler.z() = 0.002 * k;
+				out.estimate(st, false);
+			}
+		}
+		out.commit();
+	}
+	state.SetLabel(state.range(0) ? "with estimates.rawlog" : "without estimates.rawlog");
+}
+BENCHMARK(BM_ReplayOutputs)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The number formatting of states.csv and trajectory.tum against std::to_chars.
 std::vector<double> formatValues()

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace skidloc::io
 {
@@ -62,7 +63,7 @@ void appendFixed(std::string& out, double v, int precision)
 			end += p;
 			digitsBackwards(end, n - ip * kPow10u[p], p);
 		}
-		out.append(buf, end);
+		out.append(buf, static_cast<std::size_t>(end - buf));  // (ptr, len): no _M_replace
 		return;
 	}
 	append(out, v, std::chars_format::fixed, precision);
@@ -75,9 +76,14 @@ void appendScientific(std::string& out, double v, int precision)
 	const double a = std::abs(v);
 	if (std::isfinite(v) && a != 0 && precision >= 0 && precision <= 9)
 	{
-		int e2 = 0;
-		std::frexp(a, &e2);  // a ∈ [2^(e2−1), 2^e2)
-		int e = static_cast<int>(std::floor((e2 - 1) * 0.30102999566398120));  // e or e − 1
+		// The binary exponent from the bits (a is finite and non-zero; subnormals, exponent
+		// field 0, have decimal exponents far outside ±21 and go to to_chars below), then
+		// floor(k log10 2) = (k · 78913) >> 18 for |k| < 1,000: e or e − 1.
+		std::uint64_t bits;
+		std::memcpy(&bits, &a, sizeof bits);
+		const int k = static_cast<int>((bits >> 52) & 0x7ff) - 1023;  // a ∈ [2^k, 2^(k+1))
+		int e = (k * 78913) >> 18;
+		if (k == -1023) e = -400;
 		if (e >= -21 && e <= 21)
 		{
 			if ((e + 1 >= 0 ? a >= kPow10[e + 1] : a * kPow10[-(e + 1)] >= 1.0)) ++e;
@@ -100,7 +106,7 @@ void appendScientific(std::string& out, double v, int precision)
 			*end++ = e < 0 ? '-' : '+';
 			end += 2;
 			digitsBackwards(end, static_cast<std::uint64_t>(std::abs(e)), 2);
-			out.append(buf, end);
+			out.append(buf, static_cast<std::size_t>(end - buf));  // (ptr, len): no _M_replace
 			return;
 		}
 	}
