@@ -18,9 +18,11 @@ uint8_t CObservationSkidSteerState::serializeGetVersion() const
 
 void CObservationSkidSteerState::serializeTo(mrpt::serialization::CArchive& out) const
 {
-	out << timestamp << sensorLabel << position << roll << pitch << yaw << velocity_body << yaw_rate
-	    << covariance << slip_left << slip_right << gamma << s_hat << s_measured << innovation
-	    << slide;
+	out << timestamp << sensorLabel << position << roll << pitch << yaw << velocity_body
+	    << yaw_rate;
+	covariance_buffer_ = covariance;  // `out << covariance`, without its temporary CMatrixD
+	out.WriteObject(&covariance_buffer_);
+	out << slip_left << slip_right << gamma << s_hat << s_measured << innovation << slide;
 }
 
 void CObservationSkidSteerState::serializeFrom(mrpt::serialization::CArchive& in, uint8_t version)

@@ -4,6 +4,7 @@
 
 #include <skidloc/estimation/estimator_state.h>
 
+#include <mrpt/math/CMatrixD.h>
 #include <mrpt/math/CMatrixFixed.h>
 #include <mrpt/obs/CObservation.h>
 #include <mrpt/poses/CPose3D.h>
@@ -42,5 +43,10 @@ public:
 	bool exportTxtSupported() const override { return true; }
 	std::string exportTxtHeader() const override;
 	std::string exportTxtDataRow() const override;
+
+private:
+	/** What `out << covariance` would build for each write: reused, so that serialising one
+	 *  object per IMU sample does not allocate (the bytes are the same; tested). */
+	mutable mrpt::math::CMatrixD covariance_buffer_;
 };
 }  // namespace skidloc
