@@ -15,13 +15,19 @@ constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8
 constexpr std::uint64_t kPow10u[] = {
     1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000, 10000000000ULL};
 
-void append(std::string& out, double v, std::chars_format f, int precision)
+char* put(char* out, const char* text)
 {
-	if (std::isnan(v)) return out.append("nan"), void();
-	if (std::isinf(v)) return out.append(v > 0 ? "inf" : "-inf"), void();
-	char buf[64];
-	const auto r = std::to_chars(buf, buf + sizeof(buf), v, f, precision);
-	out.append(buf, r.ptr);
+	const std::size_t n = std::strlen(text);
+	std::memcpy(out, text, n);
+	return out + n;
+}
+
+/** std::to_chars, with "nan" and "inf" as the fast paths write them. */
+char* general(char* out, double v, std::chars_format f, int precision)
+{
+	if (std::isnan(v)) return put(out, "nan");
+	if (std::isinf(v)) return put(out, v > 0 ? "inf" : "-inf");
+	return std::to_chars(out, out + kMaxNumberChars, v, f, precision).ptr;
 }
 
 /** Writes the `n` lowest decimal digits of `f` (zero-padded) ending at `end`. */
@@ -41,7 +47,7 @@ void digitsBackwards(char* end, std::uint64_t f, std::size_t n)
 }
 }  // namespace
 
-void appendFixed(std::string& out, double v, int precision)
+char* writeFixed(char* out, double v, int precision)
 {
 	// Fast path: scale to an integer, print its integer part and its `precision` fraction
 	// digits (the common case for poses, speeds and slips); to_chars' general fixed
@@ -52,24 +58,22 @@ void appendFixed(std::string& out, double v, int precision)
 		// Rounds half away from zero, as std::round, without a libm call per number.
 		const auto n = static_cast<std::uint64_t>(a * kPow10[precision] + 0.5);
 		const auto p = static_cast<std::size_t>(precision);
-		char buf[32];
-		char* end = buf;
+		char* end = out;
 		if (v < 0 && n != 0) *end++ = '-';
 		const std::uint64_t ip = n / kPow10u[p];
-		end = std::to_chars(end, buf + sizeof(buf), ip).ptr;
+		end = std::to_chars(end, out + kMaxNumberChars, ip).ptr;
 		if (p)
 		{
 			*end++ = '.';
 			end += p;
 			digitsBackwards(end, n - ip * kPow10u[p], p);
 		}
-		out.append(buf, static_cast<std::size_t>(end - buf));  // (ptr, len): no _M_replace
-		return;
+		return end;
 	}
-	append(out, v, std::chars_format::fixed, precision);
+	return general(out, v, std::chars_format::fixed, precision);
 }
 
-void appendScientific(std::string& out, double v, int precision)
+char* writeScientific(char* out, double v, int precision)
 {
 	// Fast path for decimal exponents within ±21: the mantissa by one multiplication or
 	// division by an exact power of ten, then as appendFixed does. Elsewhere std::to_chars.
@@ -91,8 +95,7 @@ void appendScientific(std::string& out, double v, int precision)
 			const auto p = static_cast<std::size_t>(precision);
 			auto n = static_cast<std::uint64_t>(m * kPow10[p] + 0.5);
 			if (n >= kPow10u[p + 1]) n /= 10, ++e;  // 9.99995 → 1.0000e+01
-			char buf[32];
-			char* end = buf;
+			char* end = out;
 			if (v < 0) *end++ = '-';
 			const std::uint64_t lead = n / kPow10u[p];
 			*end++ = static_cast<char>('0' + lead);
@@ -106,10 +109,21 @@ void appendScientific(std::string& out, double v, int precision)
 			*end++ = e < 0 ? '-' : '+';
 			end += 2;
 			digitsBackwards(end, static_cast<std::uint64_t>(std::abs(e)), 2);
-			out.append(buf, static_cast<std::size_t>(end - buf));  // (ptr, len): no _M_replace
-			return;
+			return end;
 		}
 	}
-	append(out, v, std::chars_format::scientific, precision);
+	return general(out, v, std::chars_format::scientific, precision);
+}
+
+void appendFixed(std::string& out, double v, int precision)
+{
+	char buf[kMaxNumberChars];
+	out.append(buf, static_cast<std::size_t>(writeFixed(buf, v, precision) - buf));
+}
+
+void appendScientific(std::string& out, double v, int precision)
+{
+	char buf[kMaxNumberChars];
+	out.append(buf, static_cast<std::size_t>(writeScientific(buf, v, precision) - buf));
 }
 }  // namespace skidloc::io

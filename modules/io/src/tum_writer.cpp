@@ -16,14 +16,15 @@ TumWriter::TumWriter(const std::string& path) : file_(path, false, AtomicFile::k
 
 void TumWriter::write(const StampedPose& p)
 {
-	line_.clear();
+	char line[8 * (kMaxNumberChars + 1)];  // 8 columns at most this long
+	char* e = line;
 	const auto& q = p.orientation;
 	for (double v : {p.t, p.position.x(), p.position.y(), p.position.z()})
-		appendFixed(line_, v, 6), line_ += ' ';
-	for (double v : {q.x(), q.y(), q.z()}) appendFixed(line_, v, 9), line_ += ' ';
-	appendFixed(line_, q.w(), 9);
-	line_ += '\n';
-	file_.stream() << line_;
+		e = writeFixed(e, v, 6), *e++ = ' ';
+	for (double v : {q.x(), q.y(), q.z()}) e = writeFixed(e, v, 9), *e++ = ' ';
+	e = writeFixed(e, q.w(), 9);
+	*e++ = '\n';
+	file_.stream().write(line, e - line);
 	++count_;
 }
 

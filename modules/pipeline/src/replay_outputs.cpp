@@ -167,29 +167,32 @@ void ReplayOutputs::writeEstimate(const estimation::EstimatorState& st, bool sli
 {
 	tum_.write(bodyPose(st));
 
-	// t, pose, velocity, variances, slips, γ, S, innovations, slide (statesCsvHeader()).
-	auto& l = line_;
-	l.clear();
+	// t, pose, velocity, variances, slips, γ, S, innovations, slide (statesCsvHeader()),
+	// written into a buffer with room for the longest possible row.
+	constexpr std::size_t kColumns = 35;
+	if (line_.size() < kColumns * (io::kMaxNumberChars + 1))
+		line_.resize(kColumns * (io::kMaxNumberChars + 1));
+	char* p = line_.data();
 	const auto& v = st.velocity_body;
-	const auto fixed = [&l](double x, int prec) { io::appendFixed(l, x, prec), l += ','; };
+	const auto fixed = [&p](double x, int prec) { p = io::writeFixed(p, x, prec), *p++ = ','; };
+	const auto sci = [&p](double x, int prec) { p = io::writeScientific(p, x, prec), *p++ = ','; };
 	fixed(st.t, 6);
 	for (double x : {st.position.x(), st.position.y(), st.position.z(), st.euler.x(), st.euler.y(),
 	                 st.euler.z()})
 		fixed(x, 6);
 	for (double x : {v.x(), v.y(), v.z(), st.yaw_rate}) fixed(x, 5);
-	for (double x : {st.pose_cov(0, 0), st.pose_cov(1, 1), st.pose_cov(5, 5)})
-		io::appendScientific(l, x, 4), l += ',';
+	for (double x : {st.pose_cov(0, 0), st.pose_cov(1, 1), st.pose_cov(5, 5)}) sci(x, 4);
 	for (double x : {st.slip_l, st.slip_r, st.gamma, st.s_hat, st.s_measured, st.innovation.x(),
 	                 st.innovation.y(), st.innovation.z()})
 		fixed(x, 5);
-	l += slide ? "1," : "0,";
+	*p++ = slide ? '1' : '0', *p++ = ',';
 	for (int i = 0; i < 3; ++i)
-		for (int j = 0; j < 3; ++j) io::appendScientific(l, st.velocity_gain(i, j), 5), l += ',';
+		for (int j = 0; j < 3; ++j) sci(st.velocity_gain(i, j), 5);
 	fixed(st.accel_horizontal.x(), 5);
 	fixed(st.accel_horizontal.y(), 5);
-	io::appendFixed(l, st.dt, 6);
-	l += '\n';
-	csv_.stream() << l;
+	p = io::writeFixed(p, st.dt, 6);
+	*p++ = '\n';
+	csv_.stream().write(line_.data(), p - line_.data());
 	if (archive_)
 	{
 		state_obs_.assign(st, slide);

@@ -52,6 +52,17 @@ TEST(NumberFormat, SpecialValues)
 	s += ' ';
 	appendFixed(s, 1700000031.25, 6);
 	EXPECT_EQ(s, "nan -inf 1000000000000000019884624838656.00 0.000 1700000031.250000");
+
+	// The longest outputs fit writeFixed's bound.
+	for (double v : {-1.7976931348623157e308, 4.9e-324})
+	{
+		std::string big;
+		appendFixed(big, v, 9);
+		char ref[400];
+		std::snprintf(ref, sizeof(ref), "%.9f", v);
+		EXPECT_EQ(big, ref);
+		EXPECT_LE(big.size(), skidloc::io::kMaxNumberChars);
+	}
 }
 
 TEST(NumberFormat, ScientificMatchesPrintf)

@@ -28,7 +28,6 @@ public:
 private:
 	AtomicFile file_;
 	std::size_t count_ = 0;
-	std::string line_;  ///< reused: no allocation per pose
 };
 
 /** Reads a TUM file; '#' lines and blank lines are skipped. Throws InputError naming the
