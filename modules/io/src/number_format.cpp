@@ -45,6 +45,20 @@ void digitsBackwards(char* end, std::uint64_t f, std::size_t n)
 	}
 	if (n) *--end = static_cast<char>('0' + f % 10);
 }
+
+/** n / 10^p, a point and the p digits of n % 10^p (n = 123456, p = 4: "12.3456"). */
+char* writeScaled(char* out, std::uint64_t n, std::size_t p)
+{
+	const std::uint64_t ip = n / kPow10u[p];
+	out = std::to_chars(out, out + kMaxNumberChars, ip).ptr;
+	if (p)
+	{
+		*out++ = '.';
+		out += p;
+		digitsBackwards(out, n - ip * kPow10u[p], p);
+	}
+	return out;
+}
 }  // namespace
 
 char* writeFixed(char* out, double v, int precision)
@@ -58,17 +72,8 @@ char* writeFixed(char* out, double v, int precision)
 		// Rounds half away from zero, as std::round, without a libm call per number.
 		const auto n = static_cast<std::uint64_t>(a * kPow10[precision] + 0.5);
 		const auto p = static_cast<std::size_t>(precision);
-		char* end = out;
-		if (v < 0 && n != 0) *end++ = '-';
-		const std::uint64_t ip = n / kPow10u[p];
-		end = std::to_chars(end, out + kMaxNumberChars, ip).ptr;
-		if (p)
-		{
-			*end++ = '.';
-			end += p;
-			digitsBackwards(end, n - ip * kPow10u[p], p);
-		}
-		return end;
+		if (v < 0 && n != 0) *out++ = '-';
+		return writeScaled(out, n, p);
 	}
 	return general(out, v, std::chars_format::fixed, precision);
 }
@@ -76,7 +81,7 @@ char* writeFixed(char* out, double v, int precision)
 char* writeScientific(char* out, double v, int precision)
 {
 	// Fast path for decimal exponents within ±21: the mantissa by one multiplication or
-	// division by an exact power of ten, then as appendFixed does. Elsewhere std::to_chars.
+	// division by an exact power of ten, then as writeFixed does. Elsewhere std::to_chars.
 	const double a = std::abs(v);
 	if (std::isfinite(v) && a != 0 && precision >= 0 && precision <= 9)
 	{
@@ -95,16 +100,8 @@ char* writeScientific(char* out, double v, int precision)
 			const auto p = static_cast<std::size_t>(precision);
 			auto n = static_cast<std::uint64_t>(m * kPow10[p] + 0.5);
 			if (n >= kPow10u[p + 1]) n /= 10, ++e;  // 9.99995 → 1.0000e+01
-			char* end = out;
-			if (v < 0) *end++ = '-';
-			const std::uint64_t lead = n / kPow10u[p];
-			*end++ = static_cast<char>('0' + lead);
-			if (p)
-			{
-				*end++ = '.';
-				end += p;
-				digitsBackwards(end, n - lead * kPow10u[p], p);
-			}
+			if (v < 0) *out++ = '-';
+			char* end = writeScaled(out, n, p);  // one leading digit
 			*end++ = 'e';
 			*end++ = e < 0 ? '-' : '+';
 			end += 2;

@@ -22,12 +22,25 @@ void ReplayOutputs::Batch::reserve()
 	inputs_before.reserve(kBatch);
 }
 
+namespace
+{
+constexpr char kStatesCsvHeader[] =
+    "t,x,y,z,roll,pitch,yaw,v_x,v_y,v_z,yaw_rate,var_x,var_y,var_yaw,slip_l,slip_r,gamma,"
+    "s_hat,s_measured,innovation_x,innovation_y,innovation_z,slide,g_00,g_01,g_02,g_10,g_11,"
+    "g_12,g_20,g_21,g_22,a_x,a_y,dt\n";
+
+constexpr std::size_t columnsOf(const char* header)
+{
+	std::size_t n = 1;
+	for (; *header; ++header) n += *header == ',';
+	return n;
+}
+constexpr std::size_t kStatesCsvColumns = columnsOf(kStatesCsvHeader);
+}  // namespace
+
 const char* ReplayOutputs::statesCsvHeader()
 {
-	return "t,x,y,z,roll,pitch,yaw,v_x,v_y,v_z,yaw_rate,var_x,var_y,var_yaw,slip_l,slip_r,gamma,"
-	       "s_hat,s_measured,innovation_x,innovation_y,innovation_z,slide,g_00,g_01,g_02,g_10,g_11,"
-	       "g_12,"
-	       "g_20,g_21,g_22,a_x,a_y,dt\n";
+	return kStatesCsvHeader;
 }
 
 ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
@@ -169,9 +182,8 @@ void ReplayOutputs::writeEstimate(const estimation::EstimatorState& st, bool sli
 
 	// t, pose, velocity, variances, slips, γ, S, innovations, slide (statesCsvHeader()),
 	// written into a buffer with room for the longest possible row.
-	constexpr std::size_t kColumns = 35;
-	if (line_.size() < kColumns * (io::kMaxNumberChars + 1))
-		line_.resize(kColumns * (io::kMaxNumberChars + 1));
+	if (line_.size() < kStatesCsvColumns * (io::kMaxNumberChars + 1))
+		line_.resize(kStatesCsvColumns * (io::kMaxNumberChars + 1));
 	char* p = line_.data();
 	const auto& v = st.velocity_body;
 	const auto fixed = [&p](double x, int prec) { p = io::writeFixed(p, x, prec), *p++ = ','; };

@@ -26,14 +26,12 @@ class ObjectRecycler
 {
 public:
 	using Ptr = mrpt::serialization::CSerializable::Ptr;
-	/** Moves `objs` in, leaving it empty. */
+	/** Moves the objects of `objs` in, leaving it empty with its capacity (the caller's
+	 *  batch is filled again). */
 	void put(std::vector<Ptr>& objs)
 	{
 		std::lock_guard<std::mutex> lk(m_);
-		if (bin_.empty())
-			bin_.swap(objs);
-		else
-			for (auto& p : objs) bin_.push_back(std::move(p));
+		for (auto& p : objs) bin_.push_back(std::move(p));
 		objs.clear();
 	}
 	/** Appends everything handed back so far to `out`. */
