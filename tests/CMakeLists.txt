@@ -8,8 +8,8 @@ skidloc_add_test(kinematics_test
 
 skidloc_add_test(io_test
   SOURCES unit/io/config_test.cpp unit/io/atomic_file_test.cpp unit/io/number_format_test.cpp
-    unit/io/buffered_input_test.cpp
-  DEPS skidloc::io)
+    unit/io/buffered_input_test.cpp unit/io/class_cast_test.cpp
+  DEPS skidloc::io ${SKIDLOC_MRPT_OBS})
 
 add_library(skidloc_test_utils STATIC common/test_utils.cpp)
 target_link_libraries(skidloc_test_utils PUBLIC ${SKIDLOC_MRPT_CORE})

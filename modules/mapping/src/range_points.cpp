@@ -1,5 +1,7 @@
 #include <skidloc/mapping/range_points.h>
 
+#include <skidloc/io/class_cast.h>
+
 #include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CObservation3DRangeScan.h>
@@ -55,10 +57,8 @@ mrpt::maps::CSimplePointsMap pointsMapKeepingAll()
 
 bool isRangeObservation(const mrpt::obs::CObservation& o)
 {
-	return dynamic_cast<const CObservationPointCloud*>(&o) ||
-	       dynamic_cast<const CObservationVelodyneScan*>(&o) ||
-	       dynamic_cast<const CObservation3DRangeScan*>(&o) ||
-	       dynamic_cast<const CObservation2DRangeScan*>(&o);
+	return io::classCast<CObservationPointCloud>(o) || io::classCast<CObservationVelodyneScan>(o) ||
+	       io::classCast<CObservation3DRangeScan>(o) || io::classCast<CObservation2DRangeScan>(o);
 }
 
 std::optional<RangePoints> extractRangePoints(const mrpt::obs::CObservation& o, int decimation)
@@ -71,14 +71,14 @@ std::optional<RangePoints> extractRangePoints(const mrpt::obs::CObservation& o, 
 
 	RangePoints out;
 	out.origin = Eigen::Vector3d(sensor.x(), sensor.y(), sensor.z());
-	if (const auto* pc = dynamic_cast<const CObservationPointCloud*>(&o))
+	if (const auto* pc = io::classCast<CObservationPointCloud>(o))
 	{
 		if (!pc->pointcloud) return out;  // an empty cloud: nothing to insert
 		const auto& m = *pc->pointcloud;
 		appendPoints(out, m.getPointsBufferRef_x(), m.getPointsBufferRef_y(),
 		             m.getPointsBufferRef_z(), decimation, &sensor);
 	}
-	else if (const auto* v = dynamic_cast<const CObservationVelodyneScan*>(&o))
+	else if (const auto* v = io::classCast<CObservationVelodyneScan>(o))
 	{
 		const CObservationVelodyneScan* scan = v;
 		CObservationVelodyneScan generated;
@@ -91,7 +91,7 @@ std::optional<RangePoints> extractRangePoints(const mrpt::obs::CObservation& o, 
 		const auto& p = scan->point_cloud;
 		appendPoints(out, p.x, p.y, p.z, decimation, &sensor);
 	}
-	else if (const auto* r3 = dynamic_cast<const CObservation3DRangeScan*>(&o))
+	else if (const auto* r3 = io::classCast<CObservation3DRangeScan>(o))
 	{
 		auto m = pointsMapKeepingAll();
 		if (r3->hasRangeImage)
@@ -106,7 +106,7 @@ std::optional<RangePoints> extractRangePoints(const mrpt::obs::CObservation& o, 
 		else if (r3->hasPoints3D)  // already a point list, in the sensor frame
 			appendPoints(out, r3->points3D_x, r3->points3D_y, r3->points3D_z, decimation, &sensor);
 	}
-	else if (const auto* r2 = dynamic_cast<const CObservation2DRangeScan*>(&o))
+	else if (const auto* r2 = io::classCast<CObservation2DRangeScan>(o))
 	{
 		auto m = pointsMapKeepingAll();
 		m.loadFromRangeScan(*r2);  // valid ranges only, composed with sensorPose

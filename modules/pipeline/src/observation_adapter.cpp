@@ -1,3 +1,4 @@
+#include <skidloc/io/class_cast.h>
 #include <skidloc/mrpt/CActionSkidSteerMovement.h>
 #include <skidloc/pipeline/observation_adapter.h>
 
@@ -27,7 +28,7 @@ bool ObservationAdapter::checkInterval(double dt)
 
 std::optional<Sample> ObservationAdapter::fromObservation(const mrpt::obs::CObservation& obs)
 {
-	if (const auto* imu = dynamic_cast<const mrpt::obs::CObservationIMU*>(&obs))
+	if (const auto* imu = io::classCast<mrpt::obs::CObservationIMU>(obs))
 	{
 		using namespace mrpt::obs;
 		for (auto k : {IMU_X_ACC, IMU_Y_ACC, IMU_Z_ACC, IMU_WX, IMU_WY, IMU_WZ})
@@ -40,7 +41,7 @@ std::optional<Sample> ObservationAdapter::fromObservation(const mrpt::obs::CObse
 			return skip("non_finite"), std::nullopt;
 		return s;
 	}
-	if (const auto* odo = dynamic_cast<const mrpt::obs::CObservationOdometry*>(&obs))
+	if (const auto* odo = io::classCast<mrpt::obs::CObservationOdometry>(obs))
 		return fromOdometry(*odo);
 	return std::nullopt;
 }
@@ -97,14 +98,14 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 
 std::optional<Sample> ObservationAdapter::fromAction(const mrpt::obs::CAction& act)
 {
-	if (const auto* ss = dynamic_cast<const CActionSkidSteerMovement*>(&act))
+	if (const auto* ss = io::classCast<CActionSkidSteerMovement>(act))
 	{
 		if (!std::isfinite(ss->omega_left) || !std::isfinite(ss->omega_right))
 			return skip("non_finite"), std::nullopt;
 		if (!checkInterval(ss->dt)) return std::nullopt;
 		return WheelSpeedSample{toSeconds(ss->timestamp), ss->dt, ss->omega_left, ss->omega_right};
 	}
-	if (const auto* mv = dynamic_cast<const mrpt::obs::CActionRobotMovement2D*>(&act))
+	if (const auto* mv = io::classCast<mrpt::obs::CActionRobotMovement2D>(act))
 	{
 		if (!mv->poseChange) return skip("odometry_without_pose_change"), std::nullopt;
 		mrpt::poses::CPosePDFGaussian g;

@@ -2,6 +2,7 @@
 #include <skidloc/estimation/estimator_factory.h>
 #include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/io/atomic_file.h>
+#include <skidloc/io/class_cast.h>
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/monitor/alert_writer.h>
@@ -124,16 +125,16 @@ public:
 	{
 		++objects_handled_;
 		out_.input(obj);
-		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
+		if (auto sf = io::classPointerCast<mrpt::obs::CSensoryFrame>(obj))
 		{
 			for (const auto& o : *sf) handleObservation(o);
 		}
-		else if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj))
+		else if (auto acts = io::classPointerCast<mrpt::obs::CActionCollection>(obj))
 		{
 			for (const auto& a : *acts)
 				if (auto s = adapter_.fromAction(*a)) route(*s);
 		}
-		else if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
+		else if (auto o = io::classPointerCast<mrpt::obs::CObservation>(obj))
 			handleObservation(o);
 		else
 			++other_objects_;
