@@ -179,7 +179,7 @@ bool SlipAwareEKF::step(Core& c, const estimation::ImuSample& s)
 	last_acc_ = s.accel_body;
 	last_gyro_ = s.gyro_body;
 	const Eigen::Vector3d w = s.gyro_body - gyro_offset_ - c.gyroBias();
-	yaw_rate_ = eulerRates(c.euler(), w)[2];  // (4e)
+	yaw_rate_ = eulerRates(c.trig(), w)[2];  // (4e)
 	t_ = s.t;
 
 	applyMeasurements(c, s.t);
@@ -254,7 +254,7 @@ void SlipAwareEKF::updateSlips(const Core& c, double dt)
 	if (!wheelsFresh(t_)) return;
 	const auto& wh = *wheels_;
 	const double r = robot_.wheel_radius, W = robot_.track_width;
-	const Eigen::Vector3d v_B = inertialToBody(c.euler(), c.velocity());
+	const Eigen::Vector3d v_B = inertialToBody(c.trig(), c.velocity());
 	const double v_Gx = v_B.x() + yaw_rate_ * robot_.imu_position.y();
 	const auto slip = [&](double omega, double v)
 	{
@@ -280,7 +280,8 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 	st.t = t_;
 	const Euler th = c.euler();
 	RotationDerivatives d;
-	const Eigen::Matrix3d C = rotationBodyToInertial(th, &d);
+	const kinematics::EulerTrig& trig = c.trig();
+	const Eigen::Matrix3d C = rotationBodyToInertial(trig, &d);
 	const Eigen::Vector3d& M = robot_.imu_position;
 	st.position = c.position() - C * M;  // G = IMU − C r_M
 	st.euler = th;
@@ -311,7 +312,7 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 		st.s_measured = *S;
 	st.innovation = innovation_;
 	// G = C_B0ᵀ W2 of (24), with C_B0 the yaw-only rotation of (23).
-	const double cy = std::cos(th.z()), sy = std::sin(th.z());
+	const double cy = trig.cp, sy = trig.sp;
 	Eigen::Matrix3d C0;
 	C0 << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
 	st.velocity_gain = C0.transpose() * W2_;

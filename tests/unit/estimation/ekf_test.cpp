@@ -204,3 +204,42 @@ TEST(EkfCore, BlockSparseCovariancePropagationEqualsTheDenseProduct)
 	c.propagateCovariance(F);
 	EXPECT_TRUE(c.P.isApprox(dense, 1e-12));
 }
+
+TEST(EkfCore, CachedTrigonometryFollowsEveryChangeOfTheAttitude)
+{
+	EkfCore<15> c;
+	const auto expectTrigOf = [&](const Eigen::Vector3d& e)
+	{
+		const kinematics::EulerTrig fresh(e);
+		const kinematics::EulerTrig& t = c.trig();
+		EXPECT_EQ(t.sf, fresh.sf);
+		EXPECT_EQ(t.cf, fresh.cf);
+		EXPECT_EQ(t.st, fresh.st);
+		EXPECT_EQ(t.ct, fresh.ct);
+		EXPECT_EQ(t.sp, fresh.sp);
+		EXPECT_EQ(t.cp, fresh.cp);
+	};
+	expectTrigOf(Eigen::Vector3d::Zero());
+	c.x = someState<15>();  // a direct write, as a reset does
+	expectTrigOf(c.euler());
+	c.x[kTh + 2] += 0.3;  // one angle only
+	expectTrigOf(c.euler());
+	c.P = test::randomSpd<15>(4);
+	c.predict({0.2, 0.5, 9.8}, {0.1, -0.2, 0.9}, 0.008, ImuNoise{});
+	expectTrigOf(c.euler());
+	c.updateBodyVelocity(1, 0.05, 1e-4);
+	expectTrigOf(c.euler());
+
+	// The step through the cache equals the pure functions, which compute their own.
+	EkfCore<15> d;
+	d.x = someState<15>();
+	d.P = test::randomSpd<15>(5);
+	Eigen::Matrix<double, 15, 15> F;
+	const auto x_pure = EkfCore<15>::predictState(d.x, {0.2, 0.5, 9.8}, {0.1, -0.2, 0.9}, 0.01, &F);
+	d.predict({0.2, 0.5, 9.8}, {0.1, -0.2, 0.9}, 0.01, ImuNoise{});
+	EXPECT_EQ(d.x, x_pure);
+	Eigen::Matrix<double, 1, 15> H;
+	const double v_pure = EkfCore<15>::bodyVelocity(d.x, 0, &H);
+	const double y = v_pure + 0.1;
+	EXPECT_EQ(d.updateBodyVelocity(0, y, 1e-3), y - v_pure);
+}

@@ -41,6 +41,20 @@ public:
 	Eigen::Vector3d position() const { return x.template segment<3>(kP); }
 	Eigen::Vector3d velocity() const { return x.template segment<3>(kV); }
 	Eigen::Vector3d euler() const { return x.template segment<3>(kTh); }
+
+	/** The sines and cosines of the current attitude, computed when the attitude has changed
+	 *  since the last call. One EKF step visits each attitude several times (prediction,
+	 *  process noise, yaw rate, an update, the slips, the published state): this computes
+	 *  each once. Keyed on the attitude's values, so writes to x need no bookkeeping. */
+	const kinematics::EulerTrig& trig() const
+	{
+		if (x.template segment<3>(kTh) != trig_of_)
+		{
+			trig_of_ = x.template segment<3>(kTh);
+			trig_ = kinematics::EulerTrig(trig_of_);
+		}
+		return trig_;
+	}
 	Eigen::Vector3d accelBias() const
 	{
 		if constexpr (kBiases) return x.template segment<3>(kBa);
@@ -57,13 +71,21 @@ public:
 	static Vec predictState(const Vec& x, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
 	                        double dt, Mat* F = nullptr)
 	{
+		return predictState(x, kinematics::EulerTrig(x.template segment<3>(kTh)), accel, gyro, dt,
+		                    F);
+	}
+
+	/** The same, with the trigonometry `th` of x's attitude already computed. */
+	static Vec predictState(const Vec& x, const kinematics::EulerTrig& th,
+	                        const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro, double dt,
+	                        Mat* F = nullptr)
+	{
 		Eigen::Vector3d a = accel, w = gyro;
 		if constexpr (kBiases)
 		{
 			a -= x.template segment<3>(kBa);
 			w -= x.template segment<3>(kBg);
 		}
-		const kinematics::EulerTrig th(x.template segment<3>(kTh));
 		Eigen::Matrix3d F_V, F_Th, J_w;
 		const Eigen::Vector3d f_V = kinematics::bodyToInertial(th, a, F ? &F_V : nullptr) +
 		                            Eigen::Vector3d(0, 0, -kGravity);
@@ -93,7 +115,7 @@ public:
 	             const ImuNoise& n)
 	{
 		Mat F;
-		x = predictState(x, accel, gyro, dt, &F);
+		x = predictState(x, trig(), accel, gyro, dt, &F);
 		propagateCovariance(F);
 		addProcessNoise(dt, n);
 	}
@@ -112,9 +134,8 @@ public:
 
 	void addProcessNoise(double dt, const ImuNoise& n)
 	{
-		const kinematics::Euler th = x.template segment<3>(kTh);
 		Eigen::Matrix3d J_w;
-		kinematics::eulerRates(th, Eigen::Vector3d::Zero(), nullptr, &J_w);
+		kinematics::eulerRates(trig(), Eigen::Vector3d::Zero(), nullptr, &J_w);
 		const double qa = n.accel_noise_density * n.accel_noise_density * dt;
 		const double qg = n.gyro_noise_density * n.gyro_noise_density * dt;
 		P.template block<3, 3>(kV, kV).diagonal().array() += qa;  // C σ² I Cᵀ = σ² I
@@ -132,10 +153,16 @@ public:
 	 *  H = [0, H_V, H_Θ] of (16). */
 	static double bodyVelocity(const Vec& x, int axis, Row* H = nullptr)
 	{
+		return bodyVelocity(x, kinematics::EulerTrig(x.template segment<3>(kTh)), axis, H);
+	}
+
+	/** The same, with the trigonometry `th` of x's attitude already computed. */
+	static double bodyVelocity(const Vec& x, const kinematics::EulerTrig& th, int axis,
+	                           Row* H = nullptr)
+	{
 		Eigen::Matrix3d H_Th, H_V;
-		const Eigen::Vector3d v =
-		    kinematics::inertialToBody(x.template segment<3>(kTh), x.template segment<3>(kV),
-		                               H ? &H_Th : nullptr, H ? &H_V : nullptr);
+		const Eigen::Vector3d v = kinematics::inertialToBody(
+		    th, x.template segment<3>(kV), H ? &H_Th : nullptr, H ? &H_V : nullptr);
 		if (H)
 		{
 			H->setZero();
@@ -151,7 +178,7 @@ public:
 	double updateBodyVelocity(int axis, double y, double R, Vec* K_out = nullptr)
 	{
 		Row H;
-		const double innovation = y - bodyVelocity(x, axis, &H);
+		const double innovation = y - bodyVelocity(x, trig(), axis, &H);
 		// H is non-zero in its V and Θ segments only (16): HP touches 6 rows of P.
 		const Row HP = H.template segment<6>(kV).lazyProduct(P.template middleRows<6>(kV));
 		const double S = HP.dot(H) + R;
@@ -199,6 +226,10 @@ public:
 		if (!x.allFinite() || !P.allFinite()) return false;
 		return P.llt().info() == Eigen::Success;
 	}
+
+private:
+	mutable Eigen::Vector3d trig_of_ = Eigen::Vector3d::Zero();
+	mutable kinematics::EulerTrig trig_{Eigen::Vector3d::Zero()};
 };
 
 }  // namespace skidloc::estimation
