@@ -23,7 +23,7 @@ target_compile_definitions(plugin_test PRIVATE
   SKIDLOC_RAWLOG_EDIT="${SKIDLOC_RAWLOG_EDIT}")
 
 skidloc_add_test(replay_test
-  SOURCES integration/replay_test.cpp unit/pipeline/read_ahead_test.cpp
+  SOURCES integration/replay_test.cpp unit/pipeline/read_ahead_test.cpp unit/pipeline/replay_outputs_test.cpp
   DEPS skidloc::pipeline skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils)
 target_compile_definitions(replay_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(replay_test skidloc)

@@ -29,6 +29,22 @@ void RawlogReader::throwTruncated() const
 	                 " complete objects were read)");
 }
 
+mrpt::serialization::CSerializable::Ptr RawlogReader::next(std::vector<char>& raw)
+{
+	in_->startTap(raw);
+	try
+	{
+		auto obj = next();
+		in_->stopTap();
+		return obj;
+	}
+	catch (...)
+	{
+		in_->stopTap();
+		throw;
+	}
+}
+
 mrpt::serialization::CSerializable::Ptr RawlogReader::next()
 {
 	const std::uint64_t pos_before = in_->getPosition();

@@ -5,10 +5,12 @@
 
 namespace skidloc::pipeline
 {
-ReadAhead::ReadAhead(io::RawlogReader& reader, std::size_t batch, std::size_t batches)
+ReadAhead::ReadAhead(io::RawlogReader& reader, std::size_t batch, std::size_t batches,
+                     bool keep_raw)
     : reader_(reader),
       batch_size_(std::max<std::size_t>(1, batch)),
       capacity_(std::max<std::size_t>(1, batches)),
+      keep_raw_(keep_raw),
       thread_([this] { produce(); })
 {
 }
@@ -41,21 +43,33 @@ void ReadAhead::produce()
 	pthread_setname_np(pthread_self(), "skidloc-read");  // for top -H, perf, gdb
 	std::vector<Ptr> garbage;
 	Batch b;
-	b.objs.reserve(batch_size_);
+	const auto fresh = [&]
+	{
+		b = Batch{};
+		b.objs.reserve(batch_size_);
+		if (!keep_raw_) return;
+		b.raw = std::make_shared<std::vector<char>>();
+		b.raw->reserve(batch_size_ * 1024);  // grows for larger objects
+		b.raw_end.reserve(batch_size_);
+	};
+	fresh();
 	try
 	{
 		for (;;)
 		{
-			auto obj = reader_.next();
+			auto obj = b.raw ? reader_.next(*b.raw) : reader_.next();
 			b.end = !obj;
-			if (obj) b.objs.push_back(std::move(obj));
+			if (obj)
+			{
+				b.objs.push_back(std::move(obj));
+				if (b.raw) b.raw_end.push_back(b.raw->size());
+			}
 			if (b.end || b.objs.size() >= batch_size_)
 			{
 				if (!push(std::move(b), garbage) || b.end) return;
 				recycler_->takeAll(garbage);
 				garbage.clear();  // destroyed here, in the thread that allocated them
-				b = Batch{};
-				b.objs.reserve(batch_size_);
+				fresh();
 			}
 		}
 	}
@@ -98,5 +112,14 @@ mrpt::serialization::CSerializable::Ptr ReadAhead::next()
 	Ptr obj = slot;
 	done_.push_back(std::move(slot));
 	return obj;
+}
+
+RawBytes ReadAhead::lastRaw() const
+{
+	if (finished_ || batch_pos_ >= taken_.size() || obj_pos_ == 0) return {};
+	const Batch& b = taken_[batch_pos_];
+	if (!b.raw) return {};
+	const std::size_t k = obj_pos_ - 1;
+	return {b.raw, k == 0 ? 0 : b.raw_end[k - 1], b.raw_end[k]};
 }
 }  // namespace skidloc::pipeline

@@ -121,10 +121,10 @@ public:
 	{
 	}
 
-	void handle(const mrpt::serialization::CSerializable::Ptr& obj)
+	void handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
 	{
 		++objects_handled_;
-		out_.input(obj);
+		out_.input(obj, raw);
 		if (auto sf = io::classPointerCast<mrpt::obs::CSensoryFrame>(obj))
 		{
 			for (const auto& o : *sf) handleObservation(o);
@@ -285,9 +285,9 @@ private:
 
 PipelineRun::PipelineRun(const ReplayOptions& o) : impl_(std::make_unique<Impl>(o)) {}
 PipelineRun::~PipelineRun() = default;
-void PipelineRun::handle(const mrpt::serialization::CSerializable::Ptr& obj)
+void PipelineRun::handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
 {
-	impl_->handle(obj);
+	impl_->handle(obj, raw);
 }
 void PipelineRun::recycleInputsTo(std::shared_ptr<ObjectRecycler> r)
 {
@@ -330,13 +330,14 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 	ReplayResult res;
 	try
 	{
-		ReadAhead ahead(reader);
+		// estimates.rawlog repeats each input object as stored, not serialised again.
+		ReadAhead ahead(reader, 64, 4, opt.write_estimates_rawlog);
 		run.recycleInputsTo(ahead.recycler());
 		std::size_t objects = 0;
 		double first_t = NAN;
 		while (auto obj = ahead.next())
 		{
-			run.handle(obj);
+			run.handle(obj, ahead.lastRaw());
 			progress.update(++objects, run.lastTime());
 			if (opt.rate > 0 && std::isfinite(run.lastTime()))
 			{

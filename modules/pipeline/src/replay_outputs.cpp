@@ -18,6 +18,7 @@ constexpr std::size_t kBatchesInFlight = 4;  // the writer's queue, bounded
 void ReplayOutputs::Batch::reserve()
 {
 	inputs.reserve(kBatch);
+	raw.reserve(kBatch);
 	estimates.reserve(kBatch);
 	inputs_before.reserve(kBatch);
 }
@@ -65,10 +66,21 @@ ReplayOutputs::~ReplayOutputs()
 	stopWriter();
 }
 
-void ReplayOutputs::input(const mrpt::serialization::CSerializable::Ptr& obj)
+void ReplayOutputs::input(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
 {
 	if (!archive_) return;
-	batch_.inputs.push_back(obj);
+	if (raw)
+	{
+		auto& blocks = batch_.blocks;
+		if (blocks.empty() || blocks.back() != raw.block) blocks.push_back(raw.block);
+		batch_.inputs.emplace_back();
+		batch_.raw.push_back({blocks.size() - 1, raw.begin, raw.end});
+	}
+	else
+	{
+		batch_.inputs.push_back(obj);
+		batch_.raw.emplace_back();
+	}
 	if (batch_.size() >= kBatch) handOver();
 }
 
@@ -154,8 +166,15 @@ void ReplayOutputs::write(const Batch& b)
 	std::size_t in = 0;
 	const auto inputsUpTo = [&](std::size_t n)
 	{
-		if (archive_)
-			for (; in < n; ++in) *archive_ << *b.inputs[in];
+		if (!archive_) return;
+		for (; in < n; ++in)
+		{
+			const RawSpan& r = b.raw[in];
+			if (r.block == RawSpan::kSerialise)
+				*archive_ << *b.inputs[in];
+			else
+				rawlog_block_.Write(b.blocks[r.block]->data() + r.begin, r.end - r.begin);
+		}
 	};
 	for (std::size_t k = 0; k < b.estimates.size(); ++k)
 	{

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <numeric>
 #include <random>
 
@@ -57,4 +58,39 @@ TEST(ByteSink, KeepsEveryByteInOrderAcrossGrowthAndClear)
 	sink.Write(z, 2);
 	EXPECT_EQ(std::string(sink.data(), sink.size()), "ok");
 	EXPECT_THROW(sink.Read(nullptr, 1), std::logic_error);
+}
+
+TEST(BufferedInput, TapCopiesExactlyTheBytesHandedOutWhileOn)
+{
+	// Taps that start and stop anywhere: inside a block, across refills, and around reads
+	// larger than the block, which bypass the buffer.
+	std::vector<unsigned char> data(200'011);
+	std::iota(data.begin(), data.end(), 0);
+	mrpt::io::CMemoryStream mem(data.data(), data.size());
+	skidloc::io::BufferedInput in(mem, 4096);
+	std::mt19937 rng(11);
+	std::uniform_int_distribution<int> size(0, 9000), reads(0, 6);
+	std::size_t pos = 0;
+	int taps = 0;
+	while (pos < data.size())
+	{
+		std::vector<char> tap;
+		in.startTap(tap);
+		const std::size_t from = pos;
+		for (int k = reads(rng); k > 0; --k)
+		{
+			std::vector<unsigned char> b(size(rng));
+			pos += in.Read(b.data(), b.size());
+		}
+		in.stopTap();
+		ASSERT_EQ(tap.size(), pos - from) << "tap " << taps;
+		ASSERT_EQ(std::memcmp(tap.data(), data.data() + from, tap.size()), 0) << "tap " << taps;
+		// Bytes read with the tap off are not copied.
+		const std::size_t tapped = tap.size();
+		std::vector<unsigned char> skip(size(rng) / 3);
+		pos += in.Read(skip.data(), skip.size());
+		ASSERT_EQ(tap.size(), tapped) << "tap " << taps;
+		++taps;
+	}
+	EXPECT_GE(taps, 10);
 }

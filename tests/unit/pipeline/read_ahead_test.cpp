@@ -1,11 +1,13 @@
 // ReadAhead: file order across batch boundaries, the end and a read error where they occur,
 // and no object kept alive once the consumer and the reader are done with it.
 
+#include <skidloc/io/byte_sink.h>
 #include <skidloc/io/errors.h>
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/pipeline/read_ahead.h>
 
 #include <mrpt/obs/CObservationIMU.h>
+#include <mrpt/serialization/CArchive.h>
 
 #include <gtest/gtest.h>
 
@@ -116,4 +118,42 @@ TEST(ReadAhead, StopsEarlyWithoutReadingTheRest)
 		ASSERT_NE(ahead.next(), nullptr);
 	}  // joins the reading thread while it waits for room
 	EXPECT_LT(reader.objectsRead(), 5000u);
+}
+
+TEST(ReadAhead, KeepsEachObjectsStoredBytes)
+{
+	// lastRaw() is what MRPT writes for the object, for small objects and for one larger than
+	// the reader's 64 KiB block, in gzip and plain files, across batch boundaries.
+	auto objs = imuSeries(150);
+	std::dynamic_pointer_cast<mrpt::obs::CObservation>(objs[70])->sensorLabel =
+	    std::string(200'000, 'x');
+	for (const bool gzip : {true, false})
+	{
+		const std::string file = (freshDir("read_ahead_raw") / "r.rawlog").string();
+		skidloc::test::writeRawlog(file, objs, gzip);
+		skidloc::io::RawlogReader reader(file);
+		ReadAhead ahead(reader, 16, 2, true);
+		std::size_t n = 0;
+		while (auto o = ahead.next())
+		{
+			skidloc::io::ByteSink expect;
+			mrpt::serialization::archiveFrom(expect) << *objs[n];
+			const auto raw = ahead.lastRaw();
+			ASSERT_TRUE(raw) << "object " << n;
+			ASSERT_EQ(raw.end - raw.begin, expect.size()) << "object " << n << " gzip " << gzip;
+			ASSERT_TRUE(std::equal(expect.data(), expect.data() + expect.size(),
+			                       raw.block->data() + raw.begin))
+			    << "object " << n << " gzip " << gzip;
+			++n;
+		}
+		EXPECT_EQ(n, objs.size());
+		EXPECT_FALSE(ahead.lastRaw());  // nothing after the end
+	}
+	// Without keep_raw nothing is kept.
+	const std::string file = (freshDir("read_ahead_noraw") / "r.rawlog").string();
+	skidloc::test::writeRawlog(file, imuSeries(3));
+	skidloc::io::RawlogReader reader(file);
+	ReadAhead ahead(reader);
+	ASSERT_NE(ahead.next(), nullptr);
+	EXPECT_FALSE(ahead.lastRaw());
 }

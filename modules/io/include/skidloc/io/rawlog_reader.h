@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace skidloc::io
 {
@@ -26,6 +27,9 @@ public:
 	 *  0-based object index on a truncated or corrupt object or a class that is not
 	 *  registered (with a hint to load it with --plugins). */
 	mrpt::serialization::CSerializable::Ptr next();
+	/** The same, and appends the object's bytes as stored in the file (its serialised form,
+	 *  class name to end marker) to `raw`. On an error `raw` may hold a partial object. */
+	mrpt::serialization::CSerializable::Ptr next(std::vector<char>& raw);
 
 	/** Objects read so far. */
 	std::size_t objectsRead() const { return index_; }

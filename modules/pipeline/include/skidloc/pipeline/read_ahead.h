@@ -26,12 +26,13 @@ class ObjectRecycler
 {
 public:
 	using Ptr = mrpt::serialization::CSerializable::Ptr;
-	/** Moves the objects of `objs` in, leaving it empty with its capacity (the caller's
-	 *  batch is filled again). */
+	/** Moves the objects of `objs` in (null entries are skipped), leaving it empty with its
+	 *  capacity (the caller's batch is filled again). */
 	void put(std::vector<Ptr>& objs)
 	{
 		std::lock_guard<std::mutex> lk(m_);
-		for (auto& p : objs) bin_.push_back(std::move(p));
+		for (auto& p : objs)
+			if (p) bin_.push_back(std::move(p));
 		objs.clear();
 	}
 	/** Appends everything handed back so far to `out`. */
@@ -47,11 +48,22 @@ private:
 	std::vector<Ptr> bin_;
 };
 
+/** An object's bytes as stored in the rawlog: [begin, end) of a block that the objects of one
+ *  batch share. Empty (no block) when they were not kept. */
+struct RawBytes
+{
+	std::shared_ptr<const std::vector<char>> block;
+	std::size_t begin = 0, end = 0;
+	explicit operator bool() const { return block != nullptr; }
+};
+
 class ReadAhead
 {
 public:
-	/** Reads up to `batches` batches of `batch` objects ahead. */
-	explicit ReadAhead(io::RawlogReader& reader, std::size_t batch = 64, std::size_t batches = 4);
+	/** Reads up to `batches` batches of `batch` objects ahead. With `keep_raw`, also keeps
+	 *  each object's bytes as stored in the file (lastRaw()). */
+	explicit ReadAhead(io::RawlogReader& reader, std::size_t batch = 64, std::size_t batches = 4,
+	                   bool keep_raw = false);
 	/** Stops the reading thread (if still running) and joins it. */
 	~ReadAhead();
 	ReadAhead(const ReadAhead&) = delete;
@@ -61,6 +73,8 @@ public:
 	 *  when it reaches the object where reading failed. The previous object's reference held
 	 *  here is released to the reading thread. */
 	mrpt::serialization::CSerializable::Ptr next();
+	/** The stored bytes of the object next() returned last (empty without keep_raw). */
+	RawBytes lastRaw() const;
 
 	/** Where others holding objects from next() hand them back when done, so that they too
 	 *  are destroyed on the reading thread. */
@@ -71,11 +85,14 @@ private:
 	struct Batch
 	{
 		std::vector<Ptr> objs;
-		bool end = false;   ///< the file ends after objs
-		std::string error;  ///< non-empty: reading failed after objs
+		std::shared_ptr<std::vector<char>> raw;  ///< with keep_raw: the objects' bytes, in order
+		std::vector<std::size_t> raw_end;        ///< where each object's bytes end in *raw
+		bool end = false;                        ///< the file ends after objs
+		std::string error;                       ///< non-empty: reading failed after objs
 	};
 	io::RawlogReader& reader_;
 	const std::size_t batch_size_, capacity_;
+	const bool keep_raw_;
 
 	std::mutex m_;
 	std::condition_variable not_empty_, not_full_;

@@ -4,6 +4,7 @@
 #include <skidloc/estimation/estimator_state.h>
 #include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/pipeline_config.h>
+#include <skidloc/pipeline/read_ahead.h>
 
 #include <mrpt/serialization/CSerializable.h>
 
@@ -44,14 +45,15 @@ struct ReplayResult
 /** The pipeline without its source: objects in (rawlog objects, or the MRPT observations a
  *  live source makes), estimator → monitor → mapper → outputs. What `replay` and `live` share.
  *  Throws like runReplay() when the run cannot start. */
-class ObjectRecycler;
 
 class PipelineRun
 {
 public:
 	explicit PipelineRun(const ReplayOptions& o);
 	~PipelineRun();
-	void handle(const mrpt::serialization::CSerializable::Ptr& obj);
+	/** One input object; `raw`, when given, is its bytes as stored in the rawlog, which
+	 *  estimates.rawlog then repeats instead of serialising the object again. */
+	void handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw = {});
 	/** Input objects copied to estimates.rawlog are handed back there once written. */
 	void recycleInputsTo(std::shared_ptr<ObjectRecycler> r);
 	/** Flushes the time orderer, the estimator and the monitor, then writes the map files

@@ -37,8 +37,10 @@ public:
 	ReplayOutputs(const ReplayOutputs&) = delete;
 	ReplayOutputs& operator=(const ReplayOutputs&) = delete;
 
-	/** An input object, copied to estimates.rawlog (kept until written: not to be changed). */
-	void input(const mrpt::serialization::CSerializable::Ptr& obj);
+	/** An input object, copied to estimates.rawlog: its stored bytes `raw` when given (then
+	 *  the object itself is not kept), else the object serialised (kept until written: not
+	 *  to be changed). */
+	void input(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw = {});
 	/** One estimate: a TUM pose, a states.csv row, a state observation. */
 	void estimate(const estimation::EstimatorState& st, bool slide);
 	std::size_t estimates() const { return estimates_; }
@@ -68,13 +70,27 @@ private:
 	/** What the writer gets at once, in order: estimate k comes after the first
 	 *  inputs_before[k] inputs. Inputs and estimates are kept apart so that an input costs a
 	 *  pointer, not the room of an estimate. */
+	/** Where input k's bytes are: blocks[block][begin, end), or inputs[k] to serialise
+	 *  when block is kSerialise. */
+	struct RawSpan
+	{
+		static constexpr std::size_t kSerialise = ~std::size_t{0};
+		std::size_t block = kSerialise, begin = 0, end = 0;
+	};
 	struct Batch
 	{
-		std::vector<mrpt::serialization::CSerializable::Ptr> inputs;
+		std::vector<mrpt::serialization::CSerializable::Ptr> inputs;  ///< null when raw
+		std::vector<RawSpan> raw;                                     ///< one per input
+		/** The stored bytes of the inputs, a block per read-ahead batch (not per object). */
+		std::vector<std::shared_ptr<const std::vector<char>>> blocks;
 		std::vector<Estimate> estimates;
 		std::vector<std::size_t> inputs_before;
 		std::size_t size() const { return inputs.size() + estimates.size(); }
-		void clear() { inputs.clear(), estimates.clear(), inputs_before.clear(); }
+		void clear()
+		{
+			inputs.clear(), raw.clear(), blocks.clear(), estimates.clear();
+			inputs_before.clear();
+		}
 		void reserve();  ///< room for a whole batch: no reallocation while filling
 	};
 	Batch batch_;  ///< filled by the estimator's thread
