@@ -136,16 +136,30 @@ void BM_Replay(benchmark::State& state)
 	state.SetItemsProcessed(imu);
 	state.SetLabel(o.write_estimates_rawlog ? "with estimates.rawlog" : "without estimates.rawlog");
 }
-BENCHMARK(BM_Replay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+// Wall time ("Time") and, in "CPU", the CPU time of all threads together: the work that has
+// to fit on the machine's cores, steadier than wall time on a noisy one.
+BENCHMARK(BM_Replay)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_ReplayOutputs(benchmark::State& state)
 {
 	// The writer's side of a replay of figure8 alone: 3,876 estimates (trajectory.tum,
-	// states.csv) and, with Arg(1), estimates.rawlog with its 5,459 input objects.
+	// states.csv) and, with Arg(1), estimates.rawlog with its 5,459 input objects copied as
+	// stored (what a replay does), with Arg(2) serialised again (what live mode does).
 	registerAllClasses_skidloc_mrpt();
+	const int mode = static_cast<int>(state.range(0));
 	std::vector<mrpt::serialization::CSerializable::Ptr> inputs;
+	std::vector<pipeline::RawBytes> raw;
 	io::RawlogReader reader(kRawlog);
-	while (auto o = reader.next()) inputs.push_back(o);
+	{
+		pipeline::ReadAhead ahead(reader, 64, 4, true);
+		while (auto o = ahead.next())
+			inputs.push_back(o), raw.push_back(mode == 1 ? ahead.lastRaw() : pipeline::RawBytes{});
+	}
 	estimation::EstimatorState st;
 	st.pose_cov.setIdentity();
 	st.pose_cov *= 1e-4;
@@ -160,11 +174,12 @@ void BM_ReplayOutputs(benchmark::State& state)
 		std::filesystem::remove_all(dir);
 		std::filesystem::create_directories(dir);
 		state.ResumeTiming();
-		pipeline::ReplayOutputs out(dir, state.range(0) != 0);
+		pipeline::ReplayOutputs out(dir, mode != 0);
 		std::size_t k = 0;
-		for (const auto& o : inputs)
+		for (std::size_t i = 0; i < inputs.size(); ++i)
 		{
-			out.input(o);
+			const auto& o = inputs[i];
+			out.input(o, raw[i]);
 			if (std::dynamic_pointer_cast<mrpt::obs::CObservationIMU>(o))
 			{
 				st.t = 1.7e9 + 0.008 * k++;
@@ -174,9 +189,11 @@ void BM_ReplayOutputs(benchmark::State& state)
 		}
 		out.commit();
 	}
-	state.SetLabel(state.range(0) ? "with estimates.rawlog" : "without estimates.rawlog");
+	state.SetLabel(mode == 0   ? "without estimates.rawlog"
+	               : mode == 1 ? "with estimates.rawlog, inputs as stored"
+	                           : "with estimates.rawlog, inputs serialised");
 }
-BENCHMARK(BM_ReplayOutputs)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplayOutputs)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The number formatting of states.csv and trajectory.tum against std::to_chars.
 std::vector<double> formatValues()
