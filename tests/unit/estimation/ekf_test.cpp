@@ -93,7 +93,7 @@ TEST(EkfCore, JosephUpdateMatchesTheTextbookFormAndStaysPositiveDefinite)
 	EXPECT_TRUE(c.P.isApprox(P_ref, 1e-10));
 	EXPECT_TRUE(c.x.isApprox(x_ref, 1e-12));
 	EXPECT_TRUE(c.healthy());
-	EXPECT_LT((c.P - c.P.transpose()).norm(), 1e-15);
+	EXPECT_EQ(c.P, c.P.transpose());  // exactly
 }
 
 TEST(SlipAwareEKF, MeasurementSetsOfTheThreeSchemes)

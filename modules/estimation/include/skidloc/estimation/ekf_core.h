@@ -185,15 +185,11 @@ public:
 		const Vec K = HP.transpose() / S;
 		if (K_out) *K_out = K;
 		x += K * innovation;
-		// P_ij += −K_i HP_j − HP_i K_j + S K_i K_j, computed once per pair and mirrored: the
-		// result is exactly symmetric and costs half of the matrix products.
-		for (int j = 0; j < N; ++j)
-			for (int i = 0; i <= j; ++i)
-			{
-				const double v = P(i, j) - K[i] * HP[j] - HP[i] * K[j] + S * K[i] * K[j];
-				P(i, j) = v;
-				P(j, i) = v;
-			}
+		// P_ij += −(K_i HP_j + HP_i K_j) + S (K_i K_j), one vectorised pass over whole columns.
+		// Each term is the same at (i, j) and (j, i) (products and sums commute exactly), so
+		// a symmetric P stays exactly symmetric.
+		P = P - (K.lazyProduct(HP) + HP.transpose().lazyProduct(K.transpose())) +
+		    S * K.lazyProduct(K.transpose());
 		return innovation;
 	}
 
@@ -202,9 +198,8 @@ public:
 	 *  blocked GEMM, whose packing costs more than the arithmetic. */
 	static void leftMultiplyByE(const Mat& F, const Mat& M, Mat& out)
 	{
-		out.setZero();
-		out.template middleRows<3>(kP).noalias() =
-		    F.template block<3, 3>(kP, kV).lazyProduct(M.template middleRows<3>(kV));
+		// The (P,V) block of F is ΔT·I (4a): a scaling, not a product.
+		out.template middleRows<3>(kP).noalias() = F(kP, kV) * M.template middleRows<3>(kV);
 		out.template middleRows<3>(kV).noalias() =
 		    F.template block<3, 3>(kV, kTh).lazyProduct(M.template middleRows<3>(kTh));
 		const Eigen::Matrix3d E_thth =
@@ -217,6 +212,7 @@ public:
 			    F.template block<3, 3>(kV, kBa).lazyProduct(M.template middleRows<3>(kBa));
 			out.template middleRows<3>(kTh).noalias() +=
 			    F.template block<3, 3>(kTh, kBg).lazyProduct(M.template middleRows<3>(kBg));
+			out.template bottomRows<6>().setZero();  // biases are constant in (15)
 		}
 	}
 
