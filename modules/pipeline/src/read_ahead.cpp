@@ -3,6 +3,8 @@
 
 #include <pthread.h>
 
+#include <algorithm>
+
 namespace skidloc::pipeline
 {
 ReadAhead::ReadAhead(io::RawlogReader& reader, std::size_t batch, std::size_t batches,
@@ -53,6 +55,8 @@ void ReadAhead::produce()
 		b.raw_end.reserve(batch_size_);
 	};
 	fresh();
+	// The first batch is small, so that the consumer starts while the reader reads on.
+	std::size_t limit = std::min<std::size_t>(batch_size_, 8);
 	try
 	{
 		for (;;)
@@ -64,9 +68,10 @@ void ReadAhead::produce()
 				b.objs.push_back(std::move(obj));
 				if (b.raw) b.raw_end.push_back(b.raw->size());
 			}
-			if (b.end || b.objs.size() >= batch_size_)
+			if (b.end || b.objs.size() >= limit)
 			{
 				if (!push(std::move(b), garbage) || b.end) return;
+				limit = batch_size_;
 				recycler_->takeAll(garbage);
 				garbage.clear();  // destroyed here, in the thread that allocated them
 				fresh();

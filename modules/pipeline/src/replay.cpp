@@ -324,14 +324,15 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 {
 	const auto t0 = std::chrono::steady_clock::now();
 	io::RawlogReader reader(opt.rawlog);
+	// Reading starts while the pipeline is set up. estimates.rawlog repeats each input object
+	// as stored, not serialised again.
+	ReadAhead ahead(reader, 64, 4, opt.write_estimates_rawlog);
 	PipelineRun run(opt);
 	Progress progress(opt.progress, "replay");
 
 	ReplayResult res;
 	try
 	{
-		// estimates.rawlog repeats each input object as stored, not serialised again.
-		ReadAhead ahead(reader, 64, 4, opt.write_estimates_rawlog);
 		run.recycleInputsTo(ahead.recycler());
 		std::size_t objects = 0;
 		double first_t = NAN;
