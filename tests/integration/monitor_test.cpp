@@ -198,3 +198,18 @@ TEST(Monitor, BadThresholdsAreConfigErrors)
 	EXPECT_NE(r.exit_code, 0);
 	EXPECT_NE(r.err.find("monitor.residual_clear"), std::string::npos) << r.err;
 }
+
+TEST(MonitorOtherSeeds, TurnsWindingDownAreNoSlides)
+{
+	// random_mixed, seed 5, both robots: one sand slide. While a turn winds down the measured
+	// S = −v_Gy/ψ̇ magnifies the filter's lateral-velocity error; before the S residual was
+	// weighted by |ψ̇|/full_yaw_rate this raised two false alarms on the first robot
+	// (precision 0.33) and one on the second (0.50). Measured now: precision and recall 1.00.
+	for (const std::string robot : {std::string(), kRobot2})
+	{
+		const auto s = simulateAndScore("random_mixed", 5, robot);
+		EXPECT_EQ(s.score["true_slides"], 1) << robot;
+		EXPECT_EQ(s.score["precision"], 1.0) << robot;
+		EXPECT_EQ(s.score["recall"], 1.0) << robot;
+	}
+}

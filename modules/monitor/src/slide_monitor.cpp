@@ -11,6 +11,8 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 {
 	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
 	min_yaw_rate = p.number("min_yaw_rate", min_yaw_rate, pos);
+	full_yaw_rate = p.number("full_yaw_rate", full_yaw_rate, pos);
+	if (full_yaw_rate < min_yaw_rate) p.fail("full_yaw_rate", "must not be below min_yaw_rate");
 	min_speed = p.number("min_speed", min_speed, nonneg);
 	smoothing = p.number("smoothing", smoothing, nonneg);
 	baseline = p.number("baseline", baseline, pos);
@@ -88,19 +90,21 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	const bool s_valid = std::isfinite(st.s_measured) && std::isfinite(st.s_hat) &&
 	                     std::abs(st.yaw_rate) >= p_.min_yaw_rate &&
 	                     std::abs(st.velocity_body.x()) >= p_.min_speed;
-	double rise_res = 0, rise_inn = 0, res = 0;
+	double rise_res = 0, rise_inn = 0, res = 0, evidence = 0;
 	if (s_valid)
 	{
 		res = st.s_measured - st.s_hat;
+		// The residual in proportion to how well S is known (its error ∝ 1/|ψ̇|).
+		evidence = res * std::min(1.0, std::abs(st.yaw_rate) / p_.full_yaw_rate);
 		const double inn = std::isfinite(st.innovation.y()) ? std::abs(st.innovation.y()) : 0.0;
 		// After S went unobserved (a straight stretch, a stop) for longer than the smoothing,
 		// the baselines belong to another turn: the evidence starts afresh against the model
 		// itself (baseline 0: S = Ŝ(γ), innovation 0), not against what S was then.
 		if (smoothed_ && st.t - last_valid_t_ > std::max(0.2, 4 * p_.smoothing))
-			residual_ = res, innovation_ = inn, residual_base_ = innovation_base_ = 0.0;
+			residual_ = evidence, innovation_ = inn, residual_base_ = innovation_base_ = 0.0;
 		last_valid_t_ = st.t;
-		residual_ += gain(p_.smoothing) * (res - residual_);
-		residual_base_ += gain(p_.baseline) * (res - residual_base_);
+		residual_ += gain(p_.smoothing) * (evidence - residual_);
+		residual_base_ += gain(p_.baseline) * (evidence - residual_base_);
 		innovation_ += gain(p_.smoothing) * (inn - innovation_);
 		innovation_base_ += gain(p_.baseline) * (inn - innovation_base_);
 		rise_res = residual_ - residual_base_;

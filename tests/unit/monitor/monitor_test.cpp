@@ -57,10 +57,11 @@ namespace
  *  sample k's fields. Returns the ended events; the slide flags and skipped count if asked. */
 std::vector<SlideEvent> drive(double seconds,
                               const std::function<void(int, estimation::EstimatorState&)>& f,
-                              std::size_t* skipped = nullptr, std::vector<bool>* flags = nullptr)
+                              std::size_t* skipped = nullptr, std::vector<bool>* flags = nullptr,
+                              const SlideMonitor::Parameters& params = {})
 {
 	std::vector<SlideEvent> ended;
-	SlideMonitor m({}, 0.5,
+	SlideMonitor m(params, 0.5,
 	               [&](const SlideEvent& e, bool started)
 	               {
 		               if (!started) ended.push_back(e);
@@ -199,6 +200,7 @@ TEST(SlideMonitor, NonsensicalThresholdsAreConfigErrors)
 	EXPECT_THROW(load("{min_duration: -1}"), io::ConfigError);
 	EXPECT_THROW(load("{slip_clear: 0.5}"), io::ConfigError);
 	EXPECT_THROW(load("{bogus: 1}"), io::ConfigError);
+	EXPECT_THROW(load("{min_yaw_rate: 0.5, full_yaw_rate: 0.4}"), io::ConfigError);
 }
 
 TEST(AlertWriter, OneLineAtStartAndOneAtEnd)
@@ -320,4 +322,35 @@ TEST(SlideMonitor, InnovationNeedsSToMoveToo)
 	                      });
 	ASSERT_EQ(ev.size(), 1u);
 	EXPECT_EQ(ev[0].cause, "S_spike");
+}
+
+TEST(SlideMonitor, ATurnWindingDownIsNoSlide)
+{
+	// The filter's lateral velocity is 4 cm/s off while the yaw rate winds down from 1.05 to
+	// 0.3 rad/s: the measured S = −v_Gy/ψ̇ climbs from 11 to 20 cm above the model although
+	// nothing slides. Weighted by |ψ̇|/full_yaw_rate the residual stays flat.
+	const auto windDown = [](int, estimation::EstimatorState& st)
+	{
+		const double t = st.t;
+		const double w = t < 3 ? 1.05 : std::max(0.3, 1.05 - 0.75 * (t - 3) / 0.8);
+		st.yaw_rate = -w;
+		st.s_measured = st.s_hat + 0.04 / w;  // 4 cm/s of lateral velocity error
+	};
+	EXPECT_TRUE(drive(5, windDown).empty());
+	// Without the weighting (full_yaw_rate = min_yaw_rate) the same series raises an alert.
+	SlideMonitor::Parameters unweighted;
+	unweighted.full_yaw_rate = unweighted.min_yaw_rate;
+	const auto ev = drive(5, windDown, nullptr, nullptr, unweighted);
+	ASSERT_EQ(ev.size(), 1u);
+	EXPECT_EQ(ev[0].cause, "S_spike");
+	EXPECT_GT(ev[0].start, 3.0);
+	// A real spike at full yaw rate still raises with the weighting (SSpikesBecomeEvents has
+	// more); and the event reports the residual itself, not the weighted one.
+	const auto spike = drive(5,
+	                         [](int, estimation::EstimatorState& st)
+	                         {
+		                         if (st.t > 2 && st.t < 3) st.s_measured = st.s_hat + 0.10;
+	                         });
+	ASSERT_EQ(spike.size(), 1u);
+	EXPECT_NEAR(spike[0].peak_residual, 0.10, 1e-9);
 }
