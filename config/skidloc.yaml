@@ -26,9 +26,9 @@ estimator:
 
 monitor:                    # slide alerts (every key optional; defaults shown)
   min_yaw_rate: 0.3         # S = -v_Gy/yaw rate is only used above this |yaw rate| [rad/s]
+  min_speed: 0.1            # ... and this forward speed [m/s]
   full_yaw_rate: 0.6        # below this |yaw rate| the S residual counts with weight |yaw rate|/this:
                             # a lateral-velocity error grows in S as 1/|yaw rate| [rad/s] (>= min_yaw_rate)
-  min_speed: 0.1            # ... and this forward speed [m/s]
   smoothing: 0.05           # low-pass of the evidence [s]
   baseline: 1.0             # slow baseline subtracted from it [s]: slides are fast, drift is slow
   residual_raise: 0.04      # alert when S - S_hat(gamma) rises this much above its baseline [m]

@@ -11,9 +11,9 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 {
 	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
 	min_yaw_rate = p.number("min_yaw_rate", min_yaw_rate, pos);
+	min_speed = p.number("min_speed", min_speed, nonneg);
 	full_yaw_rate = p.number("full_yaw_rate", full_yaw_rate, pos);
 	if (full_yaw_rate < min_yaw_rate) p.fail("full_yaw_rate", "must not be below min_yaw_rate");
-	min_speed = p.number("min_speed", min_speed, nonneg);
 	smoothing = p.number("smoothing", smoothing, nonneg);
 	baseline = p.number("baseline", baseline, pos);
 	if (baseline <= smoothing) p.fail("baseline", "must be longer than smoothing");

@@ -13,18 +13,7 @@ namespace
 {
 constexpr std::size_t kBatch = 256;          // jobs handed over at once
 constexpr std::size_t kBatchesInFlight = 4;  // the writer's queue, bounded
-}  // namespace
 
-void ReplayOutputs::Batch::reserve()
-{
-	inputs.reserve(kBatch);
-	raw.reserve(kBatch);
-	estimates.reserve(kBatch);
-	inputs_before.reserve(kBatch);
-}
-
-namespace
-{
 constexpr char kStatesCsvHeader[] =
     "t,x,y,z,roll,pitch,yaw,v_x,v_y,v_z,yaw_rate,var_x,var_y,var_yaw,slip_l,slip_r,gamma,"
     "s_hat,s_measured,innovation_x,innovation_y,innovation_z,slide,g_00,g_01,g_02,g_10,g_11,"
@@ -38,6 +27,14 @@ constexpr std::size_t columnsOf(const char* header)
 }
 constexpr std::size_t kStatesCsvColumns = columnsOf(kStatesCsvHeader);
 }  // namespace
+
+void ReplayOutputs::Batch::reserve()
+{
+	inputs.reserve(kBatch);
+	raw.reserve(kBatch);
+	estimates.reserve(kBatch);
+	inputs_before.reserve(kBatch);
+}
 
 const char* ReplayOutputs::statesCsvHeader()
 {

@@ -36,11 +36,11 @@ public:
 	struct Parameters
 	{
 		double min_yaw_rate = 0.3;  ///< S is only used above this |ψ̇| [rad/s]
+		double min_speed = 0.1;     ///< ... and this forward speed [m/s]
 		/** Below this |ψ̇| the S residual counts with weight |ψ̇|/full_yaw_rate [rad/s]:
 		 *  S = −v_Gy/ψ̇, so an error of the filter's lateral velocity grows in S as 1/|ψ̇|
 		 *  (a turn winding down made S climb without any slide). */
 		double full_yaw_rate = 0.6;
-		double min_speed = 0.1;   ///< ... and this forward speed [m/s]
 		double smoothing = 0.05;  ///< time constant of the low-pass on the evidence [s]
 		/** Time constant of the slow baseline subtracted from the evidence [s]: a slide makes
 		 *  S jump within tenths of a second, while filter drift moves it over seconds. */

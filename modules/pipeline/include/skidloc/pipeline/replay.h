@@ -45,7 +45,6 @@ struct ReplayResult
 /** The pipeline without its source: objects in (rawlog objects, or the MRPT observations a
  *  live source makes), estimator → monitor → mapper → outputs. What `replay` and `live` share.
  *  Throws like runReplay() when the run cannot start. */
-
 class PipelineRun
 {
 public:

@@ -67,9 +67,6 @@ private:
 		estimation::EstimatorState st;
 		bool slide;
 	};
-	/** What the writer gets at once, in order: estimate k comes after the first
-	 *  inputs_before[k] inputs. Inputs and estimates are kept apart so that an input costs a
-	 *  pointer, not the room of an estimate. */
 	/** Where input k's bytes are: blocks[block][begin, end), or inputs[k] to serialise
 	 *  when block is kSerialise. */
 	struct RawSpan
@@ -77,6 +74,9 @@ private:
 		static constexpr std::size_t kSerialise = ~std::size_t{0};
 		std::size_t block = kSerialise, begin = 0, end = 0;
 	};
+	/** What the writer gets at once, in order: estimate k comes after the first
+	 *  inputs_before[k] inputs. Inputs and estimates are kept apart so that an input costs a
+	 *  pointer, not the room of an estimate. */
 	struct Batch
 	{
 		std::vector<mrpt::serialization::CSerializable::Ptr> inputs;  ///< null when raw
