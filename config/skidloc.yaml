@@ -17,7 +17,8 @@ estimator:
     vy_std: 0.03            # sigma of v_By: vy_std + s_std*|yaw rate| [m/s]
     s_std: 0.05             # spread of S around S_hat(gamma) [m]
     vz_std: 0.02            # sigma of v_Bz = 0 [m/s]
-    slip_time_constant: 0.2 # low-pass of the slip estimates [s], >= 0
+    slip_time_constant: 3.0 # low-pass of the slip estimates [s], >= 0 (the raw estimate swings
+                            # with the filter's forward-speed error; docs/results.md)
     min_rim_speed: 0.05     # no slip estimate below this rim speed [m/s]
     s_min_yaw_rate: 0.1     # measured S = -v_Gy/yaw_rate only above this [rad/s]
     wheel_timeout: 0.1      # wheel data older than this is not used [s]

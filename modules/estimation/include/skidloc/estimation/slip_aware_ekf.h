@@ -37,10 +37,13 @@ public:
 		double vx_std = 0.03, vx_rel = 0.02;  ///< σ(v_Bx) = vx_std + vx_rel |v| [m/s]
 		double vy_std = 0.03, s_std = 0.05;   ///< σ(v_By) = vy_std + s_std |ψ̇| [m/s], [m]
 		double vz_std = 0.02;                 ///< σ(v_Bz) [m/s]
-		double slip_time_constant = 0.2;      ///< low-pass of the slip estimates [s]
-		double min_rim_speed = 0.05;          ///< no slip estimate below this rim speed [m/s]
-		double s_min_yaw_rate = 0.1;          ///< S = −v_Gy/ψ̇ only above this |ψ̇| [rad/s]
-		double wheel_timeout = 0.1;           ///< wheel data older than this is not used [s]
+		/** Low-pass of the slip estimates [s]. The raw estimate (2) comes from the filter's own
+		 *  v_Gx, whose error swings with the body rotation; 3 s averages that out
+		 *  (docs/results.md, "Slip estimate low-pass"). */
+		double slip_time_constant = 3.0;
+		double min_rim_speed = 0.05;  ///< no slip estimate below this rim speed [m/s]
+		double s_min_yaw_rate = 0.1;  ///< S = −v_Gy/ψ̇ only above this |ψ̇| [rad/s]
+		double wheel_timeout = 0.1;   ///< wheel data older than this is not used [s]
 		double max_gap = 0.5;         ///< an IMU gap longer than this inflates the covariance [s]
 		double alignment_time = 1.0;  ///< static alignment at rest before moving [s]
 		double init_yaw_std = 0.01;   ///< [rad]
