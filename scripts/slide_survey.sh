@@ -1,23 +1,35 @@
 #!/usr/bin/env bash
-# The slide monitor's default thresholds on datasets simulated with other seeds and robots:
-# for each scenario and seed, `skidloc sim`, `skidloc replay --no-map`, `skidloc eval
-# --slides --alerts` (one line each). Needs a build (scripts/build.sh).
-# Usage: scripts/slide_survey.sh [--robot FILE] SEED...   e.g. scripts/slide_survey.sh 2 3 4 5 6
-#        scripts/slide_survey.sh --robot config/robots/jackal_like.yaml 1 2 3 4 5
+# The default pipeline on datasets simulated with other seeds and robots: for each scenario and
+# seed, `skidloc sim`, `skidloc replay --no-map`, then one line with the slide alerts scored by
+# `skidloc eval --slides --alerts` and the trajectory's ATE and slip RMSE (`eval --truth`).
+# Needs a build (scripts/build.sh).
+# Usage: scripts/slide_survey.sh [--robot FILE] [--params "KEY: VALUE, ..."] SEED...
+#   --robot FILE   another robot description (default: config/robot.yaml)
+#   --params ...   estimator parameters over the defaults of config/skidloc.yaml, as a YAML
+#                  flow mapping's entries, e.g. --params "slip_time_constant: 0.2"
+# e.g. scripts/slide_survey.sh 2 3 4 5 6
+#      scripts/slide_survey.sh --robot config/robots/jackal_like.yaml 1 2 3 4 5
 set -euo pipefail
 cd "$(dirname "$0")/.."
-robot=""
-if [ "${1:-}" = "--robot" ]; then robot=$(realpath "$2"); shift 2; fi
+robot="" params=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --robot) robot=$(realpath "$2"); shift 2 ;;
+    --params) params="$2"; shift 2 ;;
+    -*) echo "slide_survey.sh: unknown option $1" >&2; exit 2 ;;
+    *) break ;;
+  esac
+done
 [ $# -gt 0 ] || set -- 2 3 4 5 6
 bin=build/bin/skidloc
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 config=()
-if [ -n "$robot" ]; then
-  # The default pipeline (estimator, monitor thresholds) with the other robot.
+if [ -n "$robot$params" ]; then
+  # The default pipeline (estimator, monitor thresholds) with the other robot or parameters.
   cat > "$tmp/pipeline.yaml" <<YAML
-robot: $robot
-estimator: {class_name: skidloc::SlipAwareEKF, params: {estimate_biases: true}}
+robot: ${robot:-$PWD/config/robot.yaml}
+estimator: {class_name: skidloc::SlipAwareEKF, params: {estimate_biases: true${params:+, $params}}}
 YAML
   config=(--config "$tmp/pipeline.yaml")
 fi
@@ -27,8 +39,11 @@ for seed in "$@"; do
     mkdir -p "$d"
     $bin sim --quiet --scenario "$sc" --seed "$seed" --out "$d/x.rawlog" ${robot:+--robot "$robot"}
     $bin replay --quiet --no-map --rawlog "$d/x.rawlog" --out "$d/out" "${config[@]}" 2> /dev/null
-    printf '%-13s seed %s: ' "$sc" "$seed"
-    $bin eval --gt "$d/x.gt.tum" --est "$d/out/trajectory.tum" --slides "$d/x.slides.json" \
-      --alerts "$d/out/alerts.jsonl" | head -n 1
+    alerts=$($bin eval --gt "$d/x.gt.tum" --est "$d/out/trajectory.tum" --slides "$d/x.slides.json" \
+      --alerts "$d/out/alerts.jsonl" | head -n 1)
+    # "out: ATE RMSE 0.106 m (...), ..., slip RMSE 0.023/0.018, ..." -> "ATE 0.106 m, slip RMSE ..."
+    errors=$($bin eval --gt "$d/x.gt.tum" --est "$d/out/trajectory.tum" --truth "$d/x.truth.csv" |
+      sed -E 's/.*ATE RMSE ([0-9.]+ m).*(slip RMSE [0-9.]+\/[0-9.]+).*/ATE \1, \2/')
+    printf '%-13s seed %s: %s; %s\n' "$sc" "$seed" "$alerts" "$errors"
   done
 done
