@@ -3,19 +3,21 @@
 # seed, `skidloc sim`, `skidloc replay --no-map`, then one line with the slide alerts scored by
 # `skidloc eval --slides --alerts` and the trajectory's ATE and slip RMSE (`eval --truth`).
 # Needs a build (scripts/build.sh).
-# Usage: scripts/slide_survey.sh [--robot FILE] [--params "KEY: VALUE, ..."] SEED...
+# Usage: scripts/slide_survey.sh [--robot FILE] [--params "KEY: VALUE, ..."] [--monitor "..."] SEED...
 #   --robot FILE   another robot description (default: config/robot.yaml)
 #   --params ...   estimator parameters over the defaults of config/skidloc.yaml, as a YAML
 #                  flow mapping's entries, e.g. --params "slip_time_constant: 0.2"
+#   --monitor ...  slide monitor keys the same way, e.g. --monitor "residual_fall_raise: 0"
 # e.g. scripts/slide_survey.sh 2 3 4 5 6
 #      scripts/slide_survey.sh --robot config/robots/jackal_like.yaml 1 2 3 4 5
 set -euo pipefail
 cd "$(dirname "$0")/.."
-robot="" params=""
+robot="" params="" monitor=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --robot) robot=$(realpath "$2"); shift 2 ;;
     --params) params="$2"; shift 2 ;;
+    --monitor) monitor="$2"; shift 2 ;;
     -*) echo "slide_survey.sh: unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac
@@ -25,11 +27,12 @@ bin=build/bin/skidloc
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 config=()
-if [ -n "$robot$params" ]; then
+if [ -n "$robot$params$monitor" ]; then
   # The default pipeline (estimator, monitor thresholds) with the other robot or parameters.
   cat > "$tmp/pipeline.yaml" <<YAML
 robot: ${robot:-$PWD/config/robot.yaml}
 estimator: {class_name: skidloc::SlipAwareEKF, params: {estimate_biases: true${params:+, $params}}}
+monitor: {${monitor}}
 YAML
   config=(--config "$tmp/pipeline.yaml")
 fi

@@ -112,12 +112,14 @@ TEST(MonitorSecondRobot, ConcreteRunsStayQuiet)
 TEST(MonitorSecondRobot, SandSlidesAlertedWithoutFalseAlarms)
 {
 	// The heavier robot with its mass centre behind G, with the first robot's thresholds: no
-	// false alarm and all but its last, 0.3 s slide alerted (measured: 7 of 8, latency
-	// 0.85 s median; the recall target of 1.0 and the 0.3 s latency are not met for it).
+	// false alarm and every slide alerted. Its last slide (0.3 s, braking with one front wheel
+	// on sand) shows only as S falling below the model (residual_fall_raise; without it, 7 of
+	// 8). Measured latency 0.76 s median: the 0.3 s target is not met for this robot, whose
+	// sand entries move S down by less than the concrete runs' drift at first.
 	const auto s = simulateAndScore("circle_sand", 1, kRobot2);
 	EXPECT_GT(s.score["true_slides"].get<int>(), 5);
 	EXPECT_EQ(s.score["precision"], 1.0);
-	EXPECT_GE(s.score["recall"].get<double>(), 0.85);
+	EXPECT_EQ(s.score["recall"], 1.0);
 	EXPECT_LT(s.score["latency_median"].get<double>(), 1.0);
 }
 
@@ -127,7 +129,7 @@ TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)
 	EXPECT_EQ(s.score["true_slides"], 9);
 	EXPECT_EQ(s.score["recall"], 1.0);
 	EXPECT_EQ(s.score["precision"], 1.0);
-	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);  // measured 0.28 s
+	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);  // measured 0.27 s
 	EXPECT_EQ(s.summary["alerts"], s.score["alerts"]);
 
 	// alerts.jsonl: a start line before each end line; the slide flag of states.csv is on

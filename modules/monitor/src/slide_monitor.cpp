@@ -19,6 +19,9 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 	if (baseline <= smoothing) p.fail("baseline", "must be longer than smoothing");
 	residual_raise = p.number("residual_raise", residual_raise, pos);
 	residual_clear = p.number("residual_clear", residual_clear, nonneg);
+	residual_fall_raise = p.number("residual_fall_raise", residual_fall_raise, nonneg);
+	residual_fall_clear = p.number("residual_fall_clear", residual_fall_clear, nonneg);
+	fall_holdoff = p.number("fall_holdoff", fall_holdoff, nonneg);
 	innovation_raise = p.number("innovation_raise", innovation_raise, pos);
 	innovation_clear = p.number("innovation_clear", innovation_clear, nonneg);
 	innovation_min_residual = p.number("innovation_min_residual", innovation_min_residual, nonneg);
@@ -31,6 +34,8 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 	clear_duration = p.number("clear_duration", clear_duration, nonneg);
 	merge_gap = p.number("merge_gap", merge_gap, nonneg);
 	if (residual_clear > residual_raise) p.fail("residual_clear", "must not exceed residual_raise");
+	if (residual_fall_raise > 0 && residual_fall_clear > residual_fall_raise)
+		p.fail("residual_fall_clear", "must not exceed residual_fall_raise");
 	if (innovation_clear > innovation_raise)
 		p.fail("innovation_clear", "must not exceed innovation_raise");
 	if (slip_clear > slip_raise) p.fail("slip_clear", "must not exceed slip_raise");
@@ -42,10 +47,14 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 
 namespace
 {
-/** S evidence is normalised so that 1 is the raise level of either signal. */
+/** S evidence is normalised so that 1 is the raise level of each signal. */
 double sClearRatio(const SlideMonitor::Parameters& p)
 {
-	return std::max(p.residual_clear / p.residual_raise, p.innovation_clear / p.innovation_raise);
+	const double ratio =
+	    std::max(p.residual_clear / p.residual_raise, p.innovation_clear / p.innovation_raise);
+	return p.residual_fall_raise > 0
+	           ? std::max(ratio, p.residual_fall_clear / p.residual_fall_raise)
+	           : ratio;
 }
 }  // namespace
 
@@ -122,9 +131,15 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	                             std::isfinite(st.slip_r) ? std::abs(st.slip_r) : 0.0);
 	const double margin = std::abs(commanded_radius_) / r_min_ - 1.0;  // (31)
 	const bool corroborated = rise_res >= p_.innovation_min_residual;
-	step(s_spike_, st,
-	     std::max(rise_res / p_.residual_raise,
-	              corroborated ? rise_inn / p_.innovation_raise : 0.0));
+	const double rise =
+	    std::max(rise_res / p_.residual_raise, corroborated ? rise_inn / p_.innovation_raise : 0.0);
+	if (rise >= sClearRatio(p_)) last_rise_t_ = st.t;
+	const bool fall_counts =
+	    p_.residual_fall_raise > 0 && !(st.t - last_rise_t_ < p_.fall_holdoff);  // NaN: no rise yet
+	// A fall counts from the baseline or from the model, whichever is lower: S coming back
+	// down to Ŝ(γ) after a spike is the end of a slide, not a new one.
+	const double fall = s_valid ? std::min(residual_base_, 0.0) - residual_ : 0.0;
+	step(s_spike_, st, std::max(rise, fall_counts ? fall / p_.residual_fall_raise : 0.0));
 	step(slip_, st, settled ? slip : 0.0);
 	step(margin_, st, -margin);
 	for (Channel* c : {&s_spike_, &slip_, &margin_})
@@ -132,8 +147,10 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 		{
 			auto& e = *c->open;
 			if (s_valid)
-				e.peak_S = std::max(e.peak_S, st.s_measured),
-				e.peak_residual = std::max(e.peak_residual, res);
+			{
+				e.peak_S = std::max(e.peak_S, st.s_measured);
+				if (std::abs(res) > std::abs(e.peak_residual)) e.peak_residual = res;
+			}
 			e.max_slip = std::max(e.max_slip, slip);
 			e.min_margin = std::min(e.min_margin, margin);
 		}
@@ -178,7 +195,7 @@ void SlideMonitor::flushEnded(Channel& c, double t, bool force)
 	if (!c.ended || (!force && t - c.ended->end < p_.merge_gap)) return;
 	auto& e = *c.ended;
 	if (e.cause != "stability_margin" &&
-	    (e.peak_residual >= 2 * p_.residual_raise || e.max_slip >= 2 * p_.slip_raise))
+	    (std::abs(e.peak_residual) >= 2 * p_.residual_raise || e.max_slip >= 2 * p_.slip_raise))
 		e.severity = "critical";
 	sink_(e, false);
 	c.ended.reset();

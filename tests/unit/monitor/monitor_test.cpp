@@ -201,6 +201,9 @@ TEST(SlideMonitor, NonsensicalThresholdsAreConfigErrors)
 	EXPECT_THROW(load("{slip_clear: 0.5}"), io::ConfigError);
 	EXPECT_THROW(load("{bogus: 1}"), io::ConfigError);
 	EXPECT_THROW(load("{min_yaw_rate: 0.5, full_yaw_rate: 0.4}"), io::ConfigError);
+	EXPECT_THROW(load("{residual_fall_raise: 0.03, residual_fall_clear: 0.04}"), io::ConfigError);
+	EXPECT_NO_THROW(load("{residual_fall_raise: 0, residual_fall_clear: 0.04}"));  // falls off
+	EXPECT_THROW(load("{fall_holdoff: -0.5}"), io::ConfigError);
 }
 
 TEST(AlertWriter, OneLineAtStartAndOneAtEnd)
@@ -353,4 +356,65 @@ TEST(SlideMonitor, ATurnWindingDownIsNoSlide)
 	                         });
 	ASSERT_EQ(spike.size(), 1u);
 	EXPECT_NEAR(spike[0].peak_residual, 0.10, 1e-9);
+}
+
+TEST(SlideMonitor, SFallingBelowTheModelIsASlideToo)
+{
+	// Front wheels washing out while the rear ones grip move the ICR backwards: S drops 6 cm
+	// below Ŝ(γ) at 2–3 s. That raises an S_spike event whose residual is negative.
+	const auto fall = [](int, estimation::EstimatorState& st)
+	{
+		if (st.t > 2 && st.t < 3) st.s_measured = st.s_hat - 0.06;
+	};
+	const auto ev = drive(5, fall);
+	ASSERT_EQ(ev.size(), 1u);
+	EXPECT_EQ(ev[0].cause, "S_spike");
+	EXPECT_NEAR(ev[0].start, 2.0, 0.1);  // the low-pass reaches 3.75 of 6 cm after ~0.06 s
+	// S back at the model is, for a moment, a rise above the fallen baseline: the event ends
+	// once the baseline has caught up (measured 3.57 s), not at 3 s.
+	EXPECT_GT(ev[0].end, 3.0);
+	EXPECT_LT(ev[0].end, 3.7);
+	EXPECT_NEAR(ev[0].peak_residual, -0.06, 1e-9);
+	EXPECT_EQ(ev[0].severity, "alert");  // |−6 cm| < twice the raise level (8 cm)
+	// With falls switched off the same series is quiet, and a fall smaller than the raise
+	// level (3 cm < 3.75 cm) is quiet too.
+	SlideMonitor::Parameters no_falls;
+	no_falls.residual_fall_raise = 0;
+	EXPECT_TRUE(drive(5, fall, nullptr, nullptr, no_falls).empty());
+	EXPECT_TRUE(drive(5,
+	                  [](int, estimation::EstimatorState& st)
+	                  {
+		                  if (st.t > 2 && st.t < 3) st.s_measured = st.s_hat - 0.03;
+	                  })
+	                .empty());
+}
+
+TEST(SlideMonitor, SComingBackFromASpikeIsNoNewSlide)
+{
+	// A spike of 13 cm at 2–3 s, then S undershoots the model by 6 cm at 3.2–3.7 s (the
+	// filter recovering as the slide ends): one event, the spike's, which ends near 3 s.
+	const auto undershoot = [](double under_from)
+	{
+		return [=](int, estimation::EstimatorState& st)
+		{
+			if (st.t > 2 && st.t < 3) st.s_measured = st.s_hat + 0.13;
+			if (st.t > under_from && st.t < under_from + 0.5) st.s_measured = st.s_hat - 0.06;
+		};
+	};
+	const auto ev = drive(8, undershoot(3.2));
+	ASSERT_EQ(ev.size(), 1u);
+	EXPECT_NEAR(ev[0].peak_residual, 0.13, 1e-9);
+	EXPECT_LT(ev[0].end, 3.2);
+	// Without the hold-off the undershoot is an event of its own (merged into the spike's,
+	// which it follows within merge_gap, it would still stretch that event past 3.5 s).
+	SlideMonitor::Parameters no_holdoff;
+	no_holdoff.fall_holdoff = 0;
+	const auto ev2 = drive(8, undershoot(3.2), nullptr, nullptr, no_holdoff);
+	ASSERT_GE(ev2.size(), 1u);
+	EXPECT_GT(ev2.back().end, 3.5);
+	// A fall well after the hold-off (at 5 s, 2 s after the spike) is a slide again.
+	const auto later = drive(8, undershoot(5.0));
+	ASSERT_EQ(later.size(), 2u);
+	EXPECT_NEAR(later[1].start, 5.0, 0.1);
+	EXPECT_NEAR(later[1].peak_residual, -0.06, 1e-9);
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The slide monitor (paper §IV-B, §V Fig. 6): raises alert events when the estimator's state
-// shows the robot sliding — S far above Ŝ(γ) or a large v_By innovation ("S_spike"), a large
-// slip estimate ("slip") — and a warning when the commanded turn is tighter than condition
+// shows the robot sliding — S far above or below Ŝ(γ) or a large v_By innovation ("S_spike"), a
+// large slip estimate ("slip") — and a warning when the commanded turn is tighter than condition
 // (31) allows ("stability_margin"), which can come before any sliding.
 
 #include <skidloc/estimation/estimator_state.h>
@@ -24,7 +24,7 @@ struct SlideEvent
 	    severity;  ///< "warning" (stability margin), "alert", "critical" (twice the raise level)
 	double start = 0, end = 0;  ///< [s]
 	double peak_S = 0;          ///< largest measured S during the event [m]
-	double peak_residual = 0;   ///< largest S − Ŝ(γ) [m]
+	double peak_residual = 0;   ///< S − Ŝ(γ) of largest magnitude (< 0: S fell below) [m]
 	double max_slip = 0;        ///< largest |λ| [–]
 	double x = 0, y = 0;        ///< position of G at the start [m]
 	double min_margin = 0;      ///< smallest |R|/R_min − 1 of (31)
@@ -46,6 +46,13 @@ public:
 		 *  S jump within tenths of a second, while filter drift moves it over seconds. */
 		double baseline = 1.0;
 		double residual_raise = 0.04, residual_clear = 0.02;  ///< rise of S − Ŝ(γ) [m]
+		/** Fall of S − Ŝ(γ) below its baseline or below 0, whichever is lower [m] (0: falls
+		 *  are no evidence). A slide can move the ICR backwards too: front wheels washing out
+		 *  on sand while the rear ones grip (a robot with its mass centre behind G). */
+		double residual_fall_raise = 0.0375, residual_fall_clear = 0.02;
+		/** Falls count only this long after S last rose above its clear level [s]: when a
+		 *  slide ends, the filter's S comes back from the spike and undershoots Ŝ(γ). */
+		double fall_holdoff = 1.25;
 		double innovation_raise = 0.06,
 		       innovation_clear = 0.03;  ///< rise of |v_By innovation| [m/s]
 		/** The innovation counts only while S − Ŝ(γ) has risen at least this much too [m]:
@@ -95,6 +102,7 @@ private:
 	std::size_t skipped_ = 0;
 	std::map<std::string, std::size_t> counts_;
 	double moving_since_ = NAN;  ///< since when |v_x| ≥ min_speed (NaN: not moving)
+	double last_rise_t_ = NAN;   ///< last time S rose above its clear level
 	double last_valid_t_ = NAN;  ///< last time S was observed
 
 	void step(Channel& c, const estimation::EstimatorState& st, double value);
