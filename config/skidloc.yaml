@@ -34,7 +34,7 @@ monitor:                    # slide alerts (every key optional; defaults shown)
   baseline: 1.0             # slow baseline subtracted from it [s]: slides are fast, drift is slow
   residual_raise: 0.04      # alert when S - S_hat(gamma) rises this much above its baseline [m]
   residual_clear: 0.02      # ... and clear below this [m] (<= residual_raise)
-  residual_fall_raise: 0.0375  # or when it falls this much below its baseline or below 0, whichever
+  residual_fall_raise: 0.0325  # or when it falls this much below its baseline or below 0, whichever
                             # is lower (front wheels washing out on sand) [m]; 0: falls are ignored
   residual_fall_clear: 0.02 # [m] (<= residual_fall_raise)
   fall_holdoff: 1.25        # falls count only this long after S last rose: S undershoots the

@@ -112,15 +112,15 @@ TEST(MonitorSecondRobot, ConcreteRunsStayQuiet)
 TEST(MonitorSecondRobot, SandSlidesAlertedWithoutFalseAlarms)
 {
 	// The heavier robot with its mass centre behind G, with the first robot's thresholds: no
-	// false alarm and every slide alerted. Its last slide (0.3 s, braking with one front wheel
-	// on sand) shows only as S falling below the model (residual_fall_raise; without it, 7 of
-	// 8). Measured latency 0.76 s median: the 0.3 s target is not met for this robot, whose
-	// sand entries move S down by less than the concrete runs' drift at first.
+	// false alarm and every slide alerted. Its sand entries (front wheels first) move S below
+	// the model, and its last slide (0.3 s, braking with one front wheel on sand) shows only
+	// that way (residual_fall_raise; without it, 7 of 8 alerted, 0.84 s median latency).
+	// Measured 0.34 s median: just above the 0.3 s target on this seed.
 	const auto s = simulateAndScore("circle_sand", 1, kRobot2);
 	EXPECT_GT(s.score["true_slides"].get<int>(), 5);
 	EXPECT_EQ(s.score["precision"], 1.0);
 	EXPECT_EQ(s.score["recall"], 1.0);
-	EXPECT_LT(s.score["latency_median"].get<double>(), 1.0);
+	EXPECT_LT(s.score["latency_median"].get<double>(), 0.5);
 }
 
 TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)
@@ -129,7 +129,7 @@ TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)
 	EXPECT_EQ(s.score["true_slides"], 9);
 	EXPECT_EQ(s.score["recall"], 1.0);
 	EXPECT_EQ(s.score["precision"], 1.0);
-	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);  // measured 0.27 s
+	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);  // measured 0.23 s
 	EXPECT_EQ(s.summary["alerts"], s.score["alerts"]);
 
 	// alerts.jsonl: a start line before each end line; the slide flag of states.csv is on

@@ -369,7 +369,7 @@ TEST(SlideMonitor, SFallingBelowTheModelIsASlideToo)
 	const auto ev = drive(5, fall);
 	ASSERT_EQ(ev.size(), 1u);
 	EXPECT_EQ(ev[0].cause, "S_spike");
-	EXPECT_NEAR(ev[0].start, 2.0, 0.1);  // the low-pass reaches 3.75 of 6 cm after ~0.06 s
+	EXPECT_NEAR(ev[0].start, 2.0, 0.1);  // the low-pass reaches 3.25 of 6 cm after ~0.05 s
 	// S back at the model is, for a moment, a rise above the fallen baseline: the event ends
 	// once the baseline has caught up (measured 3.57 s), not at 3 s.
 	EXPECT_GT(ev[0].end, 3.0);
@@ -377,7 +377,7 @@ TEST(SlideMonitor, SFallingBelowTheModelIsASlideToo)
 	EXPECT_NEAR(ev[0].peak_residual, -0.06, 1e-9);
 	EXPECT_EQ(ev[0].severity, "alert");  // |−6 cm| < twice the raise level (8 cm)
 	// With falls switched off the same series is quiet, and a fall smaller than the raise
-	// level (3 cm < 3.75 cm) is quiet too.
+	// level (3 cm < 3.25 cm) is quiet too.
 	SlideMonitor::Parameters no_falls;
 	no_falls.residual_fall_raise = 0;
 	EXPECT_TRUE(drive(5, fall, nullptr, nullptr, no_falls).empty());

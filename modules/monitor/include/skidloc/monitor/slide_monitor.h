@@ -49,7 +49,7 @@ public:
 		/** Fall of S − Ŝ(γ) below its baseline or below 0, whichever is lower [m] (0: falls
 		 *  are no evidence). A slide can move the ICR backwards too: front wheels washing out
 		 *  on sand while the rear ones grip (a robot with its mass centre behind G). */
-		double residual_fall_raise = 0.0375, residual_fall_clear = 0.02;
+		double residual_fall_raise = 0.0325, residual_fall_clear = 0.02;
 		/** Falls count only this long after S last rose above its clear level [s]: when a
 		 *  slide ends, the filter's S comes back from the spike and undershoots Ŝ(γ). */
 		double fall_holdoff = 1.25;
