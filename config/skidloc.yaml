@@ -37,8 +37,8 @@ monitor:                    # slide alerts (every key optional; defaults shown)
   residual_fall_raise: 0.0325  # or when it falls this much below its baseline or below 0, whichever
                             # is lower (front wheels washing out on sand) [m]; 0: falls are ignored
   residual_fall_clear: 0.02 # [m] (<= residual_fall_raise)
-  fall_holdoff: 1.25        # falls count only this long after S last rose: S undershoots the
-                            # model as a slide ends [s]
+  fall_holdoff: 1.25        # falls are ignored for this long after S last rose: S undershoots
+                            # the model as a slide ends [s]
   innovation_raise: 0.06    # or when the v_By innovation rises this much [m/s]
   innovation_clear: 0.03    # [m/s]
   innovation_min_residual: 0.02  # the innovation counts only while S - S_hat has risen this much too [m]

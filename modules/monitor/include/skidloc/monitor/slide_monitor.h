@@ -50,8 +50,8 @@ public:
 		 *  are no evidence). A slide can move the ICR backwards too: front wheels washing out
 		 *  on sand while the rear ones grip (a robot with its mass centre behind G). */
 		double residual_fall_raise = 0.0325, residual_fall_clear = 0.02;
-		/** Falls count only this long after S last rose above its clear level [s]: when a
-		 *  slide ends, the filter's S comes back from the spike and undershoots Ŝ(γ). */
+		/** Falls are ignored for this long after S last rose above its clear level [s]: when
+		 *  a slide ends, the filter's S comes back from the spike and undershoots Ŝ(γ). */
 		double fall_holdoff = 1.25;
 		double innovation_raise = 0.06,
 		       innovation_clear = 0.03;  ///< rise of |v_By innovation| [m/s]
