@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The default pipeline on datasets simulated with other seeds and robots: for each scenario and
 # seed, `skidloc sim`, `skidloc replay --no-map`, then one line with the slide alerts scored by
-# `skidloc eval --slides --alerts` and the trajectory's ATE and slip RMSE (`eval --truth`).
+# `skidloc eval --slides --alerts` and the trajectory's ATE and slip RMSE (with `--truth`).
 # Needs a build (scripts/build.sh).
 # Usage: scripts/slide_survey.sh [--robot FILE] [--params "KEY: VALUE, ..."] [--monitor "..."] SEED...
 #   --robot FILE   another robot description (default: config/robot.yaml)
@@ -42,11 +42,11 @@ for seed in "$@"; do
     mkdir -p "$d"
     $bin sim --quiet --scenario "$sc" --seed "$seed" --out "$d/x.rawlog" ${robot:+--robot "$robot"}
     $bin replay --quiet --no-map --rawlog "$d/x.rawlog" --out "$d/out" "${config[@]}" 2> /dev/null
-    alerts=$($bin eval --gt "$d/x.gt.tum" --est "$d/out/trajectory.tum" --slides "$d/x.slides.json" \
-      --alerts "$d/out/alerts.jsonl" | head -n 1)
-    # "out: ATE RMSE 0.106 m (...), ..., slip RMSE 0.023/0.018, ..." -> "ATE 0.106 m, slip RMSE ..."
-    errors=$($bin eval --gt "$d/x.gt.tum" --est "$d/out/trajectory.tum" --truth "$d/x.truth.csv" |
-      sed -E 's/.*ATE RMSE ([0-9.]+ m).*(slip RMSE [0-9.]+\/[0-9.]+).*/ATE \1, \2/')
+    # One eval: the alerts' line, then "NAME: ATE RMSE 0.106 m (...), ..., slip RMSE a/b, ...".
+    lines=$($bin eval --gt "$d/x.gt.tum" --est "$d/out/trajectory.tum" --truth "$d/x.truth.csv" \
+      --slides "$d/x.slides.json" --alerts "$d/out/alerts.jsonl")
+    alerts=$(head -n 1 <<< "$lines")
+    errors=$(sed -n -E '2s/.*ATE RMSE ([0-9.]+ m).*(slip RMSE [0-9.]+\/[0-9.]+).*/ATE \1, \2/p' <<< "$lines")
     printf '%-13s seed %s: %s; %s\n' "$sc" "$seed" "$alerts" "$errors"
   done
 done

@@ -61,9 +61,10 @@ double sClearRatio(const SlideMonitor::Parameters& p)
 SlideMonitor::SlideMonitor(const Parameters& p, double min_stable_radius, Sink sink)
     : p_(p),
       r_min_(min_stable_radius),
+      s_clear_ratio_(sClearRatio(p)),
       sink_(std::move(sink)),
       s_spike_{
-          "S_spike", Hysteresis(1.0, sClearRatio(p), p.min_duration, p.clear_duration), {}, {}},
+          "S_spike", Hysteresis(1.0, s_clear_ratio_, p.min_duration, p.clear_duration), {}, {}},
       slip_{
           "slip", Hysteresis(p.slip_raise, p.slip_clear, p.min_duration, p.clear_duration), {}, {}},
       margin_{"stability_margin",
@@ -133,7 +134,7 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	const bool corroborated = rise_res >= p_.innovation_min_residual;
 	const double rise =
 	    std::max(rise_res / p_.residual_raise, corroborated ? rise_inn / p_.innovation_raise : 0.0);
-	if (rise >= sClearRatio(p_)) last_rise_t_ = st.t;
+	if (rise >= s_clear_ratio_) last_rise_t_ = st.t;
 	const bool fall_counts =
 	    p_.residual_fall_raise > 0 && !(st.t - last_rise_t_ < p_.fall_holdoff);  // NaN: no rise yet
 	// A fall counts from the baseline or from the model, whichever is lower: S coming back

@@ -94,6 +94,7 @@ private:
 	};
 	Parameters p_;
 	double r_min_;
+	double s_clear_ratio_;  ///< clear level of the S evidence (1: its raise level)
 	Sink sink_;
 	Channel s_spike_, slip_, margin_;
 	double residual_ = 0, innovation_ = 0, residual_base_ = 0, innovation_base_ = 0, last_t_ = 0;
