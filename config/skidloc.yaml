@@ -34,9 +34,12 @@ monitor:                    # slide alerts (every key optional; defaults shown)
   baseline: 1.0             # slow baseline subtracted from it [s]: slides are fast, drift is slow
   residual_raise: 0.04      # alert when S - S_hat(gamma) rises this much above its baseline [m]
   residual_clear: 0.02      # ... and clear below this [m] (<= residual_raise)
-  residual_fall_raise: 0.0325  # or when it falls this much below its baseline or below 0, whichever
-                            # is lower (front wheels washing out on sand) [m]; 0: falls are ignored
+  residual_fall_raise: 0.0325  # or when it falls this much below its recent high or below 0,
+                            # whichever is lower (front wheels washing out on sand) [m]; 0: falls
+                            # are ignored
   residual_fall_clear: 0.02 # [m] (<= residual_fall_raise)
+  fall_reference_up: 0.2    # that recent high follows S up with this time constant, and down with
+                            # the baseline's [s] (<= baseline)
   fall_holdoff: 1.25        # falls are ignored for this long after S last rose: S undershoots
                             # the model as a slide ends [s]
   innovation_raise: 0.06    # or when the v_By innovation rises this much [m/s]

@@ -22,6 +22,8 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 	residual_fall_raise = p.number("residual_fall_raise", residual_fall_raise, nonneg);
 	residual_fall_clear = p.number("residual_fall_clear", residual_fall_clear, nonneg);
 	fall_holdoff = p.number("fall_holdoff", fall_holdoff, nonneg);
+	fall_reference_up = p.number("fall_reference_up", fall_reference_up, nonneg);
+	if (fall_reference_up > baseline) p.fail("fall_reference_up", "must not exceed baseline");
 	innovation_raise = p.number("innovation_raise", innovation_raise, pos);
 	innovation_clear = p.number("innovation_clear", innovation_clear, nonneg);
 	innovation_min_residual = p.number("innovation_min_residual", innovation_min_residual, nonneg);
@@ -111,12 +113,15 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 		// the baselines belong to another turn: the evidence starts afresh against the model
 		// itself (baseline 0: S = Ŝ(γ), innovation 0), not against what S was then.
 		if (smoothed_ && st.t - last_valid_t_ > std::max(0.2, 4 * p_.smoothing))
-			residual_ = evidence, innovation_ = inn, residual_base_ = innovation_base_ = 0.0;
+			residual_ = evidence, innovation_ = inn,
+			residual_base_ = innovation_base_ = fall_reference_ = 0.0;
 		last_valid_t_ = st.t;
 		residual_ += gain(p_.smoothing) * (evidence - residual_);
 		residual_base_ += gain(p_.baseline) * (evidence - residual_base_);
 		innovation_ += gain(p_.smoothing) * (inn - innovation_);
 		innovation_base_ += gain(p_.baseline) * (inn - innovation_base_);
+		const double up = residual_ > fall_reference_ ? p_.fall_reference_up : p_.baseline;
+		fall_reference_ += gain(up) * (residual_ - fall_reference_);
 		rise_res = residual_ - residual_base_;
 		rise_inn = innovation_ - innovation_base_;
 		smoothed_ = true;
@@ -137,9 +142,9 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	if (rise >= s_clear_ratio_) last_rise_t_ = st.t;
 	const bool fall_counts =
 	    p_.residual_fall_raise > 0 && !(st.t - last_rise_t_ < p_.fall_holdoff);  // NaN: no rise yet
-	// A fall counts from the baseline or from the model, whichever is lower: S coming back
+	// A fall counts from the recent high or from the model, whichever is lower: S coming back
 	// down to Ŝ(γ) after a spike is the end of a slide, not a new one.
-	const double fall = s_valid ? std::min(residual_base_, 0.0) - residual_ : 0.0;
+	const double fall = s_valid ? std::min(fall_reference_, 0.0) - residual_ : 0.0;
 	step(s_spike_, st, std::max(rise, fall_counts ? fall / p_.residual_fall_raise : 0.0));
 	step(slip_, st, settled ? slip : 0.0);
 	step(margin_, st, -margin);

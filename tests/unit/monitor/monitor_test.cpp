@@ -204,6 +204,8 @@ TEST(SlideMonitor, NonsensicalThresholdsAreConfigErrors)
 	EXPECT_THROW(load("{residual_fall_raise: 0.03, residual_fall_clear: 0.04}"), io::ConfigError);
 	EXPECT_NO_THROW(load("{residual_fall_raise: 0, residual_fall_clear: 0.04}"));  // falls off
 	EXPECT_THROW(load("{fall_holdoff: -0.5}"), io::ConfigError);
+	EXPECT_THROW(load("{fall_reference_up: 1.5}"), io::ConfigError);  // slower than the baseline
+	EXPECT_THROW(load("{fall_reference_up: -0.1}"), io::ConfigError);
 }
 
 TEST(AlertWriter, OneLineAtStartAndOneAtEnd)
@@ -387,6 +389,29 @@ TEST(SlideMonitor, SFallingBelowTheModelIsASlideToo)
 		                  if (st.t > 2 && st.t < 3) st.s_measured = st.s_hat - 0.03;
 	                  })
 	                .empty());
+}
+
+TEST(SlideMonitor, AFallCountsFromWhereSRecoveredTo)
+{
+	// After a slide the filter's S sits 5 cm below the model and climbs back at 2 cm/s
+	// (0.5-2.5 s); then the next sand entry drops it by 4.5 cm. A 1 s baseline lags 2 cm
+	// behind the climb, so measured from it the fall is only 2.5 cm: the reference follows S
+	// up within fall_reference_up (0.2 s) instead and sees the whole fall.
+	const auto climb_then_fall = [](int, estimation::EstimatorState& st)
+	{
+		const double climbed = -0.05 + 0.02 * std::clamp(st.t - 0.5, 0.0, 2.0);
+		st.s_measured = st.s_hat + (st.t < 2.5 ? climbed : st.t < 3.5 ? -0.055 : -0.03);
+	};
+	const auto ev = drive(5, climb_then_fall);
+	ASSERT_EQ(ev.size(), 1u);
+	// Measured 2.62 s: the 0.05 s low-pass, and the reference sinking with the fall.
+	EXPECT_GT(ev[0].start, 2.5);
+	EXPECT_LT(ev[0].start, 2.7);
+	EXPECT_NEAR(ev[0].peak_residual, -0.055, 1e-9);
+	// A reference as slow as the baseline misses it; the climb itself was no event either.
+	SlideMonitor::Parameters lagging;
+	lagging.fall_reference_up = lagging.baseline;
+	EXPECT_TRUE(drive(5, climb_then_fall, nullptr, nullptr, lagging).empty());
 }
 
 TEST(SlideMonitor, SComingBackFromASpikeIsNoNewSlide)

@@ -46,10 +46,14 @@ public:
 		 *  S jump within tenths of a second, while filter drift moves it over seconds. */
 		double baseline = 1.0;
 		double residual_raise = 0.04, residual_clear = 0.02;  ///< rise of S − Ŝ(γ) [m]
-		/** Fall of S − Ŝ(γ) below its baseline or below 0, whichever is lower [m] (0: falls
+		/** Fall of S − Ŝ(γ) below its recent high or below 0, whichever is lower [m] (0: falls
 		 *  are no evidence). A slide can move the ICR backwards too: front wheels washing out
 		 *  on sand while the rear ones grip (a robot with its mass centre behind G). */
 		double residual_fall_raise = 0.0325, residual_fall_clear = 0.02;
+		/** The recent high a fall counts from follows the evidence up with this time constant
+		 *  and down with `baseline` [s]. S comes back up slowly after a slide; a baseline that
+		 *  lagged below it hid the fall at the next sand entry. */
+		double fall_reference_up = 0.2;
 		/** Falls are ignored for this long after S last rose above its clear level [s]: when
 		 *  a slide ends, the filter's S comes back from the spike and undershoots Ŝ(γ). */
 		double fall_holdoff = 1.25;
@@ -98,6 +102,7 @@ private:
 	Sink sink_;
 	Channel s_spike_, slip_, margin_;
 	double residual_ = 0, innovation_ = 0, residual_base_ = 0, innovation_base_ = 0, last_t_ = 0;
+	double fall_reference_ = 0;  ///< the evidence's recent high (fall_reference_up)
 	bool smoothed_ = false;
 	double commanded_radius_ = 1e9;
 	std::size_t skipped_ = 0;
