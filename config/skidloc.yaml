@@ -40,7 +40,7 @@ monitor:                    # slide alerts (every key optional; defaults shown)
   residual_fall_clear: 0.02 # [m] (<= residual_fall_raise)
   fall_reference_up: 0.2    # that recent high follows S up with this time constant, and down with
                             # the baseline's [s] (<= baseline)
-  fall_holdoff: 1.25        # falls are ignored for this long after S last rose: S undershoots
+  fall_holdoff: 1.5         # falls are ignored for this long after S last rose: S undershoots
                             # the model as a slide ends [s]
   innovation_raise: 0.06    # or when the v_By innovation rises this much [m/s]
   innovation_clear: 0.03    # [m/s]

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 
 using namespace skidloc::test;
 using nlohmann::json;
@@ -160,6 +161,57 @@ TEST(Sim, Figure8KinematicsAgreeWithTheModel)
 	// Calibration RMS residual is 0.41 cm; figure8 also holds the ramps between turns, where
 	// S lags γ: 1 cm RMS (measured 0.75 cm).
 	EXPECT_LT(std::sqrt(sum2 / n), 0.01);
+}
+
+TEST(Sim, ImuReadingsIntegrateToTheTrueMotion)
+{
+	// A noise-free IMU on a start from rest (straight, 0.5-1.5 s), then a turn. Each sample
+	// is the mean over the interval since the previous one, so the samples sum to the true
+	// change of v_x and of the yaw. (The acceleration at the sample instant did not: at the
+	// start the tyre forces are stiff and it read 1.5 m/s² where the robot gained 0.67 m/s
+	// per second, 0.16 m/s too much over the start.)
+	const auto dir = freshDir("sim_imu");
+	const auto f = dir / "start_then_turn.yaml";
+	std::ofstream(f)
+	    << "duration: 4.0\ncommands:\n  - {t: 0.0, left_rpm: 0, right_rpm: 0}\n"
+	    << "  - {t: 0.5, left_rpm: 0, right_rpm: 0}\n"
+	    << "  - {t: 1.5, left_rpm: 60, right_rpm: 60}\n"
+	    << "  - {t: 2.5, left_rpm: 40, right_rpm: 90}\n"
+	    << "sensors:\n  lidar: {enabled: false}\n"
+	    << "  imu: {accel_noise_density: 0, gyro_noise_density: 0, accel_bias_sigma: 0,"
+	    << " gyro_bias_sigma: 0, accel_bias_walk: 0, gyro_bias_walk: 0}\n";
+	ASSERT_EQ(sim(f.string(), dir / "x.rawlog").exit_code, 0);
+	skidloc::registerAllClasses_skidloc_mrpt();
+	std::map<long, std::pair<double, double>> imu;  // ms → (a_x, ψ̇)
+	skidloc::io::RawlogReader reader((dir / "x.rawlog").string());
+	while (auto obj = reader.next())
+		if (auto i = std::dynamic_pointer_cast<mrpt::obs::CObservationIMU>(obj))
+			imu[std::lround((mrpt::Clock::toDouble(i->timestamp) - 1.7e9) * 1000)] = {
+			    i->get(mrpt::obs::IMU_X_ACC), i->get(mrpt::obs::IMU_WZ)};
+	const auto t = skidloc::io::CsvTable::read((dir / "x.truth.csv").string());
+	const auto time = t.numbers("t"), vx = t.numbers("v_x"), yaw = t.numbers("yaw");
+	const auto at = [&](double s)
+	{
+		for (std::size_t i = 0; i < time.size(); ++i)
+			if (std::abs(time[i] - 1.7e9 - s) < 1e-4) return i;
+		ADD_FAILURE() << "no truth row at " << s << " s";
+		return std::size_t{0};
+	};
+	const auto sum = [&](double from, double to, bool gyro)
+	{
+		double total = 0;
+		for (const auto& [ms, v] : imu)
+			if (ms > std::lround(from * 1000) && ms <= std::lround(to * 1000))
+				total += (gyro ? v.second : v.first) * 0.008;  // 125 Hz
+		return total;
+	};
+	// Sample times are multiples of 8 ms: 0.496 s (still at rest), 1.496 s, 4 s.
+	const double dv = vx[at(1.496)] - vx[at(0.496)];
+	EXPECT_GT(dv, 0.3);  // it did start
+	EXPECT_NEAR(sum(0.496, 1.496, false), dv, 2e-3);
+	const double dyaw = yaw[at(4.0)] - yaw[at(1.496)];
+	EXPECT_GT(dyaw, 0.5);  // and turn
+	EXPECT_NEAR(sum(1.496, 4.0, true), dyaw, 2e-3);
 }
 
 TEST(Sim, CircleSandSlidesOnlyOnSandAndSSpikes)

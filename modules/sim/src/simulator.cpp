@@ -102,15 +102,50 @@ private:
 	mrpt::poses::CPose2D pose_;
 };
 
-Eigen::Vector3d imuSpecificForce(const io::RobotConfig& r, const dynamics::PlanarState& s,
-                                 const dynamics::DynamicsOutput& d)
+/** What an IMU at r_M reports for one sample: the mean specific force and yaw rate over the
+ *  interval since the previous sample, from the motion the integrator actually produced.
+ *  (The derivative at the sample instant is no such thing: at low speed the tyre forces are
+ *  stiff (slip = Δv/0.05 m/s), so inside an RK4 step the stages disagree, and at a start the
+ *  instantaneous acceleration read 1.5 m/s² while the robot gained 0.67 m/s per second.) */
+class ImuAverager
 {
-	// a_M = a_G + ψ̈ ẑ × r_M − ψ̇² r_M (planar), specific force f = a_M − g (g = −9.81 ẑ).
-	const Eigen::Vector3d& m = r.imu_position;
-	const double w = s.yaw_rate, wd = d.yaw_accel;
-	return {d.accel_body.x() - wd * m.y() - w * w * m.x(),
-	        d.accel_body.y() + wd * m.x() - w * w * m.y(), 9.81};
-}
+public:
+	explicit ImuAverager(const Eigen::Vector3d& imu_position) : m_(imu_position) {}
+
+	/** One integration step from `a` to `b` over `dt`. */
+	void add(const dynamics::PlanarState& a, const dynamics::PlanarState& b, double dt)
+	{
+		// Body-frame acceleration of G over the step, a = (u̇ − ψ̇v, v̇ + ψ̇u) at the midpoint,
+		// then a_M = a_G + ψ̈ ẑ × r_M − ψ̇² r_M (planar); the specific force adds +g on z.
+		const double u = 0.5 * (a.v_x + b.v_x), v = 0.5 * (a.v_y + b.v_y);
+		const double w = 0.5 * (a.yaw_rate + b.yaw_rate), wd = (b.yaw_rate - a.yaw_rate) / dt;
+		const double ax = (b.v_x - a.v_x) / dt - w * v, ay = (b.v_y - a.v_y) / dt + w * u;
+		force_ += dt * Eigen::Vector3d(ax - wd * m_.y() - w * w * m_.x(),
+		                               ay + wd * m_.x() - w * w * m_.y(), 9.81);
+		yaw_ += dt * w;
+		time_ += dt;
+	}
+	/** The sample: means since the previous one (or the state's own values before any step),
+	 *  then starts a new interval. */
+	std::pair<Eigen::Vector3d, double> take(const dynamics::PlanarState& s,
+	                                        const dynamics::DynamicsOutput& d)
+	{
+		std::pair<Eigen::Vector3d, double> r;
+		if (time_ > 0)
+			r = {force_ / time_, yaw_ / time_};
+		else
+			r = {{d.accel_body.x() - d.yaw_accel * m_.y() - s.yaw_rate * s.yaw_rate * m_.x(),
+			      d.accel_body.y() + d.yaw_accel * m_.x() - s.yaw_rate * s.yaw_rate * m_.y(), 9.81},
+			     s.yaw_rate};
+		force_.setZero();
+		yaw_ = time_ = 0;
+		return r;
+	}
+
+private:
+	Eigen::Vector3d m_, force_ = Eigen::Vector3d::Zero();
+	double yaw_ = 0, time_ = 0;
+};
 }  // namespace
 
 SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigned long seed,
@@ -122,6 +157,7 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 	LidarSimulator lidar(sc.sensors.lidar, sc.world, seed);
 	std::mt19937_64 rng(seed);
 	ImuErrors imu_errors(sc.sensors.imu, rng);
+	ImuAverager imu_mean(robot.imu_position);
 	EncoderFirmware encoders(robot);
 	SimStats st;
 
@@ -163,7 +199,8 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 				o->sensorLabel = "imu";
 				o->sensorPose = mrpt::poses::CPose3D(robot.imu_position.x(), robot.imu_position.y(),
 				                                     robot.imu_position.z(), 0, 0, 0);
-				Eigen::Vector3d acc = imuSpecificForce(robot, s, d), gyr(0, 0, s.yaw_rate);
+				auto [acc, yaw_rate] = imu_mean.take(s, d);
+				Eigen::Vector3d gyr(0, 0, yaw_rate);
 				imu_errors.corrupt(acc, gyr);
 				using namespace mrpt::obs;
 				o->set(IMU_X_ACC, acc.x());
@@ -209,7 +246,9 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 			}
 			if (progress && progress_s.due(t)) progress(t), progress_s.advance();
 
+			const dynamics::PlanarState before = s;
 			s = dynamics::rk4Step(p, s, wl, wr, ground, dt);
+			imu_mean.add(before, s, dt);
 			angle_l += wl * dt;
 			angle_r += wr * dt;
 		}

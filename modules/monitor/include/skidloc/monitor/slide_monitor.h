@@ -56,7 +56,7 @@ public:
 		double fall_reference_up = 0.2;
 		/** Falls are ignored for this long after S last rose above its clear level [s]: when
 		 *  a slide ends, the filter's S comes back from the spike and undershoots Ŝ(γ). */
-		double fall_holdoff = 1.25;
+		double fall_holdoff = 1.5;
 		double innovation_raise = 0.06,
 		       innovation_clear = 0.03;  ///< rise of |v_By innovation| [m/s]
 		/** The innovation counts only while S − Ŝ(γ) has risen at least this much too [m]:
