@@ -62,13 +62,14 @@ double ateOf(const std::string& rawlog_base, const fs::path& out)
 
 TEST(Estimation, SchemeAccuracyOnFigure8StaysWithinItsGuard)
 {
-	// Regression guards: measured ATE RMSE (2026-12-13) in the comments, bounds ~25 % above.
+	// Regression guards: measured ATE RMSE (2026-12-13, after the simulator's IMU reports
+	// interval means) in the comments, bounds ~25 % above.
 	const auto dir = freshDir("est_schemes");
 	const std::vector<std::tuple<int, bool, double>> cases = {
-	    {1, false, 0.55},  // measured 0.438 m
-	    {2, false, 0.55},  // measured 0.437 m
-	    {3, false, 0.28},  // measured 0.217 m
-	    {3, true, 0.11},   // measured 0.083 m (15 states)
+	    {1, false, 0.27},  // measured 0.212 m
+	    {2, false, 0.26},  // measured 0.206 m
+	    {3, false, 0.05},  // measured 0.038 m
+	    {3, true, 0.025},  // measured 0.020 m (15 states)
 	};
 	std::map<int, double> ate9;
 	for (const auto& [scheme, biases, bound] : cases)
@@ -93,7 +94,8 @@ TEST(Estimation, NoiseFreeDataErrorStaysWithinTheModelMismatchBound)
 	// Without sensor noise the remaining error of scheme 3 comes from the mismatch between
 	// Ŝ(γ) and the true S (0.75 cm RMS on this drive, figure8 truth): a lateral velocity
 	// error |S − Ŝ||ψ̇| of about 0.8 cm/s, whose sign flips with the turn direction. Over the
-	// 28 s drive that integrates to well under 0.2 m; measured 0.047 m. Bound: 0.10 m.
+	// 28 s drive that integrates to well under 0.2 m; measured 0.013 m (0.047 m while the
+	// simulated IMU sampled the acceleration at the instant). Bound: 0.03 m.
 	const auto dir = freshDir("est_noisefree");
 	const auto scn = dir / "nf.yaml";
 	std::string text = slurp(kSrc + "/config/scenarios/figure8.yaml");
@@ -111,7 +113,7 @@ TEST(Estimation, NoiseFreeDataErrorStaysWithinTheModelMismatchBound)
 	                 "--config " + quote(config(dir, 3, false).string()))
 	              .exit_code,
 	          0);
-	EXPECT_LT(ateOf((dir / "nf").string(), dir / "out"), 0.10);
+	EXPECT_LT(ateOf((dir / "nf").string(), dir / "out"), 0.03);
 }
 
 TEST(Estimation, StatesCsvAndEstimatesRawlog)

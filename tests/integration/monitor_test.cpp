@@ -115,12 +115,13 @@ TEST(MonitorSecondRobot, SandSlidesAlertedWithoutFalseAlarms)
 	// false alarm and every slide alerted. Its sand entries (front wheels first) move S below
 	// the model, and its last slide (0.3 s, braking with one front wheel on sand) shows only
 	// that way (residual_fall_raise; without it, 7 of 8 alerted, 0.84 s median latency).
-	// Measured 0.34 s median: just above the 0.3 s target on this seed.
+	// Measured 0.27 s median; 0.34 s while a fall counted from the 1 s baseline, which lagged
+	// below S climbing back after the previous slide (fall_reference_up).
 	const auto s = simulateAndScore("circle_sand", 1, kRobot2);
 	EXPECT_GT(s.score["true_slides"].get<int>(), 5);
 	EXPECT_EQ(s.score["precision"], 1.0);
 	EXPECT_EQ(s.score["recall"], 1.0);
-	EXPECT_LT(s.score["latency_median"].get<double>(), 0.5);
+	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);
 }
 
 TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)
@@ -129,7 +130,9 @@ TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)
 	EXPECT_EQ(s.score["true_slides"], 9);
 	EXPECT_EQ(s.score["recall"], 1.0);
 	EXPECT_EQ(s.score["precision"], 1.0);
-	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);  // measured 0.23 s
+	// Measured −0.04 s: five of the nine alerts start 0.04–0.44 s before the slide, as the
+	// front wheels roll onto the sand and S dips, the other four 0.08–0.40 s after it starts.
+	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);
 	EXPECT_EQ(s.summary["alerts"], s.score["alerts"]);
 
 	// alerts.jsonl: a start line before each end line; the slide flag of states.csv is on
