@@ -16,6 +16,9 @@ estimator:
     vx_rel: 0.02            # (dimensionless)
     vy_std: 0.03            # sigma of v_By: vy_std + s_std*|yaw rate| [m/s]
     s_std: 0.05             # spread of S around S_hat(gamma) [m]
+    vy_huber: 1.0           # an innovation of v_By beyond this many sigmas counts as this many
+                            # (Huber weight; sliding moves S far from S_hat) [-], >= 0; 0: the
+                            # paper's plain update (better with 9 states: docs/results.md)
     vz_std: 0.02            # sigma of v_Bz = 0 [m/s]
     slip_time_constant: 3.0 # low-pass of the slip estimates [s], >= 0 (the raw estimate swings
                             # with the filter's forward-speed error; docs/results.md)

@@ -35,7 +35,8 @@ fs::path config(const fs::path& dir, int scheme, bool biases)
 	std::ofstream(f) << "robot: " << kSrc
 	                 << "/config/robot.yaml\nestimator:\n  class_name: skidloc::SlipAwareEKF\n"
 	                 << "  params: {scheme: " << scheme
-	                 << ", estimate_biases: " << (biases ? "true" : "false") << "}\n";
+	                 << ", estimate_biases: " << (biases ? "true" : "false")
+	                 << ", vy_huber: " << (biases ? 1 : 0) << "}\n";  // as scripts/results.sh
 	return f;
 }
 

@@ -38,6 +38,7 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	vx_rel = p.number("vx_rel", vx_rel, nonneg);
 	vy_std = p.number("vy_std", vy_std, pos);
 	s_std = p.number("s_std", s_std, nonneg);
+	vy_huber = p.number("vy_huber", vy_huber, nonneg);
 	vz_std = p.number("vz_std", vz_std, pos);
 	slip_time_constant = p.number("slip_time_constant", slip_time_constant, nonneg);
 	min_rim_speed = p.number("min_rim_speed", min_rim_speed, pos);
@@ -236,8 +237,8 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		const double gamma = gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
 		const double S = robot_.s_model(gamma);                                          // (10)
 		const double sd = params_.vy_std + params_.s_std * std::abs(yaw_rate_);
-		innovation_.y() =
-		    c.updateBodyVelocity(1, imuLateralVelocity(S, yaw_rate_, M.x()), sd * sd, &K);  // (8)
+		innovation_.y() = c.updateBodyVelocity(1, imuLateralVelocity(S, yaw_rate_, M.x()), sd * sd,
+		                                       &K, params_.vy_huber);  // (8)
 		keep(1);
 	}
 	else if (m.vy_zero)

@@ -96,6 +96,35 @@ TEST(EkfCore, JosephUpdateMatchesTheTextbookFormAndStaysPositiveDefinite)
 	EXPECT_EQ(c.P, c.P.transpose());  // exactly
 }
 
+TEST(EkfCore, HuberWeightInflatesOnlyOutlyingInnovations)
+{
+	EkfCore<9> base;
+	base.x = someState<9>();
+	base.P = test::randomSpd<9>(3, 1e-4, 1e-6);  // HPHᵀ of the order of R
+	Eigen::Matrix<double, 1, 9> H;
+	const double h = EkfCore<9>::bodyVelocity(base.x, 1, &H);
+	const double R = 0.03 * 0.03, sigma = std::sqrt((H * base.P * H.transpose()).value() + R);
+	// Half a sigma, weight 1: the plain update, bit for bit.
+	EkfCore<9> a = base, b = base;
+	a.updateBodyVelocity(1, h + 0.5 * sigma, R);
+	b.updateBodyVelocity(1, h + 0.5 * sigma, R, nullptr, 1.0);
+	EXPECT_EQ(a.x, b.x);
+	EXPECT_EQ(a.P, b.P);
+	// Four sigmas with huber = 1: the update of a measurement with 4 R, which moves the state
+	// less than the plain one does.
+	EkfCore<9> plain = base, robust = base, inflated = base;
+	plain.updateBodyVelocity(1, h + 4 * sigma, R);
+	robust.updateBodyVelocity(1, h + 4 * sigma, R, nullptr, 1.0);
+	inflated.updateBodyVelocity(1, h + 4 * sigma, 4 * R);
+	EXPECT_TRUE(robust.x.isApprox(inflated.x, 1e-12));
+	EXPECT_TRUE(robust.P.isApprox(inflated.P, 1e-12));
+	// The step K ν shrinks by S / S' = (HPHᵀ + R) / (HPHᵀ + 4 R).
+	const double hph = (H * base.P * H.transpose()).value();
+	EXPECT_NEAR((robust.x - base.x).norm() / (plain.x - base.x).norm(),
+	            (hph + R) / (hph + 4 * R), 1e-9);
+	EXPECT_TRUE(robust.healthy());
+}
+
 TEST(SlipAwareEKF, MeasurementSetsOfTheThreeSchemes)
 {
 	const auto s1 = MeasurementSet::scheme(1), s2 = MeasurementSet::scheme(2),

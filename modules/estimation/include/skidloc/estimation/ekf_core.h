@@ -174,14 +174,22 @@ public:
 
 	/** Scalar update with measurement y of v_B[axis] and variance R. Joseph form,
 	 *  P⁺ = (I − KH) P (I − KH)ᵀ + K R Kᵀ, expanded for a scalar measurement so it costs O(N²),
-	 *  then symmetrised. Returns the innovation. */
-	double updateBodyVelocity(int axis, double y, double R, Vec* K_out = nullptr)
+	 *  then symmetrised. With `huber` > 0, an innovation of z > huber standard deviations
+	 *  (of HPHᵀ + R) is weighted as Huber's M-estimator does: R grows by z/huber. Returns the
+	 *  innovation. */
+	double updateBodyVelocity(int axis, double y, double R, Vec* K_out = nullptr, double huber = 0)
 	{
 		Row H;
 		const double innovation = y - bodyVelocity(x, trig(), axis, &H);
 		// H is non-zero in its V and Θ segments only (16): HP touches 6 rows of P.
 		const Row HP = H.template segment<6>(kV).lazyProduct(P.template middleRows<6>(kV));
-		const double S = HP.dot(H) + R;
+		const double HPH = HP.dot(H);
+		if (huber > 0)
+		{
+			const double z = std::abs(innovation) / std::sqrt(HPH + R);
+			if (z > huber) R *= z / huber;
+		}
+		const double S = HPH + R;
 		const Vec K = HP.transpose() / S;
 		if (K_out) *K_out = K;
 		x += K * innovation;

@@ -36,7 +36,14 @@ public:
 		estimation::ImuNoise imu;
 		double vx_std = 0.03, vx_rel = 0.02;  ///< σ(v_Bx) = vx_std + vx_rel |v| [m/s]
 		double vy_std = 0.03, s_std = 0.05;   ///< σ(v_By) = vy_std + s_std |ψ̇| [m/s], [m]
-		double vz_std = 0.02;                 ///< σ(v_Bz) [m/s]
+		/** Huber weight of the v_By constraint (8) [innovation σ]: an innovation of z > vy_huber
+		 *  standard deviations counts as one of vy_huber σ (its variance grows by z/vy_huber).
+		 *  On sand S leaves Ŝ(γ) by 15–100 cm, and the constraint pulled the estimate the wrong
+		 *  way through the whole slide (docs/results.md, "Robust lateral constraint").
+		 *  0: the paper's plain update, the better one with 9 states (without bias states the
+		 *  constraint is also what holds a lateral accelerometer bias). */
+		double vy_huber = 1.0;
+		double vz_std = 0.02;  ///< σ(v_Bz) [m/s]
 		/** Low-pass of the slip estimates [s]. The raw estimate (2) comes from the filter's own
 		 *  v_Gx, whose error swings with the body rotation; 3 s averages that out
 		 *  (docs/results.md, "Slip estimate low-pass"). */
