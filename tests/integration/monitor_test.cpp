@@ -130,7 +130,7 @@ TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)
 	EXPECT_EQ(s.score["true_slides"], 9);
 	EXPECT_EQ(s.score["recall"], 1.0);
 	EXPECT_EQ(s.score["precision"], 1.0);
-	// Measured −0.04 s: five of the nine alerts start 0.04–0.44 s before the slide, as the
+	// Measured −0.05 s: five of the nine alerts start 0.05–0.44 s before the slide, as the
 	// front wheels roll onto the sand and S dips, the other four 0.08–0.40 s after it starts.
 	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);
 	EXPECT_EQ(s.summary["alerts"], s.score["alerts"]);
