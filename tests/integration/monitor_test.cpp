@@ -204,6 +204,22 @@ TEST(Monitor, BadThresholdsAreConfigErrors)
 	EXPECT_NE(r.err.find("monitor.residual_clear"), std::string::npos) << r.err;
 }
 
+TEST(MonitorOtherSeeds, StartsFromRestRaiseNothing)
+{
+	// spiral, seeds 8 and 11, both robots: while the simulated IMU sampled the acceleration at
+	// the instant, its error at the start (0.17 m/s of forward speed) made the filter's S dip
+	// 4.5 cm below the model 1 s into the drive, a false S_spike on all four runs. Now the one
+	// event is the stability-margin warning ahead of the slide.
+	for (const std::string robot : {std::string(), kRobot2})
+		for (int seed : {8, 11})
+		{
+			const auto s = simulateAndScore("spiral", seed, robot);
+			EXPECT_EQ(s.score["alerts"], 1) << seed << robot;
+			EXPECT_EQ(s.score["precision"], 1.0) << seed << robot;
+			EXPECT_EQ(s.score["stability_warnings"], 1) << seed << robot;
+		}
+}
+
 TEST(MonitorOtherSeeds, TurnsWindingDownAreNoSlides)
 {
 	// random_mixed, seed 5, both robots: one sand slide. While a turn winds down the measured
