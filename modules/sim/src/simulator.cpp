@@ -115,13 +115,10 @@ public:
 	/** One integration step from `a` to `b` over `dt`. */
 	void add(const dynamics::PlanarState& a, const dynamics::PlanarState& b, double dt)
 	{
-		// Body-frame acceleration of G over the step, a = (u̇ − ψ̇v, v̇ + ψ̇u) at the midpoint,
-		// then a_M = a_G + ψ̈ ẑ × r_M − ψ̇² r_M (planar); the specific force adds +g on z.
+		// Body-frame acceleration of G over the step, a = (u̇ − ψ̇v, v̇ + ψ̇u) at the midpoint.
 		const double u = 0.5 * (a.v_x + b.v_x), v = 0.5 * (a.v_y + b.v_y);
 		const double w = 0.5 * (a.yaw_rate + b.yaw_rate), wd = (b.yaw_rate - a.yaw_rate) / dt;
-		const double ax = (b.v_x - a.v_x) / dt - w * v, ay = (b.v_y - a.v_y) / dt + w * u;
-		force_ += dt * Eigen::Vector3d(ax - wd * m_.y() - w * w * m_.x(),
-		                               ay + wd * m_.x() - w * w * m_.y(), 9.81);
+		force_ += dt * atImu({(b.v_x - a.v_x) / dt - w * v, (b.v_y - a.v_y) / dt + w * u}, w, wd);
 		yaw_ += dt * w;
 		time_ += dt;
 	}
@@ -134,15 +131,21 @@ public:
 		if (time_ > 0)
 			r = {force_ / time_, yaw_ / time_};
 		else
-			r = {{d.accel_body.x() - d.yaw_accel * m_.y() - s.yaw_rate * s.yaw_rate * m_.x(),
-			      d.accel_body.y() + d.yaw_accel * m_.x() - s.yaw_rate * s.yaw_rate * m_.y(), 9.81},
-			     s.yaw_rate};
+			r = {atImu(d.accel_body.head<2>(), s.yaw_rate, d.yaw_accel), s.yaw_rate};
 		force_.setZero();
 		yaw_ = time_ = 0;
 		return r;
 	}
 
 private:
+	/** Specific force at r_M from the planar acceleration a_G of G, the yaw rate w and its
+	 *  rate wd: a_M = a_G + ψ̈ ẑ × r_M − ψ̇² r_M (planar), plus +g on z. */
+	Eigen::Vector3d atImu(const Eigen::Vector2d& a_G, double w, double wd) const
+	{
+		return {a_G.x() - wd * m_.y() - w * w * m_.x(), a_G.y() + wd * m_.x() - w * w * m_.y(),
+		        9.81};
+	}
+
 	Eigen::Vector3d m_, force_ = Eigen::Vector3d::Zero();
 	double yaw_ = 0, time_ = 0;
 };
