@@ -89,7 +89,7 @@ TEST(MonitorOtherSeeds, ConcreteRunsStayQuiet)
 
 TEST(MonitorOtherSeeds, EverySandSlideOfCircleSandIsAlerted)
 {
-	for (int seed : {2, 3})
+	for (int seed : {2, 3, 7})  // 7: a seed the thresholds were not chosen on
 	{
 		const auto s = simulateAndScore("circle_sand", seed);
 		EXPECT_GT(s.score["true_slides"].get<int>(), 5) << seed;
@@ -115,13 +115,17 @@ TEST(MonitorSecondRobot, SandSlidesAlertedWithoutFalseAlarms)
 	// false alarm and every slide alerted. Its sand entries (front wheels first) move S below
 	// the model, and its last slide (0.3 s, braking with one front wheel on sand) shows only
 	// that way (residual_fall_raise; without it, 7 of 8 alerted, 0.84 s median latency).
-	// Measured 0.27 s median; 0.34 s while a fall counted from the 1 s baseline, which lagged
-	// below S climbing back after the previous slide (fall_reference_up).
-	const auto s = simulateAndScore("circle_sand", 1, kRobot2);
-	EXPECT_GT(s.score["true_slides"].get<int>(), 5);
-	EXPECT_EQ(s.score["precision"], 1.0);
-	EXPECT_EQ(s.score["recall"], 1.0);
-	EXPECT_LT(s.score["latency_median"].get<double>(), 0.3);
+	// Seed 1 measured 0.27 s median; 0.34 s while a fall counted from the 1 s baseline, which
+	// lagged below S climbing back after the previous slide (fall_reference_up). Seed 7 is
+	// one the thresholds were not chosen on (measured 0.23 s).
+	for (int seed : {1, 7})
+	{
+		const auto s = simulateAndScore("circle_sand", seed, kRobot2);
+		EXPECT_GT(s.score["true_slides"].get<int>(), 5) << seed;
+		EXPECT_EQ(s.score["precision"], 1.0) << seed;
+		EXPECT_EQ(s.score["recall"], 1.0) << seed;
+		EXPECT_LT(s.score["latency_median"].get<double>(), 0.3) << seed;
+	}
 }
 
 TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)
