@@ -120,8 +120,8 @@ TEST(EkfCore, HuberWeightInflatesOnlyOutlyingInnovations)
 	EXPECT_TRUE(robust.P.isApprox(inflated.P, 1e-12));
 	// The step K ν shrinks by S / S' = (HPHᵀ + R) / (HPHᵀ + 4 R).
 	const double hph = (H * base.P * H.transpose()).value();
-	EXPECT_NEAR((robust.x - base.x).norm() / (plain.x - base.x).norm(),
-	            (hph + R) / (hph + 4 * R), 1e-9);
+	EXPECT_NEAR((robust.x - base.x).norm() / (plain.x - base.x).norm(), (hph + R) / (hph + 4 * R),
+	            1e-9);
 	EXPECT_TRUE(robust.healthy());
 }
 
