@@ -6,6 +6,8 @@ skidloc_add_module(sim
     src/scenario.cpp
     src/lidar.cpp
     src/truth_writer.cpp
+    src/kinematic_icr.cpp
+    src/mismatch.cpp
     src/simulator.cpp
     src/s_model_calibration.cpp
   DEPS skidloc::dynamics skidloc::io skidloc::skidloc_mrpt nlohmann_json::nlohmann_json

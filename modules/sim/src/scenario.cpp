@@ -152,6 +152,44 @@ void loadWorld(YamlSection w, Scenario& sc)
 	w.rejectUnknownKeys();
 }
 
+IcrMaterial loadIcrMaterial(YamlSection& m, IcrMaterial k)
+{
+	const auto pos = YamlSection::positive();
+	k.icr_left = m.number("icr_left", k.icr_left, YamlSection::between(0.5, 10));
+	k.icr_right = m.number("icr_right", k.icr_right, YamlSection::between(0.5, 10));
+	k.icr_x = m.number("icr_x", k.icr_x, YamlSection::between(-2, 2));
+	k.turn_gain = m.number("turn_gain", k.turn_gain, YamlSection::between(0, 10));
+	k.variation = m.number("variation", k.variation, YamlSection::between(0, 0.5));
+	k.icr_x_variation = m.number("icr_x_variation", k.icr_x_variation, YamlSection::between(0, 1));
+	k.variation_time = m.number("variation_time", k.variation_time, pos);
+	k.drift_speed = m.number("drift_speed", k.drift_speed, YamlSection::between(0, 5));
+	k.drift_direction =
+	    m.number("drift_direction_deg", k.drift_direction * 180 / M_PI, {}) * M_PI / 180;
+	return k;
+}
+
+void loadKinematicIcr(YamlSection k, Scenario& sc)
+{
+	auto& p = sc.kinematic_icr;
+	p.response_time = k.number("response_time", p.response_time, YamlSection::between(1e-3, 5));
+	if (k.has("defaults"))
+	{
+		YamlSection d = k.section("defaults");
+		p.defaults = loadIcrMaterial(d, p.defaults);
+		d.rejectUnknownKeys();
+	}
+	if (k.has("materials"))
+		for (auto m : k.sections("materials"))
+		{
+			const std::string name = m.string("name");
+			if (!sc.terrain.materials().count(name))
+				m.fail("name", "unknown terrain material '" + name + "'");
+			p.materials[name] = loadIcrMaterial(m, p.defaults);
+			m.rejectUnknownKeys();
+		}
+	k.rejectUnknownKeys();
+}
+
 void loadSensors(YamlSection s, SensorSuite& su)
 {
 	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
@@ -247,6 +285,18 @@ Scenario Scenario::load(const std::string& file, const io::RobotConfig& robot)
 	else
 		sc.world.planes.push_back(Plane{});
 	if (root.has("sensors")) loadSensors(root.section("sensors"), sc.sensors);
+	const std::string model = root.string("model", "dynamics");
+	if (model == "kinematic_icr")
+		sc.model = Scenario::Model::kinematic_icr;
+	else if (model != "dynamics")
+		root.fail("model", "must be 'dynamics' or 'kinematic_icr', got '" + model + "'");
+	if (root.has("kinematic_icr"))
+	{
+		if (sc.model != Scenario::Model::kinematic_icr)
+			root.fail("kinematic_icr", "only with 'model: kinematic_icr'");
+		loadKinematicIcr(root.section("kinematic_icr"), sc);
+	}
+	if (root.has("mismatch")) sc.mismatch = Mismatch::load(root.section("mismatch"));
 	sc.slide_merge_gap =
 	    root.number("slide_merge_gap", sc.slide_merge_gap, YamlSection::nonNegative());
 	root.rejectUnknownKeys();

@@ -3,6 +3,7 @@
 #include <skidloc/kinematics/s_model.h>
 #include <skidloc/mrpt/CActionSkidSteerMovement.h>
 #include <skidloc/mrpt/register.h>
+#include <skidloc/sim/kinematic_icr.h>
 #include <skidloc/sim/lidar.h>
 #include <skidloc/sim/simulator.h>
 #include <skidloc/sim/truth_writer.h>
@@ -14,6 +15,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 namespace skidloc::sim
@@ -28,6 +30,8 @@ SimOutputs SimOutputs::beside(const std::string& rawlog)
 
 namespace
 {
+using Ground = std::array<const dynamics::TerrainMaterial*, dynamics::kWheels>;
+
 dynamics::RobotDynamicsParams dynamicsParams(const io::RobotConfig& r)
 {
 	dynamics::RobotDynamicsParams p;
@@ -53,13 +57,24 @@ struct Schedule
 class EncoderFirmware
 {
 public:
-	EncoderFirmware(const io::RobotConfig& r) : r_(r) {}
+	/** `r`: what the firmware believes (robot.yaml); `real_ticks_per_rev`: the encoder's own
+	 *  resolution (0: robot.yaml's). */
+	EncoderFirmware(const io::RobotConfig& r, long real_ticks_per_rev)
+	    : r_(r), real_(real_ticks_per_rev > 0 ? real_ticks_per_rev : r.encoder_ticks_per_rev)
+	{
+	}
 	void reading(double t, double angle_l, double angle_r, mrpt::obs::CObservationOdometry& o,
 	             CActionSkidSteerMovement* action)
 	{
 		const double per_rad = r_.encoder_ticks_per_rev / (2 * M_PI);
-		const auto tl = static_cast<int64_t>(std::floor(angle_l * per_rad));
-		const auto tr = static_cast<int64_t>(std::floor(angle_r * per_rad));
+		// The encoder counts its own ticks; the firmware reports them in robot.yaml's.
+		const double ratio = static_cast<double>(r_.encoder_ticks_per_rev) / real_;
+		const auto ticks = [&](double angle)
+		{
+			const double real = std::floor(angle * real_ / (2 * M_PI));
+			return static_cast<int64_t>(ratio == 1.0 ? real : std::floor(real * ratio));
+		};
+		const auto tl = ticks(angle_l), tr = ticks(angle_r);
 		o.timestamp = mrpt::Clock::fromDouble(kSimEpoch + t);
 		o.sensorLabel = "wheels";
 		o.hasEncodersInfo = true;
@@ -96,10 +111,39 @@ public:
 
 private:
 	io::RobotConfig r_;
+	long real_;
 	bool has_prev_ = false;
 	double t_prev_ = 0;
 	int64_t tl_prev_ = 0, tr_prev_ = 0;
 	mrpt::poses::CPose2D pose_;
+};
+
+/** What moves the robot: the tyre-force dynamics (RK4) or the kinematic ICR model. */
+class Plant
+{
+public:
+	Plant(const Scenario& sc, const io::RobotConfig& robot, unsigned long seed)
+	    : p_(dynamicsParams(robot)), kinematic_(sc.model == Scenario::Model::kinematic_icr)
+	{
+		if (kinematic_) icr_.emplace(sc.kinematic_icr, robot, seed);
+	}
+	const dynamics::RobotDynamicsParams& params() const { return p_; }
+	dynamics::DynamicsOutput evaluate(const dynamics::PlanarState& s, double wl, double wr,
+	                                  const Ground& g) const
+	{
+		return kinematic_ ? icr_->evaluate(s, wl, wr, g)
+		                  : dynamics::robotDynamics(p_, s, wl, wr, g);
+	}
+	dynamics::PlanarState step(const dynamics::PlanarState& s, double wl, double wr,
+	                           const Ground& g, double dt)
+	{
+		return kinematic_ ? icr_->step(s, wl, wr, g, dt) : dynamics::rk4Step(p_, s, wl, wr, g, dt);
+	}
+
+private:
+	dynamics::RobotDynamicsParams p_;
+	bool kinematic_;
+	std::optional<KinematicIcrModel> icr_;
 };
 
 /** What an IMU at r_M reports for one sample: the mean specific force and yaw rate over the
@@ -156,15 +200,19 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 {
 	registerAllClasses_skidloc_mrpt();
 	io::AtomicPath rawlog_path(out.rawlog);
-	TruthWriter truth(out, sc, robot, seed);
+	// `robot` is what robot.yaml says; `real` is the robot simulated (mismatch knobs).
+	const io::RobotConfig real = sc.mismatch.trueRobot(robot);
+	TruthWriter truth(out, sc, real, seed);
 	LidarSimulator lidar(sc.sensors.lidar, sc.world, seed);
 	std::mt19937_64 rng(seed);
 	ImuErrors imu_errors(sc.sensors.imu, rng);
-	ImuAverager imu_mean(robot.imu_position);
-	EncoderFirmware encoders(robot);
+	ImuAverager imu_mean(real.imu_position);
+	EncoderFirmware encoders(robot, sc.mismatch.encoder_ticks_per_rev);
+	EncoderDropouts dropouts(sc.mismatch, seed);
+	Plant plant(sc, real, seed);
 	SimStats st;
 
-	const auto p = dynamicsParams(robot);
+	const auto& p = plant.params();
 	const double dt = 1.0 / sc.dynamics_rate;
 	dynamics::PlanarState s;
 	s.x = sc.start_x;
@@ -192,7 +240,7 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 				ground[i] = &sc.terrain.materialAt(
 				    {s.x + c * pw.x() - sn * pw.y(), s.y + sn * pw.x() + c * pw.y()});
 			}
-			dynamics::DynamicsOutput d = dynamics::robotDynamics(p, s, wl, wr, ground);
+			const dynamics::DynamicsOutput d = plant.evaluate(s, wl, wr, ground);
 			truth.step(t, s, d, wl, wr, ground, dt);
 
 			if (imu_s.due(t))
@@ -204,6 +252,7 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 				                                     robot.imu_position.z(), 0, 0, 0);
 				auto [acc, yaw_rate] = imu_mean.take(s, d);
 				Eigen::Vector3d gyr(0, 0, yaw_rate);
+				sc.mismatch.toImuFrame(acc, gyr);
 				imu_errors.corrupt(acc, gyr);
 				using namespace mrpt::obs;
 				o->set(IMU_X_ACC, acc.x());
@@ -222,17 +271,21 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 				auto o = mrpt::obs::CObservationOdometry::Create();
 				auto a = CActionSkidSteerMovement::Create();
 				const bool had_prev = encoders.hasPrevious();
-				encoders.reading(t, angle_l, angle_r, *o,
-				                 sc.sensors.wheels.actions ? a.get() : nullptr);
-				if (sc.sensors.wheels.actions && had_prev)
+				const bool lost = dropouts.drop();
+				if (!lost)
 				{
-					mrpt::obs::CActionCollection acts;
-					acts.insert(*a);
-					arch << acts;
-					++st.actions;
+					encoders.reading(t, angle_l, angle_r, *o,
+					                 sc.sensors.wheels.actions ? a.get() : nullptr);
+					if (sc.sensors.wheels.actions && had_prev)
+					{
+						mrpt::obs::CActionCollection acts;
+						acts.insert(*a);
+						arch << acts;
+						++st.actions;
+					}
+					arch << *o;
+					++st.odometry;
 				}
-				arch << *o;
-				++st.odometry;
 				odo_s.advance();
 			}
 			if (sc.sensors.lidar.enabled && lidar_s.due(t))
@@ -250,7 +303,7 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 			if (progress && progress_s.due(t)) progress(t), progress_s.advance();
 
 			const dynamics::PlanarState before = s;
-			s = dynamics::rk4Step(p, s, wl, wr, ground, dt);
+			s = plant.step(s, wl, wr, ground, dt);
 			imu_mean.add(before, s, dt);
 			angle_l += wl * dt;
 			angle_r += wr * dt;

@@ -111,8 +111,10 @@ void TruthWriter::finish(SimStats& st)
 	j["scenario"] = sc_.name;
 	j["seed"] = seed_;
 	j["criterion"] =
-	    "any wheel with |slip| > lambda_m (longitudinal, eq. 25) or |lateral slip| > its "
-	    "lateral peak, of the material under it";
+	    sc_.model == Scenario::Model::kinematic_icr
+	        ? "kinematic ICR model: any wheel on a material with lateral drift, while moving"
+	        : "any wheel with |slip| > lambda_m (longitudinal, eq. 25) or |lateral slip| > its "
+	          "lateral peak, of the material under it";
 	j["merge_gap"] = sc_.slide_merge_gap;
 	j["intervals"] = nlohmann::ordered_json::array();
 	for (const auto& s : slides_)

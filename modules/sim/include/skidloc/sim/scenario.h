@@ -3,6 +3,8 @@
 // world and sensor models.
 
 #include <skidloc/io/robot_config.h>
+#include <skidloc/sim/kinematic_icr.h>
+#include <skidloc/sim/mismatch.h>
 #include <skidloc/sim/sensor_models.h>
 #include <skidloc/sim/terrain_map.h>
 #include <skidloc/sim/world.h>
@@ -43,6 +45,16 @@ struct Scenario
 	World world;
 	SensorSuite sensors;
 	double slide_merge_gap = 0.5;  ///< true slides closer than this [s] are merged
+	/** What moves the robot: the tyre-force dynamics of modules/dynamics (`dynamics`, the
+	 *  default) or the kinematic ICR model (`kinematic_icr`), a truth the filter's model is
+	 *  not. */
+	enum class Model
+	{
+		dynamics,
+		kinematic_icr
+	} model = Model::dynamics;
+	KinematicIcrParams kinematic_icr;
+	Mismatch mismatch;
 
 	/** Loads and validates a scenario file; wheel speeds are checked against the robot's
 	 *  max_wheel_speed. Throws io::ConfigError naming the file and key. */
