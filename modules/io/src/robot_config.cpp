@@ -20,6 +20,7 @@ RobotConfig RobotConfig::fromYaml(YamlSection& y)
 
 	if (y.has("s_model"))
 	{
+		c.s_model_fitted = true;
 		YamlSection s = y.section("s_model");
 		c.s_model.a1 = s.number("a1", pos);
 		c.s_model.a2 = s.number("a2", YamlSection::nonNegative());

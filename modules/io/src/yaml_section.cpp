@@ -1,5 +1,7 @@
 #include <skidloc/io/yaml_section.h>
 
+#include <algorithm>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -143,6 +145,27 @@ std::vector<double> YamlSection::numbers(const std::string& key, std::size_t siz
 	if (size && out.size() != size)
 		fail(key,
 		     "expected " + std::to_string(size) + " numbers, got " + std::to_string(out.size()));
+	return out;
+}
+
+std::vector<std::string> YamlSection::strings(const std::string& key,
+                                              const std::vector<std::string>& allowed)
+{
+	const yaml v = node(key);
+	if (!v.isSequence()) fail(key, "expected a list of names");
+	std::vector<std::string> out;
+	for (const auto& item : v.asSequence())
+	{
+		if (!item.isScalar()) fail(key, "expected a list of names");
+		const std::string txt = item.as<std::string>();
+		if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), txt) == allowed.end())
+		{
+			std::string all;
+			for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
+			fail(key, "unknown name '" + txt + "' (allowed: " + all + ")");
+		}
+		out.push_back(txt);
+	}
 	return out;
 }
 

@@ -1,5 +1,6 @@
 #include <skidloc/kinematics/s_model.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace skidloc::kinematics
@@ -40,6 +41,22 @@ double SModel::operator()(double gamma, double* dS_dgamma) const
 		*dS_dgamma = -a1 * a2 * sgn / (den * den);
 	}
 	return a1 / den;  // eq. (10)
+}
+
+SModel SAnchors::coefficients(double a1) const
+{
+	// 1/Ŝ = a3/a1 + (a2/a1)|γ| = 1/S0 + (1/S1 − 1/S0)|γ|
+	return {a1, a1 * (1.0 / s1 - 1.0 / s0), a1 / s0};
+}
+
+double SAnchors::operator()(double gamma, double* dS_ds0, double* dS_ds1) const
+{
+	const double g = std::min(std::abs(gamma), 1.0);
+	const double inv = (1.0 - g) / s0 + g / s1;  // eq. (10): 1/Ŝ linear in |γ|
+	const double S = 1.0 / inv;
+	if (dS_ds0) *dS_ds0 = S * S * (1.0 - g) / (s0 * s0);
+	if (dS_ds1) *dS_ds1 = S * S * g / (s1 * s1);
+	return S;
 }
 
 }  // namespace skidloc::kinematics

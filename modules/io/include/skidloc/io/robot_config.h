@@ -19,6 +19,7 @@ struct RobotConfig
 	double yaw_inertia = 0;                                  ///< I_G [kg·m²]
 	long encoder_ticks_per_rev = 0;                          ///< encoder ticks per wheel revolution
 	kinematics::SModel s_model;     ///< a1 [m], a2, a3 of eq. (10); default: the paper's
+	bool s_model_fitted = false;    ///< robot.yaml gives s_model (else the paper's law applies)
 	double mass_centre_x = 0;       ///< x of the mass centre in B [m] (optional, default 0)
 	double max_wheel_speed = 15.0;  ///< motor limit |ω| [rad/s] (optional)
 

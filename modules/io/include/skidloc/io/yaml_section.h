@@ -37,6 +37,9 @@ public:
 
 	/** A fixed-size list of numbers, e.g. `[x, y, z]` (size 0: any size). */
 	std::vector<double> numbers(const std::string& key, std::size_t size = 0);
+	/** A list of names, each one of `allowed` (if not empty). */
+	std::vector<std::string> strings(const std::string& key,
+	                                 const std::vector<std::string>& allowed = {});
 	/** The maps of a list of maps, each with its path `key[i]`. */
 	std::vector<YamlSection> sections(const std::string& key);
 

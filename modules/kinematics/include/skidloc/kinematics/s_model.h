@@ -23,4 +23,19 @@ struct SModel
 	double operator()(double gamma, double* dS_dgamma = nullptr) const;
 };
 
+/** Eq. (10) through its two identifiable degrees of freedom, the values S0 = Ŝ(0) and
+ *  S1 = Ŝ(±1) [m]: 1/Ŝ = (a2|γ| + a3)/a1 is linear in |γ|, so 1/Ŝ = (1 − |γ|)/S0 + |γ|/S1
+ *  (docs/equations.md, "(9) γ and (10) Ŝ(γ)"). The form an estimator learns online: both
+ *  are lengths, with priors in centimetres, and S0 = S1 is a constant ICR offset. */
+struct SAnchors
+{
+	double s0 = 0, s1 = 0;  ///< [m], > 0
+
+	static SAnchors of(const SModel& m) { return {m(0.0), m(1.0)}; }
+	/** The equivalent coefficients with a1 kept at `a1` [m]. */
+	SModel coefficients(double a1 = 0.02148) const;
+	/** Ŝ(γ) [m]; `dS_ds0`, `dS_ds1` get its partial derivatives. */
+	double operator()(double gamma, double* dS_ds0 = nullptr, double* dS_ds1 = nullptr) const;
+};
+
 }  // namespace skidloc::kinematics
