@@ -5,21 +5,49 @@ robot: robot.yaml           # robot description: a path relative to this file, o
 estimator:
   class_name: skidloc::SlipAwareEKF    # any registered skidloc::Estimator (see --plugins):
                             # SlipAwareEKF, ConventionalEKF, ImuStrapdown, WheelOdometry
-  params:                   # of SlipAwareEKF; every key optional (defaults shown)
+  params:                   # of SlipAwareEKF; every key optional (defaults shown where they differ
+                            # from the code's, which are the paper's 9-state filter's)
     scheme: 3               # measurement set of paper §V: 1, 2 or 3 (--scheme overrides)
-    estimate_biases: true   # 15 states with accelerometer and gyro biases (false: the paper's 9)
+    estimate_biases: true   # accelerometer and gyro biases as states (false: the paper's 9 states)
+    model_errors: true      # 20 states: + the constraints' correlated errors e_x, e_y and the robot
+                            # parameters of the online calibration (docs/equations.md)
+    online_calibration: auto  # learn S_hat(0), S_hat(1) of eq. (10) and the wheel-radius scale
+                            # online: true, false, or auto (on when the robot file has no s_model)
+    # s_anchor_std:         # prior sigma of S_hat(0), S_hat(1) [m], > 0 (default 0.03 around a
+                            # fitted s_model, 0.20 around the paper's law)
+    s_anchor_walk: 0.001    # their random walk [m/sqrt(s)], >= 0
+    wheel_scale_std: 0.03   # prior sigma of the wheel-radius scale [-], > 0
+    wheel_scale_walk: 1.0e-4  # its random walk [1/sqrt(s)], >= 0
     accel_noise_density: 0.003   # [m/s^2/sqrt(Hz)], > 0
     gyro_noise_density: 1.7e-4   # [rad/s/sqrt(Hz)], > 0
-    accel_bias_walk: 1.0e-4      # [m/s^3/sqrt(Hz)], >= 0 (15 states)
-    gyro_bias_walk: 1.0e-5       # [rad/s^2/sqrt(Hz)], >= 0 (15 states)
-    vx_std: 0.03            # sigma of the v_Bx pseudo-measurement: vx_std + vx_rel*|v| [m/s]
-    vx_rel: 0.02            # (dimensionless)
-    vy_std: 0.03            # sigma of v_By: vy_std + s_std*|yaw rate| [m/s]
-    s_std: 0.05             # spread of S around S_hat(gamma) [m]
+    accel_bias_walk: 1.0e-4      # [m/s^3/sqrt(Hz)], >= 0
+    gyro_bias_walk: 1.0e-5       # [rad/s^2/sqrt(Hz)], >= 0
+    init_accel_bias_std: 0.05    # turn-on bias of a low-cost MEMS part [m/s^2], > 0
+    init_gyro_bias_std: 0.005    # ... [rad/s] (0.3 deg/s), > 0
+    vx_std: 0.01            # sigma of the v_Bx constraint's error: vx_std + vx_rel*|v| [m/s] (with
+    vx_rel: 0.01            #   model_errors: of its correlated part e_x) (vx_rel dimensionless)
+    vy_std: 0.01            # sigma of v_By's error: vy_std + s_std*|yaw rate| [m/s]
+    s_std: 0.04             # spread of S around S_hat(gamma) [m]
+    model_error_time: 1.0   # correlation time of e_x, e_y [s], > 0
+    constraint_white_std: 0.02  # the white part of the v_Bx, v_By constraints [m/s], > 0
+    response_time: 0.15     # the body lags the wheels by about this: sigma grows by it times the
+                            # rate of change of each constraint's value (starts, turn entries) [s]
     vy_huber: 1.0           # an innovation of v_By beyond this many sigmas counts as this many
-                            # (Huber weight; sliding moves S far from S_hat) [-], >= 0; 0: the
-                            # paper's plain update (better with 9 states: docs/results.md)
+                            # (Huber weight) [-], >= 0; 0: the paper's plain update
     vz_std: 0.02            # sigma of v_Bz = 0 [m/s]
+    gate_raise: 9.0         # slide gate: the constraints' joint NIS, low-passed over gate_time, above
+    gate_clear: 4.0         #   this starts a slide, below gate_clear it ends [-]; 0: no gate
+    gate_time: 0.1          # [s]
+    gate_max_time: 3.0      # a slide ends after this long at the latest [s]
+    gate_holdoff: 1.0       # and no new one starts for this long after one ended [s]
+    slide_error_std: 0.3    # sigma of the constraints' error while sliding [m/s]
+    constraints_correct: [position, velocity, tilt, accel_bias]  # what the constraints may correct
+                            # (also: yaw, gyro_bias); the others are corrected only at standstill
+    standstill_updates: true  # zero-velocity and zero-rate updates while the wheels stand still
+    standstill_settle: 0.2  # ... after they have stood still this long [s]
+    zupt_std: 0.01          # sigma of the zero velocity [m/s]
+    imu_timestamp: end      # end: a sample is the mean over the interval ending at its stamp
+                            # (MEMS parts, the simulator); start: eq. (13) as printed
     slip_time_constant: 3.0 # low-pass of the slip estimates [s], >= 0 (the raw estimate swings
                             # with the filter's forward-speed error; docs/results.md)
     min_rim_speed: 0.05     # no slip estimate below this rim speed [m/s]

@@ -1,8 +1,10 @@
+// SlipAwareEKF: parameters, the step (prediction (13)–(15), standstill updates) and the start
+// (static alignment). The constraints are in slip_aware_ekf_constraints.cpp, the published
+// state in slip_aware_ekf_state.cpp.
+
+#include "slip_aware_ekf_layout.h"
+
 #include <skidloc/estimation/slip_aware_ekf.h>
-#include <skidloc/kinematics/body_velocity.h>
-#include <skidloc/kinematics/icr.h>
-#include <skidloc/kinematics/s_model.h>
-#include <skidloc/kinematics/wheel_slip.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -12,8 +14,8 @@ IMPLEMENTS_MRPT_OBJECT(SlipAwareEKF, skidloc::Estimator, skidloc)
 
 namespace skidloc
 {
-using estimation::EstimatorState;
-using namespace skidloc::kinematics;
+using namespace skidloc::estimation;
+using kinematics::Euler;
 
 MeasurementSet MeasurementSet::scheme(int n)
 {
@@ -24,12 +26,44 @@ MeasurementSet MeasurementSet::scheme(int n)
 	return m;
 }
 
+MeasurementSet SlipAwareEKF::measurementSet() const
+{
+	MeasurementSet m = MeasurementSet::scheme(params_.scheme);
+	m.standstill = params_.standstill_updates;
+	m.gated = true;
+	return m;
+}
+
+namespace
+{
+void loadConstraintStates(io::YamlSection& p, SlipAwareEKF::Parameters& o)
+{
+	if (!p.has("constraints_correct")) return;
+	const auto names = p.strings(
+	    "constraints_correct", {"position", "velocity", "tilt", "yaw", "accel_bias", "gyro_bias"});
+	const auto has = [&](const char* n)
+	{ return std::find(names.begin(), names.end(), n) != names.end(); };
+	o.correct_position = has("position");
+	o.correct_velocity = has("velocity");
+	o.correct_tilt = has("tilt");
+	o.correct_yaw = has("yaw");
+	o.correct_accel_bias = has("accel_bias");
+	o.correct_gyro_bias = has("gyro_bias");
+}
+}  // namespace
+
 void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 {
 	using io::YamlSection;
 	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
 	scheme = static_cast<int>(p.integer("scheme", scheme, YamlSection::between(1, 3)));
 	estimate_biases = p.boolean("estimate_biases", estimate_biases);
+	model_errors = p.boolean("model_errors", model_errors);
+	if (model_errors && !estimate_biases)
+		p.fail("model_errors", "needs estimate_biases: true (the 20-state filter)");
+	model_error_time = p.number("model_error_time", model_error_time, pos);
+	constraint_white_std = p.number("constraint_white_std", constraint_white_std, pos);
+	slide_error_std = p.number("slide_error_std", slide_error_std, pos);
 	imu.accel_noise_density = p.number("accel_noise_density", imu.accel_noise_density, pos);
 	imu.gyro_noise_density = p.number("gyro_noise_density", imu.gyro_noise_density, pos);
 	imu.accel_bias_walk = p.number("accel_bias_walk", imu.accel_bias_walk, nonneg);
@@ -39,13 +73,43 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	vy_std = p.number("vy_std", vy_std, pos);
 	s_std = p.number("s_std", s_std, nonneg);
 	vy_huber = p.number("vy_huber", vy_huber, nonneg);
+	response_time = p.number("response_time", response_time, nonneg);
 	vz_std = p.number("vz_std", vz_std, pos);
+	gate.raise = p.number("gate_raise", gate.raise, nonneg);
+	gate.clear = p.number("gate_clear", gate.clear, nonneg);
+	gate.time_constant = p.number("gate_time", gate.time_constant, nonneg);
+	gate.max_duration = p.number("gate_max_time", gate.max_duration, pos);
+	gate.holdoff = p.number("gate_holdoff", gate.holdoff, nonneg);
+	if (gate.raise > 0 && gate.clear > gate.raise)
+		p.fail("gate_clear", "must not exceed gate_raise");
 	slip_time_constant = p.number("slip_time_constant", slip_time_constant, nonneg);
 	min_rim_speed = p.number("min_rim_speed", min_rim_speed, pos);
 	s_min_yaw_rate = p.number("s_min_yaw_rate", s_min_yaw_rate, pos);
 	wheel_timeout = p.number("wheel_timeout", wheel_timeout, pos);
 	max_gap = p.number("max_gap", max_gap, pos);
 	alignment_time = p.number("alignment_time", alignment_time, nonneg);
+	const std::string stamp = p.string("imu_timestamp", imu_timestamp_end ? "end" : "start");
+	if (stamp != "end" && stamp != "start")
+		p.fail("imu_timestamp", "must be 'end' or 'start', got '" + stamp + "'");
+	imu_timestamp_end = stamp == "end";
+	standstill_updates = p.boolean("standstill_updates", standstill_updates);
+	standstill_settle = p.number("standstill_settle", standstill_settle, nonneg);
+	zupt_std = p.number("zupt_std", zupt_std, pos);
+	loadConstraintStates(p, *this);
+	const std::string cal = p.string("online_calibration", "auto");
+	if (cal == "true" || cal == "on")
+		online_calibration = Calibration::on;
+	else if (cal == "false" || cal == "off")
+		online_calibration = Calibration::off;
+	else if (cal == "auto")
+		online_calibration = Calibration::automatic;
+	else
+		p.fail("online_calibration", "must be true, false or auto, got '" + cal + "'");
+	if (p.has("s_anchor_std")) s_anchor_std = p.number("s_anchor_std", pos);
+	s_anchor_walk = p.number("s_anchor_walk", s_anchor_walk, nonneg);
+	wheel_scale_std = p.number("wheel_scale_std", wheel_scale_std, pos);
+	wheel_scale_walk = p.number("wheel_scale_walk", wheel_scale_walk, nonneg);
+	calibration_max_z = p.number("calibration_max_z", calibration_max_z, pos);
 	init_yaw_std = p.number("init_yaw_std", init_yaw_std, pos);
 	init_velocity_std = p.number("init_velocity_std", init_velocity_std, pos);
 	init_accel_bias_std = p.number("init_accel_bias_std", init_accel_bias_std, pos);
@@ -57,6 +121,18 @@ void SlipAwareEKF::initialize(const io::RobotConfig& robot, io::YamlSection& par
 {
 	params_.loadFrom(params);
 	robot_ = robot;
+	using Cal = Parameters::Calibration;
+	calibrating_ = params_.model_errors &&
+	               (params_.online_calibration == Cal::on ||
+	                (params_.online_calibration == Cal::automatic && !robot.s_model_fitted));
+	s_anchor_std_ =
+	    params_.s_anchor_std > 0 ? params_.s_anchor_std : (robot.s_model_fitted ? 0.03 : 0.20);
+	StandstillDetector::Parameters sp;
+	sp.settle_time = params_.standstill_settle;
+	sp.wheel_timeout = params_.wheel_timeout;
+	standstill_ = StandstillDetector(sp);
+	alignment_ = StaticAlignment(params_.alignment_time, 10);
+	gate_ = ConstraintGate(params_.gate);
 }
 
 void SlipAwareEKF::setScheme(int scheme)
@@ -66,14 +142,29 @@ void SlipAwareEKF::setScheme(int scheme)
 	params_.scheme = scheme;
 }
 
-bool SlipAwareEKF::onWheelSpeeds(const estimation::WheelSpeedSample& s)
+bool SlipAwareEKF::onWheelSpeeds(const WheelSpeedSample& s)
 {
 	if (wheels_ && s.t <= wheels_->t)
 	{
 		++events_["wheel_out_of_order"];
 		return false;
 	}
+	if (wheels_ && s.t - wheels_->t <= params_.wheel_timeout)
+	{
+		// The wheels' forward and yaw accelerations, low-passed over 0.1 s (encoder
+		// quantisation), and their envelope decaying with response_time: a body lagging the
+		// wheels by T keeps an error of a·T·e^(−t/T) after a ramp of a ends.
+		const double dt = s.t - wheels_->t, r = robot_.wheel_radius, W = robot_.track_width;
+		const double al = (s.omega_l - wheels_->omega_l) / dt,
+		             ar = (s.omega_r - wheels_->omega_r) / dt;
+		const Eigen::Vector2d a(0.5 * r * (al + ar), r * (ar - al) / W);
+		wheel_accel_ += std::min(1.0, dt / 0.1) * (a - wheel_accel_);
+		const double decay = params_.response_time > 0 ? std::exp(-dt / params_.response_time) : 0;
+		accel_envelope_ = accel_envelope_.cwiseProduct(Eigen::Vector2d::Constant(decay))
+		                      .cwiseMax(wheel_accel_.cwiseAbs());
+	}
 	wheels_ = s;
+	standstill_.onWheels(s);
 	return false;
 }
 
@@ -82,12 +173,7 @@ bool SlipAwareEKF::wheelsFresh(double t) const
 	return wheels_ && std::abs(t - wheels_->t) <= params_.wheel_timeout;
 }
 
-bool SlipAwareEKF::standingStill() const
-{
-	return wheels_ && std::abs(wheels_->omega_l) < 1e-3 && std::abs(wheels_->omega_r) < 1e-3;
-}
-
-bool SlipAwareEKF::onImu(const estimation::ImuSample& s)
+bool SlipAwareEKF::onImu(const ImuSample& s)
 {
 	if (!s.accel_body.allFinite() || !s.gyro_body.allFinite() || !std::isfinite(s.t))
 	{
@@ -99,66 +185,124 @@ bool SlipAwareEKF::onImu(const estimation::ImuSample& s)
 		++events_["imu_out_of_order"];
 		return false;
 	}
-	return params_.estimate_biases ? step(core15_, s) : step(core9_, s);
+	if (!params_.estimate_biases) return step(core9_, s);
+	return params_.model_errors ? step(core20_, s) : step(core15_, s);
+}
+
+EstimatorState SlipAwareEKF::state() const
+{
+	if (!params_.estimate_biases) return stateOf(core9_);
+	return params_.model_errors ? stateOf(core20_) : stateOf(core15_);
 }
 
 template <class Core>
-void SlipAwareEKF::start(Core& c, const estimation::ImuSample& s)
+void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 {
 	// Level from gravity, yaw 0, G at the origin (the world frame starts at the first pose).
-	const Eigen::Vector3d a = align_n_ > 0 ? Eigen::Vector3d(align_acc_ / align_n_) : s.accel_body;
+	const Eigen::Vector3d a = aligned ? alignment_.meanAccel() : s.accel_body;
 	const Euler th(std::atan2(a.y(), a.z()), std::atan2(-a.x(), std::hypot(a.y(), a.z())), 0.0);
+	// Learned robot parameters survive a restart (the alignment, a reset); the first start
+	// takes robot.yaml's values.
+	constexpr int np = Core::kParameters;
+	Eigen::Matrix<double, np, 1> px;
+	Eigen::Matrix<double, np, np> pP;
+	if constexpr (kRobust<Core>)
+	{
+		if (initialized_)
+			px = c.x.template tail<np>(), pP = c.P.template bottomRightCorner<np, np>();
+		else
+		{
+			const auto an = kinematics::SAnchors::of(robot_.s_model);
+			px << an.s0, an.s1, 1.0, 0.0, 0.0;
+			pP.setZero();
+			if (calibrating_)
+				pP.diagonal().template head<3>() << std::pow(s_anchor_std_, 2),
+				    std::pow(s_anchor_std_, 2), std::pow(params_.wheel_scale_std, 2);
+		}
+		pP.template bottomRightCorner<2, 2>().setZero();  // e_x, e_y: set below
+	}
 	c.x.setZero();
-	c.x.template segment<3>(estimation::kTh) = th;
-	c.x.template segment<3>(estimation::kP) = rotationBodyToInertial(th) * robot_.imu_position;
+	c.x.template segment<3>(kTh) = th;
+	c.x.template segment<3>(kP) = kinematics::rotationBodyToInertial(th) * robot_.imu_position;
 	c.P.setZero();
-	c.P.diagonal().template segment<3>(estimation::kP).setConstant(1e-6);
-	c.P.diagonal()
-	    .template segment<3>(estimation::kV)
-	    .setConstant(std::pow(params_.init_velocity_std, 2));
-	c.P.diagonal().template segment<2>(estimation::kTh).setConstant(std::pow(0.02, 2));
-	c.P(estimation::kTh + 2, estimation::kTh + 2) = std::pow(params_.init_yaw_std, 2);
+	c.P.diagonal().template segment<3>(kP).setConstant(1e-6);
+	c.P.diagonal().template segment<3>(kV).setConstant(std::pow(params_.init_velocity_std, 2));
+	c.P(kTh + 2, kTh + 2) = std::pow(params_.init_yaw_std, 2);
+	// At rest the accelerometer reads f = C_B^Iᵀ (0, 0, g) + b_a: levelling from the mean
+	// takes the horizontal bias for tilt, δθ = b_ax/g, δφ = −b_ay/g, so tilt and bias errors
+	// are correlated, and what the filter integrates, b_a − g·tilt, is known to the mean's
+	// white noise (docs/equations.md, "Static alignment").
+	const double T = aligned ? std::max(params_.alignment_time, 1e-3) : 0.0;
+	const double sn2 = aligned ? std::pow(params_.imu.accel_noise_density, 2) / T : 0.0;
+	const double sb2 = Core::kBiases ? std::pow(params_.init_accel_bias_std, 2) : 0.0;
+	const double tilt2 = aligned ? (sb2 + sn2) / (kGravity * kGravity) : std::pow(0.02, 2);
+	c.P(kTh, kTh) = c.P(kTh + 1, kTh + 1) = std::max(tilt2, 1e-10);
 	if constexpr (Core::kBiases)
 	{
-		c.P.diagonal()
-		    .template segment<3>(estimation::kBa)
-		    .setConstant(std::pow(params_.init_accel_bias_std, 2));
-		c.P.diagonal()
-		    .template segment<3>(estimation::kBg)
-		    .setConstant(std::pow(params_.init_gyro_bias_std, 2));
-		if (align_n_ > 0) c.x.template segment<3>(estimation::kBg) = align_gyro_ / align_n_;
+		c.P.diagonal().template segment<3>(kBa).setConstant(sb2);
+		c.P.diagonal().template segment<3>(kBg).setConstant(
+		    std::pow(params_.init_gyro_bias_std, 2));
+		if (aligned)
+		{
+			c.P(kTh + 1, kBa) = c.P(kBa, kTh + 1) = sb2 / kGravity;   // pitch, b_ax
+			c.P(kTh, kBa + 1) = c.P(kBa + 1, kTh) = -sb2 / kGravity;  // roll, b_ay
+			c.x[kBa + 2] = a.norm() - kGravity;                       // b_az (g known to ±0.03)
+			c.P(kBa + 2, kBa + 2) = std::min(sb2, sn2 + std::pow(0.03, 2));
+			// The mean rate at rest is the gyro bias, known to the white noise over the
+			// alignment.
+			c.x.template segment<3>(kBg) = alignment_.meanGyro();
+			const double sg2 = std::pow(params_.imu.gyro_noise_density, 2) / T;
+			c.P.diagonal().template segment<3>(kBg).setConstant(
+			    std::min(sg2, std::pow(params_.init_gyro_bias_std, 2)));
+		}
 	}
-	else if (align_n_ > 0)
-		gyro_offset_ = align_gyro_ / align_n_;
+	else if (aligned)
+		gyro_offset_ = alignment_.meanGyro();
+	if constexpr (kRobust<Core>)
+	{
+		c.x.template tail<np>() = px;
+		c.P.template bottomRightCorner<np, np>() = pP;
+		c.P(kEx, kEx) = std::pow(params_.vx_std, 2);
+		c.P(kEy, kEy) = std::pow(params_.vy_std, 2);
+	}
 }
 
 template <class Core>
-bool SlipAwareEKF::step(Core& c, const estimation::ImuSample& s)
+void SlipAwareEKF::driveParameters(Core& c, double dt) const
 {
-	if (!initialized_)
+	if constexpr (kRobust<Core>)
 	{
-		start(c, s);
-		initialized_ = true;
-		align_start_ = s.t;
-	}
-	else if (align_start_ >= 0)
-	{
-		// Static alignment: average the IMU while the wheels stand still at the start, then
-		// restart level, with the gyro offset removed, at the origin.
-		const bool still = standingStill();
-		if (still && s.t - align_start_ <= params_.alignment_time)
+		// The robot's parameters drift slowly (ground, load, tyre wear): random walks.
+		if (calibrating_)
 		{
-			align_acc_ += s.accel_body;
-			align_gyro_ += s.gyro_body;
-			++align_n_;
+			const double qs = std::pow(params_.s_anchor_walk, 2) * dt;
+			c.P(kS0, kS0) += qs;
+			c.P(kS1, kS1) += qs;
+			c.P(kWheelScale, kWheelScale) += std::pow(params_.wheel_scale_walk, 2) * dt;
 		}
-		else
+		// The constraints' errors: first-order Markov, e ← φe + w, stationary σ of this
+		// step's conditions (slide_error_std while the gate reports a slide).
+		const double phi = std::exp(-dt / params_.model_error_time);
+		const double sx = was_sliding_ ? params_.slide_error_std : sd_x_;
+		const double sy = was_sliding_ ? params_.slide_error_std : sd_y_;
+		for (const auto& [k, sd] : {std::pair{kEx, sx}, std::pair{kEy, sy}})
 		{
-			// Done: the alignment time is over, or the robot started moving.
-			if (align_n_ >= 10) start(c, s), ++events_["static_alignment"];
-			align_start_ = -1;
+			c.x[k] *= phi;
+			c.P.row(k) *= phi;
+			c.P.col(k) *= phi;
+			c.P(k, k) += sd * sd * (1 - phi * phi);
 		}
 	}
+}
+
+template <class Core>
+bool SlipAwareEKF::step(Core& c, const ImuSample& s)
+{
+	if (!initialized_) start(c, s, false), initialized_ = true;
+	// Static alignment: average the IMU while the wheels stand still at the start, then
+	// restart level, with the gyro bias removed, at the origin.
+	if (alignment_.active() && alignment_.add(s, standstill_))
+		start(c, s, true), ++events_["static_alignment"];
 
 	const double dt = s.t - t_;
 	last_dt_ = t_ > 0 ? dt : 0.0;
@@ -169,162 +313,79 @@ bool SlipAwareEKF::step(Core& c, const estimation::ImuSample& s)
 		// No IMU for a while: the motion in between is unknown. Keep the estimate, inflate
 		// the velocity and attitude uncertainty, and say so.
 		++events_["imu_gaps"];
-		c.P.template block<3, 3>(estimation::kV, estimation::kV).diagonal().array() += 1.0;
-		c.P.template block<3, 3>(estimation::kTh, estimation::kTh).diagonal().array() += 1e-3 * dt;
+		c.P.template block<3, 3>(kV, kV).diagonal().array() += 1.0;
+		c.P.template block<3, 3>(kTh, kTh).diagonal().array() += 1e-3 * dt;
 	}
 	else if (t_ > 0)
 	{
-		// (13): X(k) = X(k−1) + ΔT f(X(k−1), u(k−1)), with the previous IMU sample.
-		c.predict(last_acc_, last_gyro_ - gyro_offset_, dt, params_.imu);
+		// (13): X(k) = X(k−1) + ΔT f(X(k−1), u(k−1)). The sample that describes
+		// (t_{k−1}, t_k]: with `imu_timestamp: end` (a MEMS part's mean over the interval
+		// ending at its stamp, as the simulator writes) the new one, with the attitude at
+		// the middle of the interval; with `start` the previous one, as printed in (13).
+		const bool end = params_.imu_timestamp_end;
+		c.predict(end ? s.accel_body : last_acc_, (end ? s.gyro_body : last_gyro_) - gyro_offset_,
+		          dt, params_.imu, end);
+		driveParameters(c, dt);
 	}
 	last_acc_ = s.accel_body;
 	last_gyro_ = s.gyro_body;
-	const Eigen::Vector3d w = s.gyro_body - gyro_offset_ - c.gyroBias();
-	yaw_rate_ = eulerRates(c.trig(), w)[2];  // (4e)
+	// The body's rate about its own axes. (3), (6) and (8) are rigid-body relations in the
+	// plane of the ground, so their ψ̇ is ω_z, which equals the Euler rate (4e) on level
+	// ground (docs/equations.md, "Body velocities at the IMU").
+	omega_ = s.gyro_body - gyro_offset_ - c.gyroBias();
+	yaw_rate_ = omega_.z();
 	t_ = s.t;
 
 	applyMeasurements(c, s.t);
-	// A cheap check every step (finite, positive variances), the full Cholesky test of
-	// positive definiteness every 32 steps.
-	const bool cheap_ok = c.x.allFinite() && c.P.allFinite() && (c.P.diagonal().array() > 0).all();
+	if (measurementSet().standstill && !alignment_.active()) applyStandstill(c, s.t, s, last_dt_);
+	// A cheap check every step (finite, positive variances; a parameter held fixed has
+	// zero), the full test of positive semi-definiteness every 32 steps.
+	const bool cheap_ok = c.x.allFinite() && c.P.allFinite() &&
+	                      (c.P.diagonal().template head<9>().array() > 0).all() &&
+	                      (c.P.diagonal().array() >= 0).all();
 	if (!cheap_ok || (++steps_ % 32 == 0 && !c.healthy()))
 	{
 		++events_["filter_resets"];
 		c.x = backup_x;
 		c.P = backup_P;
-		c.P.diagonal().template segment<3>(estimation::kV).array() +=
-		    std::pow(params_.init_velocity_std, 2);
+		c.P.diagonal().template segment<3>(kV).array() += std::pow(params_.init_velocity_std, 2);
 		c.P = 0.5 * (c.P + c.P.transpose()).eval();
-		if (!c.healthy()) start(c, s);
+		if (!c.healthy()) start(c, s, false);
 	}
 	updateSlips(c, dt > 0 && dt <= params_.max_gap ? dt : 0.0);
 	return true;
 }
 
 template <class Core>
-void SlipAwareEKF::applyMeasurements(Core& c, double t)
+void SlipAwareEKF::applyStandstill(Core& c, double t, const ImuSample& s, double dt)
 {
-	const MeasurementSet m = measurementSet();
-	innovation_.setConstant(EstimatorState::kNaN);
-	W2_.setZero();
-	typename Core::Vec K;
-	const auto keep = [&](int axis) { W2_.col(axis) = K.template segment<3>(estimation::kV); };
-	if (m.vz)
+	const bool still = standstill_.still(t);
+	if (still && !was_still_) ++events_["standstill_periods"];
+	was_still_ = still;
+	if (!still) return;
+	// Zero velocity: the IMU point is at rest (a measurement, unlike the constraints: every
+	// state may move).
+	const double R = params_.zupt_std * params_.zupt_std;
+	for (int i = 0; i < 3; ++i) c.updateState(kV + i, 0.0, R);
+	if constexpr (Core::kBiases)
 	{
-		innovation_.z() =
-		    c.updateBodyVelocity(2, imuVerticalVelocity(), std::pow(params_.vz_std, 2), &K);  // (5)
-		keep(2);
+		// Zero rate: at rest the gyro reads its bias plus white noise of variance σ²/ΔT.
+		if (dt <= 0) return;
+		const double Rg = std::pow(params_.imu.gyro_noise_density, 2) / dt;
+		for (int i = 0; i < 3; ++i)
+		{
+			const int k = kBg + i;
+			const double z = std::abs(s.gyro_body[i] - c.x[k]) / std::sqrt(c.P(k, k) + Rg);
+			if (z > 5.0)  // the robot turns although its wheels do not: no standstill
+			{
+				++events_["standstill_rate_rejected"];
+				return;
+			}
+		}
+		for (int i = 0; i < 3; ++i) c.updateState(kBg + i, s.gyro_body[i], Rg);
+		omega_ = s.gyro_body - c.gyroBias();
+		yaw_rate_ = omega_.z();
 	}
-	if (!wheelsFresh(t))
-	{
-		if (wheels_) ++events_["wheel_data_stale"];
-		return;
-	}
-	const auto& wh = *wheels_;
-	const Eigen::Vector3d& M = robot_.imu_position;
-	if (m.vx)
-	{
-		const double ll = m.vx_slip ? slip_l_ : 0.0, lr = m.vx_slip ? slip_r_ : 0.0;
-		const double v_Gx = forwardSpeedFromWheels(robot_.wheel_radius,
-		                                           {wh.omega_l, wh.omega_r, ll, lr});  // (6), (7)
-		const double sd = params_.vx_std + params_.vx_rel * std::abs(v_Gx);
-		innovation_.x() =
-		    c.updateBodyVelocity(0, imuForwardVelocity(v_Gx, yaw_rate_, M.y()), sd * sd, &K);
-		keep(0);
-	}
-	if (m.vy)
-	{
-		const double gamma = gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
-		const double S = robot_.s_model(gamma);                                          // (10)
-		const double sd = params_.vy_std + params_.s_std * std::abs(yaw_rate_);
-		innovation_.y() = c.updateBodyVelocity(1, imuLateralVelocity(S, yaw_rate_, M.x()), sd * sd,
-		                                       &K, params_.vy_huber);  // (8)
-		keep(1);
-	}
-	else if (m.vy_zero)
-	{
-		innovation_.y() = c.updateBodyVelocity(1, imuLateralVelocity(0.0, yaw_rate_, M.x()),
-		                                       std::pow(params_.vy_std, 2), &K);
-		keep(1);
-	}
-}
-
-template <class Core>
-void SlipAwareEKF::updateSlips(const Core& c, double dt)
-{
-	if (!wheelsFresh(t_)) return;
-	const auto& wh = *wheels_;
-	const double r = robot_.wheel_radius, W = robot_.track_width;
-	const Eigen::Vector3d v_B = inertialToBody(c.trig(), c.velocity());
-	const double v_Gx = v_B.x() + yaw_rate_ * robot_.imu_position.y();
-	const auto slip = [&](double omega, double v)
-	{
-		if (std::abs(r * omega) < params_.min_rim_speed) return 0.0;
-		return std::clamp(wheelSlip(r, omega, v), -1.0, 1.0);  // (2)
-	};
-	// Slip is only observable while turning: then the centripetal acceleration ψ̇ v_x gives the
-	// forward speed independently of the wheels. Driving straight, the velocity is known only
-	// through the wheels themselves, and feeding a slip estimate back into v_Bx (6) would let
-	// it run away (docs/equations.md, "Slip estimation"); the estimate relaxes to 0 instead.
-	const bool observable = std::abs(yaw_rate_) >= params_.s_min_yaw_rate;
-	const double raw_l = observable ? slip(wh.omega_l, v_Gx - 0.5 * W * yaw_rate_) : 0.0;
-	const double raw_r = observable ? slip(wh.omega_r, v_Gx + 0.5 * W * yaw_rate_) : 0.0;
-	const double a = params_.slip_time_constant > 0 ? dt / (params_.slip_time_constant + dt) : 1.0;
-	slip_l_ += a * (raw_l - slip_l_);
-	slip_r_ += a * (raw_r - slip_r_);
-}
-
-template <class Core>
-EstimatorState SlipAwareEKF::stateOf(const Core& c) const
-{
-	EstimatorState st;
-	st.t = t_;
-	const Euler th = c.euler();
-	RotationDerivatives d;
-	const kinematics::EulerTrig& trig = c.trig();
-	const Eigen::Matrix3d C = rotationBodyToInertial(trig, &d);
-	const Eigen::Vector3d& M = robot_.imu_position;
-	st.position = c.position() - C * M;  // G = IMU − C r_M
-	st.euler = th;
-	const Eigen::Vector3d w = last_gyro_ - gyro_offset_ - c.gyroBias();
-	st.velocity_body = C.transpose() * c.velocity() - w.cross(M);
-	st.yaw_rate = yaw_rate_;
-	// pose_cov = J P Jᵀ with J = ∂[G, Θ]/∂X non-zero in the P and Θ columns only: on those six
-	// states, J = [I A; 0 I] with A = −[∂C/∂φ M, ∂C/∂θ M, ∂C/∂ψ M].
-	Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Identity(), P6;
-	J.block<3, 1>(0, 3) = -d.d_roll * M;
-	J.block<3, 1>(0, 4) = -d.d_pitch * M;
-	J.block<3, 1>(0, 5) = -d.d_yaw * M;
-	P6.block<3, 3>(0, 0) = c.P.template block<3, 3>(estimation::kP, estimation::kP);
-	P6.block<3, 3>(0, 3) = c.P.template block<3, 3>(estimation::kP, estimation::kTh);
-	P6.block<3, 3>(3, 0) = c.P.template block<3, 3>(estimation::kTh, estimation::kP);
-	P6.block<3, 3>(3, 3) = c.P.template block<3, 3>(estimation::kTh, estimation::kTh);
-	const Eigen::Matrix<double, 6, 6> JP = J.lazyProduct(P6);
-	st.pose_cov = JP.lazyProduct(J.transpose());
-	st.slip_l = slip_l_;
-	st.slip_r = slip_r_;
-	if (wheels_)
-	{
-		st.gamma = gammaFromWheels(wheels_->omega_l, wheels_->omega_r, slip_l_, slip_r_);
-		st.s_hat = robot_.s_model(st.gamma);
-	}
-	if (const auto S = longitudinalIcr({st.velocity_body.x(), st.velocity_body.y(), yaw_rate_},
-	                                   params_.s_min_yaw_rate))
-		st.s_measured = *S;
-	st.innovation = innovation_;
-	// G = C_B0ᵀ W2 of (24), with C_B0 the yaw-only rotation of (23).
-	const double cy = trig.cp, sy = trig.sp;
-	Eigen::Matrix3d C0;
-	C0 << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
-	st.velocity_gain = C0.transpose() * W2_;
-	st.accel_horizontal = last_acc_.head<2>() - c.accelBias().template head<2>();
-	st.dt = last_dt_;
-	return st;
-}
-
-EstimatorState SlipAwareEKF::state() const
-{
-	return params_.estimate_biases ? stateOf(core15_) : stateOf(core9_);
 }
 
 }  // namespace skidloc

@@ -17,7 +17,8 @@ constexpr std::size_t kBatchesInFlight = 4;  // the writer's queue, bounded
 constexpr char kStatesCsvHeader[] =
     "t,x,y,z,roll,pitch,yaw,v_x,v_y,v_z,yaw_rate,var_x,var_y,var_yaw,slip_l,slip_r,gamma,"
     "s_hat,s_measured,innovation_x,innovation_y,innovation_z,slide,g_00,g_01,g_02,g_10,g_11,"
-    "g_12,g_20,g_21,g_22,a_x,a_y,dt\n";
+    "g_12,g_20,g_21,g_22,a_x,a_y,dt,cov_xy,cov_x_yaw,cov_y_yaw,b_ax,b_ay,b_az,b_gx,b_gy,b_gz,"
+    "s0,s1,wheel_scale,s0_std,s1_std,wheel_scale_std\n";
 
 constexpr std::size_t columnsOf(const char* header)
 {
@@ -218,8 +219,14 @@ void ReplayOutputs::writeEstimate(const estimation::EstimatorState& st, bool sli
 		for (int j = 0; j < 3; ++j) sci(st.velocity_gain(i, j), 5);
 	fixed(st.accel_horizontal.x(), 5);
 	fixed(st.accel_horizontal.y(), 5);
-	p = io::writeFixed(p, st.dt, 6);
-	*p++ = '\n';
+	fixed(st.dt, 6);
+	for (double x : {st.pose_cov(0, 1), st.pose_cov(0, 5), st.pose_cov(1, 5)}) sci(x, 4);
+	for (int i = 0; i < 3; ++i) sci(st.accel_bias[i], 4);
+	for (int i = 0; i < 3; ++i) sci(st.gyro_bias[i], 4);
+	const auto& cal = st.calibration;
+	for (double x : {cal.s0, cal.s1, cal.wheel_scale}) fixed(x, 5);
+	for (double x : {cal.s0_std, cal.s1_std, cal.wheel_scale_std}) sci(x, 3);
+	p[-1] = '\n';
 	csv_.stream().write(line_.data(), p - line_.data());
 	if (archive_)
 	{

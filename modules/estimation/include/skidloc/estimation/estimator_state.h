@@ -31,6 +31,18 @@ struct EstimatorState
 	Eigen::Matrix3d velocity_gain = Eigen::Matrix3d::Constant(kNaN);
 	Eigen::Vector2d accel_horizontal = Eigen::Vector2d::Constant(kNaN);
 	double dt = kNaN;
+	/** The IMU's estimated biases (accelerometer [m/s²], gyro [rad/s]); NaN when the
+	 *  estimator has no bias states. */
+	Eigen::Vector3d accel_bias = Eigen::Vector3d::Constant(kNaN);
+	Eigen::Vector3d gyro_bias = Eigen::Vector3d::Constant(kNaN);
+	/** Robot parameters learned online, with their standard deviations; NaN when not
+	 *  estimated: Ŝ(0) and Ŝ(±1) of eq. (10) [m], and the wheel-radius scale [-] (the
+	 *  effective radius over robot.yaml's). */
+	struct Calibration
+	{
+		double s0 = kNaN, s1 = kNaN, wheel_scale = kNaN;
+		double s0_std = kNaN, s1_std = kNaN, wheel_scale_std = kNaN;
+	} calibration;
 };
 
 }  // namespace skidloc::estimation

@@ -1,9 +1,18 @@
 #pragma once
 // skidloc::SlipAwareEKF: the IMU-driven EKF of paper §III-B with the slip-aware body-velocity
 // constraints, and the baselines that share its machinery.
+//
+// Three state layouts (docs/equations.md, "The EKF (13)–(16) as implemented"):
+//   9   [P_I, V_I, Θ]                           the paper's filter
+//   15  + accelerometer and gyro biases
+//   20  + Ŝ(0), Ŝ(±1), wheel-radius scale (online calibration) and the correlated errors
+//       e_x, e_y of the v_Bx, v_By constraints (`model_errors: true`, the shipped default)
 
+#include <skidloc/estimation/constraint_gate.h>
 #include <skidloc/estimation/ekf_core.h>
 #include <skidloc/estimation/estimator.h>
+#include <skidloc/estimation/standstill.h>
+#include <skidloc/kinematics/s_model.h>
 #include <skidloc/kinematics/skid_steer_motion.h>
 
 #include <map>
@@ -19,6 +28,11 @@ struct MeasurementSet
 	bool vx_slip = false;  ///< ... with the estimated slips and the clipping (7)
 	bool vy = false;       ///< v_By from Ŝ(γ), eq. (8)–(10)
 	bool vy_zero = false;  ///< v_Gy = 0: the differential-drive (no skid) assumption
+	/** Zero-velocity and zero-rate updates whenever the wheels stand still (when the
+	 *  parameters allow them): the IMU's biases are measured there, not in motion. */
+	bool standstill = false;
+	/** The constraints (6), (8) pass the slide gate (ConstraintGate). */
+	bool gated = false;
 
 	/** The paper's three schemes (§V). */
 	static MeasurementSet scheme(int n);
@@ -33,17 +47,37 @@ public:
 	{
 		int scheme = 3;                ///< the paper's measurement set 1, 2 or 3
 		bool estimate_biases = false;  ///< 15 states with IMU biases instead of 9
+		/** 20 states (needs estimate_biases): the constraints' errors e_x, e_y as first-order
+		 *  Markov states of correlation time `model_error_time` [s], and the robot
+		 *  parameters of the online calibration. Without: the constraints' errors are white,
+		 *  as in the paper. */
+		bool model_errors = false;
+		double model_error_time = 1.0;
+		/** With model_errors, the white part of the v_Bx, v_By constraints [m/s]. */
+		double constraint_white_std = 0.005;
+		/** σ of the constraints' error while the gate reports a slide [m/s]. */
+		double slide_error_std = 0.3;
 		estimation::ImuNoise imu;
-		double vx_std = 0.03, vx_rel = 0.02;  ///< σ(v_Bx) = vx_std + vx_rel |v| [m/s]
-		double vy_std = 0.03, s_std = 0.05;   ///< σ(v_By) = vy_std + s_std |ψ̇| [m/s], [m]
+		/** σ of the constraints' errors: σ(v_Bx) = vx_std + vx_rel |v| [m/s], σ(v_By) =
+		 *  vy_std + s_std |ψ̇| [m/s], s_std [m] being the spread of S around Ŝ(γ). With
+		 *  model_errors the σ of the correlated errors e_x, e_y. */
+		double vx_std = 0.03, vx_rel = 0.02;
+		double vy_std = 0.03, s_std = 0.05;
+		/** The body's velocity lags the wheels' by about this long (inertia, slip building
+		 *  up) [s]: each constraint's σ grows by it times the rate of change of its model
+		 *  value, so that starts, stops and turn entries are not taken for robot parameters
+		 *  or slides. */
+		double response_time = 0.15;
 		/** Huber weight of the v_By constraint (8) [innovation σ]: an innovation of z > vy_huber
 		 *  standard deviations counts as one of vy_huber σ (its variance grows by z/vy_huber).
-		 *  On sand S leaves Ŝ(γ) by 15–100 cm, and the constraint pulled the estimate the wrong
-		 *  way through the whole slide (docs/results.md, "Robust lateral constraint").
-		 *  0: the paper's plain update, the better one with 9 states (without bias states the
-		 *  constraint is also what holds a lateral accelerometer bias). */
+		 *  0: the paper's plain update. */
 		double vy_huber = 1.0;
 		double vz_std = 0.02;  ///< σ(v_Bz) [m/s]
+		/** The slide gate: the constraints' joint normalised innovation squared, low-passed
+		 *  over `gate_time` [s]; above `gate_raise` the robot slides (their error σ becomes
+		 *  slide_error_std, and they teach no bias, tilt or robot parameter) until it falls
+		 *  below `gate_clear`. gate_raise 0: off. */
+		estimation::ConstraintGate::Parameters gate;
 		/** Low-pass of the slip estimates [s]. The raw estimate (2) comes from the filter's own
 		 *  v_Gx, whose error swings with the body rotation; 3 s averages that out
 		 *  (docs/results.md, "Slip estimate low-pass"). */
@@ -53,9 +87,47 @@ public:
 		double wheel_timeout = 0.1;   ///< wheel data older than this is not used [s]
 		double max_gap = 0.5;         ///< an IMU gap longer than this inflates the covariance [s]
 		double alignment_time = 1.0;  ///< static alignment at rest before moving [s]
-		double init_yaw_std = 0.01;   ///< [rad]
-		double init_velocity_std = 0.05;                               ///< [m/s]
-		double init_accel_bias_std = 0.1, init_gyro_bias_std = 0.002;  ///< 15-state only
+		/** `imu_timestamp`: "end" (a sample is the mean over the interval ending at its stamp:
+		 *  integrating MEMS parts, the simulator; integrated with the mid-interval attitude)
+		 *  or "start" (eq. (13) as printed: the sample of k−1 drives the step to k). */
+		bool imu_timestamp_end = true;
+		/** Zero-velocity (and, with bias states, zero-rate) updates whenever the wheels have
+		 *  stood still for `standstill_settle` [s]; σ of the zero velocity [m/s]. */
+		bool standstill_updates = true;
+		double standstill_settle = 0.2, zupt_std = 0.01;
+		/** Which states the body-velocity pseudo-measurements (5)–(8) may correct:
+		 *  `constraints_correct`, a list of position, velocity, tilt (roll and pitch), yaw,
+		 *  accel_bias, gyro_bias (the robot parameters and model errors of the 20-state
+		 *  filter always). They are models of the ground contact, not measurements of the
+		 *  heading: a filter that lets them steer the yaw or the gyro bias turns a good gyro
+		 *  into a wrong heading while the robot slides. The others are consider states for
+		 *  them (Schmidt), corrected only at standstill (docs/equations.md, "What the
+		 *  constraints may correct"). */
+		bool correct_position = true, correct_velocity = true, correct_tilt = true;
+		bool correct_yaw = false, correct_accel_bias = true, correct_gyro_bias = false;
+		/** Online calibration (with model_errors): Ŝ(0), Ŝ(±1) of eq. (10) and the
+		 *  wheel-radius scale are learned, from robot.yaml's law and 1 with these σ [m],
+		 *  [-], and random walks [m/√s], [1/√s]. `online_calibration`: true, false, or auto
+		 *  (the default: on when robot.yaml has no s_model, i.e. nobody fitted (10) to this
+		 *  robot). `s_anchor_std` defaults to 3 cm around a fitted law, 20 cm around the
+		 *  paper's. Off: they stay at robot.yaml's. */
+		enum class Calibration
+		{
+			off,
+			on,
+			automatic
+		} online_calibration = Calibration::automatic;
+		double s_anchor_std = -1, s_anchor_walk = 0.001;  ///< −1: automatic
+		double wheel_scale_std = 0.03, wheel_scale_walk = 1e-4;
+		/** ... and only from samples whose model residual is within this many σ [-]. */
+		double calibration_max_z = 2.0;
+		/** [rad]: the world frame starts at the first pose, so its yaw is known (almost)
+		 *  exactly. */
+		double init_yaw_std = 1e-4;
+		double init_velocity_std = 0.05;  ///< [m/s]
+		/** Initial bias uncertainty, 15-state only: a low-cost MEMS part's turn-on bias
+		 *  (0.05 m/s², 0.3 °/s). */
+		double init_accel_bias_std = 0.05, init_gyro_bias_std = 0.005;
 
 		void loadFrom(io::YamlSection& p);
 	};
@@ -73,42 +145,60 @@ public:
 
 protected:
 	/** Baselines fix their own measurement set and parameters. */
-	virtual MeasurementSet measurementSet() const { return MeasurementSet::scheme(params_.scheme); }
+	virtual MeasurementSet measurementSet() const;
 
 	Parameters params_;
 
 private:
 	io::RobotConfig robot_;
+	bool calibrating_ = false;    ///< online calibration in effect (after `auto`)
+	double s_anchor_std_ = 0.03;  ///< in effect [m]
 	estimation::EkfCore<9> core9_;
 	estimation::EkfCore<15> core15_;
+	estimation::EkfCore<20> core20_;
 	bool initialized_ = false;
 	std::size_t steps_ = 0;
 	double last_dt_ = 0;
 	Eigen::Matrix3d W2_ = Eigen::Matrix3d::Zero();  ///< velocity block of this step's gains
 	double t_ = 0;
 	std::optional<estimation::WheelSpeedSample> wheels_;
-	// Static alignment: IMU means while the wheels stand still at the start.
-	Eigen::Vector3d align_acc_ = Eigen::Vector3d::Zero(), align_gyro_ = Eigen::Vector3d::Zero();
-	int align_n_ = 0;
-	double align_start_ = -1;
+	estimation::StandstillDetector standstill_;
+	estimation::StaticAlignment alignment_{1.0, 10};
+	estimation::ConstraintGate gate_;
+	bool was_still_ = false, was_sliding_ = false;
 	Eigen::Vector3d gyro_offset_ = Eigen::Vector3d::Zero();  ///< from the alignment (9 states)
 	Eigen::Vector3d last_acc_ = Eigen::Vector3d::Zero(), last_gyro_ = Eigen::Vector3d::Zero();
+	Eigen::Vector3d omega_ = Eigen::Vector3d::Zero();  ///< bias-corrected body rate [rad/s]
 	double slip_l_ = 0, slip_r_ = 0, yaw_rate_ = 0;
+	double sd_x_ = 0, sd_y_ = 0;  ///< this step's σ of the constraints' errors [m/s]
+	/** The wheels' forward [m/s²] and yaw [rad/s²] accelerations, low-passed, and their
+	 *  envelope. */
+	Eigen::Vector2d wheel_accel_ = Eigen::Vector2d::Zero(),
+	                accel_envelope_ = Eigen::Vector2d::Zero();
 	Eigen::Vector3d innovation_ = Eigen::Vector3d::Constant(estimation::EstimatorState::kNaN);
 	std::map<std::string, std::size_t> events_;
 
 	template <class Core>
 	bool step(Core& c, const estimation::ImuSample& s);
 	template <class Core>
-	void start(Core& c, const estimation::ImuSample& s);
+	void start(Core& c, const estimation::ImuSample& s, bool aligned);
+	template <class Core>
+	void driveParameters(Core& c, double dt) const;
 	template <class Core>
 	void applyMeasurements(Core& c, double t);
+	template <class Core>
+	void applyStandstill(Core& c, double t, const estimation::ImuSample& s, double dt);
+	template <class Core>
+	typename Core::Vec constraintMask(bool sliding) const;
+	template <class Core>
+	double wheelScale(const Core& c) const;
+	template <class Core>
+	kinematics::SAnchors anchors(const Core& c) const;
 	template <class Core>
 	void updateSlips(const Core& c, double dt);
 	template <class Core>
 	estimation::EstimatorState stateOf(const Core& c) const;
 	bool wheelsFresh(double t) const;
-	bool standingStill() const;
 };
 
 /** IMU-only strapdown integration: the same prediction, no constraints at all. */

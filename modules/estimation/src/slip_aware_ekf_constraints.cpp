@@ -1,0 +1,185 @@
+// SlipAwareEKF: the body-velocity pseudo-measurements (5)–(10), what they may correct, and the
+// slide gate.
+
+#include "slip_aware_ekf_layout.h"
+
+#include <skidloc/estimation/slip_aware_ekf.h>
+#include <skidloc/kinematics/body_velocity.h>
+#include <skidloc/kinematics/s_model.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace skidloc
+{
+using namespace skidloc::estimation;
+using kinematics::SAnchors;
+
+template <class Core>
+double SlipAwareEKF::wheelScale(const Core& c) const
+{
+	if constexpr (kRobust<Core>) return c.x[kWheelScale];
+	return 1.0;
+}
+
+template <class Core>
+SAnchors SlipAwareEKF::anchors(const Core& c) const
+{
+	// Ŝ keeps the sign of (10) (a1, a2|γ| + a3 > 0): the learned values stay at ≥ 2 mm.
+	if constexpr (kRobust<Core>) return {std::max(c.x[kS0], 0.002), std::max(c.x[kS1], 0.002)};
+	return SAnchors::of(robot_.s_model);
+}
+
+template <class Core>
+typename Core::Vec SlipAwareEKF::constraintMask(bool sliding) const
+{
+	const auto& p = params_;
+	typename Core::Vec mask = Core::Vec::Zero();
+	mask.template segment<3>(kP).setConstant(p.correct_position);
+	mask.template segment<3>(kV).setConstant(p.correct_velocity);
+	// While the robot slides the constraints teach nothing slow: the tilt and the
+	// accelerometer bias are correlated (the static alignment), and either would keep the
+	// slide after it ends.
+	mask.template segment<2>(kTh).setConstant(p.correct_tilt && !sliding);
+	mask[kTh + 2] = p.correct_yaw;
+	if constexpr (Core::kBiases)
+	{
+		mask.template segment<3>(kBa).setConstant(p.correct_accel_bias && !sliding);
+		mask.template segment<3>(kBg).setConstant(p.correct_gyro_bias);
+	}
+	if constexpr (kRobust<Core>)
+	{
+		mask.template segment<3>(kS0).setConstant(calibrating_ && !sliding);
+		mask[kEx] = mask[kEy] = 1;
+	}
+	return mask;
+}
+
+template <class Core>
+void SlipAwareEKF::applyMeasurements(Core& c, double t)
+{
+	const MeasurementSet m = measurementSet();
+	innovation_.setConstant(EstimatorState::kNaN);
+	W2_.setZero();
+	typename Core::Vec K;
+	const auto keep = [&](int axis) { W2_.col(axis) = K.template segment<3>(kV); };
+	typename Core::Vec mask = constraintMask<Core>(was_sliding_);
+	// The IMU point M moves with v_G + ω × r_M (docs/equations.md, "Body velocities at the
+	// IMU"): the lever-arm part of each body-velocity constraint.
+	const Eigen::Vector3d lever = omega_.cross(robot_.imu_position);
+	if (m.vz)
+	{
+		innovation_.z() = c.updateBodyVelocity(2, kinematics::imuVerticalVelocity() + lever.z(),
+		                                       std::pow(params_.vz_std, 2), &K, 0, &mask);  // (5)
+		keep(2);
+	}
+	if (!wheelsFresh(t))
+	{
+		if (wheels_) ++events_["wheel_data_stale"];
+		return;
+	}
+	const auto& wh = *wheels_;
+	// The model values. With the 20-state filter the wheel-radius scale k, Ŝ(0), Ŝ(±1) and
+	// the errors e_x, e_y are states, and the values depend on them (gradients dy_x, dy_y).
+	const double ll = m.vx_slip ? slip_l_ : 0.0, lr = m.vx_slip ? slip_r_ : 0.0;
+	const double v_wheels =
+	    kinematics::forwardSpeedFromWheels(robot_.wheel_radius, {wh.omega_l, wh.omega_r, ll, lr});
+	const double gamma =
+	    kinematics::gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
+	const bool vy = m.vy || m.vy_zero;
+	struct Model
+	{
+		double value = 0, error = 0;  ///< the model's value, and the e_x or e_y part of it
+		typename Core::Row gradient = Core::Row::Zero();
+	};
+	const auto modelX = [&]
+	{
+		Model o;
+		const double v_Gx = wheelScale(c) * v_wheels;  // (6), (7)
+		o.value = v_Gx + lever.x();                    // (6) derived
+		if constexpr (kRobust<Core>)
+		{
+			o.gradient[kWheelScale] = v_wheels;
+			o.gradient[kEx] = 1;
+			o.value += o.error = c.x[kEx];
+		}
+		return o;
+	};
+	const auto modelY = [&]
+	{
+		Model o;
+		double dS0 = 0, dS1 = 0;
+		const double S = m.vy ? anchors(c)(gamma, &dS0, &dS1) : 0.0;  // (10); 0 for vy_zero
+		o.value = -S * yaw_rate_ + lever.y();                         // (8) derived, with (3)
+		if constexpr (kRobust<Core>)
+		{
+			o.gradient[kS0] = -yaw_rate_ * dS0;
+			o.gradient[kS1] = -yaw_rate_ * dS1;
+			o.gradient[kEy] = 1;
+			o.value += o.error = c.x[kEy];
+		}
+		return o;
+	};
+	// The errors' σ, wider while the wheels speed up or turn harder (response_time).
+	const double T = params_.response_time;
+	sd_x_ = params_.vx_std + params_.vx_rel * std::abs(wheelScale(c) * v_wheels) +
+	        T * accel_envelope_.x();
+	sd_y_ = m.vy ? params_.vy_std + params_.s_std * std::abs(yaw_rate_) +
+	                   T * anchors(c)(gamma) * accel_envelope_.y()
+	             : params_.vy_std;
+	// The variances the gate compares with (the errors' own σ, or with e_x, e_y as states
+	// their white part, since HPHᵀ then holds the rest), and the ones the update uses.
+	double Rx = sd_x_ * sd_x_, Ry = sd_y_ * sd_y_;
+	if constexpr (kRobust<Core>) Rx = Ry = std::pow(params_.constraint_white_std, 2);
+	const Model mx = modelX(), my = modelY();
+	const auto px = c.prepareBodyVelocity(0, mx.value, &mx.gradient);
+	const auto py = c.prepareBodyVelocity(1, my.value, &my.gradient);
+	// Published: the residual of the model itself (without e_x, e_y), which the slide
+	// monitor watches.
+	if (m.vx) innovation_.x() = px.innovation - mx.error;
+	if (vy) innovation_.y() = py.innovation - my.error;
+	if (m.gated)
+	{
+		// One gate for the pair: a slide moves the body velocity in a direction that turns
+		// with the robot, so it shows in one axis or the other.
+		const double nis = (m.vx ? std::pow(px.normalised(Rx), 2) : 0.0) +
+		                   (vy ? std::pow(py.normalised(Ry), 2) : 0.0);
+		const bool sliding = gate_.sliding(nis, last_dt_);
+		if (sliding && !was_sliding_) ++events_["gate_slides"];
+		if (sliding) ++events_["gate_sliding_samples"];
+		was_sliding_ = sliding;
+	}
+	// Without e_x, e_y a slide widens the constraints themselves.
+	if (!kRobust<Core> && was_sliding_) Rx = Ry = std::pow(params_.slide_error_std, 2);
+	if constexpr (kRobust<Core>)
+	{
+		// The robot parameters learn only from samples the model explains: a residual beyond
+		// calibration_max_z of what the covariance and the errors' σ allow is a slide
+		// starting, a bump, a turn entry, not this robot's S or wheel radius.
+		const auto z = [](double nu, double hph, double sd)
+		{ return std::abs(nu) / std::sqrt(hph + sd * sd); };
+		const double zmax = params_.calibration_max_z;
+		if ((m.vx && z(innovation_.x(), px.HPH, sd_x_) > zmax) ||
+		    (vy && z(innovation_.y(), py.HPH, sd_y_) > zmax))
+			mask.template segment<3>(kS0).setZero();
+	}
+	if (m.vx) c.apply(px, Rx, &K, 0, &mask), keep(0);
+	if (vy)
+	{
+		// Re-prepared: the v_Bx update has moved the state.
+		const Model my2 = modelY();
+		c.apply(c.prepareBodyVelocity(1, my2.value, &my2.gradient), Ry, &K,
+		        m.vy ? params_.vy_huber : 0.0, &mask);
+		keep(1);
+	}
+}
+
+#define SKIDLOC_INSTANTIATE(CORE)                                       \
+	template void SlipAwareEKF::applyMeasurements<CORE>(CORE&, double); \
+	template double SlipAwareEKF::wheelScale<CORE>(const CORE&) const;  \
+	template SAnchors SlipAwareEKF::anchors<CORE>(const CORE&) const;
+SKIDLOC_SLIP_AWARE_EKF_INSTANTIATE(SKIDLOC_INSTANTIATE)
+#undef SKIDLOC_INSTANTIATE
+
+}  // namespace skidloc
