@@ -56,6 +56,18 @@ Eigen::Vector3d vec3(YamlSection& s, const std::string& key)
 	return {v[0], v[1], v[2]};
 }
 
+/** A number for all three axes, or a list [x, y, z], each passing `check`. */
+Eigen::Vector3d perAxis(YamlSection& s, const std::string& key, const Eigen::Vector3d& def,
+                        const YamlSection::Check& check)
+{
+	if (!s.has(key)) return def;
+	if (!s.node(key).isSequence()) return Eigen::Vector3d::Constant(s.number(key, check));
+	const Eigen::Vector3d v = vec3(s, key);
+	for (int k = 0; k < 3; ++k)
+		if (const std::string err = check(v[k]); !err.empty()) s.fail(key, err);
+	return v;
+}
+
 void loadCommands(YamlSection& root, Scenario& sc, const YamlSection::Check& speed)
 {
 	if (root.has("commands") == root.has("random_drive"))
@@ -163,7 +175,7 @@ void loadSensors(YamlSection s, SensorSuite& su)
 		m.accel_noise_density = i.number("accel_noise_density", m.accel_noise_density, nonneg);
 		m.gyro_noise_density = i.number("gyro_noise_density", m.gyro_noise_density, nonneg);
 		m.accel_bias_sigma = i.number("accel_bias_sigma", m.accel_bias_sigma, nonneg);
-		m.gyro_bias_sigma = i.number("gyro_bias_sigma", m.gyro_bias_sigma, nonneg);
+		m.gyro_bias_sigma = perAxis(i, "gyro_bias_sigma", m.gyro_bias_sigma, nonneg);
 		m.accel_bias_walk = i.number("accel_bias_walk", m.accel_bias_walk, nonneg);
 		m.gyro_bias_walk = i.number("gyro_bias_walk", m.gyro_bias_walk, nonneg);
 		i.rejectUnknownKeys();

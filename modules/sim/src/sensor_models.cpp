@@ -7,7 +7,7 @@ namespace skidloc::sim
 ImuErrors::ImuErrors(const ImuModel& m, std::mt19937_64& rng) : m_(m), rng_(rng)
 {
 	for (int k = 0; k < 3; ++k) b_acc_[k] = m_.accel_bias_sigma * n_(rng_);
-	for (int k = 0; k < 3; ++k) b_gyr_[k] = m_.gyro_bias_sigma * n_(rng_);
+	for (int k = 0; k < 3; ++k) b_gyr_[k] = m_.gyro_bias_sigma[k] * n_(rng_);
 }
 
 void ImuErrors::corrupt(Eigen::Vector3d& accel, Eigen::Vector3d& gyro)

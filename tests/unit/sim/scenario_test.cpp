@@ -47,8 +47,8 @@ std::string errorOf(const std::string& text, std::string* path = nullptr)
 
 TEST(Scenario, ShippedScenariosLoad)
 {
-	for (const char* n :
-	     {"figure8", "circle_sand", "straight", "spiral", "random_mixed", "calibration"})
+	for (const char* n : {"figure8", "circle_sand", "straight", "spiral", "random_mixed",
+	                      "calibration", "figure8_gyro_bias"})
 	{
 		auto sc = sim::Scenario::load(sim::Scenario::resolve(n), robot());
 		sc.prepare(1);
@@ -78,6 +78,25 @@ TEST(Scenario, RandomDriveDependsOnTheSeed)
 	c.prepare(2);
 	EXPECT_EQ(a.commandAt(7.0), b.commandAt(7.0));
 	EXPECT_NE(a.commandAt(7.0), c.commandAt(7.0));
+}
+
+TEST(Scenario, GyroBiasSigmaPerAxisOrForAll)
+{
+	const auto load = [](const std::string& text)
+	{
+		const auto f = std::filesystem::temp_directory_path() /
+		               ("skidloc_scn_gyro_" + std::to_string(::getpid()) + ".yaml");
+		std::ofstream(f) << kBase << text;
+		return sim::Scenario::load(f.string(), robot()).sensors.imu.gyro_bias_sigma;
+	};
+	EXPECT_EQ(load("sensors: {imu: {gyro_bias_sigma: [0, 0, 0.05]}}\n"),
+	          Eigen::Vector3d(0, 0, 0.05));
+	EXPECT_EQ(load("sensors: {imu: {gyro_bias_sigma: 0.01}}\n"), Eigen::Vector3d::Constant(0.01));
+	EXPECT_EQ(load(""), Eigen::Vector3d::Constant(0.005));  // the default part
+	auto e = errorOf(std::string(kBase) + "sensors: {imu: {gyro_bias_sigma: [0, -1, 0]}}\n");
+	EXPECT_NE(e.find("sensors.imu.gyro_bias_sigma"), std::string::npos) << e;
+	e = errorOf(std::string(kBase) + "sensors: {imu: {gyro_bias_sigma: [0, 1]}}\n");
+	EXPECT_NE(e.find("expected 3 numbers"), std::string::npos) << e;
 }
 
 TEST(Scenario, BadInputNamesFileAndKey)

@@ -15,9 +15,10 @@ struct ImuModel
 	double accel_noise_density = 0.003;  ///< [m/s²/√Hz]
 	double gyro_noise_density = 1.7e-4;  ///< [rad/s/√Hz]
 	double accel_bias_sigma = 0.05;      ///< initial bias, per axis [m/s²]
-	double gyro_bias_sigma = 0.005;      ///< initial bias, per axis [rad/s]
-	double accel_bias_walk = 1e-4;       ///< bias random walk [m/s³/√Hz]
-	double gyro_bias_walk = 1e-5;        ///< bias random walk [rad/s²/√Hz]
+	/** σ of the initial (turn-on) gyro bias of each axis x, y, z [rad/s]. */
+	Eigen::Vector3d gyro_bias_sigma = Eigen::Vector3d::Constant(0.005);
+	double accel_bias_walk = 1e-4;  ///< bias random walk [m/s³/√Hz]
+	double gyro_bias_walk = 1e-5;   ///< bias random walk [rad/s²/√Hz]
 };
 
 struct WheelEncoderModel
