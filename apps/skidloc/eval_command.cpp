@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 namespace skidloc::app
 {
@@ -30,7 +31,8 @@ using nlohmann::ordered_json;
 
 struct EvalArgs
 {
-	std::string gt, truth, plot, align = "none", names, slides, alerts;
+	std::string gt, truth, plot, align = "none", names, slides, alerts, velocity_model = "derived",
+	                             velocity_frame = "inertial";
 	std::vector<std::string> est;
 	double rpe_distance = 1.0;
 	bool json = false, markdown = false;
@@ -66,6 +68,17 @@ int runEval(const EvalArgs& a)
 	out["estimates"] = ordered_json::array();
 	std::optional<io::CsvTable> truth;  // read once, compared with every estimate
 	if (!a.truth.empty()) truth = io::CsvTable::read(a.truth);
+	eval::VelocityErrorModel vmodel;
+	eval::VelocityErrorFrame vframe{};
+	try
+	{
+		vmodel = eval::VelocityErrorModel::parse(a.velocity_model);
+		vframe = eval::parseVelocityErrorFrame(a.velocity_frame);
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw std::runtime_error(std::string("--velocity-model/--velocity-frame: ") + e.what());
+	}
 	for (std::size_t i = 0; i < a.est.size(); ++i)
 	{
 		const auto m = eval::compareTrajectories(gt, io::readTum(a.est[i]),
@@ -88,10 +101,14 @@ int runEval(const EvalArgs& a)
 			e["s_rmse"] = s.s.n ? ordered_json(s.s.rmse) : ordered_json(nullptr);
 			if (table.has("dt"))  // states.csv of a filter that logs its gains
 			{
-				const auto v = eval::predictVelocityErrors(table, *truth);
-				e["velocity_error"] = {{"real_rmse", v.real.rmse},
+				const auto v = eval::predictVelocityErrors(table, *truth, vmodel, vframe);
+				e["velocity_error"] = {{"model", a.velocity_model},
+				                       {"frame", a.velocity_frame},
+				                       {"real_rmse", v.real.rmse},
 				                       {"predicted_rmse", v.predicted.rmse},
-				                       {"difference_rmse", v.difference.rmse}};
+				                       {"difference_rmse", v.difference.rmse},
+				                       {"correlation_x", v.correlation_x},
+				                       {"correlation_y", v.correlation_y}};
 				if (i == 0 && !a.plot.empty())
 				{
 					std::filesystem::create_directories(a.plot);
@@ -186,9 +203,13 @@ int runEval(const EvalArgs& a)
 			if (e.contains("s_rmse") && !e["s_rmse"].is_null())
 				std::printf(", S RMSE %.3f m", e["s_rmse"].get<double>());
 			if (e.contains("velocity_error"))
-				std::printf(", velocity error RMSE real %.3f / predicted from yaw %.3f m/s",
-				            e["velocity_error"]["real_rmse"].get<double>(),
-				            e["velocity_error"]["predicted_rmse"].get<double>());
+				std::printf(
+				    ", velocity error RMSE real %.3f / predicted from yaw %.3f m/s "
+				    "(correlation %.2f / %.2f in x / y)",
+				    e["velocity_error"]["real_rmse"].get<double>(),
+				    e["velocity_error"]["predicted_rmse"].get<double>(),
+				    e["velocity_error"]["correlation_x"].get<double>(),
+				    e["velocity_error"]["correlation_y"].get<double>());
 			std::printf("\n");
 		}
 	}
@@ -220,6 +241,17 @@ void addEvalCommand(CLI::App& app)
 	    "Write PNG plots into this folder (xy.png; with --truth also slips.png, s.png and "
 	    "velocity_error.png, the real velocity error beside the one (23)-(24) predict from the "
 	    "yaw error)");
+	cmd->add_option("--velocity-model", a->velocity_model,
+	                "Form of the velocity-error prediction (23)-(24) with --truth: derived (the "
+	                "default: sign of the yaw term derived, exact rotations, ...), printed (as "
+	                "the paper prints it), or printed+LIST with LIST a comma-separated subset of "
+	                "sign,exact,rotation,sequential,pre_update (docs/equations.md)")
+	    ->capture_default_str();
+	cmd->add_option("--velocity-frame", a->velocity_frame,
+	                "Which velocity error --truth compares: inertial (the paper's e_v, the "
+	                "inertial velocity error in body axes) or body (true minus estimated body "
+	                "velocity, what the pseudo-measurements see)")
+	    ->capture_default_str();
 	cmd->add_option("--slides", a->slides,
 	                "True sliding intervals (X.slides.json), to score --alerts");
 	cmd->add_option("--alerts", a->alerts,
