@@ -9,4 +9,4 @@ skidloc_add_module(io
     src/csv_table.cpp
     src/gnuplot.cpp
     src/number_format.cpp
-  DEPS skidloc::kinematics ${SKIDLOC_MRPT_CORE} ${SKIDLOC_MRPT_OBS})
+  DEPS skidloc::kinematics skidloc::dynamics ${SKIDLOC_MRPT_CORE} ${SKIDLOC_MRPT_OBS})

@@ -40,4 +40,16 @@ RobotConfig RobotConfig::load(const std::string& file)
 	return fromYaml(root);
 }
 
+dynamics::RobotDynamicsParams RobotConfig::dynamicsParams() const
+{
+	dynamics::RobotDynamicsParams p;
+	p.wheel_radius = wheel_radius;
+	p.track_width = track_width;
+	p.wheelbase = wheelbase;
+	p.mass = mass;
+	p.yaw_inertia = yaw_inertia;
+	p.mass_centre_x = mass_centre_x;
+	return p;
+}
+
 }  // namespace skidloc::io

@@ -28,18 +28,6 @@ SimOutputs SimOutputs::beside(const std::string& rawlog)
 
 namespace
 {
-dynamics::RobotDynamicsParams dynamicsParams(const io::RobotConfig& r)
-{
-	dynamics::RobotDynamicsParams p;
-	p.wheel_radius = r.wheel_radius;
-	p.track_width = r.track_width;
-	p.wheelbase = r.wheelbase;
-	p.mass = r.mass;
-	p.yaw_inertia = r.yaw_inertia;
-	p.mass_centre_x = r.mass_centre_x;
-	return p;
-}
-
 /** Emits samples at a fixed rate from a simulation running at a faster one. */
 struct Schedule
 {
@@ -164,7 +152,7 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 	EncoderFirmware encoders(robot);
 	SimStats st;
 
-	const auto p = dynamicsParams(robot);
+	const auto p = robot.dynamicsParams();
 	const double dt = 1.0 / sc.dynamics_rate;
 	dynamics::PlanarState s;
 	s.x = sc.start_x;

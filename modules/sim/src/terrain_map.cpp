@@ -6,17 +6,7 @@ namespace skidloc::sim
 {
 std::map<std::string, dynamics::TerrainMaterial> TerrainMap::builtinMaterials()
 {
-	// {name, longitudinal (K, λ_m, α), lateral (K_y, β_m, α_y), rolling resistance}.
-	// Chosen so that S on concrete falls in the paper's range and sand makes the robot slide
-	// (docs/simulator.md, "Terrain materials").
-	using dynamics::FrictionCurve;
-	std::map<std::string, dynamics::TerrainMaterial> m;
-	m["concrete"] = {"concrete", FrictionCurve{8.0, 0.10, 0.7}, FrictionCurve{1.0, 0.70, 0.8},
-	                 0.02};
-	m["sand"] = {"sand", FrictionCurve{3.0, 0.12, 0.5}, FrictionCurve{0.3, 0.25, 0.4}, 0.12};
-	m["grass"] = {"grass", FrictionCurve{5.0, 0.12, 0.6}, FrictionCurve{0.7, 0.60, 0.7}, 0.06};
-	m["gravel"] = {"gravel", FrictionCurve{6.0, 0.15, 0.6}, FrictionCurve{0.8, 0.60, 0.7}, 0.05};
-	return m;
+	return dynamics::builtinMaterials();
 }
 
 TerrainMap::TerrainMap() : materials_(builtinMaterials()) {}

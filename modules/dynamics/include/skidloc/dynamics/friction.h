@@ -1,6 +1,7 @@
 #pragma once
 // The two-region μ–λ friction model of eq. (25), and the terrain materials built from it.
 
+#include <map>
 #include <string>
 
 namespace skidloc::dynamics
@@ -31,5 +32,9 @@ struct TerrainMaterial
 	FrictionCurve lateral{1.0, 0.8, 0.8};
 	double rolling_resistance = 0.02;  ///< c_rr: F = −c_rr N along the wheel's motion
 };
+
+/** The built-in materials concrete, sand, grass and gravel (docs/simulator.md, "Terrain
+ *  materials"), by name. */
+std::map<std::string, TerrainMaterial> builtinMaterials();
 
 }  // namespace skidloc::dynamics

@@ -1,6 +1,7 @@
 #pragma once
 // The robot description of config/robot.yaml, loaded and validated.
 
+#include <skidloc/dynamics/robot_dynamics.h>
 #include <skidloc/io/yaml_section.h>
 #include <skidloc/kinematics/skid_steer_motion.h>
 
@@ -23,6 +24,8 @@ struct RobotConfig
 	double max_wheel_speed = 15.0;  ///< motor limit |ω| [rad/s] (optional)
 
 	kinematics::SkidSteerGeometry geometry() const { return {wheel_radius, track_width, s_model}; }
+	/** The parameters of the planar dynamics (modules/dynamics) for this robot. */
+	dynamics::RobotDynamicsParams dynamicsParams() const;
 
 	/** Reads and validates a map holding the keys of config/robot.yaml. */
 	static RobotConfig fromYaml(YamlSection& section);
