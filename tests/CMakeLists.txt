@@ -50,6 +50,7 @@ add_dependencies(replay_test skidloc_example_estimator)
 
 skidloc_add_test(dynamics_test
   SOURCES unit/dynamics/friction_test.cpp unit/dynamics/dynamics_test.cpp unit/dynamics/stability_test.cpp
+    unit/dynamics/steady_turn_test.cpp unit/dynamics/stability_sweep_test.cpp
   DEPS skidloc::dynamics)
 
 skidloc_add_test(sim_unit_test

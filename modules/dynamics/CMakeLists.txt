@@ -5,4 +5,6 @@ skidloc_add_module(dynamics
     src/integrator.cpp
     src/paper_dynamics.cpp
     src/stability.cpp
+    src/steady_turn.cpp
+    src/stability_sweep.cpp
   DEPS skidloc::kinematics Eigen3::Eigen)
