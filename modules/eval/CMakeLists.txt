@@ -5,4 +5,5 @@ skidloc_add_module(eval
     src/eval_plots.cpp
     src/velocity_error.cpp
     src/slide_scoring.cpp
-  DEPS skidloc::io Eigen3::Eigen nlohmann_json::nlohmann_json)
+    src/stability_report.cpp
+  DEPS skidloc::io skidloc::dynamics Eigen3::Eigen nlohmann_json::nlohmann_json)
