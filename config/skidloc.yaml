@@ -52,8 +52,20 @@ monitor:                    # slide alerts (every key optional; defaults shown)
   slip_clear: 0.25          # [-]
   slip_settle: 1.0          # slip counts only after this long in motion (the estimate overshoots
                             # while the wheels spin up from rest) [s]
-  margin_raise: 0.0         # warn when |commanded radius|/R_min(31) - 1 drops below this [-]
-  margin_clear: 0.05        # [-] (>= margin_raise)
+  margin_raise: 0.1         # warn when |commanded radius|/R_min - 1 drops below this [-]: 0.1 warns
+                            # 1.8-2.0 s before the spiral slides with the derived R_min (both robots)
+  margin_clear: 0.15        # [-] (>= margin_raise)
+  stability_model: derived  # R_min of that margin [m]: derived = the smallest no-slip radius whose
+                            # steady turn at the commanded speed keeps every wheel within its
+                            # friction peak on stability_terrain (docs/equations.md); paper = eq. (31),
+                            # one radius per robot (0.50 m for robot.yaml; with margin_raise 0 and
+                            # margin_clear 0.05 the earlier default). Against the simulator's
+                            # steady-turn sweeps (scripts/stability_map.sh, docs/results.md) derived
+                            # classifies 100 % of the runs on every terrain when it knows the terrain,
+                            # 94-100 % on concrete, grass, gravel and 63-65 % on sand assuming
+                            # concrete; (31) 93-96 % and 64-69 %
+  stability_terrain: concrete  # built-in material the derived R_min assumes: concrete, grass,
+                            # gravel or sand
   min_duration: 0.1         # evidence must last this long to raise [s]
   clear_duration: 0.3       # and stay below the clear level this long to end [s]
   merge_gap: 0.5            # events of one cause closer than this are one event [s]

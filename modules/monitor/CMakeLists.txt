@@ -3,4 +3,4 @@ skidloc_add_module(monitor
     src/hysteresis.cpp
     src/slide_monitor.cpp
     src/alert_writer.cpp
-  DEPS skidloc::io skidloc::estimation nlohmann_json::nlohmann_json)
+  DEPS skidloc::io skidloc::estimation skidloc::dynamics nlohmann_json::nlohmann_json)

@@ -1,7 +1,9 @@
+#include <skidloc/dynamics/friction.h>
 #include <skidloc/monitor/slide_monitor.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace skidloc::monitor
 {
@@ -32,6 +34,13 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 	slip_clear = p.number("slip_clear", slip_clear, nonneg);
 	margin_raise = p.number("margin_raise", margin_raise, YamlSection::between(-1, 10));
 	margin_clear = p.number("margin_clear", margin_clear, YamlSection::between(-1, 10));
+	stability_model = p.string("stability_model", stability_model);
+	if (stability_model != "paper" && stability_model != "derived")
+		p.fail("stability_model", "must be paper or derived, got '" + stability_model + "'");
+	stability_terrain = p.string("stability_terrain", stability_terrain);
+	if (!dynamics::builtinMaterials().count(stability_terrain))
+		p.fail("stability_terrain",
+		       "must be concrete, grass, gravel or sand, got '" + stability_terrain + "'");
 	min_duration = p.number("min_duration", min_duration, nonneg);
 	clear_duration = p.number("clear_duration", clear_duration, nonneg);
 	merge_gap = p.number("merge_gap", merge_gap, nonneg);
@@ -61,8 +70,14 @@ double sClearRatio(const SlideMonitor::Parameters& p)
 }  // namespace
 
 SlideMonitor::SlideMonitor(const Parameters& p, double min_stable_radius, Sink sink)
+    : SlideMonitor(
+          p, [min_stable_radius](double, double) { return min_stable_radius; }, std::move(sink))
+{
+}
+
+SlideMonitor::SlideMonitor(const Parameters& p, MinStableRadius min_stable_radius, Sink sink)
     : p_(p),
-      r_min_(min_stable_radius),
+      min_radius_(std::move(min_stable_radius)),
       s_clear_ratio_(sClearRatio(p)),
       sink_(std::move(sink)),
       s_spike_{
@@ -84,6 +99,7 @@ void SlideMonitor::onWheels(const estimation::WheelSpeedSample& s, double r, dou
 	commanded_radius_ = (moving * r < 0.05 || std::abs(diff) < 1e-6)
 	                        ? 1e9
 	                        : 0.5 * W * (s.omega_l + s.omega_r) / diff;
+	r_min_ = commanded_radius_ < 1e9 ? min_radius_(s.omega_l, s.omega_r) : 0.0;
 }
 
 bool SlideMonitor::update(const estimation::EstimatorState& st)
@@ -135,7 +151,9 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	const bool settled = moving && st.t - moving_since_ >= p_.slip_settle;
 	const double slip = std::max(std::isfinite(st.slip_l) ? std::abs(st.slip_l) : 0.0,
 	                             std::isfinite(st.slip_r) ? std::abs(st.slip_r) : 0.0);
-	const double margin = std::abs(commanded_radius_) / r_min_ - 1.0;  // (31)
+	// |R|/R_min − 1 with R_min of (31) or of the derived condition; R_min = 0: nothing to warn.
+	const double margin = r_min_ > 0 ? std::abs(commanded_radius_) / r_min_ - 1.0
+	                                 : std::numeric_limits<double>::max();
 	const bool corroborated = rise_res >= p_.innovation_min_residual;
 	const double rise =
 	    std::max(rise_res / p_.residual_raise, corroborated ? rise_inn / p_.innovation_raise : 0.0);

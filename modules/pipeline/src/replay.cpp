@@ -1,4 +1,5 @@
 #include <skidloc/dynamics/stability.h>
+#include <skidloc/dynamics/steady_turn.h>
 #include <skidloc/estimation/estimator_factory.h>
 #include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/io/atomic_file.h>
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -57,10 +59,25 @@ monitor::SlideMonitor::Parameters monitorParams(const PipelineConfig& c)
 	return p;
 }
 
-double minStableRadius(const io::RobotConfig& r)
+/** R_min of the slide monitor's stability margin, chosen by monitor.stability_model. */
+monitor::SlideMonitor::MinStableRadius minStableRadius(const io::RobotConfig& r,
+                                                       const monitor::SlideMonitor::Parameters& p)
 {
-	return dynamics::minStableTurningRadius(
-	    {r.wheel_radius, r.track_width, r.wheelbase, r.mass, r.yaw_inertia});
+	if (p.stability_model == "derived")
+	{
+		auto b = std::make_shared<dynamics::DerivedStabilityBoundary>(
+		    r.dynamicsParams(), dynamics::builtinMaterials().at(p.stability_terrain));
+		return [b](double wl, double wr) { return (*b)(wl, wr); };
+	}
+	const double r_min = dynamics::minStableTurningRadius(
+	    {r.wheel_radius, r.track_width, r.wheelbase, r.mass, r.yaw_inertia});  // eq. (31)
+	return [r_min](double, double) { return r_min; };
+}
+
+monitor::SlideMonitor makeMonitor(const PipelineConfig& c, monitor::SlideMonitor::Sink sink)
+{
+	const auto p = monitorParams(c);
+	return monitor::SlideMonitor(p, minStableRadius(c.robot, p), std::move(sink));
 }
 
 std::string prepareOut(const std::string& dir)
@@ -104,12 +121,12 @@ public:
 	      orderer_(o.live ? o.config.live_reorder_window : o.config.reorder_window, o.live,
 	               o.live ? std::max(1.0, o.config.reorder_window) : -1.0),
 	      alerts_(o.out_dir + "/alerts.jsonl"),
-	      monitor_(monitorParams(o.config), minStableRadius(o.config.robot),
-	               [this](const monitor::SlideEvent& e, bool started)
-	               {
-		               alerts_.write(e, started);
-		               if (opt_.on_alert) opt_.on_alert(e, started);
-	               }),
+	      monitor_(makeMonitor(o.config,
+	                           [this](const monitor::SlideEvent& e, bool started)
+	                           {
+		                           alerts_.write(e, started);
+		                           if (opt_.on_alert) opt_.on_alert(e, started);
+	                           })),
 	      gate_(makeEstimator(o.config, o.config.estimator_class, o.config.estimator_params),
 	            o.config.fallback_estimator,
 	            [&](const std::string& cls)

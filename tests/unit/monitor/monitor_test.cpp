@@ -206,6 +206,51 @@ TEST(SlideMonitor, NonsensicalThresholdsAreConfigErrors)
 	EXPECT_THROW(load("{fall_holdoff: -0.5}"), io::ConfigError);
 	EXPECT_THROW(load("{fall_reference_up: 1.5}"), io::ConfigError);  // slower than the baseline
 	EXPECT_THROW(load("{fall_reference_up: -0.1}"), io::ConfigError);
+	EXPECT_NO_THROW(load("{stability_model: derived, stability_terrain: sand}"));
+	EXPECT_NO_THROW(load("{stability_model: paper}"));
+	EXPECT_THROW(load("{stability_model: eq31}"), io::ConfigError);
+	EXPECT_THROW(load("{stability_terrain: ice}"), io::ConfigError);
+}
+
+TEST(SlideMonitor, StabilityMarginUsesTheRadiusOfTheCommandedWheelSpeeds)
+{
+	// A derived-style R_min that grows with speed: the same 0.6 m turn is fine at 40/20 rpm
+	// and warned at 80/40 rpm; the monitor asks for R_min with the commanded wheel speeds.
+	std::vector<std::pair<double, double>> asked;
+	const auto r_min = [&](double wl, double wr)
+	{
+		asked.emplace_back(wl, wr);
+		return 0.1075 * std::max(std::abs(wl), std::abs(wr)) < 0.5 ? 0.3 : 0.8;
+	};
+	for (const double scale : {0.5, 1.0})
+	{
+		std::vector<SlideEvent> ended;
+		SlideMonitor m({}, r_min,
+		               [&](const SlideEvent& e, bool s)
+		               {
+			               if (!s) ended.push_back(e);
+		               });
+		m.onWheels({0, 0.02, 8.38 * scale, 4.19 * scale}, 0.1075, 0.4);  // R = 0.6 m
+		for (int k = 0; k < 100; ++k)
+		{
+			estimation::EstimatorState st;
+			st.t = k / 125.0;
+			st.velocity_body = {0.67 * scale, 0.05, 0};
+			st.yaw_rate = -1.05 * scale;
+			st.s_hat = st.s_measured = 0.07;
+			m.update(st);
+		}
+		m.finish();
+		ASSERT_EQ(ended.size(), scale < 1 ? 0u : 1u) << scale;
+		if (scale == 1.0)
+		{
+			EXPECT_EQ(ended[0].cause, "stability_margin");
+			EXPECT_NEAR(ended[0].min_margin, 0.6 / 0.8 - 1, 1e-9);
+		}
+		ASSERT_FALSE(asked.empty());
+		EXPECT_DOUBLE_EQ(asked.back().first, 8.38 * scale);
+		EXPECT_DOUBLE_EQ(asked.back().second, 4.19 * scale);
+	}
 }
 
 TEST(AlertWriter, OneLineAtStartAndOneAtEnd)

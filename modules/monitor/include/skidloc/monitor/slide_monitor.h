@@ -27,7 +27,7 @@ struct SlideEvent
 	double peak_residual = 0;   ///< S − Ŝ(γ) of largest magnitude (< 0: S fell below) [m]
 	double max_slip = 0;        ///< largest |λ| [–]
 	double x = 0, y = 0;        ///< position of G at the start [m]
-	double min_margin = 0;      ///< smallest |R|/R_min − 1 of (31)
+	double min_margin = 0;      ///< smallest |R|/R_min − 1 (R_min of monitor.stability_model)
 };
 
 class SlideMonitor
@@ -66,8 +66,14 @@ public:
 		/** Slip counts only after the robot has been moving (|v_x| ≥ min_speed) this long: the
 		 *  low-passed slip estimates overshoot while the wheels spin up from rest [s]. */
 		double slip_settle = 1.0;
-		double margin_raise = 0.0, margin_clear = 0.05;  ///< |R|/R_min − 1 of (31) [–]: warn below
-		double min_duration = 0.1;    ///< evidence must last this long to raise [s]
+		double margin_raise = 0.1, margin_clear = 0.15;  ///< |R|/R_min − 1 [–]: warn below
+		/** Which R_min the margin uses: "paper", eq. (31) (one radius for the robot), or
+		 *  "derived", the smallest no-slip radius whose steady turn keeps every wheel within its
+		 *  friction peak at the commanded speed on stability_terrain (docs/equations.md). The
+		 *  pipeline turns it into the monitor's MinStableRadius. */
+		std::string stability_model = "derived";
+		std::string stability_terrain = "concrete";  ///< a built-in material, for "derived"
+		double min_duration = 0.1;                   ///< evidence must last this long to raise [s]
 		double clear_duration = 0.3;  ///< and stay below the clear level this long to end [s]
 		double merge_gap = 0.5;       ///< events of one cause closer than this are one event [s]
 
@@ -76,8 +82,13 @@ public:
 	};
 
 	using Sink = std::function<void(const SlideEvent&, bool started)>;
+	/** R_min [m] for the wheel speeds ω_L, ω_R [rad/s] of the commanded turn. */
+	using MinStableRadius = std::function<double(double omega_l, double omega_r)>;
 
-	/** `min_stable_radius` of (31) [m]; `sink` gets each event when it starts and when it ends. */
+	/** `min_stable_radius` for each commanded turn; `sink` gets each event when it starts and
+	 *  when it ends. */
+	SlideMonitor(const Parameters& p, MinStableRadius min_stable_radius, Sink sink);
+	/** The same with one R_min [m] for every turn, as (31) gives. */
 	SlideMonitor(const Parameters& p, double min_stable_radius, Sink sink);
 
 	void onWheels(const estimation::WheelSpeedSample& s, double wheel_radius, double track_width);
@@ -97,7 +108,8 @@ private:
 		std::optional<SlideEvent> open, ended;  ///< `ended` waits merge_gap before it is final
 	};
 	Parameters p_;
-	double r_min_;
+	MinStableRadius min_radius_;
+	double r_min_ = 0;      ///< of the last commanded turn [m]
 	double s_clear_ratio_;  ///< clear level of the S evidence (1: its raise level)
 	Sink sink_;
 	Channel s_spike_, slip_, margin_;
