@@ -260,6 +260,39 @@ TEST(Sim, TurnsTighterThanEq31SlideWiderOnesDoNot)
 	EXPECT_NEAR(wide["a_I"].get<double>(), 2.3974, 1e-4);
 }
 
+TEST(Sim, StabilityDerivedAndEmpirical)
+{
+	// The robot inputs used are in the JSON; the derived boundary and the simulator's agree on
+	// concrete at 0.9 m/s (the spiral slides from 0.46 m); (31), one radius for all speeds,
+	// calls the 0.55 m turn at 1.5 m/s stable, which slides.
+	const auto dir = freshDir("stability");
+	const auto r = run(quote(SKIDLOC_EXE) +
+	                   " stability --json --empirical --terrain concrete --speeds 0.9,1.5 --plot " +
+	                   quote((dir / "map.png").string()));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const auto j = json::parse(r.output);
+	EXPECT_EQ(j["robot"]["mass"], 12.0);
+	EXPECT_EQ(j["robot"]["yaw_inertia"], 0.5);
+	EXPECT_EQ(j["robot"]["mass_centre_x"], 0.03);
+	EXPECT_TRUE(j["derived"]["s_decays_in_every_turn"].get<bool>());
+	const double derived = j["derived"]["min_stable_radius"]["concrete"][0].get<double>();
+	const auto& e = j["empirical"]["terrains"]["concrete"];
+	EXPECT_NEAR(e["min_stable_radius"][0].get<double>(), derived, 0.01);
+	EXPECT_GT(derived, 0.44);
+	EXPECT_LT(derived, 0.50);
+	EXPECT_EQ(e["agreement"]["derived"], 1.0);
+	EXPECT_LT(e["agreement"]["paper"].get<double>(), 1.0);
+	EXPECT_GT(fs::file_size(dir / "map.png"), 10000u);
+
+	for (const char* bad : {" stability --terrain ice", " stability --plot x.png",
+	                        " stability --speeds 9", " stability --wl 80"})
+	{
+		const auto b = run(quote(SKIDLOC_EXE) + bad);
+		EXPECT_NE(b.exit_code, 0) << bad;
+		EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << bad << b.err;
+	}
+}
+
 TEST(Sim, BadInputLeavesNothingUnderTheOutputName)
 {
 	const auto dir = freshDir("sim_bad");

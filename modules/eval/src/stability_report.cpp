@@ -80,9 +80,10 @@ void writeStabilityMap(const std::vector<dynamics::StabilityComparison>& cs,
                        const std::string& title, const std::string& png)
 {
 	const auto data = std::filesystem::path(png).replace_extension(".map.tmp").string();
-	double x_max = 1.0;
+	double x_max = 1.0, v_max = 0.1;
 	for (const auto& c : cs)
-		for (const auto& r : c.runs) x_max = std::max(x_max, r.radius);
+		for (const auto& r : c.runs)
+			x_max = std::max(x_max, r.radius), v_max = std::max(v_max, r.outer_speed);
 	{
 		std::ofstream d(data);
 		for (const auto& c : cs) writePanelData(d, c, x_max);
@@ -94,7 +95,8 @@ void writeStabilityMap(const std::vector<dynamics::StabilityComparison>& cs,
 	  << "set multiplot layout " << rows << "," << cols << " title " << io::gnuplotQuote(title)
 	  << "\nset logscale x\nset xrange [" << 0.8 * kPivotX << ":" << 1.25 * x_max << "]\n"
 	  << "set xlabel 'no-slip turning radius [m] (pivot turns at " << kPivotX << ")'\n"
-	  << "set ylabel 'outer wheels rim speed [m/s]'\nset grid\nset key top left opaque box\n";
+	  << "set ylabel 'outer wheels rim speed [m/s]'\nset yrange [0:" << 1.6 * v_max
+	  << "]\nset grid\nset key top left opaque box\n";
 	for (std::size_t k = 0; k < cs.size(); ++k) s << panelScript(cs[k], data, k);
 	s << "unset multiplot\n";
 	try
