@@ -68,17 +68,21 @@ int runEval(const EvalArgs& a)
 	out["estimates"] = ordered_json::array();
 	std::optional<io::CsvTable> truth;  // read once, compared with every estimate
 	if (!a.truth.empty()) truth = io::CsvTable::read(a.truth);
-	eval::VelocityErrorModel vmodel;
-	eval::VelocityErrorFrame vframe{};
-	try
+	const auto option = [](const char* name, const auto& parse)
 	{
-		vmodel = eval::VelocityErrorModel::parse(a.velocity_model);
-		vframe = eval::parseVelocityErrorFrame(a.velocity_frame);
-	}
-	catch (const std::invalid_argument& e)
-	{
-		throw std::runtime_error(std::string("--velocity-model/--velocity-frame: ") + e.what());
-	}
+		try
+		{
+			return parse();
+		}
+		catch (const std::invalid_argument& e)
+		{
+			throw std::runtime_error(std::string(name) + ": " + e.what());
+		}
+	};
+	const auto vmodel = option("--velocity-model",
+	                           [&] { return eval::VelocityErrorModel::parse(a.velocity_model); });
+	const auto vframe =
+	    option("--velocity-frame", [&] { return eval::parseVelocityErrorFrame(a.velocity_frame); });
 	for (std::size_t i = 0; i < a.est.size(); ++i)
 	{
 		const auto m = eval::compareTrajectories(gt, io::readTum(a.est[i]),
