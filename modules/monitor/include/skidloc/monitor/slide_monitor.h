@@ -1,8 +1,9 @@
 #pragma once
 // The slide monitor (paper §IV-B, §V Fig. 6): raises alert events when the estimator's state
 // shows the robot sliding — S far above or below Ŝ(γ) or a large v_By innovation ("S_spike"), a
-// large slip estimate ("slip") — and a warning when the commanded turn is tighter than condition
-// (31) allows ("stability_margin"), which can come before any sliding.
+// large slip estimate ("slip") — and a warning when the commanded turn comes close to the
+// smallest stable radius, of (31) or of the derived condition ("stability_margin"), which can
+// come before any sliding.
 
 #include <skidloc/estimation/estimator_state.h>
 #include <skidloc/estimation/samples.h>
