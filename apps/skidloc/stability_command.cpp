@@ -282,8 +282,8 @@ void addStabilityCommand(CLI::App& app)
 	                "monitor.stability_terrain, does)")
 	    ->capture_default_str();
 	cmd->add_option("--speeds", a->speeds,
-	                "Rim speeds of the outer wheels [m/s] at which boundaries are given and "
-	                "the sweep runs (default 0.3 0.6 0.9 1.2 1.5)")
+	                "Comma-separated rim speeds of the outer wheels [m/s] at which boundaries "
+	                "are given and the sweep runs (default 0.3,0.6,0.9,1.2,1.5)")
 	    ->delimiter(',');
 	cmd->add_flag("--empirical", a->empirical,
 	              "Run the stability sweep with the simulator's dynamics: steady wheel-speed "
