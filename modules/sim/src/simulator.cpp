@@ -32,18 +32,6 @@ namespace
 {
 using Ground = std::array<const dynamics::TerrainMaterial*, dynamics::kWheels>;
 
-dynamics::RobotDynamicsParams dynamicsParams(const io::RobotConfig& r)
-{
-	dynamics::RobotDynamicsParams p;
-	p.wheel_radius = r.wheel_radius;
-	p.track_width = r.track_width;
-	p.wheelbase = r.wheelbase;
-	p.mass = r.mass;
-	p.yaw_inertia = r.yaw_inertia;
-	p.mass_centre_x = r.mass_centre_x;
-	return p;
-}
-
 /** Emits samples at a fixed rate from a simulation running at a faster one. */
 struct Schedule
 {
@@ -123,7 +111,7 @@ class Plant
 {
 public:
 	Plant(const Scenario& sc, const io::RobotConfig& robot, unsigned long seed)
-	    : p_(dynamicsParams(robot)), kinematic_(sc.model == Scenario::Model::kinematic_icr)
+	    : p_(robot.dynamicsParams()), kinematic_(sc.model == Scenario::Model::kinematic_icr)
 	{
 		if (kinematic_) icr_.emplace(sc.kinematic_icr, robot, seed);
 	}
