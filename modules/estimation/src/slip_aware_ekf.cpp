@@ -110,6 +110,8 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	wheel_scale_std = p.number("wheel_scale_std", wheel_scale_std, pos);
 	wheel_scale_walk = p.number("wheel_scale_walk", wheel_scale_walk, nonneg);
 	calibration_max_z = p.number("calibration_max_z", calibration_max_z, pos);
+	calibration_min_yaw_rate =
+	    p.number("calibration_min_yaw_rate", calibration_min_yaw_rate, nonneg);
 	init_yaw_std = p.number("init_yaw_std", init_yaw_std, pos);
 	init_velocity_std = p.number("init_velocity_std", init_velocity_std, pos);
 	init_accel_bias_std = p.number("init_accel_bias_std", init_accel_bias_std, pos);
@@ -121,10 +123,13 @@ void SlipAwareEKF::initialize(const io::RobotConfig& robot, io::YamlSection& par
 {
 	params_.loadFrom(params);
 	robot_ = robot;
+	// `auto`: the wheel-radius scale is always learned (tyres wear, pressure varies), Ŝ(γ) only
+	// when nobody fitted (10) to this robot.
 	using Cal = Parameters::Calibration;
-	calibrating_ = params_.model_errors &&
-	               (params_.online_calibration == Cal::on ||
-	                (params_.online_calibration == Cal::automatic && !robot.s_model_fitted));
+	const auto mode = params_.online_calibration;
+	calibrating_s_ = params_.model_errors &&
+	                 (mode == Cal::on || (mode == Cal::automatic && !robot.s_model_fitted));
+	calibrating_wheels_ = params_.model_errors && mode != Cal::off;
 	s_anchor_std_ =
 	    params_.s_anchor_std > 0 ? params_.s_anchor_std : (robot.s_model_fitted ? 0.03 : 0.20);
 	StandstillDetector::Parameters sp;
@@ -151,17 +156,24 @@ bool SlipAwareEKF::onWheelSpeeds(const WheelSpeedSample& s)
 	}
 	if (wheels_ && s.t - wheels_->t <= params_.wheel_timeout)
 	{
-		// The wheels' forward and yaw accelerations, low-passed over 0.1 s (encoder
-		// quantisation), and their envelope decaying with response_time: a body lagging the
-		// wheels by T keeps an error of a·T·e^(−t/T) after a ramp of a ends.
-		const double dt = s.t - wheels_->t, r = robot_.wheel_radius, W = robot_.track_width;
-		const double al = (s.omega_l - wheels_->omega_l) / dt,
-		             ar = (s.omega_r - wheels_->omega_r) / dt;
-		const Eigen::Vector2d a(0.5 * r * (al + ar), r * (ar - al) / W);
-		wheel_accel_ += std::min(1.0, dt / 0.1) * (a - wheel_accel_);
-		const double decay = params_.response_time > 0 ? std::exp(-dt / params_.response_time) : 0;
-		accel_envelope_ = accel_envelope_.cwiseProduct(Eigen::Vector2d::Constant(decay))
-		                      .cwiseMax(wheel_accel_.cwiseAbs());
+		// The wheels' forward and yaw accelerations over the last 0.1 s or more (single
+		// readings of a coarse encoder jump by a tick), and their envelope decaying with
+		// response_time: a body lagging the wheels by T keeps an error of a·T·e^(−t/T) after a
+		// ramp of a ends.
+		const double r = robot_.wheel_radius, W = robot_.track_width;
+		const Eigen::Vector2d speed(0.5 * r * (s.omega_l + s.omega_r),
+		                            r * (s.omega_r - s.omega_l) / W);
+		const double span = s.t - accel_ref_t_;
+		if (accel_ref_t_ < 0 || span > 0.5)
+			accel_ref_t_ = s.t, accel_ref_ = speed;
+		else if (span >= 0.1)
+		{
+			wheel_accel_ = (speed - accel_ref_) / span;
+			accel_ref_t_ = s.t, accel_ref_ = speed;
+		}
+		const double decay =
+		    params_.response_time > 0 ? std::exp(-(s.t - wheels_->t) / params_.response_time) : 0;
+		accel_envelope_ = (decay * accel_envelope_).cwiseMax(wheel_accel_.cwiseAbs());
 	}
 	wheels_ = s;
 	standstill_.onWheels(s);
@@ -215,9 +227,8 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 			const auto an = kinematics::SAnchors::of(robot_.s_model);
 			px << an.s0, an.s1, 1.0, 0.0, 0.0;
 			pP.setZero();
-			if (calibrating_)
-				pP.diagonal().template head<3>() << std::pow(s_anchor_std_, 2),
-				    std::pow(s_anchor_std_, 2), std::pow(params_.wheel_scale_std, 2);
+			if (calibrating_s_) pP(0, 0) = pP(1, 1) = std::pow(s_anchor_std_, 2);
+			if (calibrating_wheels_) pP(2, 2) = std::pow(params_.wheel_scale_std, 2);
 		}
 		pP.template bottomRightCorner<2, 2>().setZero();  // e_x, e_y: set below
 	}
@@ -273,13 +284,14 @@ void SlipAwareEKF::driveParameters(Core& c, double dt) const
 	if constexpr (kRobust<Core>)
 	{
 		// The robot's parameters drift slowly (ground, load, tyre wear): random walks.
-		if (calibrating_)
+		if (calibrating_s_)
 		{
 			const double qs = std::pow(params_.s_anchor_walk, 2) * dt;
 			c.P(kS0, kS0) += qs;
 			c.P(kS1, kS1) += qs;
-			c.P(kWheelScale, kWheelScale) += std::pow(params_.wheel_scale_walk, 2) * dt;
 		}
+		if (calibrating_wheels_)
+			c.P(kWheelScale, kWheelScale) += std::pow(params_.wheel_scale_walk, 2) * dt;
 		// The constraints' errors: first-order Markov, e ← φe + w, stationary σ of this
 		// step's conditions (slide_error_std while the gate reports a slide).
 		const double phi = std::exp(-dt / params_.model_error_time);

@@ -50,7 +50,8 @@ typename Core::Vec SlipAwareEKF::constraintMask(bool sliding) const
 	}
 	if constexpr (kRobust<Core>)
 	{
-		mask.template segment<3>(kS0).setConstant(calibrating_ && !sliding);
+		mask.template segment<2>(kS0).setConstant(calibrating_s_ && !sliding);
+		mask[kWheelScale] = calibrating_wheels_ && !sliding;
 		mask[kEx] = mask[kEy] = 1;
 	}
 	return mask;
@@ -121,17 +122,19 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		}
 		return o;
 	};
-	// The errors' σ, wider while the wheels speed up or turn harder (response_time).
+	// The errors' σ, and their transient part while the wheels speed up or turn harder: the
+	// body lags them by about response_time (a white error: it lasts that long).
 	const double T = params_.response_time;
-	sd_x_ = params_.vx_std + params_.vx_rel * std::abs(wheelScale(c) * v_wheels) +
-	        T * accel_envelope_.x();
-	sd_y_ = m.vy ? params_.vy_std + params_.s_std * std::abs(yaw_rate_) +
-	                   T * anchors(c)(gamma) * accel_envelope_.y()
-	             : params_.vy_std;
+	sd_x_ = params_.vx_std + params_.vx_rel * std::abs(wheelScale(c) * v_wheels);
+	sd_y_ = m.vy ? params_.vy_std + params_.s_std * std::abs(yaw_rate_) : params_.vy_std;
+	const double tx = T * accel_envelope_.x(),
+	             ty = m.vy ? T * anchors(c)(gamma) * accel_envelope_.y() : 0.0;
 	// The variances the gate compares with (the errors' own σ, or with e_x, e_y as states
 	// their white part, since HPHᵀ then holds the rest), and the ones the update uses.
 	double Rx = sd_x_ * sd_x_, Ry = sd_y_ * sd_y_;
 	if constexpr (kRobust<Core>) Rx = Ry = std::pow(params_.constraint_white_std, 2);
+	Rx += tx * tx;
+	Ry += ty * ty;
 	const Model mx = modelX(), my = modelY();
 	const auto px = c.prepareBodyVelocity(0, mx.value, &mx.gradient);
 	const auto py = c.prepareBodyVelocity(1, my.value, &my.gradient);
@@ -163,6 +166,11 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		if ((m.vx && z(innovation_.x(), px.HPH, sd_x_) > zmax) ||
 		    (vy && z(innovation_.y(), py.HPH, sd_y_) > zmax))
 			mask.template segment<3>(kS0).setZero();
+		// Driving straight, the forward speed is known only through the wheels themselves
+		// (and an IMU integrating its own bias): the wheel-radius scale is observable only
+		// while turning, when the centripetal acceleration ψ̇ v_x measures v_x apart from
+		// them (as the slips, docs/equations.md).
+		if (std::abs(yaw_rate_) < params_.calibration_min_yaw_rate) mask[kWheelScale] = 0;
 	}
 	if (m.vx) c.apply(px, Rx, &K, 0, &mask), keep(0);
 	if (vy)

@@ -108,9 +108,9 @@ public:
 		/** Online calibration (with model_errors): Ŝ(0), Ŝ(±1) of eq. (10) and the
 		 *  wheel-radius scale are learned, from robot.yaml's law and 1 with these σ [m],
 		 *  [-], and random walks [m/√s], [1/√s]. `online_calibration`: true, false, or auto
-		 *  (the default: on when robot.yaml has no s_model, i.e. nobody fitted (10) to this
-		 *  robot). `s_anchor_std` defaults to 3 cm around a fitted law, 20 cm around the
-		 *  paper's. Off: they stay at robot.yaml's. */
+		 *  (the default: the wheel-radius scale always, Ŝ(γ) when robot.yaml has no s_model,
+		 *  i.e. nobody fitted (10) to this robot). `s_anchor_std` defaults to 3 cm around a
+		 *  fitted law, 20 cm around the paper's. Off: they stay at robot.yaml's. */
 		enum class Calibration
 		{
 			off,
@@ -118,9 +118,10 @@ public:
 			automatic
 		} online_calibration = Calibration::automatic;
 		double s_anchor_std = -1, s_anchor_walk = 0.001;  ///< −1: automatic
-		double wheel_scale_std = 0.03, wheel_scale_walk = 1e-4;
-		/** ... and only from samples whose model residual is within this many σ [-]. */
-		double calibration_max_z = 2.0;
+		double wheel_scale_std = 0.05, wheel_scale_walk = 1e-4;
+		/** ... and only from samples whose model residual is within this many σ [-], the
+		 *  wheel-radius scale only while |ψ̇| is at least this [rad/s]. */
+		double calibration_max_z = 2.0, calibration_min_yaw_rate = 0.3;
 		/** [rad]: the world frame starts at the first pose, so its yaw is known (almost)
 		 *  exactly. */
 		double init_yaw_std = 1e-4;
@@ -151,8 +152,8 @@ protected:
 
 private:
 	io::RobotConfig robot_;
-	bool calibrating_ = false;    ///< online calibration in effect (after `auto`)
-	double s_anchor_std_ = 0.03;  ///< in effect [m]
+	bool calibrating_s_ = false, calibrating_wheels_ = false;  ///< in effect (after `auto`)
+	double s_anchor_std_ = 0.03;                               ///< in effect [m]
 	estimation::EkfCore<9> core9_;
 	estimation::EkfCore<15> core15_;
 	estimation::EkfCore<20> core20_;
@@ -175,6 +176,8 @@ private:
 	 *  envelope. */
 	Eigen::Vector2d wheel_accel_ = Eigen::Vector2d::Zero(),
 	                accel_envelope_ = Eigen::Vector2d::Zero();
+	Eigen::Vector2d accel_ref_ = Eigen::Vector2d::Zero();  ///< speeds at accel_ref_t_
+	double accel_ref_t_ = -1;
 	Eigen::Vector3d innovation_ = Eigen::Vector3d::Constant(estimation::EstimatorState::kNaN);
 	std::map<std::string, std::size_t> events_;
 
