@@ -16,7 +16,7 @@ target_link_libraries(skidloc_test_utils PUBLIC ${SKIDLOC_MRPT_CORE})
 
 skidloc_add_test(plugin_test
   SOURCES unit/estimation/action_test.cpp unit/estimation/estimator_test.cpp unit/estimation/ekf_test.cpp
-    unit/estimation/state_observation_test.cpp
+    unit/estimation/state_observation_test.cpp unit/estimation/robust_ekf_test.cpp
   DEPS skidloc::skidloc_mrpt skidloc::pipeline skidloc_test_utils)
 target_compile_definitions(plugin_test PRIVATE
   SKIDLOC_PLUGIN_PATH="$<TARGET_FILE:skidloc_mrpt>"
@@ -54,7 +54,7 @@ skidloc_add_test(dynamics_test
   DEPS skidloc::dynamics)
 
 skidloc_add_test(sim_unit_test
-  SOURCES unit/sim/terrain_world_test.cpp unit/sim/scenario_test.cpp
+  SOURCES unit/sim/terrain_world_test.cpp unit/sim/scenario_test.cpp unit/sim/kinematic_icr_test.cpp
   DEPS skidloc::sim)
 
 skidloc_add_test(sim_test
@@ -120,3 +120,9 @@ skidloc_add_test(dds_integration_test
   EXECUTOR ${SKIDLOC_NETNS})
 target_compile_definitions(dds_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(dds_integration_test skidloc)
+
+skidloc_add_test(robustness_test
+  SOURCES integration/robustness_test.cpp
+  DEPS skidloc::io nlohmann_json::nlohmann_json skidloc_test_utils)
+target_compile_definitions(robustness_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(robustness_test skidloc)

@@ -408,7 +408,12 @@ TEST(ReplaySignals, SigintStopsCleanlyWithValidOutputs)
 	const auto out = dir / "out";
 	const auto r =
 	    run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " + quote(file) + " --out " +
-	        quote(out.string()) + " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo rc=$?");
+	        quote(out.string()) +
+	        // Interrupt while it replays: once its outputs exist (on a loaded machine the start,
+	        // before the handler is installed, can take longer than a fixed delay), plus 0.3 s.
+	        " & pid=$!; for i in $(seq 100); do ls " + quote(out.string()) +
+	        "/trajectory.tum.tmp-* >/dev/null 2>&1 && break; sleep 0.05; done; sleep 0.3; "
+	        "kill -INT $pid; wait $pid; echo rc=$?");
 	EXPECT_NE(r.output.find("rc=0"), std::string::npos) << r.output;
 	const json s = summaryOf(out);
 	EXPECT_EQ(s["status"], "interrupted");

@@ -375,6 +375,22 @@ void SlipAwareEKF::applyStandstill(Core& c, double t, const ImuSample& s, double
 	if (still && !was_still_) ++events_["standstill_periods"];
 	was_still_ = still;
 	if (!still) return;
+	// Rest needs the IMU's word too: the body may still settle after the wheels stop (or be
+	// carried). A rate beyond what the bias estimate and the noise allow is no standstill.
+	if constexpr (Core::kBiases)
+	{
+		if (dt <= 0) return;
+		const double Rg = std::pow(params_.imu.gyro_noise_density, 2) / dt;
+		for (int i = 0; i < 3; ++i)
+		{
+			const int k = kBg + i;
+			if (std::abs(s.gyro_body[i] - c.x[k]) > 5.0 * std::sqrt(c.P(k, k) + Rg))
+			{
+				++events_["standstill_rate_rejected"];
+				return;
+			}
+		}
+	}
 	// Zero velocity: the IMU point is at rest (a measurement, unlike the constraints: every
 	// state may move).
 	const double R = params_.zupt_std * params_.zupt_std;
@@ -382,18 +398,7 @@ void SlipAwareEKF::applyStandstill(Core& c, double t, const ImuSample& s, double
 	if constexpr (Core::kBiases)
 	{
 		// Zero rate: at rest the gyro reads its bias plus white noise of variance σ²/ΔT.
-		if (dt <= 0) return;
 		const double Rg = std::pow(params_.imu.gyro_noise_density, 2) / dt;
-		for (int i = 0; i < 3; ++i)
-		{
-			const int k = kBg + i;
-			const double z = std::abs(s.gyro_body[i] - c.x[k]) / std::sqrt(c.P(k, k) + Rg);
-			if (z > 5.0)  // the robot turns although its wheels do not: no standstill
-			{
-				++events_["standstill_rate_rejected"];
-				return;
-			}
-		}
 		for (int i = 0; i < 3; ++i) c.updateState(kBg + i, s.gyro_body[i], Rg);
 		omega_ = s.gyro_body - c.gyroBias();
 		yaw_rate_ = omega_.z();

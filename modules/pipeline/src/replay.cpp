@@ -8,6 +8,7 @@
 #include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
+#include <skidloc/pipeline/data_checks.h>
 #include <skidloc/pipeline/estimator_gate.h>
 #include <skidloc/pipeline/observation_adapter.h>
 #include <skidloc/pipeline/progress.h>
@@ -18,6 +19,7 @@
 
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CObservation.h>
+#include <mrpt/obs/CObservationIMU.h>
 #include <mrpt/obs/CSensoryFrame.h>
 
 #include <chrono>
@@ -116,6 +118,7 @@ public:
 	explicit Impl(const ReplayOptions& o)
 	    : opt_(o),
 	      adapter_(o.config.robot),
+	      checks_(o.config.robot),
 	      out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
 	      mapper_(makeMapper(o)),
 	      orderer_(o.live ? o.config.live_reorder_window : o.config.reorder_window, o.live,
@@ -219,6 +222,8 @@ public:
 		if (mapper_) s["mapping"] = mapper_->summary();
 		json warnings = json::array();
 		if (!warning_.empty()) warnings.push_back(warning_);
+		for (const auto& w : checks_.warnings()) warnings.push_back(w);
+		if (const auto q = checks_.yawRateRatio()) s["wheel_to_gyro_yaw_rate"] = *q;
 		if (mapper_)
 			for (const auto& w : mapper_->warnings()) warnings.push_back(w);
 		if (!warnings.empty()) s["warnings"] = warnings;
@@ -234,6 +239,7 @@ public:
 private:
 	const ReplayOptions& opt_;
 	ObservationAdapter adapter_;
+	DataChecks checks_;
 	ReplayOutputs out_;
 	std::unique_ptr<mapping::OccupancyMapper> mapper_;  ///< null with --no-map
 	TimeOrderer orderer_;
@@ -255,7 +261,12 @@ private:
 	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
 	{
 		if (const auto* w = std::get_if<estimation::WheelSpeedSample>(&s))
+		{
 			monitor_.onWheels(*w, opt_.config.robot.wheel_radius, opt_.config.robot.track_width);
+			checks_.onWheels(*w);
+		}
+		else if (const auto* i = std::get_if<estimation::ImuSample>(&s))
+			checks_.onImu(*i);
 		const bool was = gate_.fellBackTo().empty();
 		gate_.feed(s, sink_);
 		if (was && !gate_.fellBackTo().empty())
@@ -271,6 +282,8 @@ private:
 		const double t = toSeconds(o->timestamp);
 		if (t != kUnknownTime && std::isfinite(t)) flushPending(t), noteTime(t);
 		if (mapper_ && mapper_->observe(o)) return;
+		if (const auto* imu = io::classCast<mrpt::obs::CObservationIMU>(*o))
+			checks_.onImuMounting(imu->sensorPose);
 		if (auto s = adapter_.fromObservation(*o)) route(*s);
 	}
 

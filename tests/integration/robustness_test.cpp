@@ -1,0 +1,272 @@
+// The estimators on data they were not tuned to (issue 15): simulated with seeds not used to
+// choose any parameter, from both of the simulator's truths (the tyre-force dynamics and the
+// kinematic ICR model) and with the mismatch scenarios, through the real executable.
+
+#include "../common/test_utils.h"
+
+#include <skidloc/io/csv_table.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+using namespace skidloc;
+using namespace skidloc::test;
+namespace fs = std::filesystem;
+
+namespace
+{
+const std::string kSrc = SKIDLOC_SOURCE_DIR;
+
+/** A simulated run: X.rawlog, X.gt.tum, X.truth.csv under `base`. */
+struct SimRun
+{
+	std::string base;
+};
+
+/** Simulates a committed scenario with a seed; with `exact`, its IMU has no noise and no
+ *  bias (the scenario's `imu: {rate: 125}` line gets the zero noise keys). */
+SimRun simulate(const std::string& scenario, int seed, bool exact)
+{
+	static std::map<std::string, SimRun> cache;
+	const std::string key = scenario + "_" + std::to_string(seed) + (exact ? "_exact" : "");
+	if (auto it = cache.find(key); it != cache.end()) return it->second;
+	const auto dir = freshDir("robust_" + key);
+	std::string file = kSrc + "/config/scenarios/" + scenario + ".yaml";
+	if (exact)
+	{
+		std::string text = slurp(file);
+		const std::string line = "imu: {rate: 125}";
+		const auto at = text.find(line);
+		EXPECT_NE(at, std::string::npos) << scenario;
+		text.replace(at, line.size(),
+		             "imu: {rate: 125, accel_noise_density: 0, gyro_noise_density: 0, "
+		             "accel_bias_sigma: 0, gyro_bias_sigma: 0, accel_bias_walk: 0, "
+		             "gyro_bias_walk: 0}");
+		file = (dir / (scenario + ".yaml")).string();
+		std::ofstream(file) << text;
+	}
+	SimRun r{(dir / "x").string()};
+	const auto res = run(quote(SKIDLOC_EXE) + " sim --quiet --scenario " + quote(file) +
+	                     " --seed " + std::to_string(seed) + " --out " + quote(r.base + ".rawlog"));
+	EXPECT_EQ(res.exit_code, 0) << res.output;
+	return cache[key] = r;
+}
+
+/** An estimator setting: the default pipeline, or an estimator block over config/robot.yaml. */
+struct Setting
+{
+	std::string name, estimator;  ///< estimator: "" for config/skidloc.yaml
+};
+
+const std::vector<Setting> kImuSettings = {
+    {"default", ""},
+    {"15 states", "{class_name: skidloc::SlipAwareEKF, params: {estimate_biases: true}}"},
+    {"9 states, scheme 1", "{class_name: skidloc::SlipAwareEKF, params: {scheme: 1}}"},
+    {"9 states, scheme 2", "{class_name: skidloc::SlipAwareEKF, params: {scheme: 2}}"},
+    {"9 states, scheme 3", "{class_name: skidloc::SlipAwareEKF, params: {scheme: 3}}"},
+    {"conventional", "{class_name: skidloc::ConventionalEKF}"},
+};
+const Setting kImuOnly{"IMU integration", "{class_name: skidloc::ImuStrapdown}"};
+
+/** Replays a run; returns the folder with states.csv. */
+fs::path replay(const SimRun& r, const Setting& s)
+{
+	const auto out = fs::path(r.base).parent_path() /
+	                 ("out_" + std::to_string(std::hash<std::string>{}(s.name)));
+	if (fs::exists(out / "states.csv")) return out;
+	std::string cfg;
+	if (!s.estimator.empty())
+	{
+		const auto f =
+		    fs::path(r.base).parent_path() / ("cfg_" + out.filename().string() + ".yaml");
+		std::ofstream(f) << "robot: " << kSrc << "/config/robot.yaml\nestimator: " << s.estimator
+		                 << "\n";
+		cfg = " --config " + quote(f.string());
+	}
+	const auto res = run(quote(SKIDLOC_EXE) + " replay --quiet --no-map --rawlog " +
+	                     quote(r.base + ".rawlog") + " --out " + quote(out.string()) + cfg);
+	EXPECT_EQ(res.exit_code, 0) << res.output;
+	return out;
+}
+
+/** Errors of an estimate against the truth at each estimate's time, in the estimate's world
+ *  frame (it starts at the first pose): position [m], |yaw| [deg], distance travelled [m]. */
+struct Errors
+{
+	std::vector<double> t, position, yaw_deg, distance;
+	double ate() const
+	{
+		double s = 0;
+		for (double e : position) s += e * e;
+		return std::sqrt(s / position.size());
+	}
+};
+
+Errors errorsOf(const SimRun& r, const fs::path& out)
+{
+	const auto truth = io::CsvTable::read(r.base + ".truth.csv");
+	const auto est = io::CsvTable::read((out / "states.csv").string());
+	const auto tt = truth.numbers("t"), tx = truth.numbers("x"), ty = truth.numbers("y"),
+	           tyaw = truth.numbers("yaw");
+	const auto et = est.numbers("t"), ex = est.numbers("x"), ey = est.numbers("y"),
+	           eyaw = est.numbers("yaw");
+	const double c = std::cos(-tyaw[0]), s = std::sin(-tyaw[0]);
+	std::vector<double> dist(tt.size(), 0.0);
+	for (std::size_t k = 1; k < tt.size(); ++k)
+		dist[k] = dist[k - 1] + std::hypot(tx[k] - tx[k - 1], ty[k] - ty[k - 1]);
+	Errors e;
+	for (std::size_t i = 0; i < et.size(); ++i)
+	{
+		const auto it = std::lower_bound(tt.begin(), tt.end(), et[i] - 1e-3);
+		if (it == tt.end() || std::abs(*it - et[i]) > 1e-3) continue;
+		const std::size_t k = it - tt.begin();
+		const double dx = tx[k] - tx[0], dy = ty[k] - ty[0];
+		const double px = c * dx - s * dy, py = s * dx + c * dy;
+		e.t.push_back(et[i]);
+		e.position.push_back(std::hypot(px - ex[i], py - ey[i]));
+		e.yaw_deg.push_back(std::abs(std::remainder(tyaw[k] - tyaw[0] - eyaw[i], 2 * M_PI)) * 180 /
+		                    M_PI);
+		e.distance.push_back(dist[k]);
+	}
+	return e;
+}
+
+const std::vector<std::string> kExactScenarios = {
+    "figure8", "circle_sand", "spiral", "kin_figure8", "kin_strip", "mm_geometry", "mm_imu"};
+}  // namespace
+
+TEST(ExactImu, NoEstimatorMakesAPerfectGyroWorse)
+{
+	// With the simulator's IMU noise and biases off, every IMU-driven estimator's heading
+	// stays within 0.5 degrees of IMU integration's, at every sample, on every scenario,
+	// sliding ones included: the constraints are models, and they never steer the heading
+	// (measured: at most 0.11 degrees, the default on kin_figure8).
+	for (const auto& sc : kExactScenarios)
+	{
+		const SimRun r = simulate(sc, 3, true);
+		const Errors imu = errorsOf(r, replay(r, kImuOnly));
+		for (const auto& s : kImuSettings)
+		{
+			const Errors e = errorsOf(r, replay(r, s));
+			ASSERT_EQ(e.t.size(), imu.t.size()) << sc << " " << s.name;
+			double worst = 0;
+			for (std::size_t i = 0; i < e.t.size(); ++i)
+				worst = std::max(worst, e.yaw_deg[i] - imu.yaw_deg[i]);
+			EXPECT_LT(worst, 0.5) << sc << ", " << s.name;
+		}
+	}
+}
+
+TEST(ExactImu, TheDefaultStaysNearIntegrationWhileItsModelHolds)
+{
+	// Position: never more than IMU integration's error plus 10 % of the distance travelled
+	// so far (plus 5 mm: at rest both are at the origin to within the filter's start-up
+	// noise, 0.06 mm measured). Measured excess: none on these (the default's ATE 0.010-0.15 m,
+	// integration's 0.003 m). Not on kin_strip: there the robot drifts sideways at 0.25 m/s for 14
+	// of 40 s, and a filter with a MEMS-class prior on its IMU cannot tell that from its own error
+	// (excess 0.20 m; every constrained estimator fails it, the conventional EKF by 0.60 m;
+	// docs/results.md, "Robustness").
+	for (const auto& sc :
+	     std::vector<std::string>{"figure8", "circle_sand", "spiral", "kin_figure8", "mm_geometry"})
+	{
+		const SimRun r = simulate(sc, 3, true);
+		const Errors imu = errorsOf(r, replay(r, kImuOnly));
+		const Errors e = errorsOf(r, replay(r, kImuSettings[0]));
+		ASSERT_EQ(e.t.size(), imu.t.size()) << sc;
+		double worst = -1e9;
+		for (std::size_t i = 0; i < e.t.size(); ++i)
+			worst = std::max(worst, e.position[i] - imu.position[i] - 0.10 * e.distance[i] - 0.005);
+		EXPECT_LE(worst, 0.0) << sc;
+	}
+}
+
+TEST(HeldOutSeeds, TheDefaultDoesNotDiverge)
+{
+	// Seeds 301 and 302 were not used to choose anything. Final yaw error under 5 degrees on
+	// every scenario with a standstill at the start (without one the gyro's turn-on bias is
+	// never measured: the heading is then the gyro's own); ATE under 2 % of the path where no
+	// slide lasts longer than the gate's 3 s (the long sand slides of random_mixed and the
+	// strip of kin_strip reach 2-7 %: docs/results.md).
+	const std::vector<std::string> all = {"figure8",     "circle_sand", "random_mixed", "spiral",
+	                                      "straight",    "kin_figure8", "kin_random",   "kin_strip",
+	                                      "mm_geometry", "mm_imu",      "mm_encoders"};
+	const std::vector<std::string> bounded = {
+	    "figure8", "circle_sand", "spiral", "straight", "kin_figure8", "kin_random", "mm_geometry"};
+	for (int seed : {301, 302})
+		for (const auto& sc : all)
+		{
+			const SimRun r = simulate(sc, seed, false);
+			const Errors e = errorsOf(r, replay(r, kImuSettings[0]));
+			EXPECT_LT(e.yaw_deg.back(), 5.0) << sc << " seed " << seed;
+			if (std::find(bounded.begin(), bounded.end(), sc) != bounded.end())
+				EXPECT_LT(e.ate(), 0.02 * e.distance.back()) << sc << " seed " << seed;
+		}
+}
+
+TEST(HeldOutSeeds, TheDefaultIsAheadOfTheConventionalEkfOnTheTyreForceDynamics)
+{
+	// Median over the runs of the five dynamics scenarios (seeds 301, 302) of the ATE ratio
+	// default / conventional EKF at most 0.5 (measured 0.18 on the tuning seeds 101-110), and
+	// the default no worse on 90 % of the runs but straight driving, where nothing slips and
+	// wheel odometry is nearly exact (the conventional EKF's 9 mm against the default's 3 cm:
+	// the default's constraint errors are correlated by construction, docs/results.md).
+	std::vector<double> ratios;
+	int no_worse = 0, turning = 0;
+	for (int seed : {301, 302})
+		for (const std::string sc :
+		     {"figure8", "circle_sand", "random_mixed", "spiral", "straight"})
+		{
+			const SimRun r = simulate(sc, seed, false);
+			const double d = errorsOf(r, replay(r, kImuSettings[0])).ate();
+			const double c = errorsOf(r, replay(r, kImuSettings[5])).ate();
+			ratios.push_back(d / c);
+			if (sc != "straight") ++turning, no_worse += d <= c;
+		}
+	std::sort(ratios.begin(), ratios.end());
+	const double median = 0.5 * (ratios[ratios.size() / 2 - 1] + ratios[ratios.size() / 2]);
+	EXPECT_LE(median, 0.5);
+	EXPECT_GE(no_worse, 0.9 * turning);
+}
+
+TEST(BadInput, ARobotFileThatContradictsTheDataIsReportedWithTheMeasuredNumbers)
+{
+	// The committed figure-eight with a robot.yaml whose track is twice the real one and
+	// whose IMU sits 10 cm further forward than the rawlog's sensorPose says: one warning
+	// each, naming what was measured and what is used; the matching robot.yaml gives none.
+	const auto dir = freshDir("robust_bad_robot");
+	std::string robot = slurp(kSrc + "/config/robot.yaml");
+	const auto at = robot.find("track_width: 0.40");
+	ASSERT_NE(at, std::string::npos);
+	robot.replace(at, 17, "track_width: 0.80");
+	const auto imu = robot.find("  x: 0.0\n");
+	ASSERT_NE(imu, std::string::npos);
+	robot.replace(imu, 9, "  x: 0.10\n");
+	std::ofstream(dir / "robot.yaml") << robot;
+	std::ofstream(dir / "pipeline.yaml") << "robot: robot.yaml\n";
+	const auto replayWith = [&](const std::string& cfg, const std::string& name)
+	{
+		const auto r = run(quote(SKIDLOC_EXE) + " replay --quiet --no-map --rawlog " +
+		                   quote(kSrc + "/rawlogs/figure8.rawlog") + " --out " +
+		                   quote((dir / name).string()) + cfg);
+		EXPECT_EQ(r.exit_code, 0) << r.output;
+		return std::make_pair(r, nlohmann::json::parse(slurp(dir / name / "summary.json")));
+	};
+	const auto [bad, bad_summary] =
+	    replayWith(" --config " + quote((dir / "pipeline.yaml").string()), "bad");
+	ASSERT_TRUE(bad_summary.contains("warnings"));
+	const std::string w = bad_summary["warnings"].dump();
+	EXPECT_NE(w.find("IMU mounting: robot.yaml puts the IMU at (0.100, 0.000, 0.200) m"),
+	          std::string::npos)
+	    << w;
+	EXPECT_NE(w.find("the wheels imply 0.5"), std::string::npos) << w;
+	EXPECT_NEAR(bad_summary["wheel_to_gyro_yaw_rate"].get<double>(), 0.53, 0.05);
+	EXPECT_NE(bad.err.find("skidloc: warning: robot geometry"), std::string::npos) << bad.err;
+	const auto [good, good_summary] = replayWith("", "good");
+	EXPECT_FALSE(good_summary.contains("warnings")) << good_summary.dump();
+	EXPECT_NEAR(good_summary["wheel_to_gyro_yaw_rate"].get<double>(), 1.06, 0.05);
+}
