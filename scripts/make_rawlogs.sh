@@ -5,6 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-rawlogs}
 mkdir -p "$out"
-for s in figure8 circle_sand straight spiral random_mixed; do
+for s in figure8 circle_sand straight spiral random_mixed kin_figure8 kin_strip mm_geometry mm_nostill; do
   build/bin/skidloc sim --quiet --scenario "$s" --seed 1 --out "$out/$s.rawlog"
 done
