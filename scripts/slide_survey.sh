@@ -27,15 +27,25 @@ bin=build/bin/skidloc
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 config=()
-if [ -n "$robot$params$monitor" ]; then
-  # The default pipeline (estimator, monitor thresholds) with the other robot or parameters.
-  cat > "$tmp/pipeline.yaml" <<YAML
-robot: ${robot:-$PWD/config/robot.yaml}
-estimator: {class_name: skidloc::SlipAwareEKF, params: {estimate_biases: true${params:+, $params}}}
-monitor: {${monitor}}
-YAML
+if [ -n "$params$monitor" ]; then
+  # The default pipeline of config/skidloc.yaml with some of its estimator parameters or
+  # monitor keys replaced (or added): set KEY VALUE SECTION-INDENT.
+  cp config/skidloc.yaml "$tmp/pipeline.yaml"
+  sed -i "s|^robot: robot.yaml|robot: $PWD/config/robot.yaml|" "$tmp/pipeline.yaml"
+  set_key() {  # set_key SECTION_LINE_REGEX INDENT KEY VALUE
+    awk -v sec="$1" -v ind="$2" -v key="$3" -v val="$4" '
+      $0 ~ sec { print; insec = 1; next }
+      insec && $0 ~ "^" ind key ":" { sub(key ":[^#]*", key ": " val " "); done = 1 }
+      insec && $0 !~ "^" ind && $0 !~ "^ *#" && $0 !~ "^ *$" { if (!done) print ind key ": " val; insec = 0; done = 1 }
+      { print }' "$tmp/pipeline.yaml" > "$tmp/p.yaml" && mv "$tmp/p.yaml" "$tmp/pipeline.yaml"
+  }
+  IFS=',' read -ra kv <<< "$params"
+  for x in "${kv[@]}"; do [ -n "$x" ] && set_key '^  params:' '    ' "$(echo "${x%%:*}" | xargs)" "$(echo "${x#*:}" | xargs)"; done
+  IFS=',' read -ra kv <<< "$monitor"
+  for x in "${kv[@]}"; do [ -n "$x" ] && set_key '^monitor:' '  ' "$(echo "${x%%:*}" | xargs)" "$(echo "${x#*:}" | xargs)"; done
   config=(--config "$tmp/pipeline.yaml")
 fi
+[ -n "$robot" ] && config+=(--robot "$robot")
 for seed in "$@"; do
   for sc in circle_sand figure8 random_mixed spiral straight; do
     d="$tmp/$sc.$seed"

@@ -7,6 +7,7 @@
 
 #include <skidloc/dds/state_publisher.h>
 #include <skidloc/io/errors.h>
+#include <skidloc/io/robot_config.h>
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>
 
@@ -22,7 +23,7 @@ namespace
 {
 struct ReplayArgs
 {
-	std::string rawlog, config, out = "out", estimator, plugins, map_poses;
+	std::string rawlog, config, robot, out = "out", estimator, plugins, map_poses;
 	std::optional<int> scheme;
 	bool quiet = false, no_map = false, static_pose = false, dds = false;
 	double rate = 0, linger = 0;
@@ -36,6 +37,7 @@ int runReplayCommand(const ReplayArgs& a)
 	pipeline::ReplayOptions opt;
 	opt.rawlog = a.rawlog;
 	opt.config = pipeline::PipelineConfig::loadOrDefault(a.config);
+	if (!a.robot.empty()) opt.config.robot = io::RobotConfig::load(a.robot);
 	pipeline::loadPlugins(opt.config.plugins);
 	opt.config.overrideEstimator(a.estimator, a.scheme);
 	opt.out_dir = a.out;
@@ -100,6 +102,9 @@ void addReplayCommand(CLI::App& app)
 	    "Pipeline YAML (robot, estimator); default: config/skidloc.yaml of the source tree");
 	cmd->add_option("--out", args->out, "Output folder (created if missing)")
 	    ->capture_default_str();
+	cmd->add_option("--robot", args->robot,
+	                "Robot description (robot.yaml) replacing the config's `robot:`: the default "
+	                "pipeline with another robot");
 	cmd->add_option("--estimator", args->estimator,
 	                "Estimator class name, overriding the config (e.g. skidloc::WheelOdometry)");
 	cmd->add_option(

@@ -60,15 +60,8 @@ Scored simulateAndScore(const std::string& scenario, int seed, const std::string
 	                   std::to_string(seed) + " --out " + quote(base + ".rawlog") +
 	                   (robot.empty() ? "" : " --robot " + quote(robot)));
 	EXPECT_EQ(r.exit_code, 0) << r.output;
-	std::string config;
-	if (!robot.empty())
-	{
-		// The default pipeline (estimator, monitor thresholds) with the other robot.
-		std::ofstream(dir / "pipeline.yaml")
-		    << "robot: " << robot << "\n"
-		    << "estimator: {class_name: skidloc::SlipAwareEKF, params: {estimate_biases: true}}\n";
-		config = " --config " + quote((dir / "pipeline.yaml").string());
-	}
+	// The default pipeline (estimator, monitor thresholds) with the other robot.
+	const std::string config = robot.empty() ? "" : " --robot " + quote(robot);
 	return replayAndScoreAt(base, dir / "out", " --no-map" + config);
 }
 
