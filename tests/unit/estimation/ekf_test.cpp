@@ -1,5 +1,6 @@
 // The EKF core (13)–(16) and SlipAwareEKF on synthetic input.
 
+#include "../../common/ekf_fixtures.h"
 #include "../../common/numeric_jacobian.h"
 #include "../../common/test_robot.h"
 
@@ -14,18 +15,11 @@
 
 using namespace skidloc;
 using namespace skidloc::estimation;
+using test::makeEkf;
+using test::someState;
 
 namespace
 {
-template <int N>
-Eigen::Matrix<double, N, 1> someState()
-{
-	Eigen::Matrix<double, N, 1> x;
-	for (int i = 0; i < N; ++i) x[i] = 0.1 * std::sin(1.7 * i + 0.3);
-	x.template segment<3>(kV) << 0.6, -0.05, 0.01;
-	x.template segment<3>(kTh) << 0.05, -0.08, 1.2;
-	return x;
-}
 
 template <int N>
 void checkPredictionJacobian()
@@ -41,14 +35,6 @@ void checkPredictionJacobian()
 	EXPECT_TRUE(F.isApprox(num, 1e-6)) << F << "\nvs\n" << num;
 }
 
-std::shared_ptr<SlipAwareEKF> makeEkf(const std::string& yaml)
-{
-	registerAllClasses_skidloc_mrpt();
-	auto e = std::dynamic_pointer_cast<SlipAwareEKF>(createEstimator("skidloc::SlipAwareEKF"));
-	io::YamlSection p(mrpt::containers::yaml::FromText(yaml), "test.yaml", "estimator.params");
-	e->initialize(test::testRobot(), p);
-	return e;
-}
 }  // namespace
 
 TEST(EkfCore, PredictionJacobianF15MatchesNumeric9States)

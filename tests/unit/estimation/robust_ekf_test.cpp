@@ -2,6 +2,7 @@
 // consider (masked) updates, the slide gate, the mid-interval prediction, the 20-state
 // measurement gradients, and the filter's behaviour built from them.
 
+#include "../../common/ekf_fixtures.h"
 #include "../../common/numeric_jacobian.h"
 #include "../../common/test_robot.h"
 
@@ -19,29 +20,8 @@
 
 using namespace skidloc;
 using namespace skidloc::estimation;
-
-namespace
-{
-std::shared_ptr<SlipAwareEKF> makeEkf(const std::string& yaml,
-                                      const io::RobotConfig& robot = test::testRobot())
-{
-	registerAllClasses_skidloc_mrpt();
-	auto e = std::dynamic_pointer_cast<SlipAwareEKF>(createEstimator("skidloc::SlipAwareEKF"));
-	io::YamlSection p(mrpt::containers::yaml::FromText(yaml), "test.yaml", "estimator.params");
-	e->initialize(robot, p);
-	return e;
-}
-
-template <int N>
-Eigen::Matrix<double, N, 1> someState()
-{
-	Eigen::Matrix<double, N, 1> x;
-	for (int i = 0; i < N; ++i) x[i] = 0.1 * std::sin(1.7 * i + 0.3);
-	x.template segment<3>(kV) << 0.6, -0.05, 0.01;
-	x.template segment<3>(kTh) << 0.05, -0.08, 1.2;
-	return x;
-}
-}  // namespace
+using test::makeEkf;
+using test::someState;
 
 TEST(Standstill, StillOnlyAfterTheSettleTimeAndWhileWheelDataIsFresh)
 {
