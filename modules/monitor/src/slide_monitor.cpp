@@ -31,6 +31,8 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 	innovation_min_residual = p.number("innovation_min_residual", innovation_min_residual, nonneg);
 	slip_raise = p.number("slip_raise", slip_raise, pos);
 	slip_settle = p.number("slip_settle", slip_settle, nonneg);
+	transient_accel = p.number("transient_accel", transient_accel, nonneg);
+	transient_hold = p.number("transient_hold", transient_hold, nonneg);
 	slip_clear = p.number("slip_clear", slip_clear, nonneg);
 	margin_raise = p.number("margin_raise", margin_raise, YamlSection::between(-1, 10));
 	margin_clear = p.number("margin_clear", margin_clear, YamlSection::between(-1, 10));
@@ -100,6 +102,17 @@ void SlideMonitor::onWheels(const estimation::WheelSpeedSample& s, double r, dou
 	                        ? 1e9
 	                        : 0.5 * W * (s.omega_l + s.omega_r) / diff;
 	r_min_ = commanded_radius_ < 1e9 ? min_radius_(s.omega_l, s.omega_r) : 0.0;
+	// The rim speed's rate of change over 0.1 s or more (a coarse encoder's single readings
+	// jump by a tick).
+	const double speed = 0.5 * r * (s.omega_l + s.omega_r), span = s.t - speed_ref_t_;
+	if (speed_ref_t_ < 0 || span > 0.5)
+		speed_ref_ = speed, speed_ref_t_ = s.t;
+	else if (span >= 0.1)
+	{
+		if (p_.transient_accel > 0 && std::abs(speed - speed_ref_) / span > p_.transient_accel)
+			transient_until_ = s.t + p_.transient_hold;
+		speed_ref_ = speed, speed_ref_t_ = s.t;
+	}
 }
 
 bool SlideMonitor::update(const estimation::EstimatorState& st)
@@ -117,7 +130,7 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	// divides by a small yaw rate, it ignores S there (and holds its baselines).
 	const bool s_valid = std::isfinite(st.s_measured) && std::isfinite(st.s_hat) &&
 	                     std::abs(st.yaw_rate) >= p_.min_yaw_rate &&
-	                     std::abs(st.velocity_body.x()) >= p_.min_speed;
+	                     std::abs(st.velocity_body.x()) >= p_.min_speed && st.t > transient_until_;
 	double rise_res = 0, rise_inn = 0, res = 0, evidence = 0;
 	if (s_valid)
 	{

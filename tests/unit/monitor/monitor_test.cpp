@@ -488,3 +488,41 @@ TEST(SlideMonitor, SComingBackFromASpikeIsNoNewSlide)
 	EXPECT_NEAR(later[1].start, 5.0, 0.1);
 	EXPECT_NEAR(later[1].peak_residual, -0.06, 1e-9);
 }
+
+TEST(SlideMonitor, SWhileTheWheelsStopIsNoSlide)
+{
+	// The robot stops from its turn in 0.5 s (rim speed 0.67 → 0 m/s: 1.3 m/s²): the body lags
+	// the wheels, the filter's S falls 9 cm below the model while the yaw rate is still above
+	// min_yaw_rate. No event with the transient rule; the same fall at steady wheel speeds is
+	// one (SFallingBelowTheModelIsASlideToo), and so is this one without the rule.
+	const auto stopping = [](SlideMonitor::Parameters p)
+	{
+		std::vector<SlideEvent> ended;
+		SlideMonitor m(p, 0.5,
+		               [&](const SlideEvent& e, bool started)
+		               {
+			               if (!started) ended.push_back(e);
+		               });
+		for (int k = 0; k < 5 * 125; ++k)
+		{
+			const double t = k / 125.0, f = t < 3 ? 1.0 : std::max(0.0, 1 - (t - 3) / 0.5);
+			if (k % 3 == 0) m.onWheels({t, 0.024, 8.38 * f, 4.19 * f}, 0.1075, 0.4);
+			estimation::EstimatorState st;
+			st.t = t;
+			st.velocity_body = {0.67 * std::max(f, 0.2), 0.07, 0};
+			st.yaw_rate = -1.05 * std::max(f, 0.3);
+			st.s_hat = 0.07;
+			st.s_measured = t > 3.1 && t < 3.5 ? -0.02 : 0.07;
+			st.slip_l = 0.02;
+			st.slip_r = -0.02;
+			st.innovation = {0, 0, 0};
+			m.update(st);
+		}
+		m.finish();
+		return ended;
+	};
+	EXPECT_TRUE(stopping({}).empty());
+	SlideMonitor::Parameters off;
+	off.transient_accel = 0;
+	EXPECT_EQ(stopping(off).size(), 1u);
+}

@@ -67,6 +67,10 @@ public:
 		/** Slip counts only after the robot has been moving (|v_x| ≥ min_speed) this long: the
 		 *  low-passed slip estimates overshoot while the wheels spin up from rest [s]. */
 		double slip_settle = 1.0;
+		/** S is ignored while the wheels' mean rim speed changes faster than this [m/s²] and
+		 *  for transient_hold [s] after: starting or stopping, the body lags the wheels, and
+		 *  S = −v_Gy/ψ̇ of a decelerating turn is no slide (0: no such test). */
+		double transient_accel = 0.5, transient_hold = 0.2;
 		double margin_raise = 0.1, margin_clear = 0.15;  ///< |R|/R_min − 1 [–]: warn below
 		/** Which R_min the margin uses: "paper", eq. (31) (one radius for the robot), or
 		 *  "derived", the smallest no-slip radius whose steady turn keeps every wheel within its
@@ -120,9 +124,11 @@ private:
 	double commanded_radius_ = 1e9;
 	std::size_t skipped_ = 0;
 	std::map<std::string, std::size_t> counts_;
-	double moving_since_ = NAN;  ///< since when |v_x| ≥ min_speed (NaN: not moving)
-	double last_rise_t_ = NAN;   ///< last time S rose above its clear level
-	double last_valid_t_ = NAN;  ///< last time S was observed
+	double moving_since_ = NAN;                ///< since when |v_x| ≥ min_speed (NaN: not moving)
+	double last_rise_t_ = NAN;                 ///< last time S rose above its clear level
+	double last_valid_t_ = NAN;                ///< last time S was observed
+	double transient_until_ = -INFINITY;       ///< S ignored until then [s]
+	double speed_ref_ = 0, speed_ref_t_ = -1;  ///< the rim speed 0.1 s or more ago [m/s, s]
 
 	void step(Channel& c, const estimation::EstimatorState& st, double value);
 	void flushEnded(Channel& c, double t, bool force);
