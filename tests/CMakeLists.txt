@@ -84,7 +84,8 @@ if(SKIDLOC_BUILD_BENCHMARKS)
 endif()
 
 skidloc_add_test(eval_test
-  SOURCES unit/eval/velocity_error_test.cpp
+  SOURCES unit/eval/velocity_error_test.cpp unit/eval/chi_square_test.cpp
+    unit/eval/sample_summary_test.cpp
   DEPS skidloc::eval)
 
 skidloc_add_test(monitor_test

@@ -6,4 +6,6 @@ skidloc_add_module(eval
     src/velocity_error.cpp
     src/slide_scoring.cpp
     src/stability_report.cpp
+    src/chi_square.cpp
+    src/sample_summary.cpp
   DEPS skidloc::io skidloc::dynamics Eigen3::Eigen nlohmann_json::nlohmann_json)
