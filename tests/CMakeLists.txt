@@ -85,7 +85,7 @@ endif()
 
 skidloc_add_test(eval_test
   SOURCES unit/eval/velocity_error_test.cpp unit/eval/chi_square_test.cpp
-    unit/eval/sample_summary_test.cpp
+    unit/eval/sample_summary_test.cpp unit/eval/consistency_test.cpp
   DEPS skidloc::eval)
 
 skidloc_add_test(monitor_test

@@ -8,4 +8,6 @@ skidloc_add_module(eval
     src/stability_report.cpp
     src/chi_square.cpp
     src/sample_summary.cpp
+    src/pose_error.cpp
+    src/consistency.cpp
   DEPS skidloc::io skidloc::dynamics Eigen3::Eigen nlohmann_json::nlohmann_json)
