@@ -121,3 +121,9 @@ skidloc_add_test(dds_integration_test
   EXECUTOR ${SKIDLOC_NETNS})
 target_compile_definitions(dds_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(dds_integration_test skidloc)
+
+skidloc_add_test(eval_runs_test
+  SOURCES integration/eval_runs_test.cpp
+  DEPS nlohmann_json::nlohmann_json skidloc_test_utils)
+target_compile_definitions(eval_runs_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(eval_runs_test skidloc)

@@ -2,6 +2,7 @@
 
 #include "eval_command.h"
 
+#include "eval_runs.h"
 #include "signals.h"
 
 #include <skidloc/eval/eval_plots.h>
@@ -33,7 +34,7 @@ struct EvalArgs
 {
 	std::string gt, truth, plot, align = "none", names, slides, alerts, velocity_model = "derived",
 	                             velocity_frame = "inertial";
-	std::vector<std::string> est;
+	std::vector<std::string> est, runs;
 	double rpe_distance = 1.0;
 	bool json = false, markdown = false;
 };
@@ -228,40 +229,77 @@ void addEvalCommand(CLI::App& app)
 	    "eval",
 	    "Compare estimated trajectories (TUM, e.g. OUT/trajectory.tum) with ground truth: ATE "
 	    "(RMSE, mean, median, max), RPE over a travelled distance, final drift in % of the path; "
-	    "with --truth also slip and S RMSE from the states.csv beside each estimate.");
-	cmd->add_option("--gt", a->gt, "Ground truth TUM file (X.gt.tum)")->required();
-	cmd->add_option("--est", a->est, "Estimated TUM file(s)")->required();
+	    "with --truth also slip and S RMSE from the states.csv beside each estimate. With --runs "
+	    "instead: statistics over many replay runs (median, 90th percentile, mean of each run's "
+	    "errors), the pooled slide scores and the consistency of the covariances (NEES).");
+	auto* gt = cmd->add_option("--gt", a->gt, "Ground truth TUM file (X.gt.tum)");
+	auto* est = cmd->add_option("--est", a->est, "Estimated TUM file(s)");
+	auto* runs = cmd->add_option(
+	    "--runs", a->runs,
+	    "Replay output folders (instead of --gt/--est): each folder's ground truth is found "
+	    "beside the rawlog its summary.json names (X.gt.tum required; X.truth.csv and "
+	    "X.slides.json used when present). Per run: ATE RMSE, final drift, final and max |yaw "
+	    "error|, the NEES of (x, y, yaw) (time average, share of samples inside the 95 % "
+	    "chi2(3) band, per component; needs X.truth.csv and states.csv's covariance columns), "
+	    "slide scores. Summary: n, median, 90th percentile (linear interpolation between order "
+	    "statistics) and mean of each; slide precision and recall pooled over the runs; when "
+	    "all runs are of one scenario with the same sample times, Bar-Shalom's N-run NEES test "
+	    "(mean over time of the runs' mean NEES against [chi2_3N(0.025)/N, chi2_3N(0.975)/N]). "
+	    "--markdown prints one row: name (--names), n, ATE median, ATE p90, drift median, final "
+	    "yaw median, max yaw p90, NEES median, N-run NEES [band], precision, recall");
+	for (auto* other : {gt, est}) runs->excludes(other);
 	cmd->add_option("--names", a->names,
-	                "Comma-separated names of the estimates (default: their folders)");
-	cmd->add_option("--truth", a->truth, "Simulator truth CSV (X.truth.csv) for slip and S errors");
-	cmd->add_option("--align", a->align,
-	                "Alignment before ATE: none (default: runs start at a known pose), se2, se3")
-	    ->check(CLI::IsMember({"none", "se2", "se3"}));
-	cmd->add_option("--rpe-distance", a->rpe_distance, "Travelled distance of the RPE pairs [m]")
-	    ->capture_default_str()
-	    ->check(CLI::PositiveNumber);
-	cmd->add_option(
+	                "Comma-separated names of the estimates (default: their folders); with "
+	                "--runs the name of the Markdown row");
+	auto* truth = cmd->add_option("--truth", a->truth,
+	                              "Simulator truth CSV (X.truth.csv) for slip and S errors");
+	auto* align =
+	    cmd->add_option(
+	           "--align", a->align,
+	           "Alignment before ATE: none (default: runs start at a known pose), se2, se3")
+	        ->check(CLI::IsMember({"none", "se2", "se3"}));
+	auto* rpe = cmd->add_option("--rpe-distance", a->rpe_distance,
+	                            "Travelled distance of the RPE pairs [m]")
+	                ->capture_default_str()
+	                ->check(CLI::PositiveNumber);
+	auto* plot = cmd->add_option(
 	    "--plot", a->plot,
 	    "Write PNG plots into this folder (xy.png; with --truth also slips.png, s.png and "
 	    "velocity_error.png, the real velocity error beside the one (23)-(24) predict from the "
 	    "yaw error)");
-	cmd->add_option("--velocity-model", a->velocity_model,
-	                "Form of the velocity-error prediction (23)-(24) with --truth: derived (the "
-	                "default: sign of the yaw term derived, exact rotations, ...), printed (as "
-	                "the paper prints it), or printed+LIST with LIST a comma-separated subset of "
-	                "sign,exact,rotation,sequential,pre_update (docs/equations.md)")
-	    ->capture_default_str();
-	cmd->add_option("--velocity-frame", a->velocity_frame,
-	                "Which velocity error --truth compares: inertial (the paper's e_v, the "
-	                "inertial velocity error in body axes) or body (true minus estimated body "
-	                "velocity, what the pseudo-measurements see)")
-	    ->capture_default_str();
-	cmd->add_option("--slides", a->slides,
-	                "True sliding intervals (X.slides.json), to score --alerts");
-	cmd->add_option("--alerts", a->alerts,
-	                "Slide alerts (DIR/alerts.jsonl): precision, recall, latency, false alarms");
-	cmd->add_flag("--json", a->json, "Print one JSON object");
-	cmd->add_flag("--markdown", a->markdown, "Print one Markdown table row per estimate");
-	cmd->callback([a]() { throw ExitCode{runEval(*a)}; });
+	auto* vmodel =
+	    cmd->add_option(
+	           "--velocity-model", a->velocity_model,
+	           "Form of the velocity-error prediction (23)-(24) with --truth: derived (the "
+	           "default: sign of the yaw term derived, exact rotations, ...), printed (as "
+	           "the paper prints it), or printed+LIST with LIST a comma-separated subset of "
+	           "sign,exact,rotation,sequential,pre_update (docs/equations.md)")
+	        ->capture_default_str();
+	auto* vframe =
+	    cmd->add_option("--velocity-frame", a->velocity_frame,
+	                    "Which velocity error --truth compares: inertial (the paper's e_v, the "
+	                    "inertial velocity error in body axes) or body (true minus estimated body "
+	                    "velocity, what the pseudo-measurements see)")
+	        ->capture_default_str();
+	auto* slides = cmd->add_option("--slides", a->slides,
+	                               "True sliding intervals (X.slides.json), to score --alerts");
+	auto* alerts = cmd->add_option(
+	    "--alerts", a->alerts,
+	    "Slide alerts (DIR/alerts.jsonl): precision, recall, latency, false alarms");
+	for (auto* other : {truth, slides, alerts, plot, align, rpe, vmodel, vframe})
+		runs->excludes(other);  // --runs compares without alignment, RPE over 1 m
+	cmd->add_flag("--json", a->json,
+	              "Print one JSON object (with --runs: {\"runs\": [...], \"summary\": {...}})");
+	cmd->add_flag("--markdown", a->markdown,
+	              "Print one Markdown table row per estimate (with --runs: one for the summary)");
+	cmd->callback(
+	    [a]()
+	    {
+		    if (!a->runs.empty())
+			    throw ExitCode{runEvalRuns(a->runs, a->names, a->json, a->markdown)};
+		    if (a->gt.empty() || a->est.empty())
+			    throw std::runtime_error("eval: give --gt and --est, or --runs");
+		    throw ExitCode{runEval(*a)};
+	    });
 }
 }  // namespace skidloc::app

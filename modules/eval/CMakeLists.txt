@@ -10,4 +10,8 @@ skidloc_add_module(eval
     src/sample_summary.cpp
     src/pose_error.cpp
     src/consistency.cpp
+    src/run_files.cpp
+    src/run_evaluation.cpp
+    src/run_set_summary.cpp
+    src/run_report.cpp
   DEPS skidloc::io skidloc::dynamics Eigen3::Eigen nlohmann_json::nlohmann_json)
