@@ -21,6 +21,8 @@ PACKAGES=(
   iproute2 util-linux
   # peak-memory measurement in scripts/bench_replay_memory.sh
   time
+  # JSON in scripts/results.sh and scripts/velocity_error_check.sh
+  jq
 )
 
 missing=()
