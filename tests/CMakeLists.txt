@@ -84,7 +84,8 @@ if(SKIDLOC_BUILD_BENCHMARKS)
 endif()
 
 skidloc_add_test(eval_test
-  SOURCES unit/eval/velocity_error_test.cpp
+  SOURCES unit/eval/velocity_error_test.cpp unit/eval/chi_square_test.cpp
+    unit/eval/sample_summary_test.cpp unit/eval/consistency_test.cpp
   DEPS skidloc::eval)
 
 skidloc_add_test(monitor_test
@@ -126,3 +127,10 @@ skidloc_add_test(robustness_test
   DEPS skidloc::io nlohmann_json::nlohmann_json skidloc_test_utils)
 target_compile_definitions(robustness_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(robustness_test skidloc)
+
+skidloc_add_test(eval_runs_test
+  SOURCES integration/eval_runs_test.cpp
+  DEPS nlohmann_json::nlohmann_json skidloc_test_utils)
+target_compile_definitions(eval_runs_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(eval_runs_test skidloc)
+

@@ -6,4 +6,12 @@ skidloc_add_module(eval
     src/velocity_error.cpp
     src/slide_scoring.cpp
     src/stability_report.cpp
+    src/chi_square.cpp
+    src/sample_summary.cpp
+    src/pose_error.cpp
+    src/consistency.cpp
+    src/run_files.cpp
+    src/run_evaluation.cpp
+    src/run_set_summary.cpp
+    src/run_report.cpp
   DEPS skidloc::io skidloc::dynamics Eigen3::Eigen nlohmann_json::nlohmann_json)
