@@ -80,8 +80,10 @@ monitor:                    # slide alerts (every key optional; defaults shown)
   slip_clear: 0.25          # [-]
   slip_settle: 1.0          # slip counts only after this long in motion (the estimate overshoots
                             # while the wheels spin up from rest) [s]
-  transient_accel: 0.5      # S is ignored while the wheels' mean rim speed changes faster than this
-                            # (starting, stopping: the body lags the wheels) [m/s^2]; 0: never
+  transient_accel: 0.0      # S is ignored while the wheels' mean rim speed changes faster than this
+                            # (starting, stopping: the body lags the wheels) [m/s^2]; 0: never.
+                            # 0.5 silences the two stops of 12 figure8 seeds where S falls 9 cm
+                            # below the model, but also the second robot's braking slide on sand
   transient_hold: 0.2       # ... and this long after [s]
   margin_raise: 0.1         # warn when |commanded radius|/R_min - 1 drops below this [-]: 0.1 warns
                             # 1.8-2.0 s before the spiral slides with the derived R_min (both robots)

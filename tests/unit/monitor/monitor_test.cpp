@@ -493,8 +493,9 @@ TEST(SlideMonitor, SWhileTheWheelsStopIsNoSlide)
 {
 	// The robot stops from its turn in 0.5 s (rim speed 0.67 → 0 m/s: 1.3 m/s²): the body lags
 	// the wheels, the filter's S falls 9 cm below the model while the yaw rate is still above
-	// min_yaw_rate. No event with the transient rule; the same fall at steady wheel speeds is
-	// one (SFallingBelowTheModelIsASlideToo), and so is this one without the rule.
+	// min_yaw_rate. No event with the transient rule (transient_accel 0.5; off by default: a
+	// slide while braking looks the same); the same fall at steady wheel speeds is one
+	// (SFallingBelowTheModelIsASlideToo), and so is this one without the rule.
 	const auto stopping = [](SlideMonitor::Parameters p)
 	{
 		std::vector<SlideEvent> ended;
@@ -521,8 +522,8 @@ TEST(SlideMonitor, SWhileTheWheelsStopIsNoSlide)
 		m.finish();
 		return ended;
 	};
-	EXPECT_TRUE(stopping({}).empty());
-	SlideMonitor::Parameters off;
-	off.transient_accel = 0;
-	EXPECT_EQ(stopping(off).size(), 1u);
+	SlideMonitor::Parameters on;
+	on.transient_accel = 0.5;
+	EXPECT_TRUE(stopping(on).empty());
+	EXPECT_EQ(stopping({}).size(), 1u);
 }

@@ -70,7 +70,7 @@ public:
 		/** S is ignored while the wheels' mean rim speed changes faster than this [m/s²] and
 		 *  for transient_hold [s] after: starting or stopping, the body lags the wheels, and
 		 *  S = −v_Gy/ψ̇ of a decelerating turn is no slide (0: no such test). */
-		double transient_accel = 0.5, transient_hold = 0.2;
+		double transient_accel = 0.0, transient_hold = 0.2;
 		double margin_raise = 0.1, margin_clear = 0.15;  ///< |R|/R_min − 1 [–]: warn below
 		/** Which R_min the margin uses: "paper", eq. (31) (one radius for the robot), or
 		 *  "derived", the smallest no-slip radius whose steady turn keeps every wheel within its
