@@ -13,9 +13,9 @@ estimator:
                             # parameters of the online calibration (docs/equations.md)
     online_calibration: auto  # learn S_hat(0), S_hat(1) of eq. (10) and the wheel-radius scale
                             # online: true, false, or auto (the wheel scale always, S_hat when the robot file has no s_model)
-    # s_anchor_std:         # prior sigma of S_hat(0), S_hat(1) [m], > 0 (default 0.03 around a
-                            # fitted s_model, 0.20 around the paper's law)
-    s_anchor_walk: 0.001    # their random walk [m/sqrt(s)], >= 0
+    # s_anchor_std:         # prior sigma of ln S_hat(0), ln S_hat(1) [-], > 0 (default 0.3, i.e.
+                            # +-35 %, around a fitted s_model, 1.5 around the paper's law)
+    s_anchor_walk: 0.01     # their random walk [1/sqrt(s)], >= 0
     wheel_scale_std: 0.05   # prior sigma of the wheel-radius scale [-], > 0
     wheel_scale_walk: 1.0e-4  # its random walk [1/sqrt(s)], >= 0
     accel_noise_density: 0.003   # [m/s^2/sqrt(Hz)], > 0

@@ -134,3 +134,9 @@ skidloc_add_test(eval_runs_test
 target_compile_definitions(eval_runs_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(eval_runs_test skidloc)
 
+
+skidloc_add_test(calibrate_test
+  SOURCES integration/calibrate_test.cpp
+  DEPS skidloc::io skidloc::kinematics nlohmann_json::nlohmann_json skidloc_test_utils)
+target_compile_definitions(calibrate_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(calibrate_test skidloc)

@@ -195,7 +195,7 @@ int runEcho(const EchoArgs& a)
 			    << std::endl;
 		return 0;
 	}
-	if (a.topic.empty()) throw std::runtime_error("echo: --topic odom|pose|alerts is required");
+	if (a.topic.empty()) throw std::runtime_error("echo: --topic odom|pose|alerts|calibration is required");
 	std::mutex m;
 	std::condition_variable cv;
 	long received = 0;
@@ -303,8 +303,8 @@ void addEchoCommand(CLI::App& app)
 	auto a = std::make_shared<EchoArgs>();
 	auto* cmd = app.add_subcommand(
 	    "echo", "Print what arrives on skidloc's output topics, one JSON line per sample.");
-	cmd->add_option("--topic", a->topic, "odom, pose or alerts")
-	    ->check(CLI::IsMember({"odom", "pose", "alerts"}));
+	cmd->add_option("--topic", a->topic, "odom, pose, alerts or calibration")
+	    ->check(CLI::IsMember({"odom", "pose", "alerts", "calibration"}));
 	cmd->add_option("--count", a->count,
 	                "Exit after this many samples (exit 3 if fewer arrive "
 	                "before --timeout)");

@@ -1,5 +1,6 @@
 // skidloc: one program, one subcommand per job. Thin: parse, build, run, catch once here.
 
+#include "calibrate_command.h"
 #include "dds_commands.h"
 #include "eval_command.h"
 #include "eval_map_command.h"
@@ -31,6 +32,7 @@ int main(int argc, char** argv)
 	app::addSimCommand(app);
 	app::addStabilityCommand(app);
 	app::addFitCommand(app);
+	app::addCalibrateCommand(app);
 	app::addEvalCommand(app);
 	app::addEvalMapCommand(app);
 	app::addPlayCommand(app);

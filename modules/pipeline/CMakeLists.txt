@@ -10,6 +10,7 @@ skidloc_add_module(pipeline
     src/time_orderer.cpp
     src/estimator_gate.cpp
     src/data_checks.cpp
+    src/calibration_run.cpp
   DEPS Threads::Threads skidloc::io skidloc::estimation skidloc::monitor skidloc::mapping skidloc::dynamics skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS})
 target_compile_definitions(skidloc_pipeline PRIVATE

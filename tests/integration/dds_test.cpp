@@ -118,6 +118,29 @@ TEST(DdsEndToEnd, LateSubscriberGetsTheCurrentAlert)
 	EXPECT_GT(s["alerts"].get<int>(), 0);
 }
 
+TEST(DdsEndToEnd, CalibrationIsPublishedWithTheState)
+{
+	// The online calibration's estimates reach a fleet operator: the latest one is kept for a
+	// late subscriber (at most 1 Hz), and it is the run's final one of summary.json.
+	const auto dir = freshDir("dds_calibration");
+	const auto out = dir / "replay";
+	const auto r = run(
+	    kExe + " replay --dds --linger 8 --no-map --quiet --robot-id rover1 --rawlog " +
+	    quote(kSrc + "/rawlogs/figure8.rawlog") + " --out " + quote(out.string()) +
+	    " & while [ ! -f " + quote((out / "summary.json").string()) + " ]; do sleep 0.1; done; " +
+	    kExe + " echo --topic calibration --count 1 --timeout 6; e=$?; wait; exit $e");
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const auto line = r.output.substr(r.output.find('{'));
+	const auto c = json::parse(line.substr(0, line.find('\n')));
+	EXPECT_EQ(c["robot_id"], "rover1");
+	const auto s = json::parse(slurp(out / "summary.json"));
+	// The last message is at most 1 s before the end: the wheel scale moves slowly.
+	EXPECT_NEAR(c["wheel_scale"].get<double>(), s["calibration"]["wheel_scale"].get<double>(),
+	            0.005);
+	EXPECT_LT(c["wheel_scale_std"].get<double>(), 0.05);
+	EXPECT_GT(c["s0"].get<double>(), 0.0);
+}
+
 TEST(DdsEndToEnd, LiveSurvivesAPublisherThatDiesAndComesBack)
 {
 	const auto dir = freshDir("dds_restart");

@@ -7,6 +7,7 @@
 #include <skidloc_msgsPubSubTypes.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace skidloc::dds
 {
@@ -33,6 +34,11 @@ public:
 		                  TopicKind::Stream);
 		alert_ = p_.writer(p_.topic<skidloc_msgs::msg::dds_::SlideAlert_PubSubType>(o.topic_alert),
 		                   TopicKind::Alert);
+		calibration_ = p_.writer(
+		    p_.topic<skidloc_msgs::msg::dds_::Calibration_PubSubType>(o.topic_calibration),
+		    TopicKind::Alert);
+		calibration_msg_.robot_id(o.robot_id);
+		calibration_msg_.header().frame_id(o.base_frame);
 		odom_msg_.header().frame_id(o.odom_frame);
 		odom_msg_.child_frame_id(o.base_frame);
 		pose_msg_.header().frame_id(o.odom_frame);
@@ -62,6 +68,23 @@ public:
 		pose_msg_.pose() = pose;
 		pose_->write(&pose_msg_);
 		++published_;
+		publishCalibration(st);
+	}
+
+	/** The online calibration, once a second of data (keyed, transient-local). */
+	void publishCalibration(const estimation::EstimatorState& st)
+	{
+		const auto& c = st.calibration;
+		if (!std::isfinite(c.s0) || st.t < last_calibration_t_ + 1.0) return;
+		last_calibration_t_ = st.t;
+		toTime(st.t, calibration_msg_.header().stamp());
+		calibration_msg_.s0(c.s0);
+		calibration_msg_.s1(c.s1);
+		calibration_msg_.wheel_scale(c.wheel_scale);
+		calibration_msg_.s0_std(c.s0_std);
+		calibration_msg_.s1_std(c.s1_std);
+		calibration_msg_.wheel_scale_std(c.wheel_scale_std);
+		calibration_->write(&calibration_msg_);
 	}
 
 	void publishAlert(const monitor::SlideEvent& e, bool started)
@@ -87,7 +110,7 @@ public:
 	{
 		const eprosima::fastrtps::Duration_t d(timeout);
 		bool ok = true;
-		for (auto* w : {odom_, pose_, alert_})
+		for (auto* w : {odom_, pose_, alert_, calibration_})
 			ok = w->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK && ok;
 		return ok;
 	}
@@ -96,8 +119,10 @@ public:
 
 private:
 	Participant p_;
-	fdds::DataWriter *odom_, *pose_, *alert_;
+	fdds::DataWriter *odom_, *pose_, *alert_, *calibration_;
 	nav_msgs::msg::dds_::Odometry_ odom_msg_;
+	skidloc_msgs::msg::dds_::Calibration_ calibration_msg_;
+	double last_calibration_t_ = -1e18;
 	geometry_msgs::msg::dds_::PoseStamped_ pose_msg_;
 };
 

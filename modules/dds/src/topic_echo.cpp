@@ -62,6 +62,18 @@ json toJson(const skidloc_msgs::msg::dds_::SlideAlert_& m)
 	        {"position", point(m.position())}};
 }
 
+json toJson(const skidloc_msgs::msg::dds_::Calibration_& m)
+{
+	return {{"stamp", fromTime(m.header().stamp())},
+	        {"robot_id", m.robot_id()},
+	        {"s0", m.s0()},
+	        {"s1", m.s1()},
+	        {"wheel_scale", m.wheel_scale()},
+	        {"s0_std", m.s0_std()},
+	        {"s1_std", m.s1_std()},
+	        {"wheel_scale_std", m.wheel_scale_std()}};
+}
+
 template <class Msg>
 struct EchoListener : fdds::DataReaderListener
 {
@@ -100,8 +112,13 @@ public:
 			listener_ = make<skidloc_msgs::msg::dds_::SlideAlert_,
 			                 skidloc_msgs::msg::dds_::SlideAlert_PubSubType>(o, o.topic_alert,
 			                                                                 TopicKind::Alert, cb);
+		else if (topic == "calibration")
+			listener_ = make<skidloc_msgs::msg::dds_::Calibration_,
+			                 skidloc_msgs::msg::dds_::Calibration_PubSubType>(
+			    o, o.topic_calibration, TopicKind::Alert, cb);
 		else
-			throw std::invalid_argument("unknown topic '" + topic + "' (odom, pose or alerts)");
+			throw std::invalid_argument("unknown topic '" + topic +
+			                            "' (odom, pose, alerts or calibration)");
 	}
 	~Impl()
 	{

@@ -131,7 +131,7 @@ void SlipAwareEKF::initialize(const io::RobotConfig& robot, io::YamlSection& par
 	                 (mode == Cal::on || (mode == Cal::automatic && !robot.s_model_fitted));
 	calibrating_wheels_ = params_.model_errors && mode != Cal::off;
 	s_anchor_std_ =
-	    params_.s_anchor_std > 0 ? params_.s_anchor_std : (robot.s_model_fitted ? 0.03 : 0.20);
+	    params_.s_anchor_std > 0 ? params_.s_anchor_std : (robot.s_model_fitted ? 0.3 : 1.5);
 	StandstillDetector::Parameters sp;
 	sp.settle_time = params_.standstill_settle;
 	sp.wheel_timeout = params_.wheel_timeout;
@@ -225,7 +225,7 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 		else
 		{
 			const auto an = kinematics::SAnchors::of(robot_.s_model);
-			px << an.s0, an.s1, 1.0, 0.0, 0.0;
+			px << std::log(an.s0), std::log(an.s1), 1.0, 0.0, 0.0;
 			pP.setZero();
 			if (calibrating_s_) pP(0, 0) = pP(1, 1) = std::pow(s_anchor_std_, 2);
 			if (calibrating_wheels_) pP(2, 2) = std::pow(params_.wheel_scale_std, 2);

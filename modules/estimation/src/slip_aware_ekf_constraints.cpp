@@ -26,8 +26,10 @@ double SlipAwareEKF::wheelScale(const Core& c) const
 template <class Core>
 SAnchors SlipAwareEKF::anchors(const Core& c) const
 {
-	// Ŝ keeps the sign of (10) (a1, a2|γ| + a3 > 0): the learned values stay at ≥ 2 mm.
-	if constexpr (kRobust<Core>) return {std::max(c.x[kS0], 0.002), std::max(c.x[kS1], 0.002)};
+	// The states are ln S0, ln S1: (10) keeps one sign (a1, a2|γ| + a3 > 0), and a robot's S
+	// may be a factor of 30 from the paper's law, a relative error that the logarithm makes
+	// additive (and the EKF's linearisation mild).
+	if constexpr (kRobust<Core>) return {std::exp(c.x[kS0]), std::exp(c.x[kS1])};
 	return SAnchors::of(robot_.s_model);
 }
 
@@ -89,6 +91,11 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	const double gamma =
 	    kinematics::gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
 	const bool vy = m.vy || m.vy_zero;
+	// The wheel-radius scale is a state only while turning, when the centripetal acceleration
+	// ψ̇ v_x measures v_x apart from the wheels (docs/equations.md, "Online calibration").
+	// Otherwise its gradient is 0, so that it neither moves nor widens the v_x constraint:
+	// driving straight, the filter is the one without calibration, sample for sample.
+	const bool learning_k = std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate;
 	struct Model
 	{
 		double value = 0, error = 0;  ///< the model's value, and the e_x or e_y part of it
@@ -101,7 +108,7 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		o.value = v_Gx + lever.x();                    // (6) derived
 		if constexpr (kRobust<Core>)
 		{
-			o.gradient[kWheelScale] = v_wheels;
+			if (learning_k) o.gradient[kWheelScale] = v_wheels;
 			o.gradient[kEx] = 1;
 			o.value += o.error = c.x[kEx];
 		}
@@ -115,8 +122,9 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		o.value = -S * yaw_rate_ + lever.y();                         // (8) derived, with (3)
 		if constexpr (kRobust<Core>)
 		{
-			o.gradient[kS0] = -yaw_rate_ * dS0;
-			o.gradient[kS1] = -yaw_rate_ * dS1;
+			const auto an = anchors(c);  // ∂/∂ln S = S ∂/∂S
+			o.gradient[kS0] = -yaw_rate_ * dS0 * an.s0;
+			o.gradient[kS1] = -yaw_rate_ * dS1 * an.s1;
 			o.gradient[kEy] = 1;
 			o.value += o.error = c.x[kEy];
 		}
@@ -166,11 +174,13 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		if ((m.vx && z(innovation_.x(), px.HPH, sd_x_) > zmax) ||
 		    (vy && z(innovation_.y(), py.HPH, sd_y_) > zmax))
 			mask.template segment<3>(kS0).setZero();
-		// Driving straight, the forward speed is known only through the wheels themselves
-		// (and an IMU integrating its own bias): the wheel-radius scale is observable only
-		// while turning, when the centripetal acceleration ψ̇ v_x measures v_x apart from
-		// them (as the slips, docs/equations.md).
-		if (std::abs(yaw_rate_) < params_.calibration_min_yaw_rate) mask[kWheelScale] = 0;
+		if (!learning_k) mask[kWheelScale] = 0;
+		// What the calibration has learned from, for `skidloc calibrate` and summary.json.
+		if (calibrating_s_ && mask[kS0] != 0 && m.vy &&
+		    std::abs(yaw_rate_) >= params_.s_min_yaw_rate)
+			++events_["calibration_s_samples"];
+		if (calibrating_wheels_ && mask[kWheelScale] != 0 && m.vx)
+			++events_["calibration_wheel_samples"];
 	}
 	if (m.vx) c.apply(px, Rx, &K, 0, &mask), keep(0);
 	if (vy)

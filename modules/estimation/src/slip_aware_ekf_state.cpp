@@ -98,8 +98,9 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 		cal.s0 = an.s0;
 		cal.s1 = an.s1;
 		cal.wheel_scale = c.x[kWheelScale];
-		cal.s0_std = std::sqrt(c.P(kS0, kS0));
-		cal.s1_std = std::sqrt(c.P(kS1, kS1));
+		// First order: σ(S) = S σ(ln S).
+		cal.s0_std = an.s0 * std::sqrt(c.P(kS0, kS0));
+		cal.s1_std = an.s1 * std::sqrt(c.P(kS1, kS1));
 		cal.wheel_scale_std = std::sqrt(c.P(kWheelScale, kWheelScale));
 	}
 	return st;

@@ -1,5 +1,7 @@
 #include <skidloc/io/robot_config.h>
 
+#include <cstdio>
+
 namespace skidloc::io
 {
 RobotConfig RobotConfig::fromYaml(YamlSection& y)
@@ -39,6 +41,39 @@ RobotConfig RobotConfig::load(const std::string& file)
 {
 	YamlSection root(YamlSection::parseFile(file), file);
 	return fromYaml(root);
+}
+
+std::string RobotConfig::toYaml(const std::string& header) const
+{
+	char b[2048];
+	std::snprintf(
+	    b, sizeof b,
+	    "%s"
+	    "wheel_radius: %.6g          # r [m], effective wheel radius; > 0\n"
+	    "track_width: %.6g           # W [m], between the wheel centre lines; > 0\n"
+	    "wheelbase: %.6g             # L [m], between the axles; > 0\n"
+	    "mass: %.6g                  # m [kg]; > 0\n"
+	    "yaw_inertia: %.6g           # I_G [kg m^2] about G; > 0\n"
+	    "mass_centre_x: %.6g         # x of the mass centre ahead of G [m]\n"
+	    "max_wheel_speed: %.6g       # motor limit [rad/s]; > 0\n"
+	    "encoder_ticks_per_rev: %ld  # encoder ticks per wheel revolution; integer > 0\n"
+	    "imu:                        # IMU location (x_M, y_M, z_M) in B [m]\n"
+	    "  x: %.6g\n  y: %.6g\n  z: %.6g\n",
+	    header.c_str(), wheel_radius, track_width, wheelbase, mass, yaw_inertia, mass_centre_x,
+	    max_wheel_speed, encoder_ticks_per_rev, imu_position.x(), imu_position.y(),
+	    imu_position.z());
+	std::string out = b;
+	if (s_model_fitted)
+	{
+		std::snprintf(b, sizeof b,
+		              "s_model:                    # eq. (10): S_hat(gamma) = a1/(a2 |gamma| + a3)\n"
+		              "  a1: %.6g                  # [m], > 0 (normalisation)\n"
+		              "  a2: %.6g                  # [-], >= 0\n"
+		              "  a3: %.6g                  # [-], > 0\n",
+		              s_model.a1, s_model.a2, s_model.a3);
+		out += b;
+	}
+	return out;
 }
 
 dynamics::RobotDynamicsParams RobotConfig::dynamicsParams() const

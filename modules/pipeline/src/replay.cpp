@@ -5,6 +5,7 @@
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/class_cast.h>
 #include <skidloc/io/rawlog_reader.h>
+#include <skidloc/kinematics/s_model.h>
 #include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
@@ -110,6 +111,24 @@ std::unique_ptr<mapping::OccupancyMapper> makeMapper(const ReplayOptions& o)
 }
 
 }  // namespace
+
+/** The online calibration at the end of the run, with (10)'s coefficients for a1 kept at
+ *  robot.yaml's and the effective wheel radius. */
+static json calibrationJson(const estimation::EstimatorState& st, const PipelineConfig& c)
+{
+	const auto& cal = st.calibration;
+	const auto m = kinematics::SAnchors{cal.s0, cal.s1}.coefficients(c.robot.s_model.a1);
+	return {{"s0", cal.s0},
+	        {"s1", cal.s1},
+	        {"s0_std", cal.s0_std},
+	        {"s1_std", cal.s1_std},
+	        {"a1", m.a1},
+	        {"a2", m.a2},
+	        {"a3", m.a3},
+	        {"wheel_scale", cal.wheel_scale},
+	        {"wheel_scale_std", cal.wheel_scale_std},
+	        {"wheel_radius", cal.wheel_scale * c.robot.wheel_radius}};
+}
 
 /** The per-run state: adapter → time order → estimator → monitor → mapper → outputs. */
 class PipelineRun::Impl
@@ -217,6 +236,7 @@ public:
 		                   {"y", st.position.y()},
 		                   {"z", st.position.z()},
 		                   {"yaw", st.euler.z()}};
+		if (std::isfinite(st.calibration.s0)) s["calibration"] = calibrationJson(st, opt_.config);
 		s["status"] = status;
 		if (!error.empty()) s["error"] = error;
 		if (mapper_) s["mapping"] = mapper_->summary();

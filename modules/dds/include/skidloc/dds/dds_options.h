@@ -20,6 +20,7 @@ struct DdsOptions
 	std::string topic_odom = "rt/skidloc/odom";
 	std::string topic_pose = "rt/skidloc/pose";
 	std::string topic_alert = "rt/skidloc/slide_alert";
+	std::string topic_calibration = "rt/skidloc/calibration";
 	std::string topic_imu = "rt/imu/data";
 	std::string topic_joints = "rt/joint_states";
 	std::string topic_points = "rt/lidar/points";  ///< sensor_msgs/PointCloud2, sensor frame

@@ -105,19 +105,20 @@ public:
 		 *  constraints may correct"). */
 		bool correct_position = true, correct_velocity = true, correct_tilt = true;
 		bool correct_yaw = false, correct_accel_bias = true, correct_gyro_bias = false;
-		/** Online calibration (with model_errors): Ŝ(0), Ŝ(±1) of eq. (10) and the
-		 *  wheel-radius scale are learned, from robot.yaml's law and 1 with these σ [m],
-		 *  [-], and random walks [m/√s], [1/√s]. `online_calibration`: true, false, or auto
-		 *  (the default: the wheel-radius scale always, Ŝ(γ) when robot.yaml has no s_model,
-		 *  i.e. nobody fitted (10) to this robot). `s_anchor_std` defaults to 3 cm around a
-		 *  fitted law, 20 cm around the paper's. Off: they stay at robot.yaml's. */
+		/** Online calibration (with model_errors): Ŝ(0), Ŝ(±1) of eq. (10) (as ln S0, ln S1)
+		 *  and the wheel-radius scale are learned, from robot.yaml's law and 1 with these σ
+		 *  [-] (relative for S0, S1), and random walks [1/√s]. `online_calibration`: true,
+		 *  false, or auto (the default: the wheel-radius scale always, Ŝ(γ) when robot.yaml
+		 *  has no s_model, i.e. nobody fitted (10) to this robot). `s_anchor_std` defaults to
+		 *  0.3 (±35 %) around a fitted law, 1.5 (a factor of 4.5) around the paper's. Off: they
+		 *  stay at robot.yaml's. */
 		enum class Calibration
 		{
 			off,
 			on,
 			automatic
 		} online_calibration = Calibration::automatic;
-		double s_anchor_std = -1, s_anchor_walk = 0.001;  ///< −1: automatic
+		double s_anchor_std = -1, s_anchor_walk = 0.01;  ///< −1: automatic
 		double wheel_scale_std = 0.05, wheel_scale_walk = 1e-4;
 		/** ... and only from samples whose model residual is within this many σ [-], the
 		 *  wheel-radius scale only while |ψ̇| is at least this [rad/s]. */

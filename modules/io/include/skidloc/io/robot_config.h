@@ -32,6 +32,9 @@ struct RobotConfig
 	static RobotConfig fromYaml(YamlSection& section);
 	/** Loads a robot YAML file (the whole file is the robot map). */
 	static RobotConfig load(const std::string& file);
+	/** The robot as a YAML file that load() reads back, every key with its unit in a
+	 *  comment, after `header` (comment lines, each starting with '#'). */
+	std::string toYaml(const std::string& header = "") const;
 };
 
 }  // namespace skidloc::io

@@ -1,0 +1,222 @@
+#include <skidloc/io/csv_table.h>
+#include <skidloc/io/gnuplot.h>
+#include <skidloc/kinematics/s_model.h>
+#include <skidloc/pipeline/calibration_run.h>
+#include <skidloc/pipeline/replay.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace skidloc::pipeline
+{
+namespace
+{
+constexpr std::size_t kMinSamples = 250;  // 2 s of learning at 125 Hz
+
+/** The config's estimator with the calibration of both Ŝ(γ) and the wheels switched on. */
+PipelineConfig calibratingConfig(PipelineConfig c)
+{
+	if (c.estimator_class != "skidloc::SlipAwareEKF")
+		throw std::runtime_error("calibrate needs the estimator skidloc::SlipAwareEKF, the config "
+		                         "names '" + c.estimator_class + "'");
+	auto& p = c.estimator_params;
+	p["estimate_biases"] = true;
+	p["model_errors"] = true;
+	p["online_calibration"] = "true";
+	return c;
+}
+
+CalibratedParameter parameter(const nlohmann::json& cal, const nlohmann::json& events,
+                              const char* key, const char* samples_key, double prior,
+                              double prior_std)
+{
+	CalibratedParameter p;
+	p.prior = prior;
+	p.prior_std = prior_std;
+	p.value = cal.value(key, prior);
+	p.std = cal.value(std::string(key) + "_std", prior_std);
+	p.samples = events.value(samples_key, std::size_t{0});
+	p.observable = p.samples >= kMinSamples && p.std < 0.5 * prior_std;
+	return p;
+}
+
+/** RMS of S − Ŝ over the turning, non-sliding rows of states.csv. */
+void residual(const std::string& states, CalibrationResult& r)
+{
+	const auto t = io::CsvTable::read(states);
+	const auto s = t.numbers("s_measured"), sh = t.numbers("s_hat"), w = t.numbers("yaw_rate"),
+	           slide = t.numbers("slide");
+	const auto g = t.numbers("gamma");
+	std::vector<double> turning;
+	double sum = 0;
+	for (std::size_t i = 0; i < s.size(); ++i)
+		if (std::isfinite(s[i]) && std::isfinite(sh[i]) && std::abs(w[i]) >= 0.3 && slide[i] == 0)
+			sum += (s[i] - sh[i]) * (s[i] - sh[i]), ++r.residual_n, turning.push_back(std::abs(g[i]));
+	r.residual_rms = r.residual_n ? std::sqrt(sum / r.residual_n) : 0.0;
+	if (!turning.empty())
+	{
+		std::nth_element(turning.begin(), turning.begin() + turning.size() / 2, turning.end());
+		r.gamma_median = turning[turning.size() / 2];
+	}
+}
+}  // namespace
+
+CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>& stop)
+{
+	ReplayOptions opt;
+	opt.rawlog = o.rawlog;
+	opt.config = calibratingConfig(o.config);
+	opt.out_dir = o.work_dir;
+	opt.map = false;
+	opt.write_estimates_rawlog = false;
+	const ReplayResult res = runReplay(opt, stop);
+	if (!res.error.empty()) throw std::runtime_error(res.error);
+	if (!res.fallback.empty())
+		throw std::runtime_error(o.rawlog + ": no IMU data: calibration needs an IMU and wheels");
+	const auto& sum = res.summary;
+	if (sum.value("samples", nlohmann::json::object()).value("wheel_speeds", 0) == 0)
+		throw std::runtime_error(o.rawlog + ": no wheel data: calibration needs wheel speeds");
+
+	CalibrationResult r;
+	const auto& prior = o.config.robot;
+	const auto an = kinematics::SAnchors::of(prior.s_model);
+	const double sd_log = o.config.estimator_params.has("s_anchor_std")
+	                          ? o.config.estimator_params["s_anchor_std"].as<double>()
+	                          : (prior.s_model_fitted ? 0.3 : 1.5);
+	const double sd_k = o.config.estimator_params.has("wheel_scale_std")
+	                        ? o.config.estimator_params["wheel_scale_std"].as<double>()
+	                        : 0.05;
+	const auto cal = sum.value("calibration", nlohmann::json::object());
+	const auto ev = sum.value("estimator_events", nlohmann::json::object());
+	r.s0 = parameter(cal, ev, "s0", "calibration_s_samples", an.s0, an.s0 * sd_log);
+	r.s1 = parameter(cal, ev, "s1", "calibration_s_samples", an.s1, an.s1 * sd_log);
+	r.wheel_scale =
+	    parameter(cal, ev, "wheel_scale", "calibration_wheel_samples", 1.0, sd_k);
+	r.duration = sum.value("duration", 0.0);
+	r.states_csv = o.work_dir + "/states.csv";
+	residual(r.states_csv, r);
+
+	r.robot = prior;
+	if (r.s0.observable || r.s1.observable)
+	{
+		// (10) is fixed by both values: an unobserved one keeps what the run left it at (the
+		// prior moved only along what the data told).
+		kinematics::SAnchors an_cal{r.s0.value, r.s1.value};
+		// (10) with a2 ≥ 0: S does not grow with |γ| (the paper's law and every fit to its
+		// robots). An S1 above S0 is the data's γ range too narrow to separate the two, and
+		// extrapolating it to |γ| = 1 can make S tens of centimetres: what the data does
+		// tell, S at its median |γ|, is kept as a constant law instead.
+		if (an_cal.s1 > an_cal.s0)
+		{
+			const double s_med = an_cal(r.gamma_median);
+			an_cal = {s_med, s_med};
+			r.s0.value = r.s1.value = s_med;
+			char b[200];
+			std::snprintf(b, sizeof b,
+			              "S_hat(1) came out above S_hat(0) (the turns cover too narrow a range "
+			              "of gamma): written as a constant S = %.2f cm, its value at |gamma| = %.2f",
+			              100 * s_med, r.gamma_median);
+			r.warnings.push_back(b);
+		}
+		r.robot.s_model = an_cal.coefficients(prior.s_model.a1);
+		r.robot.s_model_fitted = true;
+	}
+	else
+		r.s0.value = r.s0.prior, r.s1.value = r.s1.prior;  // what is written: the prior
+	if (r.wheel_scale.observable)
+		r.robot.wheel_radius = prior.wheel_radius * r.wheel_scale.value;
+	else
+		r.wheel_scale.value = 1.0;
+	if (!r.s0.observable && !r.s1.observable && !r.wheel_scale.observable)
+		r.warnings.push_back("nothing observable in this data (it needs turning at several "
+		                     "turn ratios while moving): the prior is kept");
+	if (r.wheel_scale.observable && std::abs(r.wheel_scale.value - 1) > 0.15)
+	{
+		char b[200];
+		std::snprintf(b, sizeof b,
+		              "the wheels' effective radius is %.1f %% off robot.yaml's: check "
+		              "wheel_radius and encoder_ticks_per_rev",
+		              100 * (r.wheel_scale.value - 1));
+		r.warnings.push_back(b);
+	}
+	if (sum.contains("warnings"))
+		for (const auto& w : sum["warnings"]) r.warnings.push_back(w.get<std::string>());
+	return r;
+}
+
+std::string calibrationHeader(const CalibrationResult& r, const std::string& rawlog)
+{
+	const auto line = [](const char* name, const CalibratedParameter& p, double unit,
+	                     const char* u)
+	{
+		char b[256];
+		std::snprintf(b, sizeof b,
+		              "#   %-12s %8.4g %s  (sigma %.2g %s; prior %.4g, sigma %.2g; %zu samples)%s\n",
+		              name, p.value * unit, u, p.std * unit, u, p.prior * unit,
+		              p.prior_std * unit, p.samples, p.observable ? "" : ": NOT observable, prior kept");
+		return std::string(b);
+	};
+	char b[512];
+	std::snprintf(b, sizeof b,
+	              "# Calibrated by `skidloc calibrate` from %s (%.1f s of data): the online\n"
+	              "# calibration of SlipAwareEKF, IMU and wheels only, no ground truth.\n"
+	              "# S - S_hat(gamma) RMS residual %.2f cm over %zu turning, non-sliding samples.\n",
+	              rawlog.c_str(), r.duration, 100 * r.residual_rms, r.residual_n);
+	std::string h = b;
+	h += line("S_hat(0)", r.s0, 100, "cm");
+	h += line("S_hat(1)", r.s1, 100, "cm");
+	h += line("wheel scale", r.wheel_scale, 1, "");
+	for (const auto& w : r.warnings) h += "# warning: " + w + "\n";
+	return h + "\n";
+}
+
+void plotCalibration(const CalibrationResult& r, const std::string& png)
+{
+	const auto data = std::filesystem::path(png).replace_extension(".samples.tmp");
+	{
+		const auto t = io::CsvTable::read(r.states_csv);
+		const auto s = t.numbers("s_measured"), g = t.numbers("gamma"), w = t.numbers("yaw_rate"),
+		           slide = t.numbers("slide");
+		std::ofstream d(data);
+		for (std::size_t i = 0; i < s.size(); i += 3)
+			if (std::isfinite(s[i]) && std::isfinite(g[i]) && std::abs(w[i]) >= 0.3 &&
+			    slide[i] == 0)
+				d << g[i] << ' ' << s[i] * 100 << '\n';
+	}
+	const auto curve = [](const char* name, double s0, double s1)
+	{
+		char b[160];
+		std::snprintf(b, sizeof b, "%s(x) = 100/((1-abs(x))/%.6g + abs(x)/%.6g)\n", name, s0, s1);
+		return std::string(b);
+	};
+	std::string script = "set terminal pngcairo size 900,600 noenhanced\nset output " +
+	                     io::gnuplotQuote(png) + "\n" + curve("cal", r.s0.value, r.s1.value) +
+	                     curve("lo", r.s0.value - r.s0.std, r.s1.value - r.s1.std) +
+	                     curve("hi", r.s0.value + r.s0.std, r.s1.value + r.s1.std) +
+	                     curve("prior", r.s0.prior, r.s1.prior) +
+	                     "set xlabel 'gamma (eq. 9)'\nset ylabel 'S [cm]'\nset grid\n"
+	                     "set title 'S measured by the filter, calibrated eq. (10) and its band'\n"
+	                     "set xrange [-1:1]\nset yrange [-5:40]\nset samples 400\nplot " +
+	                     io::gnuplotQuote(data.string()) +
+	                     " using 1:2 with points pt 7 ps 0.3 lc rgb '#808080' title 'measured S', "
+	                     "'+' using 1:(lo($1)):(hi($1)) with filledcurves fc rgb '#f0c0c0' "
+	                     "title '+-1 sigma', cal(x) with lines lw 2 lc rgb '#c00000' title "
+	                     "'calibrated (10)', prior(x) with lines lw 2 dt 2 lc rgb '#0060c0' "
+	                     "title 'prior (robot.yaml)'\n";
+	try
+	{
+		io::runGnuplot(script);
+	}
+	catch (...)
+	{
+		std::filesystem::remove(data);
+		throw;
+	}
+	std::filesystem::remove(data);
+}
+
+}  // namespace skidloc::pipeline

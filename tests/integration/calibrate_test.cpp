@@ -1,0 +1,229 @@
+// Self-calibration (issue 16): `skidloc calibrate` and the online calibration of the default
+// filter, on simulated runs with seeds not used to choose any parameter, starting from the
+// paper's Ŝ(γ) (a robot.yaml without `s_model`).
+
+#include "../common/test_utils.h"
+
+#include <skidloc/io/csv_table.h>
+#include <skidloc/io/robot_config.h>
+#include <skidloc/kinematics/s_model.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace skidloc;
+using namespace skidloc::test;
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace
+{
+const std::string kSrc = SKIDLOC_SOURCE_DIR;
+const std::string kExe = quote(SKIDLOC_EXE);
+
+/** robot.yaml without its `s_model` block: what a new robot has. */
+fs::path withoutSModel(const std::string& robot, const fs::path& dir)
+{
+	std::istringstream in(slurp(robot));
+	std::ostringstream out;
+	bool skip = false;
+	for (std::string line; std::getline(in, line);)
+	{
+		if (line.rfind("s_model:", 0) == 0)
+		{
+			skip = true;
+			continue;
+		}
+		if (skip && !line.empty() && line[0] != ' ' && line[0] != '#') skip = false;
+		if (!skip) out << line << "\n";
+	}
+	const auto p = dir / (fs::path(robot).stem().string() + ".nofit.yaml");
+	std::ofstream(p) << out.str();
+	return p;
+}
+
+std::string simulate(const std::string& scenario, int seed, const std::string& robot,
+                     const fs::path& dir)
+{
+	const auto out = (dir / (scenario + ".rawlog")).string();
+	const auto r = run(kExe + " sim --quiet --scenario " + scenario + " --seed " +
+	                   std::to_string(seed) + " --robot " + quote(robot) + " --out " + quote(out));
+	EXPECT_EQ(r.exit_code, 0) << r.output;
+	return out;
+}
+
+double ate(const std::string& rawlog, const fs::path& out)
+{
+	const auto gt = rawlog.substr(0, rawlog.size() - 7) + ".gt.tum";
+	const auto r = run(kExe + " eval --json --gt " + quote(gt) + " --est " +
+	                   quote((out / "trajectory.tum").string()));
+	EXPECT_EQ(r.exit_code, 0) << r.output;
+	return json::parse(r.output.substr(0, r.output.rfind('}') + 1))["estimates"][0]["ate"]["rmse"]
+	    .get<double>();
+}
+
+/** Ŝ(γ) of eq. (10) [m]. */
+double sAt(const kinematics::SModel& m, double g) { return m(g); }
+}  // namespace
+
+TEST(Calibrate, LearnsTheLawOfANewRobotFromThePapersCoefficients)
+{
+	const auto dir = freshDir("calibrate_figure8");
+	const auto robot = kSrc + "/config/robot.yaml";
+	const auto prior = withoutSModel(robot, dir);
+	const auto rawlog = simulate("figure8", 405, robot, dir);
+	const auto out = dir / "robot.calibrated.yaml";
+	const auto r = run(kExe + " calibrate --json --rawlog " + quote(rawlog) + " --robot " +
+	                   quote(prior.string()) + " --out " + quote(out.string()) + " --plot " +
+	                   quote((dir / "cal.png").string()));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const auto j = json::parse(r.output.substr(0, r.output.rfind('}') + 1));
+	EXPECT_TRUE(j["s1"]["observable"].get<bool>()) << j.dump(2);
+	EXPECT_GT(j["s1"]["samples"].get<int>(), 1000);
+	EXPECT_LT(j["s1"]["std"].get<double>(), 0.5 * j["s1"]["prior_std"].get<double>());
+	EXPECT_GT(fs::file_size(dir / "cal.png"), 10000u);
+
+	// The written robot.yaml loads as it is and holds the learned law, with its comment block.
+	const auto cal = io::RobotConfig::load(out.string());
+	const auto truth = io::RobotConfig::load(robot);
+	const auto paper = io::RobotConfig::load(prior.string());
+	ASSERT_TRUE(cal.s_model_fitted);
+	EXPECT_NE(slurp(out).find("# Calibrated by `skidloc calibrate` from"), std::string::npos);
+	// Where this drive turns (its median |γ|), the learned S is at least twice as close to the
+	// robot's as the paper's law is.
+	const double g = j["gamma_median"].get<double>();
+	ASSERT_GT(g, 0.05);
+	const double s_true = sAt(truth.s_model, g), s_cal = sAt(cal.s_model, g),
+	             s_paper = sAt(paper.s_model, g);
+	EXPECT_LT(std::abs(s_cal - s_true), 0.5 * std::abs(s_paper - s_true))
+	    << "gamma " << g << ": S " << s_cal << " m, truth " << s_true << " m, paper " << s_paper;
+
+	// Replayed with the calibrated robot.yaml and no online learning, the run is within a
+	// factor of 2 of the one with the truth-fitted law, and far better than the paper's.
+	const auto cfg = dir / "off.yaml";
+	{
+		std::string text = slurp(kSrc + "/config/skidloc.yaml");
+		const std::string key = "online_calibration: auto";
+		const auto at = text.find(key);
+		ASSERT_NE(at, std::string::npos);
+		text.replace(at, key.size(), "online_calibration: false");
+		const auto rb = text.find("robot: robot.yaml");
+		ASSERT_NE(rb, std::string::npos);
+		text.replace(rb, 17, "robot: " + kSrc + "/config/robot.yaml");
+		std::ofstream(cfg) << text;
+	}
+	const auto replayed = [&](const std::string& robot_file, const std::string& name)
+	{
+		const auto o = dir / name;
+		const auto rr = run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) +
+		                    " --config " + quote(cfg.string()) + " --robot " + quote(robot_file) +
+		                    " --out " + quote(o.string()));
+		EXPECT_EQ(rr.exit_code, 0) << rr.output;
+		return ate(rawlog, o);
+	};
+	const double a_cal = replayed(out.string(), "cal"), a_true = replayed(robot, "true"),
+	             a_paper = replayed(prior.string(), "paper");
+	EXPECT_LT(a_cal, 2.0 * a_true) << a_cal << " m against " << a_true << " m";
+	EXPECT_LT(a_cal, 0.3 * a_paper) << a_cal << " m against " << a_paper << " m";
+}
+
+TEST(Calibrate, StraightDrivingKeepsThePriorAndSaysSo)
+{
+	const auto dir = freshDir("calibrate_straight");
+	const auto robot = kSrc + "/config/robot.yaml";
+	const auto prior = withoutSModel(robot, dir);
+	const auto rawlog = simulate("straight", 402, robot, dir);
+	const auto out = dir / "robot.calibrated.yaml";
+	const auto r = run(kExe + " calibrate --json --rawlog " + quote(rawlog) + " --robot " +
+	                   quote(prior.string()) + " --out " + quote(out.string()));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	EXPECT_NE(r.err.find("nothing observable"), std::string::npos) << r.err;
+	const auto j = json::parse(r.output.substr(0, r.output.rfind('}') + 1));
+	for (const char* k : {"s0", "s1", "wheel_scale"})
+	{
+		EXPECT_FALSE(j[k]["observable"].get<bool>()) << k;
+		EXPECT_DOUBLE_EQ(j[k]["value"].get<double>(), j[k]["prior"].get<double>()) << k;
+	}
+	// The prior robot.yaml had no s_model, and nothing was learned: neither has the output.
+	EXPECT_FALSE(io::RobotConfig::load(out.string()).s_model_fitted);
+}
+
+TEST(Calibrate, OnlineCalibrationIsNeverWorseThanNoneDrivingStraight)
+{
+	// Driving straight the robot parameters are not observable: with online calibration
+	// (the default) the estimate is the one without, sample for sample.
+	const auto dir = freshDir("calibrate_online_straight");
+	const auto robot = kSrc + "/config/robot.yaml";
+	const auto rawlog = simulate("straight", 403, robot, dir);
+	std::string text = slurp(kSrc + "/config/skidloc.yaml");
+	const std::string key = "online_calibration: auto";
+	const auto at = text.find(key);
+	ASSERT_NE(at, std::string::npos);
+	text.replace(at, key.size(), "online_calibration: false");
+	text.replace(text.find("robot: robot.yaml"), 17, "robot: " + robot);
+	const auto cfg = dir / "off.yaml";
+	std::ofstream(cfg) << text;
+	ASSERT_EQ(run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) + " --out " +
+	              quote((dir / "on").string()))
+	              .exit_code,
+	          0);
+	ASSERT_EQ(run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) + " --config " +
+	              quote(cfg.string()) + " --out " + quote((dir / "off").string()))
+	              .exit_code,
+	          0);
+	EXPECT_EQ(slurp(dir / "on" / "trajectory.tum"), slurp(dir / "off" / "trajectory.tum"));
+	const auto s = json::parse(slurp(dir / "on" / "summary.json"));
+	ASSERT_TRUE(s.contains("calibration")) << s.dump(2);
+	EXPECT_DOUBLE_EQ(s["calibration"]["wheel_scale"].get<double>(), 1.0);
+	EXPECT_NEAR(s["calibration"]["wheel_scale_std"].get<double>(), 0.05, 0.001);
+}
+
+TEST(Calibrate, StatesCsvAndSummaryCarryTheEstimates)
+{
+	const auto dir = freshDir("calibrate_outputs");
+	const auto r = run(kExe + " replay --quiet --no-map --rawlog " +
+	                   quote(kSrc + "/rawlogs/figure8.rawlog") + " --out " + quote(dir.string()));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const auto t = io::CsvTable::read((dir / "states.csv").string());
+	const auto s = json::parse(slurp(dir / "summary.json"));
+	for (const char* k : {"s0", "s1", "wheel_scale"})
+	{
+		const auto col = t.numbers(k), sd = t.numbers(std::string(k) + "_std");
+		ASSERT_FALSE(col.empty()) << k;
+		EXPECT_NEAR(s["calibration"][k].get<double>(), col.back(), 1e-4 * col.back()) << k;
+		EXPECT_NEAR(s["calibration"][std::string(k) + "_std"].get<double>(), sd.back(), 1e-5) << k;
+	}
+	// The wheel scale learns while turning: its σ has shrunk from the prior's 5 %.
+	EXPECT_LT(s["calibration"]["wheel_scale_std"].get<double>(), 0.04);
+	EXPECT_GT(s["estimator_events"]["calibration_wheel_samples"].get<int>(), 1000);
+}
+
+TEST(Calibrate, BadInputIsOneLineNamingIt)
+{
+	const auto dir = freshDir("calibrate_bad");
+	const auto out = dir / "robot.calibrated.yaml";
+	// No IMU (an MRPT dataset with odometry and laser only).
+	const auto r = run(
+	    kExe + " calibrate --rawlog " +
+	    quote("/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog") +
+	    " --out " + quote(out.string()));
+	EXPECT_NE(r.exit_code, 0);
+	EXPECT_NE(r.err.find("no IMU data"), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find("one_loop_only.rawlog"), std::string::npos) << r.err;
+	EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+	// A missing rawlog.
+	const auto r2 = run(kExe + " calibrate --rawlog " + quote((dir / "none.rawlog").string()) +
+	                    " --out " + quote(out.string()));
+	EXPECT_NE(r2.exit_code, 0);
+	EXPECT_NE(r2.err.find("none.rawlog"), std::string::npos) << r2.err;
+	// Nothing under the final name, and no scratch folders left.
+	EXPECT_FALSE(fs::exists(out));
+	std::size_t entries = 0;
+	for (const auto& e : fs::directory_iterator(dir)) ++entries, (void)e;
+	EXPECT_EQ(entries, 0u);
+}
