@@ -140,3 +140,10 @@ skidloc_add_test(calibrate_test
   DEPS skidloc::io skidloc::kinematics nlohmann_json::nlohmann_json skidloc_test_utils)
 target_compile_definitions(calibrate_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(calibrate_test skidloc)
+
+skidloc_add_test(mrpt_apps_test
+  SOURCES integration/mrpt_apps_test.cpp
+  DEPS skidloc::io skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils ${SKIDLOC_MRPT_OBS})
+target_compile_definitions(mrpt_apps_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>"
+  SKIDLOC_RAWLOG_EDIT="${SKIDLOC_RAWLOG_EDIT}")
+add_dependencies(mrpt_apps_test skidloc)

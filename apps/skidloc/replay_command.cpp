@@ -8,6 +8,7 @@
 #include <skidloc/dds/state_publisher.h>
 #include <skidloc/io/errors.h>
 #include <skidloc/io/robot_config.h>
+#include <skidloc/pipeline/mrpt_odometry.h>
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>
 
@@ -23,7 +24,7 @@ namespace
 {
 struct ReplayArgs
 {
-	std::string rawlog, config, robot, out = "out", estimator, plugins, map_poses;
+	std::string rawlog, config, robot, out = "out", estimator, plugins, map_poses, mrpt_odometry;
 	std::optional<int> scheme;
 	bool quiet = false, no_map = false, static_pose = false, dds = false;
 	double rate = 0, linger = 0;
@@ -70,6 +71,16 @@ int runReplayCommand(const ReplayArgs& a)
 		for (const auto& w : res.summary["warnings"])
 			std::cerr << "skidloc: warning: " << w.get<std::string>() << "\n";
 	if (!res.error.empty()) throw std::runtime_error(res.error);
+	if (!a.mrpt_odometry.empty() && !res.interrupted)
+	{
+		const auto st =
+		    pipeline::writeMrptOdometry(a.out + "/estimates.rawlog", a.mrpt_odometry);
+		if (st.observations == 0)
+			std::cerr << "skidloc: warning: " << a.rawlog
+			          << " has no range observations: " << a.mrpt_odometry
+			          << " holds the odometry alone (a frame every 0.2 s), with nothing for "
+			             "MRPT's mapping apps to match\n";
+	}
 	if (!a.quiet)
 		std::cerr << "[replay] " << res.summary["poses_written"] << " poses, "
 		          << res.summary["skipped_total"] << " samples skipped, " << res.summary["alerts"]
@@ -126,6 +137,12 @@ void addReplayCommand(CLI::App& app)
 	                "instead of the estimates")
 	    ->check(CLI::ExistingFile)
 	    ->excludes("--static-pose");
+	cmd->add_option(
+	    "--mrpt-odometry", args->mrpt_odometry,
+	    "Also write this actions/sensory-frames rawlog for MRPT's apps (icp-slam, "
+	    "pf-localization, rbpf-slam): per range observation, a CActionRobotMovement2D with the "
+	    "estimated pose change since the previous one and its covariance, then the "
+	    "observation (with --estimator skidloc::WheelOdometry: the raw wheel odometry)");
 	cmd->add_flag("--dds", args->dds,
 	              "Publish every estimate (nav_msgs/Odometry on rt/skidloc/odom, "
 	              "geometry_msgs/PoseStamped on rt/skidloc/pose) and slide alert "

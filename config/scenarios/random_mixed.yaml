@@ -30,4 +30,5 @@ sensors:
   imu: {rate: 125}            # [Hz]; noise defaults: a low-cost MEMS IMU (docs/simulator.md)
   wheels: {rate: 50}          # encoder readings [Hz]
   lidar: {rate: 1, beams: 16, horizontal_resolution_deg: 2.0, max_range: 30.0, range_noise: 0.01}
+  lidar2d: {enabled: true, rate: 5, beams: 360, max_range: 20.0}   # planar scanner 0.30 m up, for MRPT's icp-slam [Hz], [m]
   ground_truth: {rate: 30, resolution: 0.0149}   # [Hz], [m] (the paper's vision system)

@@ -50,11 +50,16 @@ TEST(DdsEndToEnd, PlayIntoLiveGivesReplaysTrajectoryWithoutLoss)
 	// lowest latency) and one that reorders within 0.5 s of data time (replay reorders within
 	// 50 ms of file order; over DDS the two topics also differ in delivery, by more under load).
 	const auto dir = freshDir("dds_live_replay");
+	// play carries point clouds (sensor_msgs/PointCloud2), not 2-D scans: the maps compared
+	// are the 3-D LiDAR's (figure8 also holds the 2-D LiDAR for MRPT's apps).
+	const std::string map_3d = "mapping: {sensor_labels: [lidar]}\n";
 	std::ofstream(dir / "exact.yaml") << "robot: " << kSrc << "/config/robot.yaml\n"
 	                                  << "estimator: {class_name: skidloc::SlipAwareEKF}\n"
-	                                  << "live_reorder_window: 0.5\n";
+	                                  << "live_reorder_window: 0.5\n"
+	                                  << map_3d;
 	std::ofstream(dir / "default.yaml") << "robot: " << kSrc << "/config/robot.yaml\n"
-	                                    << "estimator: {class_name: skidloc::SlipAwareEKF}\n";
+	                                    << "estimator: {class_name: skidloc::SlipAwareEKF}\n"
+	                                    << map_3d;
 	const std::string rawlog = quote(kSrc + "/rawlogs/figure8.rawlog");
 	const auto live = [&](const std::string& name)
 	{

@@ -91,9 +91,18 @@ TrajectoryMetrics compareTrajectories(const std::vector<io::StampedPose>& gt,
                                       const std::vector<io::StampedPose>& est, Alignment align,
                                       double rpe_distance)
 {
-	std::vector<io::StampedPose> g, e;  // matched pairs at the ground-truth times
-	for (const auto& p : gt)
-		if (auto q = interpolate(est, p.t)) g.push_back(p), e.push_back(*q);
+	// Matched pairs at the ground truth's times, or at the estimate's where it is much
+	// sparser (e.g. icp-slam's path, one pose per scan): interpolating a 1 Hz estimate through
+	// a turn would be an error of the interpolation, not of the estimate.
+	std::vector<io::StampedPose> g, e;
+	if (2 * est.size() < gt.size())
+	{
+		for (const auto& q : est)
+			if (auto p = interpolate(gt, q.t)) g.push_back(*p), e.push_back(q);
+	}
+	else
+		for (const auto& p : gt)
+			if (auto q = interpolate(est, p.t)) g.push_back(p), e.push_back(*q);
 	if (g.size() < 2)
 		throw std::invalid_argument(
 		    "estimate and ground truth share fewer than 2 times (check the time stamps)");

@@ -247,6 +247,19 @@ void loadSensors(YamlSection s, SensorSuite& su)
 			l.fail("vertical_min_deg", "must not exceed vertical_max_deg");
 		l.rejectUnknownKeys();
 	}
+	if (s.has("lidar2d"))
+	{
+		YamlSection l = s.section("lidar2d");
+		auto& m = su.lidar2d;
+		m.enabled = l.boolean("enabled", m.enabled);
+		m.rate = l.number("rate", m.rate, pos);
+		m.beams = static_cast<int>(l.integer("beams", m.beams, YamlSection::between(2, 10000)));
+		m.fov_deg = l.number("fov_deg", m.fov_deg, YamlSection::between(1, 360));
+		m.max_range = l.number("max_range", m.max_range, pos);
+		m.range_noise = l.number("range_noise", m.range_noise, nonneg);
+		if (l.has("mount_xyz")) m.mount_xyz = vec3(l, "mount_xyz");
+		l.rejectUnknownKeys();
+	}
 	if (s.has("ground_truth"))
 	{
 		YamlSection g = s.section("ground_truth");

@@ -192,6 +192,7 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 	const io::RobotConfig real = sc.mismatch.trueRobot(robot);
 	TruthWriter truth(out, sc, real, seed);
 	LidarSimulator lidar(sc.sensors.lidar, sc.world, seed);
+	Lidar2DSimulator lidar2d(sc.sensors.lidar2d, sc.world, seed);
 	std::mt19937_64 rng(seed);
 	ImuErrors imu_errors(sc.sensors.imu, rng);
 	ImuAverager imu_mean(real.imu_position);
@@ -209,6 +210,7 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 	double angle_l = 0, angle_r = 0;
 	Schedule imu_s{1.0 / sc.sensors.imu.rate}, odo_s{1.0 / sc.sensors.wheels.rate};
 	Schedule lidar_s{1.0 / sc.sensors.lidar.rate}, gt_s{1.0 / sc.sensors.ground_truth.rate};
+	Schedule lidar2d_s{1.0 / sc.sensors.lidar2d.rate};
 	Schedule progress_s{1.0};
 	{
 		mrpt::io::CFileGZOutputStream f;
@@ -281,6 +283,12 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 				arch << *lidar.scan(kSimEpoch + t, s);
 				++st.scans;
 				lidar_s.advance();
+			}
+			if (sc.sensors.lidar2d.enabled && lidar2d_s.due(t))
+			{
+				arch << *lidar2d.scan(kSimEpoch + t, s);
+				++st.scans_2d;
+				lidar2d_s.advance();
 			}
 			if (gt_s.due(t))
 			{

@@ -28,7 +28,7 @@ struct ErrorStats
 
 struct TrajectoryMetrics
 {
-	ErrorStats ate;             ///< position error [m] at the ground-truth times
+	ErrorStats ate;             ///< position error [m] at the matched times
 	ErrorStats rpe;             ///< translation error [m] of relative motions over rpe_distance
 	double rpe_distance = 1.0;  ///< [m]
 	double path_length = 0;     ///< of the ground truth [m]
@@ -41,8 +41,9 @@ struct TrajectoryMetrics
  *  outside its time span. `est` must be sorted by time. */
 std::optional<io::StampedPose> interpolate(const std::vector<io::StampedPose>& est, double t);
 
-/** Compares `est` with `gt` at the ground-truth times inside the estimate's time span.
- *  Throws std::invalid_argument when they share fewer than 2 times. */
+/** Compares `est` with `gt` at the ground-truth times inside the estimate's time span, or,
+ *  when the estimate has fewer than half as many poses (icp-slam's path: one per scan), at
+ *  the estimate's times inside the ground truth's. Throws std::invalid_argument when they share fewer than 2 times. */
 TrajectoryMetrics compareTrajectories(const std::vector<io::StampedPose>& gt,
                                       const std::vector<io::StampedPose>& est,
                                       Alignment align = Alignment::None, double rpe_distance = 1.0);

@@ -1,5 +1,6 @@
 #pragma once
-// Sensor models of the simulator: strapdown IMU, wheel encoders, rotating 3-D LiDAR, and the
+// Sensor models of the simulator: strapdown IMU, wheel encoders, rotating 3-D LiDAR, planar
+// 2-D LiDAR, and the
 // vision-like ground truth.
 
 #include <Eigen/Core>
@@ -40,6 +41,20 @@ struct LidarModel
 	double mount_yaw = 0.0;                                ///< [rad]
 };
 
+/** A planar 2-D LiDAR (CObservation2DRangeScan), like the scanners MRPT's icp-slam and
+ *  pf-localization expect: one ring of beams at the mount height, counter-clockwise over the
+ *  field of view centred ahead. Off unless a scenario enables it. */
+struct Lidar2DModel
+{
+	bool enabled = false;
+	double rate = 5.0;                          ///< scans per second [Hz]
+	int beams = 360;                            ///< over the field of view
+	double fov_deg = 360.0;                     ///< field of view [deg]
+	double max_range = 20.0;                    ///< [m]
+	double range_noise = 0.01;                  ///< σ [m]
+	Eigen::Vector3d mount_xyz{0.10, 0.0, 0.30}; ///< sensor origin in B [m]
+};
+
 struct GroundTruthModel
 {
 	double rate = 30.0;          ///< [Hz]
@@ -51,6 +66,7 @@ struct SensorSuite
 	ImuModel imu;
 	WheelEncoderModel wheels;
 	LidarModel lidar;
+	Lidar2DModel lidar2d;
 	GroundTruthModel ground_truth;
 };
 

@@ -1,0 +1,30 @@
+#pragma once
+// An odometry rawlog for MRPT's own apps (icp-slam, pf-localization, rbpf-slam): an
+// actions/sensory-frames rawlog whose actions are skidloc's pose increments, each followed by
+// the range observations of that instant (issue 19).
+
+#include <cstddef>
+#include <string>
+
+namespace skidloc::pipeline
+{
+struct MrptOdometryStats
+{
+	std::size_t frames = 0;        ///< action/sensory-frame pairs written
+	std::size_t observations = 0;  ///< range observations in them (0: nothing to map with)
+	std::size_t states = 0;        ///< estimates read
+};
+
+/** Reads a run's estimates.rawlog (the input objects interleaved with
+ *  CObservationSkidSteerState) and writes `out` (atomically, plain rawlog): per range
+ *  observation time, a CActionCollection holding one CActionRobotMovement2D, the estimated
+ *  planar pose change of B since the previous frame (the pose at the observation's time,
+ *  interpolated between the two estimates around it) with its covariance, then a
+ *  CSensoryFrame with the observations of that time. The covariance is the growth of the
+ *  filter's (x, y, yaw) covariance over the frame, rotated into the previous frame's body
+ *  axes (docs/equations.md, "Odometry for MRPT's apps"). Observations-only or
+ *  actions/sensory-frames input alike (frames are built by time). A run without range
+ *  observations gives the odometry alone, a frame every 0.2 s with empty sensory frames
+ *  (`observations` = 0). Throws std::runtime_error naming the file on bad input. */
+MrptOdometryStats writeMrptOdometry(const std::string& estimates_rawlog, const std::string& out);
+}  // namespace skidloc::pipeline

@@ -1,0 +1,221 @@
+// MRPT's own apps on skidloc's odometry (issue 19): replay --mrpt-odometry writes an
+// actions/sensory-frames rawlog whose increments are skidloc's trajectory, with the filter's
+// covariance; icp-slam runs headless on it.
+
+#include "../common/test_utils.h"
+
+#include <skidloc/io/rawlog_reader.h>
+#include <skidloc/mrpt/CObservationSkidSteerState.h>
+
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPosePDFGaussian.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <map>
+
+using namespace skidloc;
+using namespace skidloc::test;
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace
+{
+const std::string kSrc = SKIDLOC_SOURCE_DIR;
+const std::string kExe = quote(SKIDLOC_EXE);
+
+struct Frame
+{
+	double t;
+	mrpt::poses::CPosePDFGaussian change;
+	std::size_t observations, actions;
+};
+
+std::vector<Frame> readFrames(const std::string& file)
+{
+	std::vector<Frame> frames;
+	io::RawlogReader in(file);
+	bool expect_action = true;
+	while (auto obj = in.next())
+	{
+		if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj))
+		{
+			EXPECT_TRUE(expect_action) << "two action collections in a row";
+			auto a = acts->getBestMovementEstimation();
+			EXPECT_TRUE(a);
+			Frame f{mrpt::Clock::toDouble(a->timestamp), {}, 0, acts->size()};
+			a->poseChange->getMean(f.change.mean);
+			const auto g = std::dynamic_pointer_cast<mrpt::poses::CPosePDFGaussian>(
+			    a->poseChange.get_ptr());
+			EXPECT_TRUE(g) << "a Gaussian pose change";
+			if (g) f.change.cov = g->cov;
+			frames.push_back(f);
+			expect_action = false;
+		}
+		else if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
+		{
+			EXPECT_FALSE(expect_action) << "a sensory frame without its action";
+			if (!frames.empty()) frames.back().observations = sf->size();
+			expect_action = true;
+		}
+		else
+			ADD_FAILURE() << "not an actions/sensory-frames object: "
+			              << obj->GetRuntimeClass()->className;
+	}
+	return frames;
+}
+
+/** The estimates of a run: time → planar pose and (x, y, yaw) covariance. */
+struct Estimate
+{
+	mrpt::poses::CPose2D pose;
+	Eigen::Matrix3d cov;
+};
+std::map<double, Estimate> readEstimates(const std::string& estimates_rawlog)
+{
+	std::map<double, Estimate> m;
+	io::RawlogReader in(estimates_rawlog);
+	while (auto obj = in.next())
+		if (auto s = std::dynamic_pointer_cast<CObservationSkidSteerState>(obj))
+		{
+			Estimate e{{s->position.x, s->position.y, s->yaw}, {}};
+			const int k[3] = {0, 1, 5};
+			for (int i = 0; i < 3; ++i)
+				for (int j = 0; j < 3; ++j) e.cov(i, j) = s->covariance(k[i], k[j]);
+			m.emplace(mrpt::Clock::toDouble(s->timestamp), e);
+		}
+	return m;
+}
+
+fs::path replayWithOdometry(const std::string& rawlog, const std::string& name,
+                            const std::string& extra = "")
+{
+	const auto dir = freshDir(name);
+	const auto r = run(kExe + " replay --quiet --no-map " + extra + " --rawlog " + quote(rawlog) +
+	                   " --out " + quote((dir / "run").string()) + " --mrpt-odometry " +
+	                   quote((dir / "odometry.rawlog").string()));
+	EXPECT_EQ(r.exit_code, 0) << r.output;
+	return dir;
+}
+}  // namespace
+
+TEST(MrptOdometry, OneActionPerFrameThatRawlogEditReads)
+{
+	const auto dir = replayWithOdometry(kSrc + "/rawlogs/figure8.rawlog", "mrpt_odo_format");
+	const auto frames = readFrames((dir / "odometry.rawlog").string());
+	// figure8: the 3-D LiDAR at 1 Hz (32 scans) and the 2-D one at 5 Hz (156); one frame per
+	// instant, so whole seconds hold both.
+	ASSERT_GT(frames.size(), 150u);
+	for (const auto& f : frames)
+	{
+		EXPECT_EQ(f.actions, 1u);
+		EXPECT_GE(f.observations, 1u);
+	}
+	const auto r = run(quote(SKIDLOC_RAWLOG_EDIT) + " -i " +
+	                   quote((dir / "odometry.rawlog").string()) + " --info");
+	EXPECT_NE(r.output.find("Actions/SensoryFrame format       : Yes"), std::string::npos)
+	    << r.output;
+	EXPECT_NE(r.output.find("Overall number of objects         : " +
+	                        std::to_string(2 * frames.size())),
+	          std::string::npos)
+	    << r.output;
+	EXPECT_NE(r.output.find("lidar2d"), std::string::npos) << r.output;
+}
+
+TEST(MrptOdometry, IncrementsComposeToTheTrajectoryWithTheFiltersCovariance)
+{
+	const auto dir = replayWithOdometry(kSrc + "/rawlogs/circle_sand.rawlog", "mrpt_odo_compose");
+	const auto frames = readFrames((dir / "odometry.rawlog").string());
+	const auto est = readEstimates((dir / "run" / "estimates.rawlog").string());
+	ASSERT_FALSE(frames.empty());
+	ASSERT_FALSE(est.empty());
+	mrpt::poses::CPose2D p = est.begin()->second.pose;
+	Estimate prev = est.begin()->second;
+	std::size_t checked_cov = 0;
+	double worst = 0;
+	for (const auto& f : frames)
+	{
+		p = p + f.change.mean;
+		// Frames are at scan times, which are IMU sample times here: an estimate is there.
+		const auto it = est.find(f.t);
+		ASSERT_NE(it, est.end()) << "no estimate at " << f.t;
+		const auto& e = it->second;
+		worst = std::max(worst, std::hypot(p.x() - e.pose.x(), p.y() - e.pose.y()));
+		EXPECT_NEAR(mrpt::math::wrapToPi(p.phi() - e.pose.phi()), 0.0, 1e-6);
+		// The covariance: the filter's growth over the frame in the previous frame's axes.
+		const double c = std::cos(prev.pose.phi()), s = std::sin(prev.pose.phi());
+		Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+		J.topLeftCorner<2, 2>() << c, s, -s, c;
+		const Eigen::Matrix3d want = J * (e.cov - prev.cov) * J.transpose();
+		if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(want).eigenvalues().minCoeff() > 1e-8)
+		{
+			for (int i = 0; i < 3; ++i)
+				for (int j = 0; j < 3; ++j)
+					EXPECT_NEAR(f.change.cov(i, j), want(i, j), 1e-9 + 1e-6 * std::abs(want(i, j)));
+			++checked_cov;
+		}
+		// Always a valid Gaussian for apps that sample it.
+		EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+		              Eigen::Matrix3d(f.change.cov.asEigen()))
+		              .eigenvalues()
+		              .minCoeff(),
+		          0.0);
+		prev = e;
+	}
+	EXPECT_LT(worst, 1e-3) << "composed increments against the trajectory [m]";
+	EXPECT_GT(checked_cov, frames.size() / 2);
+}
+
+TEST(MrptOdometry, WithoutRangeObservationsTheOdometryAloneAndAWarning)
+{
+	const auto dir = freshDir("mrpt_odo_norange");
+	// The calibration scenario has no LiDAR.
+	ASSERT_EQ(run(kExe + " sim --quiet --scenario calibration --seed 3 --out " +
+	              quote((dir / "x.rawlog").string()))
+	              .exit_code,
+	          0);
+	const auto r = run(kExe + " replay --quiet --no-map --rawlog " +
+	                   quote((dir / "x.rawlog").string()) + " --out " +
+	                   quote((dir / "run").string()) + " --mrpt-odometry " +
+	                   quote((dir / "odometry.rawlog").string()));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	EXPECT_NE(r.err.find("has no range observations"), std::string::npos) << r.err;
+	const auto frames = readFrames((dir / "odometry.rawlog").string());
+	const auto est = readEstimates((dir / "run" / "estimates.rawlog").string());
+	ASSERT_FALSE(est.empty());
+	// A frame every 0.2 s over the estimates (60 s less the static alignment).
+	const double span = est.rbegin()->first - est.begin()->first;
+	EXPECT_GT(span, 55.0);
+	EXPECT_NEAR(static_cast<double>(frames.size()), span / 0.2 + 1, 2.0);
+	for (const auto& f : frames) EXPECT_EQ(f.observations, 0u);
+}
+
+TEST(MrptOdometry, IcpSlamRunsHeadlessOnItAndOnTheWheelOdometry)
+{
+	const auto dir = freshDir("mrpt_icp_slam");
+	const auto r = run("bash " + quote(kSrc + "/scripts/mrpt_apps.sh") + " " +
+	                   quote(kSrc + "/rawlogs/figure8.rawlog") + " " + quote(dir.string()) +
+	                   " --json");
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const auto j = json::parse(r.output.substr(r.output.find('{')));
+	std::map<std::string, double> ate;
+	for (const auto& e : j["estimates"]) ate[e["name"]] = e["ate"]["rmse"].get<double>();
+	ASSERT_EQ(ate.size(), 4u) << j.dump(2);
+	// icp-slam's path exists for every frame, and with the 2-D LiDAR it is centimetre-good on
+	// either odometry (docs/results.md: MRPT's apps); the raw wheel odometry alone is not.
+	EXPECT_GT(fs::file_size(dir / "icp_corrected" / "LOG_ICP-SLAM" / "log_estimated_path.txt"),
+	          1000u);
+	EXPECT_LT(ate["icp-slam_on_skidloc"], 0.05);
+	EXPECT_LT(ate["icp-slam_on_wheels"], 0.05);
+	EXPECT_GT(ate["wheel_odometry"], 0.2);
+	EXPECT_LT(ate["skidloc"], 0.05);
+}
