@@ -99,15 +99,6 @@ void writeStabilityMap(const std::vector<dynamics::StabilityComparison>& cs,
 	  << "]\nset grid\nset key top left opaque box\n";
 	for (std::size_t k = 0; k < cs.size(); ++k) s << panelScript(cs[k], data, k);
 	s << "unset multiplot\n";
-	try
-	{
-		io::runGnuplot(s.str());
-	}
-	catch (...)
-	{
-		std::filesystem::remove(data);
-		throw;
-	}
-	std::filesystem::remove(data);
+	io::runGnuplot(s.str(), data);
 }
 }  // namespace skidloc::eval

@@ -35,4 +35,14 @@ void runGnuplot(const std::string& script)
 	if (WEXITSTATUS(status) != 0)
 		throw std::runtime_error("gnuplot failed: " + output.substr(0, output.find('\n')));
 }
+
+void runGnuplot(const std::string& script, const std::string& data)
+{
+	struct Remove
+	{
+		const std::string& f;
+		~Remove() { std::filesystem::remove(f); }
+	} remove{data};
+	runGnuplot(script);
+}
 }  // namespace skidloc::io

@@ -207,16 +207,7 @@ void plotCalibration(const CalibrationResult& r, const std::string& png)
 	                     "title '+-1 sigma', cal(x) with lines lw 2 lc rgb '#c00000' title "
 	                     "'calibrated (10)', prior(x) with lines lw 2 dt 2 lc rgb '#0060c0' "
 	                     "title 'prior (robot.yaml)'\n";
-	try
-	{
-		io::runGnuplot(script);
-	}
-	catch (...)
-	{
-		std::filesystem::remove(data);
-		throw;
-	}
-	std::filesystem::remove(data);
+	io::runGnuplot(script, data.string());
 }
 
 }  // namespace skidloc::pipeline

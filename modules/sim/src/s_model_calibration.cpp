@@ -58,16 +58,7 @@ void plotSCalibration(const SCalibration& c, const std::string& png)
 	    "fit(x) with lines lw 2 lc rgb '#c00000' title 'fitted (10)', "
 	    "paper(x) with lines lw 2 dt 2 lc rgb '#0060c0' title 'paper (10): 2.148 cm, 0.249, "
 	    "0.039'\n";
-	try
-	{
-		io::runGnuplot(script);
-	}
-	catch (...)
-	{
-		std::filesystem::remove(data);
-		throw;
-	}
-	std::filesystem::remove(data);
+	io::runGnuplot(script, data.string());
 }
 
 }  // namespace skidloc::sim
