@@ -3,7 +3,8 @@
 # (its robot.yaml without `s_model`), on simulated data it was not tuned on; prints per run
 # the calibrated S at the run's median |γ| against the truth's, when it came within 10 % and
 # stayed, and the ATE against a run that knows the truth-fitted law. Needs a build.
-# Usage: scripts/calibration_eval.sh [SEED...]   (default 201 202 203)
+# Usage: [ROBOTS="a.yaml b.yaml"] scripts/calibration_eval.sh [SEED...]   (default 201 202 203;
+# robots: config/robot.yaml and config/robots/jackal_like.yaml)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/bin/skidloc
@@ -16,7 +17,7 @@ strip_s_model() { awk '/^s_model:/ { skip = 1; next } skip && /^[^ #]/ { skip = 
 
 printf '%-9s %-13s %4s  %9s %9s %9s  %12s  %8s %8s %8s\n' robot scenario seed "S_true" \
   "S_cal" "err%" "within10%@" "ATE_cal" "ATE_true" "ATE_off"
-for robot in config/robot.yaml config/robots/jackal_like.yaml; do
+for robot in ${ROBOTS:-config/robot.yaml config/robots/jackal_like.yaml}; do
   tag=$(basename "$robot" .yaml)
   strip_s_model "$robot" > "$tmp/$tag.nofit.yaml"
   for sc in calibration figure8 random_mixed kin_figure8 kin_random mm_geometry straight; do
