@@ -24,7 +24,7 @@ namespace
 {
 struct ReplayArgs
 {
-	std::string rawlog, config, robot, out = "out", estimator, plugins, map_poses, mrpt_odometry;
+	std::string rawlog, config, robot, out = "out", estimator, plugins, map_poses, mrpt_odometry, mrpt_simplemap;
 	std::optional<int> scheme;
 	bool quiet = false, no_map = false, static_pose = false, dds = false;
 	double rate = 0, linger = 0;
@@ -71,11 +71,20 @@ int runReplayCommand(const ReplayArgs& a)
 		for (const auto& w : res.summary["warnings"])
 			std::cerr << "skidloc: warning: " << w.get<std::string>() << "\n";
 	if (!res.error.empty()) throw std::runtime_error(res.error);
+	if (!a.mrpt_simplemap.empty() && !res.interrupted)
+	{
+		const auto st = pipeline::writeMrptSimpleMap(a.out + "/estimates.rawlog", a.map_poses,
+		                                             a.mrpt_simplemap);
+		if (st.frames == 0)
+			std::cerr << "skidloc: warning: " << a.rawlog << " has no range observations"
+			          << (a.map_poses.empty() ? "" : " within " + a.map_poses + "'s times")
+			          << ": " << a.mrpt_simplemap << " is an empty map\n";
+	}
 	if (!a.mrpt_odometry.empty() && !res.interrupted)
 	{
 		const auto st =
 		    pipeline::writeMrptOdometry(a.out + "/estimates.rawlog", a.mrpt_odometry);
-		if (st.observations == 0)
+		if (st.observations == 0 && a.mrpt_simplemap.empty())
 			std::cerr << "skidloc: warning: " << a.rawlog
 			          << " has no range observations: " << a.mrpt_odometry
 			          << " holds the odometry alone (a frame every 0.2 s), with nothing for "
@@ -143,6 +152,10 @@ void addReplayCommand(CLI::App& app)
 	    "pf-localization, rbpf-slam): per range observation, a CActionRobotMovement2D with the "
 	    "estimated pose change since the previous one and its covariance, then the "
 	    "observation (with --estimator skidloc::WheelOdometry: the raw wheel odometry)");
+	cmd->add_option("--mrpt-simplemap", args->mrpt_simplemap,
+	                "Also write the range observations as an MRPT simple map (F.simplemap, what "
+	                "pf-localization's map_file reads), at the poses the OctoMap uses: the "
+	                "estimates, or --map-poses' (e.g. the ground truth)");
 	cmd->add_flag("--dds", args->dds,
 	              "Publish every estimate (nav_msgs/Odometry on rt/skidloc/odom, "
 	              "geometry_msgs/PoseStamped on rt/skidloc/pose) and slide alert "

@@ -12,7 +12,7 @@ skidloc_add_module(pipeline
     src/data_checks.cpp
     src/calibration_run.cpp
     src/mrpt_odometry.cpp
-  DEPS Threads::Threads skidloc::io skidloc::estimation skidloc::monitor skidloc::mapping skidloc::dynamics skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
+  DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::mapping skidloc::dynamics skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS})
 target_compile_definitions(skidloc_pipeline PRIVATE
   SKIDLOC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/skidloc.yaml")

@@ -11,7 +11,9 @@
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/poses/CPosePDFGaussian.h>
 
 #include <gtest/gtest.h>
@@ -21,6 +23,8 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <map>
 
 using namespace skidloc;
@@ -199,23 +203,75 @@ TEST(MrptOdometry, WithoutRangeObservationsTheOdometryAloneAndAWarning)
 	for (const auto& f : frames) EXPECT_EQ(f.observations, 0u);
 }
 
-TEST(MrptOdometry, IcpSlamRunsHeadlessOnItAndOnTheWheelOdometry)
+TEST(MrptOdometry, SimpleMapAtTheGroundTruthPoses)
+{
+	const auto dir = freshDir("mrpt_simplemap");
+	const std::string base = kSrc + "/rawlogs/figure8";
+	const auto r = run(kExe + " replay --quiet --no-map --rawlog " + quote(base + ".rawlog") +
+	                   " --map-poses " + quote(base + ".gt.tum") + " --out " +
+	                   quote((dir / "run").string()) + " --mrpt-simplemap " +
+	                   quote((dir / "gt.simplemap").string()));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	mrpt::maps::CSimpleMap map;
+	ASSERT_TRUE(map.loadFromFile((dir / "gt.simplemap").string()));
+	// Every scan time of the ground truth's span: the 2-D LiDAR's 156 (the 3-D one's 32 are at
+	// the same whole seconds).
+	EXPECT_GE(map.size(), 150u);
+	// A keyframe's pose is the ground truth's at its time.
+	std::map<double, mrpt::poses::CPose2D> gt;
+	{
+		std::ifstream in(base + ".gt.tum");
+		for (std::string line; std::getline(in, line);)
+		{
+			if (line.empty() || line[0] == '#') continue;
+			std::istringstream l(line);
+			double t, x, y, z, qx, qy, qz, qw;
+			l >> t >> x >> y >> z >> qx >> qy >> qz >> qw;
+			gt[t] = mrpt::poses::CPose2D(x, y, 2 * std::atan2(qz, qw));
+		}
+	}
+	std::size_t checked = 0;
+	for (std::size_t i = 0; i < map.size(); ++i)
+	{
+		const auto& [pose, sf] = map.get(i);
+		ASSERT_TRUE(sf && sf->size() >= 1);
+		const double t = mrpt::Clock::toDouble((*sf->begin())->timestamp);
+		const auto it = gt.find(t);  // ground truth at 30 Hz: every whole second is a sample
+		if (it == gt.end()) continue;
+		const auto p = pose->getMeanVal();
+		EXPECT_NEAR(p.x(), it->second.x(), 1e-6);
+		EXPECT_NEAR(p.y(), it->second.y(), 1e-6);
+		++checked;
+	}
+	EXPECT_GE(checked, 25u);
+}
+
+TEST(MrptOdometry, IcpSlamAndPfLocalizationRunHeadlessOnItAndOnTheWheelOdometry)
 {
 	const auto dir = freshDir("mrpt_icp_slam");
+	// pf-localization's map: the scans of another run of the same world at its ground truth.
+	ASSERT_EQ(run(kExe + " sim --quiet --scenario figure8 --seed 77 --out " +
+	              quote((dir / "map.rawlog").string()))
+	              .exit_code,
+	          0);
 	const auto r = run("bash " + quote(kSrc + "/scripts/mrpt_apps.sh") + " " +
-	                   quote(kSrc + "/rawlogs/figure8.rawlog") + " " + quote(dir.string()) +
-	                   " --json");
+	                   quote(kSrc + "/rawlogs/figure8.rawlog") + " " + quote((dir / "out").string()) +
+	                   " --json --pf " + quote((dir / "map.rawlog").string()));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	const auto j = json::parse(r.output.substr(r.output.find('{')));
 	std::map<std::string, double> ate;
 	for (const auto& e : j["estimates"]) ate[e["name"]] = e["ate"]["rmse"].get<double>();
-	ASSERT_EQ(ate.size(), 4u) << j.dump(2);
+	ASSERT_EQ(ate.size(), 6u) << j.dump(2);
 	// icp-slam's path exists for every frame, and with the 2-D LiDAR it is centimetre-good on
 	// either odometry (docs/results.md: MRPT's apps); the raw wheel odometry alone is not.
-	EXPECT_GT(fs::file_size(dir / "icp_corrected" / "LOG_ICP-SLAM" / "log_estimated_path.txt"),
+	EXPECT_GT(fs::file_size(dir / "out" / "icp_corrected" / "LOG_ICP-SLAM" / "log_estimated_path.txt"),
 	          1000u);
 	EXPECT_LT(ate["icp-slam_on_skidloc"], 0.05);
 	EXPECT_LT(ate["icp-slam_on_wheels"], 0.05);
 	EXPECT_GT(ate["wheel_odometry"], 0.2);
 	EXPECT_LT(ate["skidloc"], 0.05);
+	// The particle filter moves its particles with each action's PDF: skidloc's keeps it in
+	// the map (docs/results.md: about 1-2 cm), the wheels' drift (their odometry is 4 % off).
+	EXPECT_LT(ate["pf-localization_on_skidloc"], 0.1);
+	EXPECT_LT(ate["pf-localization_on_skidloc"], 0.5 * ate["pf-localization_on_wheels"]);
 }

@@ -1,9 +1,11 @@
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/rawlog_reader.h>
+#include <skidloc/io/tum_writer.h>
 #include <skidloc/mrpt/CObservationSkidSteerState.h>
 #include <skidloc/pipeline/mrpt_odometry.h>
 
 #include <mrpt/io/CFileOutputStream.h>
+#include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -13,12 +15,15 @@
 #include <mrpt/obs/CObservationRotatingScan.h>
 #include <mrpt/obs/CObservationVelodyneScan.h>
 #include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPosePDFGaussian.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/system/datetime.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <optional>
@@ -211,5 +216,57 @@ MrptOdometryStats writeMrptOdometry(const std::string& estimates_rawlog, const s
 	}
 	w.commit();
 	return w.stats;
+}
+
+MrptOdometryStats writeMrptSimpleMap(const std::string& estimates_rawlog,
+                                     const std::string& poses_tum, const std::string& out)
+{
+	MrptOdometryStats st;
+	std::vector<Planar> poses;
+	std::vector<CObservation::Ptr> obs;
+	stream(
+	    estimates_rawlog,
+	    [&](const Planar& p)
+	    {
+		    ++st.states;
+		    if (poses_tum.empty()) poses.push_back(p);
+	    },
+	    [&](const CObservation::Ptr& o)
+	    {
+		    if (isRange(*o)) obs.push_back(o);
+	    });
+	if (!poses_tum.empty())
+		for (const auto& p : io::readTum(poses_tum))
+		{
+			const Eigen::Vector3d x = p.orientation.toRotationMatrix().col(0);
+			Planar q;
+			q.t = p.t;
+			q.pose = mrpt::poses::CPose2D(p.position.x(), p.position.y(), std::atan2(x.y(), x.x()));
+			poses.push_back(q);
+		}
+	const std::string& from = poses_tum.empty() ? estimates_rawlog : poses_tum;
+	if (poses.size() < 2) throw std::runtime_error(from + ": fewer than 2 poses to map with");
+	std::stable_sort(obs.begin(), obs.end(),
+	                 [](const auto& a, const auto& b) { return a->timestamp < b->timestamp; });
+	mrpt::maps::CSimpleMap map;
+	for (std::size_t i = 0; i < obs.size();)
+	{
+		const auto stamp = obs[i]->timestamp;
+		auto sf = mrpt::obs::CSensoryFrame::Create();
+		for (; i < obs.size() && obs[i]->timestamp == stamp; ++i) sf->insert(obs[i]);
+		const double t = mrpt::Clock::toDouble(stamp);
+		if (t < poses.front().t || t > poses.back().t) continue;  // not covered by the poses
+		const auto b = std::lower_bound(poses.begin(), poses.end(), t,
+		                                [](const Planar& p, double x) { return p.t < x; });
+		const Planar at = b == poses.begin() ? *b : interpolate(*std::prev(b), *b, t);
+		map.insert(mrpt::poses::CPose3DPDFGaussian::Create(mrpt::poses::CPose3D(at.pose)), sf);
+		++st.frames;
+		st.observations += sf->size();
+	}
+	io::AtomicPath path(out);
+	if (!map.saveToFile(path.tempPath()))
+		throw std::runtime_error(out + ": cannot write the simple map");
+	path.commit();
+	return st;
 }
 }  // namespace skidloc::pipeline

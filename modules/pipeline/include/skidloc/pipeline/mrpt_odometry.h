@@ -27,4 +27,13 @@ struct MrptOdometryStats
  *  observations gives the odometry alone, a frame every 0.2 s with empty sensory frames
  *  (`observations` = 0). Throws std::runtime_error naming the file on bad input. */
 MrptOdometryStats writeMrptOdometry(const std::string& estimates_rawlog, const std::string& out);
+
+/** The range observations of a run's estimates.rawlog as an MRPT simple map (keyframes: a
+ *  pose and a sensory frame per observation time), what MRPT's apps build their maps from
+ *  (pf-localization's `map_file`): at the poses of `poses_tum` (e.g. the ground truth, as
+ *  replay's --map-poses) or, when empty, at the run's estimates, interpolated at each
+ *  observation time; observations outside the poses' time span are left out. Written
+ *  atomically (gzip-compressed, MRPT's format). Throws std::runtime_error naming the file. */
+MrptOdometryStats writeMrptSimpleMap(const std::string& estimates_rawlog,
+                                     const std::string& poses_tum, const std::string& out);
 }  // namespace skidloc::pipeline
