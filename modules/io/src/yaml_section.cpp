@@ -1,11 +1,12 @@
+#include <skidloc/io/input_file.h>
 #include <skidloc/io/yaml_section.h>
+#include <skidloc/io/yaml_text.h>
 
 #include <algorithm>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 namespace skidloc::io
@@ -23,18 +24,16 @@ YamlSection::YamlSection(const yaml& node, std::string file, std::string path)
 
 yaml YamlSection::parseFile(const std::string& file)
 {
-	std::ifstream f(file);
-	if (!f) throw ConfigError(file + ": cannot open config file");
-	std::stringstream ss;
-	ss << f.rdbuf();
+	std::string text;
 	try
 	{
-		return yaml::FromText(ss.str());
+		text = readWholeFile(file, "config file", kMaxConfigFileBytes);
 	}
-	catch (const std::exception& e)
+	catch (const InputError& e)
 	{
-		throw ConfigError(file + ": invalid YAML (" + oneLine(e) + ")");
+		throw ConfigError(e.what());
 	}
+	return parseYamlText(text, file);
 }
 
 std::string YamlSection::keyPath(const std::string& key) const
@@ -204,6 +203,9 @@ void YamlSection::rejectUnknownKeys() const
 {
 	for (const auto& kv : node_.asMap())
 	{
+		if (!kv.first.isScalar())
+			throw ConfigError(file_ + ": " + (path_.empty() ? "document" : "key '" + path_ + "'") +
+			                  ": a key that is not a single value");
 		const std::string k = kv.first.as<std::string>();
 		if (!used_.count(k))
 		{
