@@ -4,17 +4,24 @@ namespace skidloc::io
 {
 RobotConfig RobotConfig::fromYaml(YamlSection& y)
 {
-	const auto pos = YamlSection::positive();
+	// Physically sensible ranges (config/robot.yaml states them): anything a wheeled ground
+	// robot can be, from a toy to a tractor, and nothing that overflows the models.
+	using S = YamlSection;
+	const auto sensible = [](double lo, double hi)
+	{
+		return [lo, hi](double v)
+		{ return v > 0 ? S::between(lo, hi)(v) : "must be > 0, " + S::between(lo, hi)(v).substr(5); };
+	};
 	RobotConfig c;
-	c.wheel_radius = y.number("wheel_radius", pos);
-	c.track_width = y.number("track_width", pos);
-	c.wheelbase = y.number("wheelbase", pos);
-	c.mass = y.number("mass", pos);
-	c.yaw_inertia = y.number("yaw_inertia", pos);
-	c.encoder_ticks_per_rev = y.integer("encoder_ticks_per_rev", pos);
+	c.wheel_radius = y.number("wheel_radius", sensible(0.01, 2));
+	c.track_width = y.number("track_width", sensible(0.05, 10));
+	c.wheelbase = y.number("wheelbase", sensible(0.02, 10));
+	c.mass = y.number("mass", sensible(0.1, 1e4));
+	c.yaw_inertia = y.number("yaw_inertia", sensible(1e-4, 1e5));
+	c.encoder_ticks_per_rev = y.integer("encoder_ticks_per_rev", sensible(1, 1e8));
 
 	YamlSection imu = y.section("imu");
-	const auto lever = YamlSection::between(-10.0, 10.0);
+	const auto lever = S::between(-10.0, 10.0);
 	c.imu_position = {imu.number("x", lever), imu.number("y", lever), imu.number("z", lever)};
 	imu.rejectUnknownKeys();
 
@@ -22,14 +29,14 @@ RobotConfig RobotConfig::fromYaml(YamlSection& y)
 	{
 		c.s_model_fitted = true;
 		YamlSection s = y.section("s_model");
-		c.s_model.a1 = s.number("a1", pos);
-		c.s_model.a2 = s.number("a2", YamlSection::nonNegative());
-		c.s_model.a3 = s.number("a3", pos);
+		c.s_model.a1 = s.number("a1", sensible(1e-4, 1));
+		c.s_model.a2 = s.number("a2", S::between(0, 1e3));
+		c.s_model.a3 = s.number("a3", sensible(1e-4, 1e3));
 		s.rejectUnknownKeys();
 	}
 	c.mass_centre_x =
-	    y.number("mass_centre_x", 0.0, YamlSection::between(-0.5 * c.wheelbase, 0.5 * c.wheelbase));
-	c.max_wheel_speed = y.number("max_wheel_speed", c.max_wheel_speed, pos);
+	    y.number("mass_centre_x", 0.0, S::between(-0.5 * c.wheelbase, 0.5 * c.wheelbase));
+	c.max_wheel_speed = y.number("max_wheel_speed", c.max_wheel_speed, sensible(0.1, 500));
 
 	y.rejectUnknownKeys();
 	return c;
