@@ -10,6 +10,7 @@
 
 #include <pthread.h>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -33,6 +34,10 @@ struct Job
 	StampedPose pose;  ///< of B at the observation's time
 };
 
+/** What a tree node takes on the heap, children arrays and allocator overhead included, on
+ *  average (tree size × this bounds the map's memory without walking the tree). */
+constexpr std::size_t kBytesPerNode = 48;
+
 bool endsWith(const std::string& s, const std::string& tail)
 {
 	return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -49,17 +54,18 @@ void writeBinaryTree(const octomap::OcTree& tree, std::ostream& s)
 	if (tree.getRoot()) tree.writeBinaryNode(s, tree.getRoot());
 }
 
-/** map.bt (maximum likelihood) or map.ot (full probabilities), atomically. */
-void writeTree(const octomap::OcTree& tree, const std::string& path)
+/** map.bt (maximum likelihood) or map.ot (full probabilities), under a temporary name. */
+std::unique_ptr<io::AtomicFile> writeTree(const octomap::OcTree& tree, const std::string& path)
 {
-	io::AtomicFile f(path, /*binary=*/true);
+	auto f = std::make_unique<io::AtomicFile>(path, /*binary=*/true);
 	bool ok = true;
 	if (endsWith(path, ".bt"))
-		writeBinaryTree(tree, f.stream());
+		writeBinaryTree(tree, f->stream());
 	else
-		ok = tree.write(f.stream());
-	if (!ok || !f.stream()) throw std::runtime_error("cannot write map '" + path + "'");
-	f.commit();
+		ok = tree.write(f->stream());
+	if (!ok || !f->stream()) throw std::runtime_error("cannot write map '" + path + "'");
+	f->close();
+	return f;
 }
 }  // namespace
 
@@ -118,6 +124,13 @@ public:
 		{
 			pending_.push_back(o);
 			release(external_poses_ || finishing_);
+			// Scans wait for the trajectory to reach their time; without one (no motion
+			// source) or far behind, the oldest are dropped, not kept for the whole run.
+			while (pending_.size() > cfg_.queue_size)
+			{
+				pending_.pop_front();
+				skip("outside_trajectory");
+			}
 		}
 		return true;
 	}
@@ -135,11 +148,22 @@ public:
 		release(true);
 		stopWorker();
 		if (worker_error_) std::rethrow_exception(worker_error_);
-		csv_.commit();
-		writeTree(tree_, dir_ + "/map.ot");  // .ot first: nothing prunes the tree in between
-		writeTree(tree_, dir_ + "/map.bt");
+		csv_.close();
+		maps_.push_back(writeTree(tree_, dir_ + "/map.ot"));  // .ot first: nothing prunes
+		maps_.push_back(writeTree(tree_, dir_ + "/map.bt"));  // the tree in between
 		finished_ = true;
 	}
+
+	void commit()
+	{
+		if (!finished_) return;
+		const auto maps = std::move(maps_);  // on an error, their temporaries go with them
+		maps_.clear();
+		csv_.commit();
+		for (auto& f : maps) f->commit();
+	}
+
+	void stopOn(const std::atomic<bool>* stop) { stop_flag_ = stop; }
 
 	nlohmann::json summary() const
 	{
@@ -194,7 +218,8 @@ public:
 		    {"no_timestamp", "range observations without a timestamp"},
 		    {"bad_sensor_pose", "range observations with a non-finite sensor pose"},
 		    {"dropped_behind", "range observations dropped: the mapping thread was behind"},
-		    {"outside_tree", "range observations whose sensor lies outside the map's extent"}};
+		    {"outside_tree", "range observations whose sensor lies outside the map's extent"},
+		    {"map_memory_limit", "range observations: the map reached mapping.max_memory_mb"}};
 		std::vector<std::string> w;
 		for (const auto& [k, v] : skipped_)
 			if (what.count(k))
@@ -212,6 +237,8 @@ private:
 	octomap::OcTree tree_;
 	ScanInserter inserter_;
 	io::AtomicFile csv_;
+	std::vector<std::unique_ptr<io::AtomicFile>> maps_;  ///< written, to be renamed by commit()
+	const std::atomic<bool>* stop_flag_ = nullptr;       ///< set: queued scans are dropped
 	std::string line_;
 
 	// Producer side (the pipeline's thread).
@@ -266,9 +293,16 @@ private:
 		}
 	}
 
+	bool stopping() const { return stop_flag_ && stop_flag_->load(); }
+
 	void enqueue(Job j)
 	{
 		std::unique_lock<std::mutex> l(mutex_);
+		if (stopping())
+		{
+			++skipped_["interrupted"];
+			return;
+		}
 		if (queue_.size() >= cfg_.queue_size)
 		{
 			if (when_behind_ == WhenBehind::Drop)
@@ -307,6 +341,11 @@ private:
 				queue_.pop_front();
 			}
 			wake_producer_.notify_one();
+			if (stopping())
+			{
+				skip("interrupted");  // Ctrl-C: the map as it is, now
+				continue;
+			}
 			try
 			{
 				insert(j);
@@ -353,6 +392,11 @@ private:
 			skip("outside_tree");
 			return;
 		}
+		if (tree_.size() * kBytesPerNode > cfg_.max_memory_mb << 20)
+		{
+			skip("map_memory_limit");
+			return;
+		}
 		if (cfg_.fast_insertion)
 			max_range_rays_ +=
 			    inserter_.insert(tree_, cloud_, origin, cfg_.max_range).max_range_rays;
@@ -366,22 +410,40 @@ private:
 		snapshot(j.pose.t);
 	}
 
+	/** The box of occupancy.csv around `p`, clipped to the tree's extent (OctoMap's box
+	 *  iterator dereferences a null tree when a corner lies outside it); false if empty. */
+	bool occupancyBox(const StampedPose& p, octomap::point3d& lo, octomap::point3d& hi) const
+	{
+		// 2^15 voxels on either side of the origin, less one for rounding.
+		const double edge = (32768 - 1) * tree_.getResolution();
+		const double b = cfg_.occupancy_box;
+		const Eigen::Vector3d l = p.position + Eigen::Vector3d(-b, -b, cfg_.occupancy_z_min);
+		const Eigen::Vector3d h = p.position + Eigen::Vector3d(b, b, cfg_.occupancy_z_max);
+		for (int k = 0; k < 3; ++k)
+		{
+			if (!std::isfinite(l[k]) || !std::isfinite(h[k]) || h[k] < -edge || l[k] > edge)
+				return false;
+			lo(k) = float(std::max(l[k], -edge));
+			hi(k) = float(std::min(h[k], edge));
+		}
+		return true;
+	}
+
 	void logOccupancy(const StampedPose& p, std::size_t points)
 	{
-		const double b = cfg_.occupancy_box;
-		const octomap::point3d lo(float(p.position.x() - b), float(p.position.y() - b),
-		                          float(p.position.z() + cfg_.occupancy_z_min));
-		const octomap::point3d hi(float(p.position.x() + b), float(p.position.y() + b),
-		                          float(p.position.z() + cfg_.occupancy_z_max));
+		octomap::point3d lo, hi;
 		std::size_t occupied = 0;
 		double nearest = INFINITY;
-		for (auto it = tree_.begin_leafs_bbx(lo, hi), end = tree_.end_leafs_bbx(); it != end; ++it)
-		{
-			if (!tree_.isNodeOccupied(*it)) continue;
-			occupied += std::lround(std::pow(it.getSize() / cfg_.resolution, 3));
-			const auto c = it.getCoordinate();
-			nearest = std::min(nearest, (Eigen::Vector3d(c.x(), c.y(), c.z()) - p.position).norm());
-		}
+		if (occupancyBox(p, lo, hi))
+			for (auto it = tree_.begin_leafs_bbx(lo, hi), end = tree_.end_leafs_bbx(); it != end;
+			     ++it)
+			{
+				if (!tree_.isNodeOccupied(*it)) continue;
+				occupied += std::lround(std::pow(it.getSize() / cfg_.resolution, 3));
+				const auto c = it.getCoordinate();
+				nearest =
+				    std::min(nearest, (Eigen::Vector3d(c.x(), c.y(), c.z()) - p.position).norm());
+			}
 		line_.clear();
 		io::appendFixed(line_, p.t, 6);
 		for (double v : {p.position.x(), p.position.y(), p.position.z()})
@@ -402,7 +464,7 @@ private:
 		fs::create_directories(dir_ + "/snapshots");
 		char name[64];
 		std::snprintf(name, sizeof name, "/snapshots/map_%.3f.bt", t);
-		writeTree(tree_, dir_ + name);
+		writeTree(tree_, dir_ + name)->commit();
 		++snapshots_;
 	}
 };
@@ -431,6 +493,14 @@ void OccupancyMapper::onPose(const StampedPose& p)
 void OccupancyMapper::finish()
 {
 	impl_->finish();
+}
+void OccupancyMapper::commit()
+{
+	impl_->commit();
+}
+void OccupancyMapper::stopOn(const std::atomic<bool>* stop)
+{
+	impl_->stopOn(stop);
 }
 nlohmann::json OccupancyMapper::summary() const
 {

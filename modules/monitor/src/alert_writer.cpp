@@ -2,16 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
 
 namespace skidloc::monitor
 {
-AlertWriter::AlertWriter(const std::string& path) : path_(path), out_(path, std::ios::trunc)
-{
-	if (!out_) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
-}
+AlertWriter::AlertWriter(const std::string& path) : out_(path) {}
 
 std::string AlertWriter::toJson(const SlideEvent& e, bool started)
 {
@@ -34,8 +29,8 @@ std::string AlertWriter::toJson(const SlideEvent& e, bool started)
 
 void AlertWriter::write(const SlideEvent& e, bool started)
 {
-	out_ << toJson(e, started) << '\n';
-	out_.flush();
-	if (!out_) throw std::runtime_error("error writing '" + path_ + "'");
+	out_.stream() << toJson(e, started) << '\n';
+	out_.stream().flush();
+	if (!out_.stream()) throw std::runtime_error("error writing '" + out_.path() + "'");
 }
 }  // namespace skidloc::monitor

@@ -109,6 +109,7 @@ TEST_F(MapperTest, RotatedOffsetSensorOnAMovingRobot)
 	m.onPose(pose(kT0, 2, 1, 0));
 	m.onPose(pose(kT0 + 1, 3, 1, M_PI / 3));
 	m.finish();
+	m.commit();
 
 	const mrpt::poses::CPose3D robot(2.5, 1, 0, M_PI / 6, 0, 0);
 	const auto w = robot + sensor + mrpt::poses::CPose3D(3, 0, 0, 0, 0, 0);
@@ -158,6 +159,7 @@ TEST_F(MapperTest, BoxWorldRecoversItsOccupiedVoxels)
 		m.observe(cloud(kT0 + k++, pts, mrpt::poses::CPose3D(s.x(), s.y(), s.z(), 0, 0, 0)));
 	}
 	m.finish();
+	m.commit();
 	const auto q = skidloc::mapping::evaluateMap(
 	    (dir / "map.bt").string(), [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 	    { return (a.array() <= hi.array()).all() && (b.array() >= lo.array()).all(); });
@@ -178,6 +180,7 @@ TEST_F(MapperTest, WritesFilesOctomapToolsRead)
 		}
 		m.onPose(pose(kT0 + 10, 1, 0, 0));
 		m.finish();
+		m.commit();
 		EXPECT_EQ(m.summary()["snapshots"], 3);
 	}
 	for (const char* f : {"map.bt", "map.ot"})
@@ -208,6 +211,7 @@ TEST_F(MapperTest, UnwritableMapFailsNamingItAndKeepsTheOldFile)
 		m.useStaticPose();
 		m.observe(cloud(kT0, {{2, 0, 0}}, {}));
 		m.finish();
+		m.commit();
 	}
 	const auto before = skidloc::test::slurp(dir / "map.ot");
 	fs::remove(dir / "map.bt");
@@ -219,6 +223,7 @@ TEST_F(MapperTest, UnwritableMapFailsNamingItAndKeepsTheOldFile)
 	try
 	{
 		m.finish();
+		m.commit();
 		FAIL() << "no error";
 	}
 	catch (const std::exception& e)
@@ -244,6 +249,7 @@ TEST_F(MapperTest, BadPointsAndTimesAreCountedNotInserted)
 	m.onPose(pose(kT0 + 1, 0, 0, 0));
 	m.observe(cloud(kT0 + 7, {{1, 0, 0}}, {}));  // after it
 	m.finish();
+	m.commit();
 	const auto s = m.summary();
 	EXPECT_EQ(s["observations"], 4);
 	EXPECT_EQ(s["observations_inserted"], 1);
@@ -269,6 +275,7 @@ TEST_F(MapperTest, LiveModeDropsWhatItCannotKeepUpWithAndCountsIt)
 	for (int k = 0; k < n; ++k) scans.push_back(cloud(kT0 + k, pts, {}));
 	for (const auto& s : scans) m.observe(s);
 	m.finish();
+	m.commit();
 	const auto s = m.summary();
 	const int inserted = s["observations_inserted"],
 	          dropped = s["observations_skipped"].value("dropped_behind", 0);

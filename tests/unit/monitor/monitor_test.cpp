@@ -267,6 +267,7 @@ TEST(AlertWriter, OneLineAtStartAndOneAtEnd)
 		e.max_slip = 0.4;
 		w.write(e, true);
 		w.write(e, false);
+		w.commit();
 	}
 	std::ifstream in(f);
 	std::string a, b;

@@ -2,7 +2,8 @@
 // The mapping stage of the pipeline: every range observation is inserted into an OctoMap at
 // the pose of the robot at the observation's timestamp, on a thread of its own behind a
 // bounded queue, so that mapping never stalls estimation. Writes, in the output folder:
-//  - map.ot (full probabilities) and map.bt (maximum likelihood), at finish();
+//  - map.ot (full probabilities) and map.bt (maximum likelihood), at finish(), renamed into
+//    place by commit();
 //  - snapshots/map_<t>.bt every snapshot_period seconds of data, if configured;
 //  - occupancy.csv: per inserted scan, the occupied voxels in a box around the robot and
 //    the distance to the nearest one;
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -50,9 +52,14 @@ public:
 	void onPose(const StampedPose& p);
 
 	/** Inserts what is still waiting (or counts it as outside the trajectory), stops the
-	 *  thread and writes map.ot, map.bt and occupancy.csv. Throws std::runtime_error naming
-	 *  a file that cannot be written; the files already there are left as they were. */
+	 *  thread and writes map.ot, map.bt and occupancy.csv under temporary names. Throws
+	 *  std::runtime_error naming a file that cannot be written. */
 	void finish();
+	/** Renames the files finish() wrote onto their final names (with the run's other
+	 *  outputs); the files already there are left as they were until then. */
+	void commit();
+	/** Once `*stop` is true, the scans still waiting are dropped (counted as interrupted). */
+	void stopOn(const std::atomic<bool>* stop);
 
 	/** Map and insertion statistics for summary.json (after finish()). */
 	nlohmann::json summary() const;
