@@ -16,6 +16,7 @@ skidloc_require(fastcdr DEBIAN libfastcdr-dev)
 skidloc_require(fastrtps DEBIAN libfastrtps-dev)
 skidloc_require(CLI11 DEBIAN libcli11-dev)
 skidloc_require(nlohmann_json 3 DEBIAN nlohmann-json3-dev)
+skidloc_require(ZLIB DEBIAN zlib1g-dev)
 
 find_program(SKIDLOC_FASTDDSGEN fastddsgen)
 if(NOT SKIDLOC_FASTDDSGEN)

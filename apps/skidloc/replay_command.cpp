@@ -2,6 +2,7 @@
 
 #include "replay_command.h"
 
+#include "config_loading.h"
 #include "dds_commands.h"
 #include "signals.h"
 
@@ -25,7 +26,8 @@ struct ReplayArgs
 {
 	std::string rawlog, config, robot, out = "out", estimator, plugins, map_poses;
 	std::optional<int> scheme;
-	bool quiet = false, no_map = false, static_pose = false, dds = false;
+	bool quiet = false, no_map = false, static_pose = false, dds = false, allow_truncated = false;
+	std::size_t max_object_mb = 256;
 	double rate = 0, linger = 0;
 	DdsArgs dds_args;
 };
@@ -36,7 +38,7 @@ int runReplayCommand(const ReplayArgs& a)
 
 	pipeline::ReplayOptions opt;
 	opt.rawlog = a.rawlog;
-	opt.config = pipeline::PipelineConfig::loadOrDefault(a.config);
+	opt.config = loadPipelineConfig(a.config);
 	if (!a.robot.empty()) opt.config.robot = io::RobotConfig::load(a.robot);
 	pipeline::loadPlugins(opt.config.plugins);
 	opt.config.overrideEstimator(a.estimator, a.scheme);
@@ -46,6 +48,8 @@ int runReplayCommand(const ReplayArgs& a)
 	opt.static_pose = a.static_pose;
 	opt.map_poses = a.map_poses;
 	opt.rate = a.rate;
+	opt.max_object_mb = a.max_object_mb;
+	opt.allow_truncated = a.allow_truncated;
 	std::unique_ptr<dds::StatePublisher> pub;
 	if (a.dds)
 	{
@@ -138,6 +142,15 @@ void addReplayCommand(CLI::App& app)
 	                "With --dds: keep publishing this long after the end [s], so that late "
 	                "subscribers still get the current alerts (transient-local)")
 	    ->check(CLI::NonNegativeNumber);
+	cmd->add_option("--max-object-mb", args->max_object_mb,
+	                "Memory one rawlog object may take while it is read [MB]: a larger one (a "
+	                "corrupt length field) is an error naming its index")
+	    ->capture_default_str()
+	    ->check(CLI::Range(1, 1 << 20));
+	cmd->add_flag("--allow-truncated", args->allow_truncated,
+	              "A rawlog that ends early (a gzip file without the end of its stream, an "
+	              "object cut short) is replayed up to there with a warning and summary.json "
+	              "\"status\": \"truncated\" (default: an error)");
 	args->dds_args.addOptions(cmd);
 	cmd->add_flag("--quiet", args->quiet, "No progress or summary line on stderr");
 	cmd->callback([args]() { throw ExitCode{runReplayCommand(*args)}; });

@@ -8,6 +8,7 @@ skidloc_add_module(pipeline
     src/replay.cpp
     src/replay_outputs.cpp
     src/time_orderer.cpp
+    src/time_jump_filter.cpp
     src/estimator_gate.cpp
     src/data_checks.cpp
   DEPS Threads::Threads skidloc::io skidloc::estimation skidloc::monitor skidloc::mapping skidloc::dynamics skidloc::skidloc_mrpt nlohmann_json::nlohmann_json

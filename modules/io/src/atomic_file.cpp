@@ -48,11 +48,17 @@ AtomicFile::~AtomicFile()
 	if (out_.is_open()) out_.close();  // before ~AtomicPath removes the temporary
 }
 
-void AtomicFile::commit()
+void AtomicFile::close()
 {
+	if (!out_.is_open()) return;
 	out_.flush();
 	out_.close();
 	if (out_.fail()) throw std::runtime_error("error writing '" + path() + "'");
+}
+
+void AtomicFile::commit()
+{
+	close();
 	target_.commit();
 }
 

@@ -11,7 +11,10 @@ std::string oneLine(const std::string& what)
 	std::string line, message, first;
 	while (std::getline(ss, line))
 	{
-		if (first.empty() && !line.empty() && line.rfind("====", 0) != 0) first = line;
+		// An MRPT exception with an empty message is no message: not "Message:" itself.
+		if (first.empty() && !line.empty() && line.rfind("====", 0) != 0 &&
+		    line.rfind("Message:", 0) != 0)
+			first = line;
 		const auto p = line.find("Message:");
 		if (p != std::string::npos)
 		{

@@ -1,32 +1,25 @@
+#include <skidloc/io/allocation_budget.h>
 #include <skidloc/io/rawlog_reader.h>
-
-#include <filesystem>
-#include <fstream>
 
 namespace skidloc::io
 {
-RawlogReader::RawlogReader(const std::string& file) : file_(file)
+RawlogReader::RawlogReader(const std::string& file, std::size_t max_object_bytes)
+    : file_(file), max_object_bytes_(max_object_bytes)
 {
-	std::error_code ec;
-	if (!std::filesystem::exists(file_, ec)) throw InputError(file_ + ": rawlog file not found");
-	if (std::filesystem::is_directory(file_, ec))
-		throw InputError(file_ + ": is a directory, not a rawlog file");
-	if (!std::ifstream(file_).good())
-		throw InputError(file_ + ": cannot open rawlog (permission?)");
-	file_size_ = std::filesystem::file_size(file_, ec);
+	file_in_ = std::make_unique<GzipInput>(file_);  // requires a regular file
+	file_size_ = file_in_->getTotalBytesCount();
 	if (file_size_ == 0) throw InputError(file_ + ": rawlog file is empty");
-
-	file_in_ = std::make_unique<mrpt::io::CFileGZInputStream>();
-	if (!file_in_->open(file_)) throw InputError(file_ + ": cannot open rawlog");
 	in_ = std::make_unique<BufferedInput>(*file_in_);
 	archive_ = std::make_unique<mrpt::serialization::CArchiveStreamBase<BufferedInput>>(*in_);
 }
 
-void RawlogReader::throwTruncated() const
+void RawlogReader::throwTruncated(const std::string& why) const
 {
-	throw InputError(file_ + ": truncated rawlog: object #" + std::to_string(index_) +
-	                 " ends before its data is complete (" + std::to_string(index_) +
-	                 " complete objects were read)");
+	throw TruncatedInput(file_ + ": truncated rawlog: " +
+	                     (why.empty() ? "object #" + std::to_string(index_) +
+	                                        " ends before its data is complete"
+	                                  : why) +
+	                     " (" + std::to_string(index_) + " complete objects were read)");
 }
 
 mrpt::serialization::CSerializable::Ptr RawlogReader::next(std::vector<char>& raw)
@@ -48,20 +41,42 @@ mrpt::serialization::CSerializable::Ptr RawlogReader::next(std::vector<char>& ra
 mrpt::serialization::CSerializable::Ptr RawlogReader::next()
 {
 	const std::uint64_t pos_before = in_->getPosition();
+	AllocationBudget budget(max_object_bytes_);
+	const auto tooLarge = [&]
+	{
+		return InputError(file_ + ": object #" + std::to_string(index_) + " needs more than " +
+		                  std::to_string(max_object_bytes_ >> 20) +
+		                  " MB of memory to be read (--max-object-mb): a corrupt length field, "
+		                  "or raise the limit");
+	};
 	try
 	{
 		auto obj = archive_->ReadObject();
 		++index_;
 		return obj;
 	}
+	catch (const TruncatedInput& e)
+	{
+		const std::string msg = oneLine(e);
+		throwTruncated(msg.substr(std::min(msg.size(), file_.size() + 2)));
+	}
+	catch (const InputError&)
+	{
+		throw;  // the gzip stream's, naming the file
+	}
 	catch (const mrpt::serialization::CExceptionEOF&)
 	{
+		if (budget.exceeded()) throw tooLarge();
 		if (in_->getPosition() == pos_before) return nullptr;  // clean end between objects
 		throwTruncated();
 	}
 	catch (const std::exception& e)
 	{
+		if (budget.exceeded()) throw tooLarge();
 		const std::string msg = oneLine(e);
+		// The gzip stream's end, as MRPT words an exception inside an object.
+		if (const auto p = msg.find("truncated gzip stream"); p != std::string::npos)
+			throwTruncated(msg.substr(p));
 		// Objects cut short inside nested reads surface as "(EOF?) Cannot read requested
 		// number of bytes" rather than as CExceptionEOF.
 		if (msg.find("EOF") != std::string::npos) throwTruncated();

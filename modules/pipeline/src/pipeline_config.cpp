@@ -74,6 +74,8 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 	    root.number("reorder_window", c.reorder_window, io::YamlSection::between(0, 10));
 	c.live_reorder_window =
 	    root.number("live_reorder_window", c.live_reorder_window, io::YamlSection::between(0, 10));
+	c.max_time_jump =
+	    root.number("max_time_jump", c.max_time_jump, io::YamlSection::between(0.1, 1e6));
 	c.fallback_estimator = root.string("fallback_estimator", c.fallback_estimator);
 	if (root.has("monitor"))
 	{
@@ -91,12 +93,7 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 		c.dds = root.node("dds");
 		if (!c.dds.isMap()) root.fail("dds", "expected a map of DDS settings");
 	}
-	if (root.has("plugins"))
-	{
-		const auto pl = root.node("plugins");
-		if (!pl.isSequence()) root.fail("plugins", "expected a list of shared-library paths");
-		for (const auto& n : pl.asSequence()) c.plugins.push_back(n.as<std::string>());
-	}
+	if (root.has("plugins")) c.plugins = root.strings("plugins");
 	root.rejectUnknownKeys();
 	return c;
 }

@@ -57,6 +57,7 @@ void ReadAhead::produce()
 	fresh();
 	// The first batch is small, so that the consumer starts while the reader reads on.
 	std::size_t limit = std::min<std::size_t>(batch_size_, 8);
+	std::uint64_t batch_start = 0;
 	try
 	{
 		for (;;)
@@ -68,8 +69,10 @@ void ReadAhead::produce()
 				b.objs.push_back(std::move(obj));
 				if (b.raw) b.raw_end.push_back(b.raw->size());
 			}
-			if (b.end || b.objs.size() >= limit)
+			if (b.end || b.objs.size() >= limit ||
+			    reader_.bytesRead() - batch_start >= kBatchBytes)
 			{
+				batch_start = reader_.bytesRead();
 				if (!push(std::move(b), garbage) || b.end) return;
 				limit = batch_size_;
 				recycler_->takeAll(garbage);
@@ -81,6 +84,7 @@ void ReadAhead::produce()
 	catch (const std::exception& e)
 	{
 		b.error = io::oneLine(e);
+		b.truncated = dynamic_cast<const io::TruncatedInput*>(&e) != nullptr;
 		push(std::move(b), garbage);
 	}
 }
@@ -97,6 +101,7 @@ mrpt::serialization::CSerializable::Ptr ReadAhead::next()
 			if (!b.error.empty() || b.end)
 			{
 				finished_ = true;
+				if (b.truncated) throw io::TruncatedInput(b.error);
 				if (!b.error.empty()) throw io::InputError(b.error);
 				return nullptr;
 			}

@@ -15,6 +15,7 @@
 #include <skidloc/pipeline/read_ahead.h>
 #include <skidloc/pipeline/replay.h>
 #include <skidloc/pipeline/replay_outputs.h>
+#include <skidloc/pipeline/time_jump_filter.h>
 #include <skidloc/pipeline/time_orderer.h>
 
 #include <mrpt/obs/CActionCollection.h>
@@ -98,6 +99,7 @@ std::unique_ptr<mapping::OccupancyMapper> makeMapper(const ReplayOptions& o)
 	    o.config.mapping, o.out_dir,
 	    o.live ? mapping::OccupancyMapper::WhenBehind::Drop
 	           : mapping::OccupancyMapper::WhenBehind::Wait);
+	m->stopOn(o.stop);
 	if (o.static_pose)
 		m->useStaticPose();
 	else if (!o.map_poses.empty())
@@ -123,6 +125,7 @@ public:
 	      mapper_(makeMapper(o)),
 	      orderer_(o.live ? o.config.live_reorder_window : o.config.reorder_window, o.live,
 	               o.live ? std::max(1.0, o.config.reorder_window) : -1.0),
+	      jumps_(o.config.max_time_jump),
 	      alerts_(o.out_dir + "/alerts.jsonl"),
 	      monitor_(makeMonitor(o.config,
 	                           [this](const monitor::SlideEvent& e, bool started)
@@ -232,7 +235,12 @@ public:
 
 	bool hasMotionSource() const { return gate_.wheelSamples() + gate_.odometrySamples() > 0; }
 	void recycleInputsTo(std::shared_ptr<ObjectRecycler> r) { out_.recycleInputsTo(std::move(r)); }
-	void commitOutputs() { out_.commit(); }
+	void commitOutputs()
+	{
+		out_.commit();
+		alerts_.commit();
+		if (mapper_) mapper_->commit();
+	}
 	double lastTime() const { return last_time_; }
 	const std::string& fellBackTo() const { return gate_.fellBackTo(); }
 
@@ -243,6 +251,7 @@ private:
 	ReplayOutputs out_;
 	std::unique_ptr<mapping::OccupancyMapper> mapper_;  ///< null with --no-map
 	TimeOrderer orderer_;
+	TimeJumpFilter jumps_;
 	monitor::AlertWriter alerts_;
 	monitor::SlideMonitor monitor_;
 	EstimatorGate gate_;
@@ -280,7 +289,11 @@ private:
 	{
 		++observations_;
 		const double t = toSeconds(o->timestamp);
-		if (t != kUnknownTime && std::isfinite(t)) flushPending(t), noteTime(t);
+		if (t != kUnknownTime && std::isfinite(t))
+		{
+			if (!jumps_.accept(t)) return adapter_.skip("time_jump");
+			flushPending(t), noteTime(t);
+		}
 		if (mapper_ && mapper_->observe(o)) return;
 		if (const auto* imu = io::classCast<mrpt::obs::CObservationIMU>(*o))
 			checks_.onImuMounting(imu->sensorPose);
@@ -308,6 +321,7 @@ private:
 	void route(const Sample& s)
 	{
 		if (sampleTime(s) == kUnknownTime) return pending_.push_back(s);
+		if (!jumps_.accept(sampleTime(s))) return adapter_.skip("time_jump");
 		noteTime(sampleTime(s));
 		orderer_.push(s, release());
 	}
@@ -350,10 +364,32 @@ const std::string& PipelineRun::fellBackTo() const
 	return impl_->fellBackTo();
 }
 
-ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
+namespace
+{
+/** The next object; with allow_truncated, a file that ends early ends the data (`truncated`
+ *  says how). */
+mrpt::serialization::CSerializable::Ptr nextObject(ReadAhead& ahead, const ReplayOptions& o,
+                                                   std::string& truncated)
+{
+	try
+	{
+		return ahead.next();
+	}
+	catch (const io::TruncatedInput& e)
+	{
+		if (!o.allow_truncated) throw;
+		truncated = io::oneLine(e);
+		return nullptr;
+	}
+}
+}  // namespace
+
+ReplayResult runReplay(const ReplayOptions& options, const std::atomic<bool>& stop)
 {
 	const auto t0 = std::chrono::steady_clock::now();
-	io::RawlogReader reader(opt.rawlog);
+	ReplayOptions opt = options;
+	opt.stop = &stop;  // also ends the mapper's backlog
+	io::RawlogReader reader(opt.rawlog, opt.max_object_mb << 20);
 	// Reading starts while the pipeline is set up. estimates.rawlog repeats each input object
 	// as stored, not serialised again.
 	ReadAhead ahead(reader, 64, 4, opt.write_estimates_rawlog);
@@ -361,12 +397,13 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 	Progress progress(opt.progress, "replay");
 
 	ReplayResult res;
+	std::string truncated;
 	try
 	{
 		run.recycleInputsTo(ahead.recycler());
 		std::size_t objects = 0;
 		double first_t = NAN;
-		while (auto obj = ahead.next())
+		while (auto obj = nextObject(ahead, opt, truncated))
 		{
 			run.handle(obj, ahead.lastRaw());
 			progress.update(++objects, run.lastTime());
@@ -407,10 +444,14 @@ ReplayResult runReplay(const ReplayOptions& opt, const std::atomic<bool>& stop)
 
 	const double wall =
 	    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-	const std::string status = !res.error.empty() ? "error"
-	                           : res.interrupted  ? "interrupted"
-	                                              : "ok";
+	const std::string status = !res.error.empty()  ? "error"
+	                           : res.interrupted   ? "interrupted"
+	                           : truncated.empty() ? "ok"
+	                                               : "truncated";
 	res.summary = run.summary(wall, status, res.error);
+	if (!truncated.empty())
+		res.summary["warnings"].push_back(truncated +
+		                                  " (--allow-truncated: the data before is used)");
 	run.commitOutputs();
 	io::writeFileAtomically(
 	    opt.out_dir + "/summary.json",

@@ -47,6 +47,9 @@ public:
 
 	/** Flushes, closes and renames onto the final path. Throws on any I/O error. */
 	void commit();
+	/** Flushes and closes, throwing on any I/O error: a later commit() only renames (outputs
+	 *  written at different times, renamed together). */
+	void close();
 
 private:
 	AtomicPath target_;

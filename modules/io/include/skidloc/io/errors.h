@@ -20,6 +20,13 @@ public:
 	using std::runtime_error::runtime_error;
 };
 
+/** A file ends before its data does (a gzip stream without its end, an object cut short). */
+class TruncatedInput : public InputError
+{
+public:
+	using InputError::InputError;
+};
+
 /** Condenses an exception message to one line. MRPT exceptions carry a header, the
  *  throwing source location and a call-stack backtrace; only the innermost "Message:" text
  *  is kept. */

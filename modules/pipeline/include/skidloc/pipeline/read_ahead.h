@@ -60,7 +60,8 @@ struct RawBytes
 class ReadAhead
 {
 public:
-	/** Reads up to `batches` batches of `batch` objects ahead. With `keep_raw`, also keeps
+	/** Reads up to `batches` batches of `batch` objects ahead (a batch also ends after
+	 *  kBatchBytes of data, so that large objects do not pile up). With `keep_raw`, also keeps
 	 *  each object's bytes as stored in the file (lastRaw()). */
 	explicit ReadAhead(io::RawlogReader& reader, std::size_t batch = 64, std::size_t batches = 4,
 	                   bool keep_raw = false);
@@ -69,8 +70,10 @@ public:
 	ReadAhead(const ReadAhead&) = delete;
 	ReadAhead& operator=(const ReadAhead&) = delete;
 
+	static constexpr std::uint64_t kBatchBytes = 16u << 20;
+
 	/** The next object, nullptr at a clean end; rethrows the reader's error as io::InputError
-	 *  when it reaches the object where reading failed. The previous object's reference held
+	 *  (io::TruncatedInput) when it reaches the object where reading failed. The previous object's reference held
 	 *  here is released to the reading thread. */
 	mrpt::serialization::CSerializable::Ptr next();
 	/** The stored bytes of the object next() returned last (empty without keep_raw). */
@@ -89,6 +92,7 @@ private:
 		std::vector<std::size_t> raw_end;        ///< where each object's bytes end in *raw
 		bool end = false;                        ///< the file ends after objs
 		std::string error;                       ///< non-empty: reading failed after objs
+		bool truncated = false;                  ///< the error is the file ending early
 	};
 	io::RawlogReader& reader_;
 	const std::size_t batch_size_, capacity_;
