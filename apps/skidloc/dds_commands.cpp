@@ -2,6 +2,8 @@
 
 #include "dds_commands.h"
 
+#include "config_loading.h"
+
 #include "signals.h"
 
 #include <skidloc/dds/rawlog_player.h>
@@ -44,7 +46,7 @@ struct PlayArgs
 
 int runPlay(const PlayArgs& a)
 {
-	const auto cfg = pipeline::PipelineConfig::loadOrDefault(a.config);
+	const auto cfg = loadPipelineConfig(a.config);
 	const auto opt = a.dds.resolve(cfg.dds, cfg.file);
 	dds::SensorPublisher pub(opt, cfg.robot.encoder_ticks_per_rev);
 	if (!pub.waitForSubscribers(a.wait, a.subscribers))
@@ -76,7 +78,7 @@ struct LiveArgs
 int runLive(const LiveArgs& a)
 {
 	pipeline::ReplayOptions opt;
-	opt.config = pipeline::PipelineConfig::loadOrDefault(a.config);
+	opt.config = loadPipelineConfig(a.config);
 	pipeline::loadPlugins(opt.config.plugins);
 	opt.config.overrideEstimator(a.estimator, a.scheme);
 	opt.rawlog = "dds";
@@ -185,7 +187,7 @@ struct EchoArgs
 
 int runEcho(const EchoArgs& a)
 {
-	const auto cfg = pipeline::PipelineConfig::loadOrDefault(a.config);
+	const auto cfg = loadPipelineConfig(a.config);
 	const auto opt = a.dds.resolve(cfg.dds, cfg.file);
 	if (a.discover > 0)
 	{

@@ -1,6 +1,6 @@
 #include "robot_option.h"
 
-#include <skidloc/pipeline/pipeline_config.h>
+#include "config_loading.h"
 
 namespace skidloc::app
 {
@@ -14,6 +14,6 @@ void RobotChoice::addOptions(CLI::App* cmd)
 io::RobotConfig RobotChoice::load() const
 {
 	if (!robot.empty()) return io::RobotConfig::load(robot);
-	return pipeline::PipelineConfig::loadOrDefault(config).robot;
+	return loadPipelineConfig(config).robot;
 }
 }  // namespace skidloc::app
