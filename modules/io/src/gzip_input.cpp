@@ -91,7 +91,25 @@ size_t GzipInput::inflateInto(unsigned char* out, size_t n)
 size_t GzipInput::Read(void* out, size_t n)
 {
 	auto* dst = static_cast<unsigned char*>(out);
-	if (gzip_) return inflateInto(dst, n);
+	if (gzip_)
+	{
+		if (!failure_.empty()) throw InputError(failure_);
+		try
+		{
+			return inflateInto(dst, n);
+		}
+		catch (const TruncatedInput& e)
+		{
+			truncated_ = true;
+			failure_ = e.what();
+			throw;
+		}
+		catch (const std::exception& e)
+		{
+			failure_ = e.what();
+			throw;
+		}
+	}
 	size_t done = 0;
 	auto& s = z_->s;
 	while (done < n && (s.avail_in > 0 || refill()))

@@ -49,34 +49,33 @@ mrpt::serialization::CSerializable::Ptr RawlogReader::next()
 		                  " MB of memory to be read (--max-object-mb): a corrupt length field, "
 		                  "or raise the limit");
 	};
+	// The gzip stream's own error, whatever MRPT made of it.
+	const auto streamFailure = [&]
+	{
+		const std::string& msg = file_in_->failure();
+		if (msg.empty()) return;
+		if (file_in_->truncated()) throwTruncated(msg.substr(std::min(msg.size(), file_.size() + 2)));
+		throw InputError(msg);
+	};
 	try
 	{
 		auto obj = archive_->ReadObject();
 		++index_;
 		return obj;
 	}
-	catch (const TruncatedInput& e)
-	{
-		const std::string msg = oneLine(e);
-		throwTruncated(msg.substr(std::min(msg.size(), file_.size() + 2)));
-	}
-	catch (const InputError&)
-	{
-		throw;  // the gzip stream's, naming the file
-	}
 	catch (const mrpt::serialization::CExceptionEOF&)
 	{
 		if (budget.exceeded()) throw tooLarge();
+		streamFailure();
+		if (!file_in_->complete()) throwTruncated("the gzip stream ends without its trailer");
 		if (in_->getPosition() == pos_before) return nullptr;  // clean end between objects
 		throwTruncated();
 	}
 	catch (const std::exception& e)
 	{
 		if (budget.exceeded()) throw tooLarge();
+		streamFailure();
 		const std::string msg = oneLine(e);
-		// The gzip stream's end, as MRPT words an exception inside an object.
-		if (const auto p = msg.find("truncated gzip stream"); p != std::string::npos)
-			throwTruncated(msg.substr(p));
 		// Objects cut short inside nested reads surface as "(EOF?) Cannot read requested
 		// number of bytes" rather than as CExceptionEOF.
 		if (msg.find("EOF") != std::string::npos) throwTruncated();

@@ -32,6 +32,12 @@ public:
 	uint64_t getTotalBytesCount() const override { return file_size_; }
 	uint64_t getPosition() const override { return consumed_; }
 	bool compressed() const { return gzip_; }
+	/** The error Read() threw last, if any ("" otherwise), and whether it was the file
+	 *  ending early: MRPT rewords exceptions thrown inside an object's deserialisation. */
+	const std::string& failure() const { return failure_; }
+	bool truncated() const { return truncated_; }
+	/** True once the data ended where the (last) gzip stream ended, or for a plain file. */
+	bool complete() const { return !gzip_ || done_; }
 
 private:
 	struct Zlib;
@@ -39,7 +45,8 @@ private:
 	std::FILE* f_ = nullptr;
 	std::unique_ptr<Zlib> z_;
 	std::vector<unsigned char> in_;
-	bool gzip_ = false, eof_ = false, done_ = false;
+	bool gzip_ = false, eof_ = false, done_ = false, truncated_ = false;
+	std::string failure_;
 	uint64_t file_size_ = 0, consumed_ = 0, produced_ = 0;
 
 	bool refill();
