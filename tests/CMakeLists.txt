@@ -134,3 +134,10 @@ skidloc_add_test(eval_runs_test
 target_compile_definitions(eval_runs_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(eval_runs_test skidloc)
 
+
+# Bad input of every class of issue 18 through the real executable (hardening).
+skidloc_add_test(hardening_test
+  SOURCES integration/hardening_test.cpp
+  DEPS nlohmann_json::nlohmann_json skidloc_test_utils)
+target_compile_definitions(hardening_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(hardening_test skidloc)

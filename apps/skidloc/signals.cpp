@@ -27,3 +27,14 @@ void installStopHandlers()
 	sigaction(SIGTERM, &sa, nullptr);
 }
 }  // namespace skidloc::app
+
+// Installed before any library's initialisers run (the executable's preinit array comes
+// first): loading MRPT, Fast DDS and OctoMap takes a while, and a SIGINT then would kill the
+// process instead of stopping it cleanly.
+extern "C" void skidlocInstallStopHandlersEarly(int, char**, char**)
+{
+	skidloc::app::installStopHandlers();
+}
+__attribute__((section(".preinit_array"),
+               used)) static void (*const kInstallEarly)(int, char**, char**) =
+    skidlocInstallStopHandlersEarly;

@@ -38,6 +38,13 @@ int runSim(const SimArgs& a)
 	const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
 	const auto progress = [&](double t)
 	{
+		// Ctrl-C: nothing under a final name (the outputs are renamed at the end only).
+		if (stopRequested().load())
+		{
+			std::cerr << (tty ? "\n" : "") << "[sim] interrupted at " << t
+			          << " s of simulated time: nothing written\n";
+			throw ExitCode{130};
+		}
 		if (tty)
 			std::fprintf(stderr, "\r[sim] %s: %.0f / %.0f s   ", sc.name.c_str(), t, sc.duration);
 	};
