@@ -4,6 +4,7 @@ skidloc_add_module(io
     src/input_file.cpp
     src/yaml_section.cpp
     src/yaml_text.cpp
+    src/stderr_capture.cpp
     src/robot_config.cpp
     src/atomic_file.cpp
     src/allocation_budget.cpp

@@ -432,3 +432,30 @@ TEST(Hardening, SigintAtTheStartIsAStopNotADeath)
 		expectNoTemporaries(out);
 	}
 }
+
+// 8. Smaller ones: OctoMap's own message before ours; NaN polygon vertices, a start at 1e300.
+TEST(Hardening, SmallerOnes)
+{
+	const auto dir = freshDir("hard_small");
+	ASSERT_EQ(exe(replayArgs(kFigure8, dir / "o")).exit_code, 0);
+	const std::string bt = slurp(dir / "o" / "map.bt");
+	const auto cut = write(dir / "cut.bt", bt.substr(0, bt.size() / 2));
+	expectOneLineError(exe("eval-map --map " + quote(cut) + " --world figure8"), cut,
+	                   "cannot read OctoMap");
+	expectOneLineError(exe("eval-map --map /dev/zero --world figure8"), "/dev/zero",
+	                   "not a regular");
+
+	const std::string scenario = slurp(kSrc + "/config/scenarios/circle_sand.yaml");
+	const auto nan = write(dir / "nan.yaml", edit(scenario, R"(\[0\.85, -2\.5\])", "[nan, -2.5]"));
+	expectOneLineError(exe("sim --quiet --scenario " + quote(nan) + " --out " +
+	                       quote((dir / "s1" / "x.rawlog").string())),
+	                   nan, "polygon");
+	const auto far = write(dir / "far.yaml", scenario + "start: {x: 1e300}\n");
+	expectOneLineError(exe("sim --quiet --scenario " + quote(far) + " --out " +
+	                       quote((dir / "s2" / "x.rawlog").string())),
+	                   far, "start.x");
+	const auto longer = write(dir / "long.yaml", edit(scenario, "^duration:.*$", "duration: 1e12"));
+	expectOneLineError(exe("sim --quiet --scenario " + quote(longer) + " --out " +
+	                       quote((dir / "s3" / "x.rawlog").string())),
+	                   longer, "duration");
+}

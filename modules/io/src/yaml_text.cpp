@@ -1,7 +1,6 @@
 #include <skidloc/io/errors.h>
+#include <skidloc/io/stderr_capture.h>
 #include <skidloc/io/yaml_text.h>
-
-#include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
@@ -17,40 +16,6 @@ namespace
 {
 	throw ConfigError(file + ":" + std::to_string(line) + ": " + what);
 }
-
-/** Redirects file descriptor 2 into a temporary file while alive (libfyaml reports there). */
-class StderrCapture
-{
-public:
-	StderrCapture()
-	{
-		std::fflush(stderr);
-		std::cerr.flush();
-		tmp_ = std::tmpfile();
-		if (tmp_) saved_ = ::dup(STDERR_FILENO);
-		if (saved_ >= 0) ::dup2(::fileno(tmp_), STDERR_FILENO);
-	}
-	~StderrCapture() { text(); }
-	/** Restores stderr and returns what was written to it. */
-	std::string text()
-	{
-		if (saved_ < 0) return done_;
-		std::fflush(stderr);
-		::dup2(saved_, STDERR_FILENO);
-		::close(saved_);
-		saved_ = -1;
-		std::rewind(tmp_);
-		char buf[4096];
-		for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, tmp_)) > 0;) done_.append(buf, n);
-		std::fclose(tmp_);
-		return done_;
-	}
-
-private:
-	std::FILE* tmp_ = nullptr;
-	int saved_ = -1;
-	std::string done_;
-};
 
 /** The key of a block-map line `KEY: ...` starting at `pos`, and where its value starts. */
 bool blockKey(const std::string& l, std::size_t pos, std::string& key, std::size_t& value)

@@ -1,3 +1,5 @@
+#include <skidloc/io/input_file.h>
+#include <skidloc/io/stderr_capture.h>
 #include <skidloc/mapping/map_quality.h>
 
 #include <octomap/OcTree.h>
@@ -30,21 +32,30 @@ MapQuality evaluateMap(
 		~QuietCerr() { std::cerr.rdbuf(saved); }
 	} quiet;
 	std::unique_ptr<octomap::OcTree> tree;
+	io::requireRegularFile(map_file, "OctoMap map");
+	io::StderrCapture said;  // OctoMap's own error messages: part of the one-line error
+	const auto why = [&]
+	{
+		std::string t = said.text();
+		while (!t.empty() && (t.back() == '\n' || t.back() == ' ')) t.pop_back();
+		if (const auto p = t.rfind('\n'); p != std::string::npos) t = t.substr(p + 1);
+		if (t.rfind("ERROR: ", 0) == 0) t = t.substr(7);
+		return t.empty() ? std::string() : ": " + t;
+	};
 	if (isBinaryMap(map_file))
 	{
 		tree = std::make_unique<octomap::OcTree>(0.1);
-		if (!std::filesystem::is_regular_file(map_file) || !tree->readBinary(map_file))
-			throw std::runtime_error("cannot read OctoMap binary map '" + map_file + "'");
+		if (!tree->readBinary(map_file))
+			throw std::runtime_error("cannot read OctoMap binary map '" + map_file + "'" + why());
 	}
 	else
 	{
-		std::unique_ptr<octomap::AbstractOcTree> t(std::filesystem::is_regular_file(map_file)
-		                                               ? octomap::AbstractOcTree::read(map_file)
-		                                               : nullptr);
+		std::unique_ptr<octomap::AbstractOcTree> t(octomap::AbstractOcTree::read(map_file));
 		tree.reset(dynamic_cast<octomap::OcTree*>(t.get()));
-		if (!tree) throw std::runtime_error("cannot read OctoMap map '" + map_file + "'");
+		if (!tree) throw std::runtime_error("cannot read OctoMap map '" + map_file + "'" + why());
 		t.release();
 	}
+	said.text();  // stderr back
 	MapQuality q;
 	const double r = q.resolution = tree->getResolution();
 	const double tol = q.tolerance = tolerance < 0 ? r / 2 : tolerance;

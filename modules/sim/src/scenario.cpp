@@ -39,6 +39,7 @@ std::vector<Eigen::Vector2d> loadPoints(YamlSection& s, const std::string& key)
 		const auto& xy = item.asSequence();
 		try
 		{
+			if (!xy[0].isScalar() || !xy[1].isScalar()) throw std::invalid_argument("not a number");
 			pts.emplace_back(std::stod(xy[0].as<std::string>()),
 			                 std::stod(xy[1].as<std::string>()));
 		}
@@ -46,6 +47,8 @@ std::vector<Eigen::Vector2d> loadPoints(YamlSection& s, const std::string& key)
 		{
 			s.fail(key, "vertex coordinates must be numbers");
 		}
+		if (!pts.back().allFinite() || pts.back().cwiseAbs().maxCoeff() > 1e5)
+			s.fail(key, "vertex coordinates must be finite numbers within 1e5 m");
 	}
 	return pts;
 }
@@ -272,15 +275,19 @@ Scenario Scenario::load(const std::string& file, const io::RobotConfig& robot)
 	YamlSection root(YamlSection::parseFile(file), file);
 	sc.name = root.string("name", std::filesystem::path(file).stem().string());
 	root.string("description", "");
-	sc.duration = root.number("duration", YamlSection::positive());
+	// A day of data at most (the rawlog grows by about 1.5 MB per minute).
+	sc.duration = root.number("duration", [](double v)
+	                          { return v > 0 && v <= 86400 ? "" : "must be in (0, 86400]"; });
 	sc.dynamics_rate =
 	    root.number("dynamics_rate", sc.dynamics_rate, YamlSection::between(100, 100000));
 	if (root.has("start"))
 	{
 		YamlSection s = root.section("start");
-		sc.start_x = s.number("x", 0.0, {});
-		sc.start_y = s.number("y", 0.0, {});
-		sc.start_yaw = s.number("yaw", 0.0, {});
+		// Within the world a scenario can describe (float maps, TUM with 6 decimals).
+		const auto world = YamlSection::between(-1e5, 1e5);
+		sc.start_x = s.number("x", 0.0, world);
+		sc.start_y = s.number("y", 0.0, world);
+		sc.start_yaw = s.number("yaw", 0.0, YamlSection::between(-100, 100));
 		s.rejectUnknownKeys();
 	}
 	const YamlSection::Check speed = [&](double rpm)
