@@ -24,6 +24,7 @@ target_compile_definitions(plugin_test PRIVATE
 
 skidloc_add_test(replay_test
   SOURCES integration/replay_test.cpp unit/pipeline/read_ahead_test.cpp unit/pipeline/replay_outputs_test.cpp
+    unit/pipeline/time_jump_filter_test.cpp
   DEPS skidloc::pipeline skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils)
 target_compile_definitions(replay_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(replay_test skidloc)
