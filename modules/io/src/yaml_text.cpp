@@ -71,8 +71,38 @@ int flowDepthChange(const std::string& v)
 }
 }  // namespace
 
+namespace
+{
+/** The 1-based line of the first byte that is not valid UTF-8 text (control characters other
+ *  than tab, CR and LF included), or 0. libfyaml loops forever on some such input. */
+std::size_t badTextLine(const std::string& text)
+{
+	std::size_t line = 1;
+	for (std::size_t i = 0; i < text.size();)
+	{
+		const auto c = static_cast<unsigned char>(text[i]);
+		if (c == '\n') ++line;
+		if (c < 0x80)
+		{
+			if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) return line;
+			++i;
+			continue;
+		}
+		const int n = (c & 0xe0) == 0xc0 ? 1 : (c & 0xf0) == 0xe0 ? 2 : (c & 0xf8) == 0xf0 ? 3 : -1;
+		if (n < 0 || c == 0xc0 || c == 0xc1) return line;
+		for (int k = 1; k <= n; ++k)
+			if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80)
+				return line;
+		i += n + 1;
+	}
+	return 0;
+}
+}  // namespace
+
 void checkYamlText(const std::string& text, const std::string& file)
 {
+	if (const auto bad = badTextLine(text))
+		failAt(file, bad, "not UTF-8 text (a binary file, or a control character)");
 	struct Map
 	{
 		std::size_t indent;
@@ -101,6 +131,8 @@ void checkYamlText(const std::string& text, const std::string& file)
 			flow += flowDepthChange(l);
 			continue;
 		}
+		if (indent == 0 && l[0] == '%')  // libfyaml hangs on some malformed directives
+			failAt(file, n + 1, "YAML directives (%) are not supported in skidloc configs");
 		if (indent == 0 && (l.rfind("---", 0) == 0 || l.rfind("...", 0) == 0))
 		{
 			maps.clear();

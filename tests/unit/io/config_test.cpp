@@ -2,6 +2,7 @@
 
 #include <skidloc/io/errors.h>
 #include <skidloc/io/robot_config.h>
+#include <skidloc/io/yaml_text.h>
 
 #include <gtest/gtest.h>
 
@@ -155,4 +156,23 @@ TEST(RobotConfig, MissingOrMalformedFile)
 	const auto e = loadError("wheel_radius: [1, 2\n", &file);
 	EXPECT_NE(e.find(file), std::string::npos) << e;
 	EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+}
+
+TEST(YamlText, DirectivesAndBinaryAreErrorsNotHangs)
+{
+	// "%\xa7" made libfyaml loop forever (found by tests/fuzz/fuzz_config).
+	for (const std::string& text : {std::string("%\xa7"), std::string("%YAML 1.2\n---\na: 1\n"),
+	                                std::string("a: 1\nb: \x01\n"), std::string("a: \xff\xfe\n")})
+	{
+		try
+		{
+			skidloc::io::checkYamlText(text, "f.yaml");
+			FAIL() << text;
+		}
+		catch (const skidloc::io::ConfigError& e)
+		{
+			EXPECT_EQ(std::string(e.what()).rfind("f.yaml:", 0), 0u) << e.what();
+		}
+	}
+	EXPECT_NO_THROW(skidloc::io::checkYamlText("name: caf\xc3\xa9  # UTF-8\n", "f.yaml"));
 }
