@@ -457,5 +457,5 @@ TEST(Hardening, SmallerOnes)
 	const auto longer = write(dir / "long.yaml", edit(scenario, "^duration:.*$", "duration: 1e12"));
 	expectOneLineError(exe("sim --quiet --scenario " + quote(longer) + " --out " +
 	                       quote((dir / "s3" / "x.rawlog").string())),
-	                   longer, "duration");
+	                   longer, "key 'duration': must be at most 86400");
 }
