@@ -20,7 +20,7 @@ skidloc_add_module(io
 # The allocation guard (allocation_budget.h): a replacement operator new and aligned_alloc,
 # for programs (skidloc, the tests and fuzz targets that read rawlogs), exported so that the
 # libraries' calls reach them.
-add_library(skidloc_allocation_guard OBJECT src/allocation_guard.cpp)
+add_library(skidloc_allocation_guard OBJECT src/allocation_guard.cpp src/allocation_guard_aligned.cpp)
 add_library(skidloc::allocation_guard ALIAS skidloc_allocation_guard)
 target_link_libraries(skidloc_allocation_guard PUBLIC skidloc::io)
 target_link_options(skidloc_allocation_guard INTERFACE
