@@ -2,6 +2,7 @@
 
 #include "calibrate_command.h"
 
+#include "config_loading.h"
 #include "signals.h"
 
 #include <skidloc/io/atomic_file.h>
@@ -37,7 +38,7 @@ int runCalibrate(const CalibrateArgs& a)
 {
 	pipeline::CalibrationOptions o;
 	o.rawlog = a.rawlog;
-	o.config = pipeline::PipelineConfig::loadOrDefault(a.config);
+	o.config = loadPipelineConfig(a.config);
 	if (!a.robot.empty()) o.config.robot = io::RobotConfig::load(a.robot);
 	// The run's outputs go to a scratch folder beside the result, removed afterwards.
 	const auto dir = std::filesystem::absolute(a.out).parent_path();
