@@ -132,6 +132,67 @@ TEST(Calibrate, LearnsTheLawOfANewRobotFromThePapersCoefficients)
 	EXPECT_LT(a_cal, 0.3 * a_paper) << a_cal << " m against " << a_paper << " m";
 }
 
+/** `skidloc calibrate --json`: exit code and the parsed JSON. */
+json calibrate(const std::string& rawlog, const fs::path& robot, const fs::path& out,
+               std::string* err = nullptr)
+{
+	const auto r = run(kExe + " calibrate --json --rawlog " + quote(rawlog) + " --robot " +
+	                   quote(robot.string()) + " --out " + quote(out.string()));
+	EXPECT_EQ(r.exit_code, 0) << r.output;
+	if (err) *err = r.err;
+	return json::parse(r.output.substr(0, r.output.rfind('}') + 1));
+}
+
+TEST(Calibrate, RecoversTheSecondRobotsLawAndTheFileReproducesIt)
+{
+	// The jackal-like robot: S about 1.7 cm where the paper's law says 19 cm at |γ| = 0.3.
+	const auto dir = freshDir("calibrate_jackal");
+	const auto robot = kSrc + "/config/robots/jackal_like.yaml";
+	const auto prior = withoutSModel(robot, dir);
+	const auto rawlog = simulate("figure8", 406, robot, dir);
+	const auto out = dir / "jackal.calibrated.yaml";
+	const auto j = calibrate(rawlog, prior, out);
+	const double g = j["gamma_median"].get<double>();
+	const auto truth = io::RobotConfig::load(robot), paper = io::RobotConfig::load(prior.string());
+	const auto cal = io::RobotConfig::load(out.string());
+	// The stated tolerance (docs/results.md, "Self-calibration"): within 40 % of the truth at
+	// the data's median |γ| (measured: 26 % median, 26 % p90 on seeds 211-215), where the
+	// paper's law is 10 times too large.
+	const double s_true = truth.s_model(g), s_cal = cal.s_model(g);
+	EXPECT_NEAR(s_cal, s_true, 0.4 * s_true) << "gamma " << g;
+	EXPECT_GT(paper.s_model(g), 5 * s_true);
+	// The written file is the run's result: its law through the reported anchors, its wheel
+	// radius scaled by the reported factor.
+	EXPECT_NEAR(cal.s_model(0.0), j["s0"]["value"].get<double>(), 1e-5);
+	EXPECT_NEAR(cal.s_model(1.0), j["s1"]["value"].get<double>(), 1e-5);
+	EXPECT_NEAR(cal.wheel_radius, truth.wheel_radius * j["wheel_scale"]["value"].get<double>(),
+	            1e-6);
+	EXPECT_NEAR(cal.s_model.a1, j["s_model"]["a1"].get<double>(), 1e-9);
+	EXPECT_NEAR(cal.s_model.a2, j["s_model"]["a2"].get<double>(), 1e-6);
+	EXPECT_NEAR(cal.s_model.a3, j["s_model"]["a3"].get<double>(), 1e-6);
+}
+
+TEST(Calibrate, AWheelRadiusFarFromTheDataIsMeasuredAndWarned)
+{
+	const auto dir = freshDir("calibrate_far");
+	const auto robot = kSrc + "/config/robot.yaml";
+	const auto rawlog = simulate("figure8", 407, robot, dir);
+	// robot.yaml says 25 % larger wheels than the ones that drove.
+	std::string text = slurp(withoutSModel(robot, dir));
+	const std::string key = "wheel_radius: 0.1075";
+	const auto at = text.find(key);
+	ASSERT_NE(at, std::string::npos);
+	text.replace(at, key.size(), "wheel_radius: 0.1344");
+	const auto wrong = dir / "wrong.yaml";
+	std::ofstream(wrong) << text;
+	std::string err;
+	const auto j = calibrate(rawlog, wrong, dir / "out.yaml", &err);
+	EXPECT_NE(err.find("effective radius is"), std::string::npos) << err;
+	EXPECT_TRUE(j["wheel_scale"]["observable"].get<bool>());
+	// The learned scale says how far: about 0.1075 / 0.1344 = 0.80.
+	EXPECT_NEAR(j["wheel_scale"]["value"].get<double>(), 0.8, 0.05);
+}
+
 TEST(Calibrate, StraightDrivingKeepsThePriorAndSaysSo)
 {
 	const auto dir = freshDir("calibrate_straight");

@@ -56,16 +56,16 @@ std::string RobotConfig::toYaml(const std::string& header) const
 	std::snprintf(
 	    b, sizeof b,
 	    "%s"
-	    "wheel_radius: %.6g          # r [m], effective wheel radius; > 0\n"
-	    "track_width: %.6g           # W [m], between the wheel centre lines; > 0\n"
-	    "wheelbase: %.6g             # L [m], between the axles; > 0\n"
-	    "mass: %.6g                  # m [kg]; > 0\n"
-	    "yaw_inertia: %.6g           # I_G [kg m^2] about G; > 0\n"
-	    "mass_centre_x: %.6g         # x of the mass centre ahead of G [m]\n"
-	    "max_wheel_speed: %.6g       # motor limit [rad/s]; > 0\n"
-	    "encoder_ticks_per_rev: %ld  # encoder ticks per wheel revolution; integer > 0\n"
-	    "imu:                        # IMU location (x_M, y_M, z_M) in B [m]\n"
-	    "  x: %.6g\n  y: %.6g\n  z: %.6g\n",
+	    "wheel_radius: %.9g          # r [m], effective wheel radius; in [0.01, 2]\n"
+	    "track_width: %.9g           # W [m], between the wheel centre lines; in [0.05, 10]\n"
+	    "wheelbase: %.9g             # L [m], between the axles; in [0.02, 10]\n"
+	    "mass: %.9g                  # m [kg]; in [0.1, 10000]\n"
+	    "yaw_inertia: %.9g           # I_G [kg m^2] about G; in [0.0001, 100000]\n"
+	    "mass_centre_x: %.9g         # x of the mass centre ahead of G [m]; in [-L/2, L/2]\n"
+	    "max_wheel_speed: %.9g       # motor limit [rad/s]; in [0.1, 500]\n"
+	    "encoder_ticks_per_rev: %ld  # encoder ticks per wheel revolution; integer in [1, 1e8]\n"
+	    "imu:                        # IMU location (x_M, y_M, z_M) in B [m], each in [-10, 10]\n"
+	    "  x: %.9g\n  y: %.9g\n  z: %.9g\n",
 	    header.c_str(), wheel_radius, track_width, wheelbase, mass, yaw_inertia, mass_centre_x,
 	    max_wheel_speed, encoder_ticks_per_rev, imu_position.x(), imu_position.y(),
 	    imu_position.z());
@@ -74,9 +74,9 @@ std::string RobotConfig::toYaml(const std::string& header) const
 	{
 		std::snprintf(b, sizeof b,
 		              "s_model:                    # eq. (10): S_hat(gamma) = a1/(a2 |gamma| + a3)\n"
-		              "  a1: %.6g                  # [m], > 0 (normalisation)\n"
-		              "  a2: %.6g                  # [-], >= 0\n"
-		              "  a3: %.6g                  # [-], > 0\n",
+		              "  a1: %.9g                  # [m], in [0.0001, 1] (normalisation)\n"
+		              "  a2: %.9g                  # [-], in [0, 1000]\n"
+		              "  a3: %.9g                  # [-], in [0.0001, 1000]\n",
 		              s_model.a1, s_model.a2, s_model.a3);
 		out += b;
 	}
