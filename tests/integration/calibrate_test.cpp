@@ -69,6 +69,17 @@ double ate(const std::string& rawlog, const fs::path& out)
 
 /** Ŝ(γ) of eq. (10) [m]. */
 double sAt(const kinematics::SModel& m, double g) { return m(g); }
+
+/** `skidloc calibrate --json` (and `extra` options), expecting exit 0: the parsed JSON. */
+json calibrate(const std::string& rawlog, const fs::path& robot, const fs::path& out,
+               std::string* err = nullptr, const std::string& extra = "")
+{
+	const auto r = run(kExe + " calibrate --json --rawlog " + quote(rawlog) + " --robot " +
+	                   quote(robot.string()) + " --out " + quote(out.string()) + extra);
+	EXPECT_EQ(r.exit_code, 0) << r.output;
+	if (err) *err = r.err;
+	return json::parse(r.output.substr(0, r.output.rfind('}') + 1));
+}
 }  // namespace
 
 TEST(Calibrate, LearnsTheLawOfANewRobotFromThePapersCoefficients)
@@ -78,11 +89,8 @@ TEST(Calibrate, LearnsTheLawOfANewRobotFromThePapersCoefficients)
 	const auto prior = withoutSModel(robot, dir);
 	const auto rawlog = simulate("figure8", 405, robot, dir);
 	const auto out = dir / "robot.calibrated.yaml";
-	const auto r = run(kExe + " calibrate --json --rawlog " + quote(rawlog) + " --robot " +
-	                   quote(prior.string()) + " --out " + quote(out.string()) + " --plot " +
-	                   quote((dir / "cal.png").string()));
-	ASSERT_EQ(r.exit_code, 0) << r.output;
-	const auto j = json::parse(r.output.substr(0, r.output.rfind('}') + 1));
+	const auto j =
+	    calibrate(rawlog, prior, out, nullptr, " --plot " + quote((dir / "cal.png").string()));
 	EXPECT_TRUE(j["s1"]["observable"].get<bool>()) << j.dump(2);
 	EXPECT_GT(j["s1"]["samples"].get<int>(), 1000);
 	EXPECT_LT(j["s1"]["std"].get<double>(), 0.5 * j["s1"]["prior_std"].get<double>());
@@ -130,17 +138,6 @@ TEST(Calibrate, LearnsTheLawOfANewRobotFromThePapersCoefficients)
 	             a_paper = replayed(prior.string(), "paper");
 	EXPECT_LT(a_cal, 2.0 * a_true) << a_cal << " m against " << a_true << " m";
 	EXPECT_LT(a_cal, 0.3 * a_paper) << a_cal << " m against " << a_paper << " m";
-}
-
-/** `skidloc calibrate --json`: exit code and the parsed JSON. */
-json calibrate(const std::string& rawlog, const fs::path& robot, const fs::path& out,
-               std::string* err = nullptr)
-{
-	const auto r = run(kExe + " calibrate --json --rawlog " + quote(rawlog) + " --robot " +
-	                   quote(robot.string()) + " --out " + quote(out.string()));
-	EXPECT_EQ(r.exit_code, 0) << r.output;
-	if (err) *err = r.err;
-	return json::parse(r.output.substr(0, r.output.rfind('}') + 1));
 }
 
 TEST(Calibrate, RecoversTheSecondRobotsLawAndTheFileReproducesIt)
@@ -200,11 +197,9 @@ TEST(Calibrate, StraightDrivingKeepsThePriorAndSaysSo)
 	const auto prior = withoutSModel(robot, dir);
 	const auto rawlog = simulate("straight", 402, robot, dir);
 	const auto out = dir / "robot.calibrated.yaml";
-	const auto r = run(kExe + " calibrate --json --rawlog " + quote(rawlog) + " --robot " +
-	                   quote(prior.string()) + " --out " + quote(out.string()));
-	ASSERT_EQ(r.exit_code, 0) << r.output;
-	EXPECT_NE(r.err.find("nothing observable"), std::string::npos) << r.err;
-	const auto j = json::parse(r.output.substr(0, r.output.rfind('}') + 1));
+	std::string err;
+	const auto j = calibrate(rawlog, prior, out, &err);
+	EXPECT_NE(err.find("nothing observable"), std::string::npos) << err;
 	for (const char* k : {"s0", "s1", "wheel_scale"})
 	{
 		EXPECT_FALSE(j[k]["observable"].get<bool>()) << k;
