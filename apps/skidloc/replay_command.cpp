@@ -71,10 +71,11 @@ int runReplayCommand(const ReplayArgs& a)
 		while (std::chrono::steady_clock::now() < end && !stopRequested().load())
 			std::this_thread::sleep_for(std::chrono::milliseconds(20));
 	}
+	// A failed run says one line, its error (its warnings are in summary.json).
+	if (!res.error.empty()) throw std::runtime_error(res.error);
 	if (res.summary.contains("warnings"))
 		for (const auto& w : res.summary["warnings"])
 			std::cerr << "skidloc: warning: " << w.get<std::string>() << "\n";
-	if (!res.error.empty()) throw std::runtime_error(res.error);
 	if (!a.mrpt_simplemap.empty() && !res.interrupted)
 	{
 		const auto st = pipeline::writeMrptSimpleMap(a.out + "/estimates.rawlog", a.map_poses,

@@ -144,3 +144,28 @@ TEST(MappingReplay, NoMapAndBadMappingConfig)
 	EXPECT_NE(r.err.find("bad.yaml"), std::string::npos) << r.err;
 }
 }  // namespace
+
+TEST(MappingReplay, NothingToMapWritesNoMapFilesAndSaysSo)
+{
+	// The calibration scenario has no LiDAR. OctoMap cannot read an empty tree back
+	// (convert_octree rejects it), so no map.ot/map.bt is written, and an earlier run's maps
+	// in the same folder do not stay beside this run's outputs.
+	const auto dir = freshDir("map_empty");
+	ASSERT_EQ(run(quote(SKIDLOC_EXE) + " sim --quiet --scenario calibration --seed 5 --out " +
+	              quote((dir / "x.rawlog").string()))
+	              .exit_code,
+	          0);
+	const auto out = dir / "out";
+	fs::create_directories(out);
+	std::ofstream(out / "map.bt") << "an earlier run's map";
+	const auto r = run(quote(SKIDLOC_EXE) + " replay --quiet --rawlog " +
+	                   quote((dir / "x.rawlog").string()) + " --out " + quote(out.string()));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	EXPECT_NE(r.err.find("nothing was mapped"), std::string::npos) << r.err;
+	EXPECT_FALSE(fs::exists(out / "map.bt"));
+	EXPECT_FALSE(fs::exists(out / "map.ot"));
+	EXPECT_TRUE(fs::exists(out / "occupancy.csv"));
+	const auto s = json::parse(slurp(out / "summary.json"));
+	EXPECT_EQ(s["mapping"]["files"], json::array({"occupancy.csv"}));
+	EXPECT_EQ(s["mapping"]["observations_inserted"], 0);
+}

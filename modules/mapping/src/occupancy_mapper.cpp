@@ -149,8 +149,14 @@ public:
 		stopWorker();
 		if (worker_error_) std::rethrow_exception(worker_error_);
 		csv_.close();
-		maps_.push_back(writeTree(tree_, dir_ + "/map.ot"));  // .ot first: nothing prunes
-		maps_.push_back(writeTree(tree_, dir_ + "/map.bt"));  // the tree in between
+		// OctoMap cannot read a tree without nodes back (convert_octree: "Could not detect
+		// binary OcTree format"): an empty map is not written, and said so.
+		empty_ = tree_.size() == 0;
+		if (!empty_)
+		{
+			maps_.push_back(writeTree(tree_, dir_ + "/map.ot"));  // .ot first: nothing prunes
+			maps_.push_back(writeTree(tree_, dir_ + "/map.bt"));  // the tree in between
+		}
 		finished_ = true;
 	}
 
@@ -161,6 +167,8 @@ public:
 		maps_.clear();
 		csv_.commit();
 		for (auto& f : maps) f->commit();
+		if (empty_)  // no map of an earlier run in this folder beside this run's outputs
+			for (const char* f : {"/map.ot", "/map.bt"}) std::filesystem::remove(dir_ + f);
 	}
 
 	void stopOn(const std::atomic<bool>* stop) { stop_flag_ = stop; }
@@ -207,7 +215,8 @@ public:
 		s["insertion_seconds"] = busy_seconds_;
 		s["points_per_second"] = busy_seconds_ > 0 ? json(points_ / busy_seconds_) : json(nullptr);
 		s["snapshots"] = snapshots_;
-		if (finished_) s["files"] = {"map.ot", "map.bt", "occupancy.csv"};
+		if (finished_)
+			s["files"] = empty_ ? json{"occupancy.csv"} : json{"map.ot", "map.bt", "occupancy.csv"};
 		return s;
 	}
 
@@ -227,6 +236,9 @@ public:
 		if (non_finite_)
 			w.push_back("mapping: skipped " + std::to_string(non_finite_) +
 			            " NaN or infinite points");
+		if (empty_)
+			w.push_back("mapping: nothing was mapped (no range observation inserted): no map.ot "
+			            "or map.bt written, as OctoMap cannot read an empty tree");
 		return w;
 	}
 
@@ -244,6 +256,7 @@ private:
 	// Producer side (the pipeline's thread).
 	PoseHistory poses_;
 	bool static_pose_ = false, external_poses_ = false, finishing_ = false, finished_ = false;
+	bool empty_ = false;  ///< finished with no node: no map files
 	std::deque<mrpt::obs::CObservation::Ptr> pending_;  ///< waiting for the trajectory
 	std::size_t observations_ = 0;
 	std::map<std::string, std::size_t> skipped_;  // both threads: guarded by mutex_
