@@ -105,8 +105,8 @@ monitor:                    # slide alerts (every key optional; defaults shown)
 
 mapping:                    # OctoMap of every range observation at the estimated pose (--no-map: off)
   enabled: true
-  resolution: 0.1           # voxel edge [m], > 0
-  max_range: 30.0           # longer rays only clear free space up to here [m]; < 0: no limit
+  resolution: 0.1           # voxel edge [m], in [0.02, 10]
+  max_range: 30.0           # longer rays only clear free space up to here [m], at most 1000 and 5000 voxels; < 0: no limit
   prob_hit: 0.7             # occupancy probability of an endpoint's voxel, in (0.5, 1)
   prob_miss: 0.4            # of a voxel a ray crosses, in (0, 0.5)
   clamping_min: 0.1192      # probabilities stay within [clamping_min, clamping_max]
@@ -117,10 +117,10 @@ mapping:                    # OctoMap of every range observation at the estimate
   decimation: 1             # use every n-th point of a scan [-], >= 1
   # sensor_labels: [lidar]  # only these sensors (default: every range observation)
   snapshot_period: 0        # also write snapshots/map_<t>.bt every this many seconds of data [s]; 0: none
-  occupancy_box: 2.0        # occupancy.csv: half-size in x and y of the box around the robot [m]
-  occupancy_z_min: 0.1      # ... its bottom and top above the robot's frame [m]
+  occupancy_box: 2.0        # occupancy.csv: half-size in x and y of the box around the robot [m], in (0, 50]
+  occupancy_z_min: 0.1      # ... its bottom and top above the robot's frame [m], in [-50, 50]
   occupancy_z_max: 2.0
-  threads: 2                # ray-tracing threads of the insertion
+  threads: 2                # ray-tracing threads of the insertion, in [1, 64]
   fast_insertion: true      # false: OctoMap's own insertPointCloud (the same map, slower)
   queue_size: 64            # scans waiting for the mapping thread [-]
 
