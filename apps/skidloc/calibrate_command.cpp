@@ -29,9 +29,8 @@ struct CalibrateArgs
 
 nlohmann::ordered_json toJson(const pipeline::CalibratedParameter& p)
 {
-	return {{"value", p.value},         {"std", p.std},
-	        {"prior", p.prior},         {"prior_std", p.prior_std},
-	        {"samples", p.samples},     {"observable", p.observable}};
+	return {{"value", p.value},         {"std", p.std},         {"prior", p.prior},
+	        {"prior_std", p.prior_std}, {"samples", p.samples}, {"observable", p.observable}};
 }
 
 int runCalibrate(const CalibrateArgs& a)
@@ -65,9 +64,8 @@ int runCalibrate(const CalibrateArgs& a)
 		j["s0"] = toJson(r.s0);
 		j["s1"] = toJson(r.s1);
 		j["wheel_scale"] = toJson(r.wheel_scale);
-		j["s_model"] = {{"a1", r.robot.s_model.a1},
-		                {"a2", r.robot.s_model.a2},
-		                {"a3", r.robot.s_model.a3}};
+		j["s_model"] = {
+		    {"a1", r.robot.s_model.a1}, {"a2", r.robot.s_model.a2}, {"a3", r.robot.s_model.a3}};
 		j["wheel_radius"] = r.robot.wheel_radius;
 		j["residual_rms"] = r.residual_rms;
 		j["residual_samples"] = r.residual_n;

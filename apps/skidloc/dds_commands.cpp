@@ -197,7 +197,8 @@ int runEcho(const EchoArgs& a)
 			    << std::endl;
 		return 0;
 	}
-	if (a.topic.empty()) throw std::runtime_error("echo: --topic odom|pose|alerts|calibration is required");
+	if (a.topic.empty())
+		throw std::runtime_error("echo: --topic odom|pose|alerts|calibration is required");
 	std::mutex m;
 	std::condition_variable cv;
 	long received = 0;

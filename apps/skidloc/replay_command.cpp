@@ -25,7 +25,8 @@ namespace
 {
 struct ReplayArgs
 {
-	std::string rawlog, config, robot, out = "out", estimator, plugins, map_poses, mrpt_odometry, mrpt_simplemap;
+	std::string rawlog, config, robot, out = "out", estimator, plugins, map_poses, mrpt_odometry,
+	                                   mrpt_simplemap;
 	std::optional<int> scheme;
 	bool quiet = false, no_map = false, static_pose = false, dds = false, allow_truncated = false;
 	std::size_t max_object_mb = 256;
@@ -82,13 +83,12 @@ int runReplayCommand(const ReplayArgs& a)
 		                                             a.mrpt_simplemap);
 		if (st.frames == 0)
 			std::cerr << "skidloc: warning: " << a.rawlog << " has no range observations"
-			          << (a.map_poses.empty() ? "" : " within " + a.map_poses + "'s times")
-			          << ": " << a.mrpt_simplemap << " is an empty map\n";
+			          << (a.map_poses.empty() ? "" : " within " + a.map_poses + "'s times") << ": "
+			          << a.mrpt_simplemap << " is an empty map\n";
 	}
 	if (!a.mrpt_odometry.empty() && !res.interrupted)
 	{
-		const auto st =
-		    pipeline::writeMrptOdometry(a.out + "/estimates.rawlog", a.mrpt_odometry);
+		const auto st = pipeline::writeMrptOdometry(a.out + "/estimates.rawlog", a.mrpt_odometry);
 		if (st.observations == 0 && a.mrpt_simplemap.empty())
 			std::cerr << "skidloc: warning: " << a.rawlog
 			          << " has no range observations: " << a.mrpt_odometry

@@ -36,5 +36,5 @@ extern "C" void skidlocInstallStopHandlersEarly(int, char**, char**)
 	skidloc::app::installStopHandlers();
 }
 __attribute__((section(".preinit_array"),
-               used)) static void (*const kInstallEarly)(int, char**, char**) =
-    skidlocInstallStopHandlersEarly;
+               used)) static void (*const kInstallEarly)(int, char**,
+                                                         char**) = skidlocInstallStopHandlersEarly;

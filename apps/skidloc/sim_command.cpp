@@ -53,11 +53,11 @@ int runSim(const SimArgs& a)
 	if (!a.quiet)
 		std::cerr << "[sim] " << sc.name << " (seed " << a.seed << "): " << st.imu << " IMU, "
 		          << st.odometry << " wheel, " << st.scans << " LiDAR"
-		          << (st.scans_2d ? ", " + std::to_string(st.scans_2d) + " 2-D LiDAR" : std::string())
-		          << " observations; " << st.slides
-		          << " true slides (" << st.sliding_time << " s); wrote " << outputs.rawlog << ", "
-		          << outputs.gt_tum << ", " << outputs.truth_csv << ", " << outputs.slides_json
-		          << "\n";
+		          << (st.scans_2d ? ", " + std::to_string(st.scans_2d) + " 2-D LiDAR"
+		                          : std::string())
+		          << " observations; " << st.slides << " true slides (" << st.sliding_time
+		          << " s); wrote " << outputs.rawlog << ", " << outputs.gt_tum << ", "
+		          << outputs.truth_csv << ", " << outputs.slides_json << "\n";
 	return 0;
 }
 }  // namespace

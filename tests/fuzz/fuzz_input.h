@@ -1,11 +1,11 @@
 #pragma once
 // Fuzz targets read files, as skidloc does: the input is written to a temporary file first.
 
+#include <unistd.h>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <string>
-#include <unistd.h>
 
 namespace skidloc::fuzz
 {

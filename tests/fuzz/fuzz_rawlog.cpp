@@ -44,7 +44,8 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size, size_t max
 	{
 		std::vector<size_t> names;
 		for (size_t i = 1; i + 6 < size; ++i)
-			if (std::memcmp(data + i, "mrpt::", 6) == 0 && (data[i - 1] & 0x80)) names.push_back(i + (data[i - 1] & 0x7f));
+			if (std::memcmp(data + i, "mrpt::", 6) == 0 && (data[i - 1] & 0x80))
+				names.push_back(i + (data[i - 1] & 0x7f));
 		if (!names.empty())
 		{
 			const size_t at = names[(seed / 2) % names.size()] + 1 + (seed / 7) % 16;

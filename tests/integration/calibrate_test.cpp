@@ -68,7 +68,10 @@ double ate(const std::string& rawlog, const fs::path& out)
 }
 
 /** Ŝ(γ) of eq. (10) [m]. */
-double sAt(const kinematics::SModel& m, double g) { return m(g); }
+double sAt(const kinematics::SModel& m, double g)
+{
+	return m(g);
+}
 
 /** `skidloc calibrate --json` (and `extra` options), expecting exit 0: the parsed JSON. */
 json calibrate(const std::string& rawlog, const fs::path& robot, const fs::path& out,

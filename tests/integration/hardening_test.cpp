@@ -37,7 +37,8 @@ int lines(const std::string& s)
 }
 
 /** The contract for bad input: non-zero exit (not a signal), one line on stderr naming `what`. */
-void expectOneLineError(const CommandResult& r, const std::string& what, const std::string& also = "")
+void expectOneLineError(const CommandResult& r, const std::string& what,
+                        const std::string& also = "")
 {
 	EXPECT_EQ(r.exit_code, 1) << r.output;
 	EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -99,7 +100,8 @@ void putU32(std::string& b, std::size_t at, std::uint32_t v)
 	for (int i = 0; i < 4; ++i) b[at + i] = static_cast<char>((v >> (8 * i)) & 0xff);
 }
 
-std::string replayArgs(const std::string& rawlog, const fs::path& out, const std::string& extra = "")
+std::string replayArgs(const std::string& rawlog, const fs::path& out,
+                       const std::string& extra = "")
 {
 	return "replay --quiet --rawlog " + quote(rawlog) + " --out " + quote(out.string()) + " " +
 	       extra;
@@ -118,8 +120,8 @@ TEST(Hardening, MappingExtentsAreBoundedAndTheLargestAllowedRuns)
 {
 	const auto dir = freshDir("hard_map");
 	const auto box = config(dir, "box.yaml", "^  occupancy_box: 2.0", "  occupancy_box: 5000");
-	expectOneLineError(exe(replayArgs(kFigure8, dir / "o1", "--config " + quote(box))),
-	                   box, "mapping.occupancy_box");
+	expectOneLineError(exe(replayArgs(kFigure8, dir / "o1", "--config " + quote(box))), box,
+	                   "mapping.occupancy_box");
 	const auto z = config(dir, "z.yaml", "^  occupancy_z_max: 2.0", "  occupancy_z_max: 3000");
 	expectOneLineError(exe(replayArgs(kFigure8, dir / "o2", "--config " + quote(z))), z,
 	                   "mapping.occupancy_z_max");
@@ -142,7 +144,8 @@ TEST(Hardening, CorruptLengthFieldsStopAtTheObjectCapNamingTheObject)
 {
 	const auto dir = freshDir("hard_len");
 	const std::string bytes = figure8Bytes(dir);
-	const std::string points = "mrpt::maps::CSimplePointsMap", cloud = "mrpt::obs::CObservationPointCloud";
+	const std::string points = "mrpt::maps::CSimplePointsMap",
+	                  cloud = "mrpt::obs::CObservationPointCloud";
 	const auto p = bytes.find(points), c = bytes.find(cloud);
 	ASSERT_NE(p, std::string::npos);
 	ASSERT_NE(c, std::string::npos);
@@ -176,9 +179,9 @@ TEST(Hardening, NonRegularFilesAreOneLineErrorsNamingThem)
 		expectOneLineError(exe(replayArgs(kFigure8, dir / "o", "--config " + bad)), bad,
 		                   "not a regular");
 		expectOneLineError(exe("stability --robot " + bad), bad, "not a regular");
-		expectOneLineError(exe("eval --gt " + bad + " --est " + quote(kSrc) +
-		                           "/rawlogs/figure8.gt.tum"),
-		                   bad, "not a regular");
+		expectOneLineError(
+		    exe("eval --gt " + bad + " --est " + quote(kSrc) + "/rawlogs/figure8.gt.tum"), bad,
+		    "not a regular");
 	}
 }
 
@@ -190,7 +193,8 @@ TEST(Hardening, TruncatedGzipRawlogsAreErrorsOrWithAllowTruncatedAWarning)
 	for (std::size_t keep : {std::size_t(1), std::size_t(10), std::size_t(200), gz.size() / 2,
 	                         gz.size() - 4, gz.size() - 1})
 	{
-		const auto file = write(dir / ("cut" + std::to_string(keep) + ".rawlog"), gz.substr(0, keep));
+		const auto file =
+		    write(dir / ("cut" + std::to_string(keep) + ".rawlog"), gz.substr(0, keep));
 		const auto r = exe(replayArgs(file, dir / "o"));
 		expectOneLineError(r, file + ": truncated", "gzip stream");
 	}
@@ -227,7 +231,8 @@ TEST(Hardening, YamlErrorsAreFatalNamingFileAndLine)
 		const auto file = config(dir, std::string(c.name) + ".yaml", c.re, c.by);
 		// The line of the edit's last line (the second of a duplicate).
 		const std::string text = slurp(file), by = c.by;
-		const auto pos = by.find('\n') == std::string::npos ? text.find(by) : text.find(by) + by.rfind('\n') + 1;
+		const auto pos =
+		    by.find('\n') == std::string::npos ? text.find(by) : text.find(by) + by.rfind('\n') + 1;
 		ASSERT_NE(text.find(by), std::string::npos);
 		const std::string said =
 		    ":" + std::to_string(std::count(text.begin(), text.begin() + pos, '\n') + 1) + c.said;
@@ -236,7 +241,8 @@ TEST(Hardening, YamlErrorsAreFatalNamingFileAndLine)
 		                   file + said);
 	}
 	// A key of the wrong kind names the key.
-	const auto kind = config(dir, "kind.yaml", "^  # sensor_labels.*$", "  sensor_labels: [[1, 2]]");
+	const auto kind =
+	    config(dir, "kind.yaml", "^  # sensor_labels.*$", "  sensor_labels: [[1, 2]]");
 	expectOneLineError(exe(replayArgs(kFigure8, dir / "o", "--config " + quote(kind))), kind,
 	                   "mapping.sensor_labels");
 }
@@ -246,29 +252,35 @@ TEST(Hardening, NonsenseValuesAreRejectedByEveryCommandThatLoadsTheConfig)
 {
 	const auto dir = freshDir("hard_values");
 	const std::string robot = slurp(kRobot);
-	for (const auto& [key, value] :
-	     std::vector<std::pair<std::string, std::string>>{{"wheel_radius", "1e-300"},
-	                                                      {"wheel_radius", "1e300"},
-	                                                      {"mass", "1e-300"},
-	                                                      {"encoder_ticks_per_rev", "9200000000000000000"},
-	                                                      {"  a1", "1e300"},
-	                                                      {"yaw_inertia", "1e300"},
-	                                                      {"max_wheel_speed", "1e300"}})
+	for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+	         {"wheel_radius", "1e-300"},
+	         {"wheel_radius", "1e300"},
+	         {"mass", "1e-300"},
+	         {"encoder_ticks_per_rev", "9200000000000000000"},
+	         {"  a1", "1e300"},
+	         {"yaw_inertia", "1e300"},
+	         {"max_wheel_speed", "1e300"}})
 	{
-		const auto file = write(dir / "robot.yaml", edit(robot, "^" + key + ":.*$", key + ": " + value));
+		const auto file =
+		    write(dir / "robot.yaml", edit(robot, "^" + key + ":.*$", key + ": " + value));
 		std::string k = key.substr(key.find_first_not_of(' '));
 		if (k == "a1") k = "s_model.a1";
 		expectOneLineError(exe("stability --robot " + quote(file)), file, "key '" + k + "'");
 		expectOneLineError(exe(replayArgs(kFigure8, dir / "o", "--robot " + quote(file))), file,
 		                   "key '" + k + "'");
 	}
-	const auto domain = config(dir, "domain.yaml", "^  robot_id: skidloc", "  robot_id: skidloc\n  domain_id: 9999");
-	const auto unknown = config(dir, "unknown.yaml", "^  robot_id: skidloc", "  robot_id: skidloc\n  bogus: 1");
-	const auto fallback = config(dir, "fallback.yaml", "^fallback_estimator:.*$", "fallback_estimator: acme::Nope");
-	for (const auto& [file, key] : {std::pair{domain, "dds.domain_id"}, {unknown, "dds.bogus"},
+	const auto domain = config(dir, "domain.yaml", "^  robot_id: skidloc",
+	                           "  robot_id: skidloc\n  domain_id: 9999");
+	const auto unknown =
+	    config(dir, "unknown.yaml", "^  robot_id: skidloc", "  robot_id: skidloc\n  bogus: 1");
+	const auto fallback =
+	    config(dir, "fallback.yaml", "^fallback_estimator:.*$", "fallback_estimator: acme::Nope");
+	for (const auto& [file, key] : {std::pair{domain, "dds.domain_id"},
+	                                {unknown, "dds.bogus"},
 	                                {fallback, "fallback_estimator"}})
 	{
-		expectOneLineError(exe(replayArgs(kFigure8, dir / "o", "--config " + quote(file))), file, key);
+		expectOneLineError(exe(replayArgs(kFigure8, dir / "o", "--config " + quote(file))), file,
+		                   key);
 		expectOneLineError(exe("stability --config " + quote(file)), file, key);
 	}
 }
@@ -312,9 +324,11 @@ TEST(Hardening, EvalAndFitInputsAreCheckedNamingFileAndLine)
 	extra[80] += " 1.0";
 	const auto est = (dir / "est.tum").string();
 	fs::copy_file(gt, est);
-	for (const auto& [name, r, line] :
-	     {std::tuple{"equal.tum", equal, int(d) + 2}, {"swapped.tum", swapped, 52}, {"zero.tum", zero, 61},
-	      {"nan.tum", nan, 71}, {"extra.tum", extra, 81}})
+	for (const auto& [name, r, line] : {std::tuple{"equal.tum", equal, int(d) + 2},
+	                                    {"swapped.tum", swapped, 52},
+	                                    {"zero.tum", zero, 61},
+	                                    {"nan.tum", nan, 71},
+	                                    {"extra.tum", extra, 81}})
 	{
 		const auto f = file(name, r);
 		expectOneLineError(exe("eval --gt " + quote(f) + " --est " + quote(est)),
@@ -350,7 +364,8 @@ TEST(Hardening, EvalAndFitInputsAreCheckedNamingFileAndLine)
 	expectOneLineError(exe("fit --truth " + quote(g)), g + ": line 41: gamma");
 	expectOneLineError(exe("fit --truth " + quote(b)), b + ": line 32: t does not increase");
 	std::vector<std::string> flat{header};
-	for (std::size_t i = 1; i < truth.size(); ++i) flat.push_back(setCell(truth[i], gammaCol, "0.5"));
+	for (std::size_t i = 1; i < truth.size(); ++i)
+		flat.push_back(setCell(truth[i], gammaCol, "0.5"));
 	expectOneLineError(exe("fit --truth " + quote(file("flat.csv", flat))), "same |gamma|");
 	// S of the wrong sign everywhere: the fit ran off to 1e34 coefficients (exit 0).
 	const auto sCol = [&]
@@ -364,7 +379,9 @@ TEST(Hardening, EvalAndFitInputsAreCheckedNamingFileAndLine)
 	{
 		std::istringstream row(truth[i]);
 		std::string cell;
-		for (std::size_t k = 0; k <= sCol && std::getline(row, cell, ','); ++k) {}
+		for (std::size_t k = 0; k <= sCol && std::getline(row, cell, ','); ++k)
+		{
+		}
 		negative.push_back(cell == "nan" ? truth[i] : setCell(truth[i], sCol, "-" + cell));
 	}
 	expectOneLineError(exe("fit --truth " + quote(file("negative.csv", negative))),
@@ -395,11 +412,11 @@ TEST(Hardening, SimStopsOnSigintAndSigtermWritingNothing)
 	for (const char* sig : {"INT", "TERM"})
 	{
 		const auto out = dir / sig / "x.rawlog";
-		const auto r =
-		    run("{ " + quote(SKIDLOC_EXE) + " sim --quiet --scenario figure8 --out " + quote(out.string()) +
-		        " & pid=$!; for i in $(seq 500); do ls " + quote(out.parent_path().string()) +
-		        "/*.tmp-* >/dev/null 2>&1 && break; sleep 0.01; done; kill -" + sig +
-		        " $pid; wait $pid; echo rc=$?; }");
+		const auto r = run("{ " + quote(SKIDLOC_EXE) + " sim --quiet --scenario figure8 --out " +
+		                   quote(out.string()) + " & pid=$!; for i in $(seq 500); do ls " +
+		                   quote(out.parent_path().string()) +
+		                   "/*.tmp-* >/dev/null 2>&1 && break; sleep 0.01; done; kill -" + sig +
+		                   " $pid; wait $pid; echo rc=$?; }");
 		EXPECT_NE(r.output.find("rc=130"), std::string::npos) << r.output;
 		EXPECT_NE(r.err.find("[sim] interrupted"), std::string::npos) << r.err;
 		for (const auto& e : fs::directory_iterator(out.parent_path()))
@@ -417,8 +434,9 @@ TEST(Hardening, SigintAtTheStartIsAStopNotADeath)
 	for (const char* delay : {"0.01", "0.05", "0.1", "0.2"})
 	{
 		const auto out = dir / delay;
-		const auto r = run("{ " + quote(SKIDLOC_EXE) + " " + replayArgs(kFigure8, out) + " & pid=$!; sleep " +
-		                   delay + "; kill -INT $pid; wait $pid; echo rc=$?; }");
+		const auto r =
+		    run("{ " + quote(SKIDLOC_EXE) + " " + replayArgs(kFigure8, out) + " & pid=$!; sleep " +
+		        delay + "; kill -INT $pid; wait $pid; echo rc=$?; }");
 		const bool clean = r.output.find("rc=0") != std::string::npos;
 		EXPECT_TRUE(clean || r.output.find("rc=130") != std::string::npos) << r.output;
 		if (clean)

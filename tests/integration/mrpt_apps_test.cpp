@@ -7,11 +7,11 @@
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/mrpt/CObservationSkidSteerState.h>
 
+#include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
-#include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/poses/CPosePDFGaussian.h>
@@ -24,8 +24,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <map>
+#include <sstream>
 
 using namespace skidloc;
 using namespace skidloc::test;
@@ -58,8 +58,8 @@ std::vector<Frame> readFrames(const std::string& file)
 			EXPECT_TRUE(a);
 			Frame f{mrpt::Clock::toDouble(a->timestamp), {}, 0, acts->size()};
 			a->poseChange->getMean(f.change.mean);
-			const auto g = std::dynamic_pointer_cast<mrpt::poses::CPosePDFGaussian>(
-			    a->poseChange.get_ptr());
+			const auto g =
+			    std::dynamic_pointer_cast<mrpt::poses::CPosePDFGaussian>(a->poseChange.get_ptr());
 			EXPECT_TRUE(g) << "a Gaussian pose change";
 			if (g) f.change.cov = g->cov;
 			frames.push_back(f);
@@ -128,9 +128,9 @@ TEST(MrptOdometry, OneActionPerFrameThatRawlogEditReads)
 	                   quote((dir / "odometry.rawlog").string()) + " --info");
 	EXPECT_NE(r.output.find("Actions/SensoryFrame format       : Yes"), std::string::npos)
 	    << r.output;
-	EXPECT_NE(r.output.find("Overall number of objects         : " +
-	                        std::to_string(2 * frames.size())),
-	          std::string::npos)
+	EXPECT_NE(
+	    r.output.find("Overall number of objects         : " + std::to_string(2 * frames.size())),
+	    std::string::npos)
 	    << r.output;
 	EXPECT_NE(r.output.find("lidar2d"), std::string::npos) << r.output;
 }
@@ -168,11 +168,11 @@ TEST(MrptOdometry, IncrementsComposeToTheTrajectoryWithTheFiltersCovariance)
 			++checked_cov;
 		}
 		// Always a valid Gaussian for apps that sample it.
-		EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
-		              Eigen::Matrix3d(f.change.cov.asEigen()))
-		              .eigenvalues()
-		              .minCoeff(),
-		          0.0);
+		EXPECT_GT(
+		    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(Eigen::Matrix3d(f.change.cov.asEigen()))
+		        .eigenvalues()
+		        .minCoeff(),
+		    0.0);
 		prev = e;
 	}
 	EXPECT_LT(worst, 1e-3) << "composed increments against the trajectory [m]";
@@ -187,10 +187,10 @@ TEST(MrptOdometry, WithoutRangeObservationsTheOdometryAloneAndAWarning)
 	              quote((dir / "x.rawlog").string()))
 	              .exit_code,
 	          0);
-	const auto r = run(kExe + " replay --quiet --no-map --rawlog " +
-	                   quote((dir / "x.rawlog").string()) + " --out " +
-	                   quote((dir / "run").string()) + " --mrpt-odometry " +
-	                   quote((dir / "odometry.rawlog").string()));
+	const auto r =
+	    run(kExe + " replay --quiet --no-map --rawlog " + quote((dir / "x.rawlog").string()) +
+	        " --out " + quote((dir / "run").string()) + " --mrpt-odometry " +
+	        quote((dir / "odometry.rawlog").string()));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	EXPECT_NE(r.err.find("has no range observations"), std::string::npos) << r.err;
 	const auto frames = readFrames((dir / "odometry.rawlog").string());
@@ -207,10 +207,10 @@ TEST(MrptOdometry, SimpleMapAtTheGroundTruthPoses)
 {
 	const auto dir = freshDir("mrpt_simplemap");
 	const std::string base = kSrc + "/rawlogs/figure8";
-	const auto r = run(kExe + " replay --quiet --no-map --rawlog " + quote(base + ".rawlog") +
-	                   " --map-poses " + quote(base + ".gt.tum") + " --out " +
-	                   quote((dir / "run").string()) + " --mrpt-simplemap " +
-	                   quote((dir / "gt.simplemap").string()));
+	const auto r =
+	    run(kExe + " replay --quiet --no-map --rawlog " + quote(base + ".rawlog") +
+	        " --map-poses " + quote(base + ".gt.tum") + " --out " + quote((dir / "run").string()) +
+	        " --mrpt-simplemap " + quote((dir / "gt.simplemap").string()));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	mrpt::maps::CSimpleMap map;
 	ASSERT_TRUE(map.loadFromFile((dir / "gt.simplemap").string()));
@@ -254,9 +254,10 @@ TEST(MrptOdometry, IcpSlamAndPfLocalizationRunHeadlessOnItAndOnTheWheelOdometry)
 	              quote((dir / "map.rawlog").string()))
 	              .exit_code,
 	          0);
-	const auto r = run("bash " + quote(kSrc + "/scripts/mrpt_apps.sh") + " " +
-	                   quote(kSrc + "/rawlogs/figure8.rawlog") + " " + quote((dir / "out").string()) +
-	                   " --json --pf " + quote((dir / "map.rawlog").string()));
+	const auto r =
+	    run("bash " + quote(kSrc + "/scripts/mrpt_apps.sh") + " " +
+	        quote(kSrc + "/rawlogs/figure8.rawlog") + " " + quote((dir / "out").string()) +
+	        " --json --pf " + quote((dir / "map.rawlog").string()));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	const auto j = json::parse(r.output.substr(r.output.find('{')));
 	std::map<std::string, double> ate;
@@ -264,8 +265,9 @@ TEST(MrptOdometry, IcpSlamAndPfLocalizationRunHeadlessOnItAndOnTheWheelOdometry)
 	ASSERT_EQ(ate.size(), 6u) << j.dump(2);
 	// icp-slam's path exists for every frame, and with the 2-D LiDAR it is centimetre-good on
 	// either odometry (docs/results.md: MRPT's apps); the raw wheel odometry alone is not.
-	EXPECT_GT(fs::file_size(dir / "out" / "icp_corrected" / "LOG_ICP-SLAM" / "log_estimated_path.txt"),
-	          1000u);
+	EXPECT_GT(
+	    fs::file_size(dir / "out" / "icp_corrected" / "LOG_ICP-SLAM" / "log_estimated_path.txt"),
+	    1000u);
 	EXPECT_LT(ate["icp-slam_on_skidloc"], 0.05);
 	EXPECT_LT(ate["icp-slam_on_wheels"], 0.05);
 	EXPECT_GT(ate["wheel_odometry"], 0.2);

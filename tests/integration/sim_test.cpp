@@ -25,9 +25,9 @@ namespace fs = std::filesystem;
 namespace
 {
 const std::string kSrc = SKIDLOC_SOURCE_DIR;
-const std::vector<std::string> kDatasets = {"figure8",     "circle_sand", "straight",
-                                             "spiral",      "random_mixed", "kin_figure8",
-                                             "kin_strip",   "mm_geometry", "mm_nostill"};
+const std::vector<std::string> kDatasets = {"figure8",   "circle_sand",  "straight",
+                                            "spiral",    "random_mixed", "kin_figure8",
+                                            "kin_strip", "mm_geometry",  "mm_nostill"};
 const std::vector<std::string> kSuffixes = {".rawlog", ".gt.tum", ".truth.csv", ".slides.json"};
 
 CommandResult sim(const std::string& scenario, const fs::path& out, int seed = 1)

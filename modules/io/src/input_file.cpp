@@ -15,8 +15,7 @@ void requireRegularFile(const std::string& path, const std::string& what)
 	std::error_code ec;
 	const auto st = fs::status(path, ec);
 	if (path.empty()) throw InputError("empty file name given for the " + what);
-	if (st.type() == fs::file_type::not_found)
-		throw InputError(path + ": " + what + " not found");
+	if (st.type() == fs::file_type::not_found) throw InputError(path + ": " + what + " not found");
 	if (ec) throw InputError(path + ": cannot access the " + what + ": " + ec.message());
 	const char* kind = st.type() == fs::file_type::directory ? "a folder"
 	                   : st.type() == fs::file_type::fifo    ? "a FIFO (pipe)"
@@ -25,8 +24,7 @@ void requireRegularFile(const std::string& path, const std::string& what)
 	                   : st.type() == fs::file_type::socket ? "a socket"
 	                                                        : nullptr;
 	if (kind) throw InputError(path + ": is " + std::string(kind) + ", not a regular " + what);
-	if (st.type() != fs::file_type::regular)
-		throw InputError(path + ": not a regular " + what);
+	if (st.type() != fs::file_type::regular) throw InputError(path + ": not a regular " + what);
 }
 
 std::string readWholeFile(const std::string& path, const std::string& what,

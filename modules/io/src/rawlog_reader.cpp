@@ -15,11 +15,11 @@ RawlogReader::RawlogReader(const std::string& file, std::size_t max_object_bytes
 
 void RawlogReader::throwTruncated(const std::string& why) const
 {
-	throw TruncatedInput(file_ + ": truncated rawlog: " +
-	                     (why.empty() ? "object #" + std::to_string(index_) +
-	                                        " ends before its data is complete"
-	                                  : why) +
-	                     " (" + std::to_string(index_) + " complete objects were read)");
+	throw TruncatedInput(
+	    file_ + ": truncated rawlog: " +
+	    (why.empty() ? "object #" + std::to_string(index_) + " ends before its data is complete"
+	                 : why) +
+	    " (" + std::to_string(index_) + " complete objects were read)");
 }
 
 mrpt::serialization::CSerializable::Ptr RawlogReader::next(std::vector<char>& raw)
@@ -54,7 +54,8 @@ mrpt::serialization::CSerializable::Ptr RawlogReader::next()
 	{
 		const std::string& msg = file_in_->failure();
 		if (msg.empty()) return;
-		if (file_in_->truncated()) throwTruncated(msg.substr(std::min(msg.size(), file_.size() + 2)));
+		if (file_in_->truncated())
+			throwTruncated(msg.substr(std::min(msg.size(), file_.size() + 2)));
 		throw InputError(msg);
 	};
 	try

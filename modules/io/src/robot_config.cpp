@@ -11,8 +11,10 @@ RobotConfig RobotConfig::fromYaml(YamlSection& y)
 	using S = YamlSection;
 	const auto sensible = [](double lo, double hi)
 	{
-		return [lo, hi](double v)
-		{ return v > 0 ? S::between(lo, hi)(v) : "must be > 0, " + S::between(lo, hi)(v).substr(5); };
+		return [lo, hi](double v) {
+			return v > 0 ? S::between(lo, hi)(v)
+			             : "must be > 0, " + S::between(lo, hi)(v).substr(5);
+		};
 	};
 	RobotConfig c;
 	c.wheel_radius = y.number("wheel_radius", sensible(0.01, 2));
@@ -72,12 +74,13 @@ std::string RobotConfig::toYaml(const std::string& header) const
 	std::string out = b;
 	if (s_model_fitted)
 	{
-		std::snprintf(b, sizeof b,
-		              "s_model:                    # eq. (10): S_hat(gamma) = a1/(a2 |gamma| + a3)\n"
-		              "  a1: %.9g                  # [m], in [0.0001, 1] (normalisation)\n"
-		              "  a2: %.9g                  # [-], in [0, 1000]\n"
-		              "  a3: %.9g                  # [-], in [0.0001, 1000]\n",
-		              s_model.a1, s_model.a2, s_model.a3);
+		std::snprintf(
+		    b, sizeof b,
+		    "s_model:                    # eq. (10): S_hat(gamma) = a1/(a2 |gamma| + a3)\n"
+		    "  a1: %.9g                  # [m], in [0.0001, 1] (normalisation)\n"
+		    "  a2: %.9g                  # [-], in [0, 1000]\n"
+		    "  a3: %.9g                  # [-], in [0.0001, 1000]\n",
+		    s_model.a1, s_model.a2, s_model.a3);
 		out += b;
 	}
 	return out;

@@ -59,8 +59,8 @@ int flowDepthChange(const std::string& v)
 			continue;
 		}
 		if (c == '#' && (i == 0 || v[i - 1] == ' ')) break;
-		if ((c == '"' || c == '\'') && (i == 0 || v[i - 1] == ' ' || v[i - 1] == '[' ||
-		                                v[i - 1] == '{' || v[i - 1] == ','))
+		if ((c == '"' || c == '\'') &&
+		    (i == 0 || v[i - 1] == ' ' || v[i - 1] == '[' || v[i - 1] == '{' || v[i - 1] == ','))
 			quote = c;
 		else if (c == '[' || c == '{')
 			++d;
@@ -150,7 +150,8 @@ void checkYamlText(const std::string& text, const std::string& file)
 		std::size_t value = pos;
 		if (blockKey(l, pos, key, value))
 		{
-			while (!maps.empty() && (maps.back().indent > pos || (item && maps.back().indent == pos)))
+			while (!maps.empty() &&
+			       (maps.back().indent > pos || (item && maps.back().indent == pos)))
 				maps.pop_back();
 			if (!maps.empty() && maps.back().indent == pos)
 			{

@@ -237,8 +237,9 @@ public:
 			w.push_back("mapping: skipped " + std::to_string(non_finite_) +
 			            " NaN or infinite points");
 		if (empty_)
-			w.push_back("mapping: nothing was mapped (no range observation inserted): no map.ot "
-			            "or map.bt written, as OctoMap cannot read an empty tree");
+			w.push_back(
+			    "mapping: nothing was mapped (no range observation inserted): no map.ot "
+			    "or map.bt written, as OctoMap cannot read an empty tree");
 		return w;
 	}
 
@@ -256,7 +257,7 @@ private:
 	// Producer side (the pipeline's thread).
 	PoseHistory poses_;
 	bool static_pose_ = false, external_poses_ = false, finishing_ = false, finished_ = false;
-	bool empty_ = false;  ///< finished with no node: no map files
+	bool empty_ = false;                                ///< finished with no node: no map files
 	std::deque<mrpt::obs::CObservation::Ptr> pending_;  ///< waiting for the trajectory
 	std::size_t observations_ = 0;
 	std::map<std::string, std::size_t> skipped_;  // both threads: guarded by mutex_

@@ -21,8 +21,10 @@ constexpr std::size_t kMinSamples = 250;  // 2 s of learning at 125 Hz
 PipelineConfig calibratingConfig(PipelineConfig c)
 {
 	if (c.estimator_class != "skidloc::SlipAwareEKF")
-		throw std::runtime_error("calibrate needs the estimator skidloc::SlipAwareEKF, the config "
-		                         "names '" + c.estimator_class + "'");
+		throw std::runtime_error(
+		    "calibrate needs the estimator skidloc::SlipAwareEKF, the config "
+		    "names '" +
+		    c.estimator_class + "'");
 	auto& p = c.estimator_params;
 	p["estimate_biases"] = true;
 	p["model_errors"] = true;
@@ -55,7 +57,8 @@ void residual(const std::string& states, CalibrationResult& r)
 	double sum = 0;
 	for (std::size_t i = 0; i < s.size(); ++i)
 		if (std::isfinite(s[i]) && std::isfinite(sh[i]) && std::abs(w[i]) >= 0.3 && slide[i] == 0)
-			sum += (s[i] - sh[i]) * (s[i] - sh[i]), ++r.residual_n, turning.push_back(std::abs(g[i]));
+			sum += (s[i] - sh[i]) * (s[i] - sh[i]), ++r.residual_n,
+			    turning.push_back(std::abs(g[i]));
 	r.residual_rms = r.residual_n ? std::sqrt(sum / r.residual_n) : 0.0;
 	if (!turning.empty())
 	{
@@ -94,8 +97,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	const auto ev = sum.value("estimator_events", nlohmann::json::object());
 	r.s0 = parameter(cal, ev, "s0", "calibration_s_samples", an.s0, an.s0 * sd_log);
 	r.s1 = parameter(cal, ev, "s1", "calibration_s_samples", an.s1, an.s1 * sd_log);
-	r.wheel_scale =
-	    parameter(cal, ev, "wheel_scale", "calibration_wheel_samples", 1.0, sd_k);
+	r.wheel_scale = parameter(cal, ev, "wheel_scale", "calibration_wheel_samples", 1.0, sd_k);
 	r.duration = sum.value("duration", 0.0);
 	r.states_csv = o.work_dir + "/states.csv";
 	residual(r.states_csv, r);
@@ -116,10 +118,11 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 			an_cal = {s_med, s_med};
 			r.s0.value = r.s1.value = s_med;
 			char b[200];
-			std::snprintf(b, sizeof b,
-			              "S_hat(1) came out above S_hat(0) (the turns cover too narrow a range "
-			              "of gamma): written as a constant S = %.2f cm, its value at |gamma| = %.2f",
-			              100 * s_med, r.gamma_median);
+			std::snprintf(
+			    b, sizeof b,
+			    "S_hat(1) came out above S_hat(0) (the turns cover too narrow a range "
+			    "of gamma): written as a constant S = %.2f cm, its value at |gamma| = %.2f",
+			    100 * s_med, r.gamma_median);
 			r.warnings.push_back(b);
 		}
 		r.robot.s_model = an_cal.coefficients(prior.s_model.a1);
@@ -132,8 +135,9 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	else
 		r.wheel_scale.value = 1.0;
 	if (!r.s0.observable && !r.s1.observable && !r.wheel_scale.observable)
-		r.warnings.push_back("nothing observable in this data (it needs turning at several "
-		                     "turn ratios while moving): the prior is kept");
+		r.warnings.push_back(
+		    "nothing observable in this data (it needs turning at several "
+		    "turn ratios while moving): the prior is kept");
 	if (r.wheel_scale.observable && std::abs(r.wheel_scale.value - 1) > 0.15)
 	{
 		char b[200];
@@ -150,22 +154,23 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 
 std::string calibrationHeader(const CalibrationResult& r, const std::string& rawlog)
 {
-	const auto line = [](const char* name, const CalibratedParameter& p, double unit,
-	                     const char* u)
+	const auto line = [](const char* name, const CalibratedParameter& p, double unit, const char* u)
 	{
 		char b[256];
-		std::snprintf(b, sizeof b,
-		              "#   %-12s %8.4g %s  (sigma %.2g %s; prior %.4g, sigma %.2g; %zu samples)%s\n",
-		              name, p.value * unit, u, p.std * unit, u, p.prior * unit,
-		              p.prior_std * unit, p.samples, p.observable ? "" : ": NOT observable, prior kept");
+		std::snprintf(
+		    b, sizeof b,
+		    "#   %-12s %8.4g %s  (sigma %.2g %s; prior %.4g, sigma %.2g; %zu samples)%s\n", name,
+		    p.value * unit, u, p.std * unit, u, p.prior * unit, p.prior_std * unit, p.samples,
+		    p.observable ? "" : ": NOT observable, prior kept");
 		return std::string(b);
 	};
 	char b[512];
-	std::snprintf(b, sizeof b,
-	              "# Calibrated by `skidloc calibrate` from %s (%.1f s of data): the online\n"
-	              "# calibration of SlipAwareEKF, IMU and wheels only, no ground truth.\n"
-	              "# S - S_hat(gamma) RMS residual %.2f cm over %zu turning, non-sliding samples.\n",
-	              rawlog.c_str(), r.duration, 100 * r.residual_rms, r.residual_n);
+	std::snprintf(
+	    b, sizeof b,
+	    "# Calibrated by `skidloc calibrate` from %s (%.1f s of data): the online\n"
+	    "# calibration of SlipAwareEKF, IMU and wheels only, no ground truth.\n"
+	    "# S - S_hat(gamma) RMS residual %.2f cm over %zu turning, non-sliding samples.\n",
+	    rawlog.c_str(), r.duration, 100 * r.residual_rms, r.residual_n);
 	std::string h = b;
 	h += line("S_hat(0)", r.s0, 100, "cm");
 	h += line("S_hat(1)", r.s1, 100, "cm");

@@ -69,8 +69,7 @@ void ReadAhead::produce()
 				b.objs.push_back(std::move(obj));
 				if (b.raw) b.raw_end.push_back(b.raw->size());
 			}
-			if (b.end || b.objs.size() >= limit ||
-			    reader_.bytesRead() - batch_start >= kBatchBytes)
+			if (b.end || b.objs.size() >= limit || reader_.bytesRead() - batch_start >= kBatchBytes)
 			{
 				batch_start = reader_.bytesRead();
 				if (!push(std::move(b), garbage) || b.end) return;

@@ -75,8 +75,8 @@ mrpt::obs::CObservation2DRangeScan::Ptr Lidar2DSimulator::scan(double epoch_time
 	auto obs = mrpt::obs::CObservation2DRangeScan::Create();
 	obs->timestamp = mrpt::Clock::fromDouble(epoch_time);
 	obs->sensorLabel = "lidar2d";
-	obs->sensorPose = mrpt::poses::CPose3D(m_.mount_xyz.x(), m_.mount_xyz.y(), m_.mount_xyz.z(),
-	                                       0, 0, 0);
+	obs->sensorPose =
+	    mrpt::poses::CPose3D(m_.mount_xyz.x(), m_.mount_xyz.y(), m_.mount_xyz.z(), 0, 0, 0);
 	obs->aperture = static_cast<float>(m_.fov_deg * M_PI / 180.0);
 	obs->rightToLeft = true;
 	obs->maxRange = static_cast<float>(m_.max_range);

@@ -289,8 +289,9 @@ Scenario Scenario::load(const std::string& file, const io::RobotConfig& robot)
 	sc.name = root.string("name", std::filesystem::path(file).stem().string());
 	root.string("description", "");
 	// A day of data at most (the rawlog grows by about 1.5 MB per minute).
-	sc.duration = root.number("duration", [](double v)
-	                          { return v > 0 ? (v <= 86400 ? "" : "must be at most 86400") : "must be > 0"; });
+	sc.duration = root.number(
+	    "duration", [](double v)
+	    { return v > 0 ? (v <= 86400 ? "" : "must be at most 86400") : "must be > 0"; });
 	sc.dynamics_rate =
 	    root.number("dynamics_rate", sc.dynamics_rate, YamlSection::between(100, 100000));
 	if (root.has("start"))

@@ -43,7 +43,8 @@ std::optional<io::StampedPose> interpolate(const std::vector<io::StampedPose>& e
 
 /** Compares `est` with `gt` at the ground-truth times inside the estimate's time span, or,
  *  when the estimate has fewer than half as many poses (icp-slam's path: one per scan), at
- *  the estimate's times inside the ground truth's. Throws std::invalid_argument when they share fewer than 2 times. */
+ *  the estimate's times inside the ground truth's. Throws std::invalid_argument when they share
+ * fewer than 2 times. */
 TrajectoryMetrics compareTrajectories(const std::vector<io::StampedPose>& gt,
                                       const std::vector<io::StampedPose>& est,
                                       Alignment align = Alignment::None, double rpe_distance = 1.0);

@@ -29,13 +29,13 @@ struct CalibratedParameter
 struct CalibrationResult
 {
 	CalibratedParameter s0, s1, wheel_scale;  ///< Ŝ(0), Ŝ(±1) [m], wheel-radius scale [-]
-	io::RobotConfig robot;                     ///< the prior with what was observable
-	double residual_rms = 0;    ///< of S − Ŝ(γ) over turning, non-sliding samples [m]
+	io::RobotConfig robot;                    ///< the prior with what was observable
+	double residual_rms = 0;  ///< of S − Ŝ(γ) over turning, non-sliding samples [m]
 	std::size_t residual_n = 0;
-	double gamma_median = 0;    ///< |γ| of those samples [-]
-	double duration = 0;        ///< of the data [s]
+	double gamma_median = 0;  ///< |γ| of those samples [-]
+	double duration = 0;      ///< of the data [s]
 	std::vector<std::string> warnings;
-	std::string states_csv;     ///< the run's states.csv (for the plot)
+	std::string states_csv;  ///< the run's states.csv (for the plot)
 };
 
 /** Runs the calibration; throws with one line on bad input (no IMU, no wheel data, a

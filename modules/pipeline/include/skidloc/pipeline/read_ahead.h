@@ -73,8 +73,8 @@ public:
 	static constexpr std::uint64_t kBatchBytes = 16u << 20;
 
 	/** The next object, nullptr at a clean end; rethrows the reader's error as io::InputError
-	 *  (io::TruncatedInput) when it reaches the object where reading failed. The previous object's reference held
-	 *  here is released to the reading thread. */
+	 *  (io::TruncatedInput) when it reaches the object where reading failed. The previous object's
+	 * reference held here is released to the reading thread. */
 	mrpt::serialization::CSerializable::Ptr next();
 	/** The stored bytes of the object next() returned last (empty without keep_raw). */
 	RawBytes lastRaw() const;

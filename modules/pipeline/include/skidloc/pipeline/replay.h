@@ -30,7 +30,7 @@ struct ReplayOptions
 	double rate = 0;           ///< pace to data time / rate (1: real time); 0: as fast as possible
 	bool live = false;         ///< a live source: the mapper drops scans when behind
 	std::size_t max_object_mb = 256;  ///< memory one rawlog object may take while read [MB]
-	bool allow_truncated = false;  ///< a rawlog that ends early: a warning, status "truncated"
+	bool allow_truncated = false;     ///< a rawlog that ends early: a warning, status "truncated"
 	const std::atomic<bool>* stop = nullptr;  ///< set: the mapper drops the scans still queued
 	/** Called for every estimate and for every alert start/end (e.g. DDS publishers). */
 	std::function<void(const estimation::EstimatorState&)> on_estimate;

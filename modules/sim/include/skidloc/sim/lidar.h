@@ -36,8 +36,7 @@ class Lidar2DSimulator
 public:
 	Lidar2DSimulator(const Lidar2DModel& m, const World& w, unsigned long seed);
 	/** One scan from the robot at `s`, stamped `epoch_time` [s]; label `lidar2d`. */
-	mrpt::obs::CObservation2DRangeScan::Ptr scan(double epoch_time,
-	                                             const dynamics::PlanarState& s);
+	mrpt::obs::CObservation2DRangeScan::Ptr scan(double epoch_time, const dynamics::PlanarState& s);
 
 private:
 	Lidar2DModel m_;

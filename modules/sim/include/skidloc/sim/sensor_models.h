@@ -47,12 +47,12 @@ struct LidarModel
 struct Lidar2DModel
 {
 	bool enabled = false;
-	double rate = 5.0;                          ///< scans per second [Hz]
-	int beams = 360;                            ///< over the field of view
-	double fov_deg = 360.0;                     ///< field of view [deg]
-	double max_range = 20.0;                    ///< [m]
-	double range_noise = 0.01;                  ///< σ [m]
-	Eigen::Vector3d mount_xyz{0.10, 0.0, 0.30}; ///< sensor origin in B [m]
+	double rate = 5.0;                           ///< scans per second [Hz]
+	int beams = 360;                             ///< over the field of view
+	double fov_deg = 360.0;                      ///< field of view [deg]
+	double max_range = 20.0;                     ///< [m]
+	double range_noise = 0.01;                   ///< σ [m]
+	Eigen::Vector3d mount_xyz{0.10, 0.0, 0.30};  ///< sensor origin in B [m]
 };
 
 struct GroundTruthModel

@@ -20,7 +20,8 @@ struct SimOutputs
 
 struct SimStats
 {
-	std::size_t imu = 0, odometry = 0, scans = 0, scans_2d = 0, actions = 0, gt_poses = 0, slides = 0;
+	std::size_t imu = 0, odometry = 0, scans = 0, scans_2d = 0, actions = 0, gt_poses = 0,
+	            slides = 0;
 	double sliding_time = 0;  ///< [s]
 };
 
