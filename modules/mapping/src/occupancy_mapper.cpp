@@ -1,4 +1,5 @@
 #include <skidloc/io/atomic_file.h>
+#include <skidloc/io/channel.h>
 #include <skidloc/io/number_format.h>
 #include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/mapping/range_points.h>
@@ -8,19 +9,14 @@
 
 #include <octomap/OcTree.h>
 
-#include <pthread.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <iostream>
-#include <map>
-#include <mutex>
-#include <thread>
 
 namespace skidloc::mapping
 {
@@ -32,6 +28,40 @@ struct Job
 {
 	mrpt::obs::CObservation::Ptr obs;
 	StampedPose pose;  ///< of B at the observation's time
+};
+
+/** Range observations not inserted, by cause. Each thread has its own (the pipeline's and the
+ *  mapping thread's), added up once the mapping thread has ended: no counter is shared. */
+struct SkipCounts
+{
+	std::size_t other_sensor_label = 0, no_timestamp = 0, outside_trajectory = 0, interrupted = 0,
+	            dropped_behind = 0, bad_sensor_pose = 0, outside_tree = 0, map_memory_limit = 0;
+
+	SkipCounts& operator+=(const SkipCounts& o)
+	{
+		other_sensor_label += o.other_sensor_label, no_timestamp += o.no_timestamp;
+		outside_trajectory += o.outside_trajectory, interrupted += o.interrupted;
+		dropped_behind += o.dropped_behind, bad_sensor_pose += o.bad_sensor_pose;
+		outside_tree += o.outside_tree, map_memory_limit += o.map_memory_limit;
+		return *this;
+	}
+	/** (summary.json key, count, warning text or null), in the key order of summary.json. */
+	template <class F>
+	void forEach(F&& f) const
+	{
+		f("bad_sensor_pose", bad_sensor_pose, "range observations with a non-finite sensor pose");
+		f("dropped_behind", dropped_behind,
+		  "range observations dropped: the mapping thread was behind");
+		f("interrupted", interrupted, nullptr);
+		f("map_memory_limit", map_memory_limit,
+		  "range observations: the map reached mapping.max_memory_mb");
+		f("no_timestamp", no_timestamp, "range observations without a timestamp");
+		f("other_sensor_label", other_sensor_label, nullptr);
+		f("outside_trajectory", outside_trajectory,
+		  "range observations outside the trajectory's time span");
+		f("outside_tree", outside_tree,
+		  "range observations whose sensor lies outside the map's extent");
+	}
 };
 
 /** What a tree node takes on the heap, children arrays and allocator overhead included, on
@@ -78,7 +108,10 @@ public:
 	      when_behind_(wb),
 	      tree_(c.resolution),
 	      inserter_(c.threads),
-	      csv_(out_dir + "/occupancy.csv")
+	      csv_(out_dir + "/occupancy.csv"),
+	      worker_("skidloc-map", c.queue_size,
+	              wb == WhenBehind::Drop ? io::WhenFull::Drop : io::WhenFull::Wait,
+	              [this](Job& j) { handle(j); })
 	{
 		tree_.setProbHit(c.prob_hit);
 		tree_.setProbMiss(c.prob_miss);
@@ -86,10 +119,7 @@ public:
 		tree_.setClampingThresMax(c.clamping_max);
 		tree_.setOccupancyThres(c.occupancy_threshold);
 		csv_.stream() << occupancyCsvHeader() << '\n';
-		worker_ = std::thread([this] { run(); });
 	}
-
-	~Impl() { stopWorker(); }
 
 	void useStaticPose() { static_pose_ = true; }
 	void usePoses(PoseHistory p)
@@ -105,13 +135,13 @@ public:
 		    std::find(cfg_.sensor_labels.begin(), cfg_.sensor_labels.end(), o->sensorLabel) ==
 		        cfg_.sensor_labels.end())
 		{
-			++skipped_["other_sensor_label"];
+			++skipped_.other_sensor_label;
 			return false;
 		}
 		++observations_;
 		if (o->timestamp == INVALID_TIMESTAMP && !static_pose_)
 		{
-			++skipped_["no_timestamp"];
+			++skipped_.no_timestamp;
 			return true;
 		}
 		if (static_pose_)
@@ -129,7 +159,7 @@ public:
 			while (pending_.size() > cfg_.queue_size)
 			{
 				pending_.pop_front();
-				skip("outside_trajectory");
+				++skipped_.outside_trajectory;
 			}
 		}
 		return true;
@@ -146,8 +176,9 @@ public:
 	{
 		finishing_ = true;
 		release(true);
-		stopWorker();
-		if (worker_error_) std::rethrow_exception(worker_error_);
+		worker_.finish();  // rethrows what the mapping thread threw; its counters are ours now
+		skipped_ += worker_skipped_;
+		skipped_.dropped_behind += worker_.dropped();
 		csv_.close();
 		// OctoMap cannot read a tree without nodes back (convert_octree: "Could not detect
 		// binary OcTree format"): an empty map is not written, and said so.
@@ -183,7 +214,11 @@ public:
 		s["observations_inserted"] = inserted_;
 		json sk = json::object();
 		std::size_t total = 0;
-		for (const auto& [k, v] : skipped_) sk[k] = v, total += v;
+		skipped_.forEach(
+		    [&](const char* k, std::size_t v, const char*)
+		    {
+			    if (v) sk[k] = v, total += v;
+		    });
 		s["observations_skipped"] = sk;
 		s["observations_skipped_total"] = total;
 		s["points_inserted"] = points_;
@@ -222,17 +257,12 @@ public:
 
 	std::vector<std::string> warnings() const
 	{
-		static const std::map<std::string, std::string> what = {
-		    {"outside_trajectory", "range observations outside the trajectory's time span"},
-		    {"no_timestamp", "range observations without a timestamp"},
-		    {"bad_sensor_pose", "range observations with a non-finite sensor pose"},
-		    {"dropped_behind", "range observations dropped: the mapping thread was behind"},
-		    {"outside_tree", "range observations whose sensor lies outside the map's extent"},
-		    {"map_memory_limit", "range observations: the map reached mapping.max_memory_mb"}};
 		std::vector<std::string> w;
-		for (const auto& [k, v] : skipped_)
-			if (what.count(k))
-				w.push_back("mapping: skipped " + std::to_string(v) + " " + what.at(k));
+		skipped_.forEach(
+		    [&](const char*, std::size_t v, const char* what)
+		    {
+			    if (v && what) w.push_back("mapping: skipped " + std::to_string(v) + " " + what);
+		    });
 		if (non_finite_)
 			w.push_back("mapping: skipped " + std::to_string(non_finite_) +
 			            " NaN or infinite points");
@@ -260,27 +290,17 @@ private:
 	bool empty_ = false;                                ///< finished with no node: no map files
 	std::deque<mrpt::obs::CObservation::Ptr> pending_;  ///< waiting for the trajectory
 	std::size_t observations_ = 0;
-	std::map<std::string, std::size_t> skipped_;  // both threads: guarded by mutex_
+	SkipCounts skipped_;  ///< the pipeline thread's; after finish(), all
 
-	// The queue.
-	std::mutex mutex_;
-	std::condition_variable wake_worker_, wake_producer_;
-	std::deque<Job> queue_;
-	bool stop_ = false;
-	std::thread worker_;
-	std::exception_ptr worker_error_;
-
-	// Worker side.
+	// Worker side: read by the pipeline's thread only after finish() joined the worker.
 	std::size_t inserted_ = 0, points_ = 0, non_finite_ = 0, z_limited_ = 0, max_range_rays_ = 0;
 	std::size_t snapshots_ = 0;
 	double busy_seconds_ = 0, next_snapshot_ = NAN;
 	octomap::Pointcloud cloud_;
+	SkipCounts worker_skipped_;
 
-	void skip(const std::string& why)
-	{
-		std::lock_guard<std::mutex> l(mutex_);
-		++skipped_[why];
-	}
+	/** The mapping thread, behind a bounded channel (last: stopped before the rest goes). */
+	io::ChannelWorker<Job> worker_;
 
 	/** Sends the waiting observations whose time the trajectory has reached; with `all`, the
 	 *  others are outside it. */
@@ -294,12 +314,12 @@ private:
 				if (auto p = poses_.at(t))
 					enqueue({*it, *p});
 				else
-					skip("outside_trajectory");  // before the first pose
+					++skipped_.outside_trajectory;  // before the first pose
 				it = pending_.erase(it);
 			}
 			else if (all)
 			{
-				skip("outside_trajectory");
+				++skipped_.outside_trajectory;
 				it = pending_.erase(it);
 			}
 			else
@@ -311,70 +331,31 @@ private:
 
 	void enqueue(Job j)
 	{
-		std::unique_lock<std::mutex> l(mutex_);
 		if (stopping())
 		{
-			++skipped_["interrupted"];
+			++skipped_.interrupted;
 			return;
 		}
-		if (queue_.size() >= cfg_.queue_size)
-		{
-			if (when_behind_ == WhenBehind::Drop)
-			{
-				++skipped_["dropped_behind"];
-				return;
-			}
-			wake_producer_.wait(l, [&] { return queue_.size() < cfg_.queue_size || stop_; });
-		}
-		queue_.push_back(std::move(j));
-		wake_worker_.notify_one();
+		// Dropped when behind (live) is counted by the channel; refused after a mapping
+		// error, which finish() throws.
+		worker_.push(std::move(j));
 	}
 
-	void stopWorker()
+	/** On the mapping thread. A non-finite sensor pose skips the scan; other errors stop it. */
+	void handle(Job& j)
 	{
+		if (stopping())
 		{
-			std::lock_guard<std::mutex> l(mutex_);
-			stop_ = true;
+			++worker_skipped_.interrupted;  // Ctrl-C: the map as it is, now
+			return;
 		}
-		wake_worker_.notify_all();
-		wake_producer_.notify_all();
-		if (worker_.joinable()) worker_.join();
-	}
-
-	void run()
-	{
-		pthread_setname_np(pthread_self(), "skidloc-map");  // for top -H, perf, gdb
-		for (;;)
+		try
 		{
-			Job j;
-			{
-				std::unique_lock<std::mutex> l(mutex_);
-				wake_worker_.wait(l, [&] { return !queue_.empty() || stop_; });
-				if (queue_.empty()) return;  // stopped and drained
-				j = std::move(queue_.front());
-				queue_.pop_front();
-			}
-			wake_producer_.notify_one();
-			if (stopping())
-			{
-				skip("interrupted");  // Ctrl-C: the map as it is, now
-				continue;
-			}
-			try
-			{
-				insert(j);
-			}
-			catch (const BadSensorPose&)
-			{
-				skip("bad_sensor_pose");
-			}
-			catch (const std::exception&)
-			{
-				worker_error_ = std::current_exception();
-				std::lock_guard<std::mutex> l(mutex_);
-				queue_.clear();
-				return;
-			}
+			insert(j);
+		}
+		catch (const BadSensorPose&)
+		{
+			++worker_skipped_.bad_sensor_pose;
 		}
 	}
 
@@ -403,12 +384,12 @@ private:
 		octomap::OcTreeKey k;
 		if (!tree_.coordToKeyChecked(origin, k))
 		{
-			skip("outside_tree");
+			++worker_skipped_.outside_tree;
 			return;
 		}
 		if (tree_.size() * kBytesPerNode > cfg_.max_memory_mb << 20)
 		{
-			skip("map_memory_limit");
+			++worker_skipped_.map_memory_limit;
 			return;
 		}
 		if (cfg_.fast_insertion)

@@ -1,8 +1,6 @@
 #include <skidloc/io/errors.h>
 #include <skidloc/pipeline/read_ahead.h>
 
-#include <pthread.h>
-
 #include <algorithm>
 
 namespace skidloc::pipeline
@@ -11,38 +9,21 @@ ReadAhead::ReadAhead(io::RawlogReader& reader, std::size_t batch, std::size_t ba
                      bool keep_raw)
     : reader_(reader),
       batch_size_(std::max<std::size_t>(1, batch)),
-      capacity_(std::max<std::size_t>(1, batches)),
       keep_raw_(keep_raw),
-      thread_([this] { produce(); })
+      batches_(std::max<std::size_t>(1, batches))
 {
+	thread_.start("skidloc-read", [this] { produce(); });
 }
 
 ReadAhead::~ReadAhead()
 {
-	{
-		std::lock_guard<std::mutex> lk(m_);
-		stopping_ = true;
-	}
-	not_full_.notify_all();
+	batches_.cancel();  // wakes the reading thread if it waits for room
 	thread_.join();
-}
-
-bool ReadAhead::push(Batch&& b, std::vector<Ptr>& garbage)
-{
-	std::unique_lock<std::mutex> lk(m_);
-	not_full_.wait(lk, [&] { return stopping_ || queue_.size() < capacity_; });
-	if (stopping_) return false;
-	queue_.push_back(std::move(b));
-	const bool was_empty = queue_.size() == 1;
-	garbage.swap(garbage_);
-	lk.unlock();
-	if (was_empty) not_empty_.notify_one();  // the consumer waits only on an empty queue
-	return true;
 }
 
 void ReadAhead::produce()
 {
-	pthread_setname_np(pthread_self(), "skidloc-read");  // for top -H, perf, gdb
+	using Push = io::Channel<Batch>::Push;
 	std::vector<Ptr> garbage;
 	Batch b;
 	const auto fresh = [&]
@@ -72,7 +53,8 @@ void ReadAhead::produce()
 			if (b.end || b.objs.size() >= limit || reader_.bytesRead() - batch_start >= kBatchBytes)
 			{
 				batch_start = reader_.bytesRead();
-				if (!push(std::move(b), garbage) || b.end) return;
+				const bool end = b.end;
+				if (batches_.push(std::move(b)) != Push::Ok || end) return;
 				limit = batch_size_;
 				recycler_->takeAll(garbage);
 				garbage.clear();  // destroyed here, in the thread that allocated them
@@ -84,7 +66,7 @@ void ReadAhead::produce()
 	{
 		b.error = io::oneLine(e);
 		b.truncated = dynamic_cast<const io::TruncatedInput*>(&e) != nullptr;
-		push(std::move(b), garbage);
+		batches_.push(std::move(b));  // in order: after the objects read before the error
 	}
 }
 
@@ -109,13 +91,13 @@ mrpt::serialization::CSerializable::Ptr ReadAhead::next()
 		}
 		// Everything read so far at once: one lock and one wake-up per batch, not per object.
 		taken_.clear(), batch_pos_ = 0, obj_pos_ = 0;
-		std::unique_lock<std::mutex> lk(m_);
-		not_empty_.wait(lk, [&] { return !queue_.empty(); });
-		taken_.swap(queue_);
-		for (auto& p : done_) garbage_.push_back(std::move(p));
-		lk.unlock();
-		done_.clear();
-		not_full_.notify_one();
+		recycler_->put(done_);
+		if (!batches_.popAll(taken_))
+		{
+			// The reading thread ends with an end or error batch: only a bug gets here.
+			finished_ = true;
+			throw io::InputError("rawlog read-ahead stopped without an end");
+		}
 	}
 	Ptr& slot = taken_[batch_pos_].objs[obj_pos_++];
 	Ptr obj = slot;

@@ -2,7 +2,6 @@
 #include <skidloc/mrpt/CObservationSkidSteerState.h>
 #include <skidloc/pipeline/replay_outputs.h>
 
-#include <pthread.h>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
@@ -59,10 +58,7 @@ ReplayOutputs::ReplayOutputs(const std::string& dir, bool with_rawlog)
 	}
 }
 
-ReplayOutputs::~ReplayOutputs()
-{
-	stopWriter();
-}
+ReplayOutputs::~ReplayOutputs() = default;  // an unfinished run: the writer is cancelled
 
 void ReplayOutputs::input(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
 {
@@ -93,70 +89,30 @@ void ReplayOutputs::estimate(const estimation::EstimatorState& st, bool slide)
 void ReplayOutputs::handOver()
 {
 	if (!batch_.size()) return;
-	std::unique_lock<std::mutex> l(mutex_);
-	if (!writer_.joinable()) writer_ = std::thread([this] { run(); });
-	cv_.wait(l, [&] { return queue_.size() < kBatchesInFlight || error_; });
-	queue_.push_back(std::move(batch_));
-	if (!spare_.empty())
-	{
-		batch_ = std::move(spare_.back());
-		spare_.pop_back();
-	}
-	else
+	if (!writer_)
+		writer_ = std::make_unique<io::ChannelWorker<Batch>>(
+		    "skidloc-write", kBatchesInFlight, io::WhenFull::Wait,
+		    [this](Batch& jobs) { writeBatch(jobs); });
+	writer_->push(std::move(batch_));  // refused after a write error, which commit() throws
+	if (!spare_.tryPop(batch_))
 	{
 		batch_ = {};
 		batch_.reserve();
 	}
-	cv_.notify_all();
 }
 
-void ReplayOutputs::run()
+void ReplayOutputs::writeBatch(Batch& jobs)
 {
-	pthread_setname_np(pthread_self(), "skidloc-write");  // for top -H, perf, gdb
-	Batch jobs;
-	for (;;)
+	write(jobs);
+	if (rawlog_)
 	{
-		if (recycler_) recycler_->put(jobs.inputs);
-		jobs.clear();  // releases the input objects written (unless recycled)
-		{
-			std::unique_lock<std::mutex> l(mutex_);
-			if (jobs.estimates.capacity() || jobs.inputs.capacity())
-				spare_.push_back(std::move(jobs));
-			cv_.wait(l, [&] { return !queue_.empty() || stop_; });
-			if (queue_.empty()) return;
-			jobs = std::move(queue_.front());
-			queue_.pop_front();
-			cv_.notify_all();
-		}
-		try
-		{
-			write(jobs);
-			if (rawlog_)
-			{
-				rawlog_->stream().write(rawlog_block_.data(),
-				                        static_cast<std::streamsize>(rawlog_block_.size()));
-				rawlog_block_.clear();
-			}
-		}
-		catch (...)
-		{
-			std::lock_guard<std::mutex> l(mutex_);
-			error_ = std::current_exception();
-			queue_.clear();
-			cv_.notify_all();
-			return;
-		}
+		rawlog_->stream().write(rawlog_block_.data(),
+		                        static_cast<std::streamsize>(rawlog_block_.size()));
+		rawlog_block_.clear();
 	}
-}
-
-void ReplayOutputs::stopWriter()
-{
-	{
-		std::lock_guard<std::mutex> l(mutex_);
-		stop_ = true;
-	}
-	cv_.notify_all();
-	if (writer_.joinable()) writer_.join();
+	if (recycler_) recycler_->put(jobs.inputs);
+	jobs.clear();  // releases the input objects written (unless recycled)
+	if (jobs.estimates.capacity() || jobs.inputs.capacity()) spare_.push(std::move(jobs));
 }
 
 void ReplayOutputs::write(const Batch& b)
@@ -238,8 +194,7 @@ void ReplayOutputs::writeEstimate(const estimation::EstimatorState& st, bool sli
 void ReplayOutputs::commit()
 {
 	handOver();
-	stopWriter();
-	if (error_) std::rethrow_exception(error_);
+	if (writer_) writer_->finish();  // throws the writing thread's first error
 	tum_.commit();
 	csv_.commit();
 	if (rawlog_) rawlog_->commit();

@@ -8,13 +8,12 @@
 // go back to the reading thread to be destroyed there, so that glibc's allocator frees them
 // into the arena they came from without taking its lock against the thread allocating in it.
 
+#include <skidloc/io/channel.h>
 #include <skidloc/io/rawlog_reader.h>
 
-#include <condition_variable>
+#include <algorithm>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace skidloc::pipeline
@@ -30,22 +29,14 @@ public:
 	 *  capacity (the caller's batch is filled again). */
 	void put(std::vector<Ptr>& objs)
 	{
-		std::lock_guard<std::mutex> lk(m_);
-		for (auto& p : objs)
-			if (p) bin_.push_back(std::move(p));
-		objs.clear();
+		objs.erase(std::remove(objs.begin(), objs.end(), nullptr), objs.end());
+		bin_.pushAll(objs);
 	}
 	/** Appends everything handed back so far to `out`. */
-	void takeAll(std::vector<Ptr>& out)
-	{
-		std::lock_guard<std::mutex> lk(m_);
-		for (auto& p : bin_) out.push_back(std::move(p));
-		bin_.clear();
-	}
+	void takeAll(std::vector<Ptr>& out) { bin_.tryPopAll(out); }
 
 private:
-	std::mutex m_;
-	std::vector<Ptr> bin_;
+	io::Channel<Ptr> bin_;  ///< unbounded
 };
 
 /** An object's bytes as stored in the rawlog: [begin, end) of a block that the objects of one
@@ -95,26 +86,21 @@ private:
 		bool truncated = false;                  ///< the error is the file ending early
 	};
 	io::RawlogReader& reader_;
-	const std::size_t batch_size_, capacity_;
+	const std::size_t batch_size_;
 	const bool keep_raw_;
 
-	std::mutex m_;
-	std::condition_variable not_empty_, not_full_;
-	std::vector<Batch> queue_;  ///< guarded by m_
-	std::vector<Ptr> garbage_;  ///< handed back to the reading thread; guarded by m_
-	bool stopping_ = false;     ///< guarded by m_
+	io::Channel<Batch> batches_;  ///< bounded: back-pressure on the reading thread
 
 	// The consumer's side, outside the lock.
 	std::vector<Batch> taken_;
 	std::size_t batch_pos_ = 0, obj_pos_ = 0;
 	std::vector<Ptr> done_;  ///< references the consumer has finished with
 	bool finished_ = false;
+	/** The consumer's finished objects and others' (recycler()), destroyed when reading. */
 	const std::shared_ptr<ObjectRecycler> recycler_ = std::make_shared<ObjectRecycler>();
 
-	std::thread thread_;  ///< last: started once everything above is constructed
+	io::WorkerThread thread_;  ///< last: started once everything above is constructed
 
 	void produce();
-	/** False when stopping. Takes the garbage for the reading thread to destroy. */
-	bool push(Batch&& b, std::vector<Ptr>& garbage);
 };
 }  // namespace skidloc::pipeline

@@ -13,13 +13,10 @@
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/serialization/CSerializable.h>
 
-#include <condition_variable>
-#include <deque>
-#include <exception>
+#include <skidloc/io/channel.h>
+
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace skidloc::pipeline
@@ -95,21 +92,16 @@ private:
 	};
 	Batch batch_;  ///< filled by the estimator's thread
 	std::size_t estimates_ = 0;
-	std::mutex mutex_;
-	std::condition_variable cv_;
-	std::deque<Batch> queue_;
 	/** Written batches, emptied, for the estimator's thread to fill again: a batch is too
-	 *  large for glibc to recycle cheaply across threads (docs/results.md). */
-	std::vector<Batch> spare_;
+	 *  large for glibc to recycle cheaply across threads (docs/results.md). Unbounded. */
+	io::Channel<Batch> spare_;
 	std::shared_ptr<ObjectRecycler> recycler_;  ///< set before the first hand-over
-	bool stop_ = false;
-	std::exception_ptr error_;
-	std::thread writer_;
+	/** The writing thread, behind a bounded channel; started at the first hand-over. */
+	std::unique_ptr<io::ChannelWorker<Batch>> writer_;
 
 	void handOver();
-	void run();
+	void writeBatch(Batch& b);
 	void write(const Batch& b);
 	void writeEstimate(const estimation::EstimatorState& st, bool slide);
-	void stopWriter();
 };
 }  // namespace skidloc::pipeline
