@@ -235,7 +235,15 @@ TEST(Estimation, SchemeNeedsTheSlipAwareEkf)
 	const auto out = freshDir("est_scheme_opt");
 	const auto r = replay(kFig8 + ".rawlog", out, "--estimator skidloc::WheelOdometry --scheme 2");
 	EXPECT_NE(r.exit_code, 0);
-	EXPECT_NE(r.err.find("--scheme applies to skidloc::SlipAwareEKF"), std::string::npos) << r.err;
+	// --scheme is the estimator's parameter `scheme`: one without it says so, naming it.
+	EXPECT_NE(r.err.find("estimator.params.scheme': unknown key"), std::string::npos) << r.err;
+	EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+	const auto c =
+	    replay(kFig8 + ".rawlog", out, "--estimator skidloc::ConventionalEKF --scheme 2");
+	EXPECT_NE(c.exit_code, 0);
+	EXPECT_NE(c.err.find("estimator.params.scheme': has no effect with constraints: no_slip"),
+	          std::string::npos)
+	    << c.err;
 	EXPECT_NE(replay(kFig8 + ".rawlog", out, "--scheme 4").exit_code, 0);
 }
 

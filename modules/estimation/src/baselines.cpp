@@ -1,17 +1,18 @@
-// The baselines built on SlipAwareEKF's machinery.
+// The baselines: SlipAwareEKF with its `constraints` fixed, by composition.
 
 #include <skidloc/estimation/slip_aware_ekf.h>
 
-IMPLEMENTS_MRPT_OBJECT(ImuStrapdown, skidloc::SlipAwareEKF, skidloc)
-IMPLEMENTS_MRPT_OBJECT(ConventionalEKF, skidloc::SlipAwareEKF, skidloc)
+IMPLEMENTS_MRPT_OBJECT(ImuStrapdown, skidloc::Estimator, skidloc)
+IMPLEMENTS_MRPT_OBJECT(ConventionalEKF, skidloc::Estimator, skidloc)
 
 namespace skidloc
 {
-MeasurementSet ConventionalEKF::measurementSet() const
+void FixedConstraintsEKF::initialize(const io::RobotConfig& robot, io::YamlSection& params)
 {
-	MeasurementSet m;
-	m.vz = m.vx = true;  // no-slip wheel speed
-	m.vy_zero = true;    // the nonholonomic "no lateral velocity" constraint
-	return m;
+	if (params.has("constraints"))
+		params.fail("constraints", std::string("is fixed by ") + GetRuntimeClass()->className +
+		                               " (" + constraints_ + ")");
+	auto fixed = params.with("constraints", constraints_);
+	ekf_.initialize(robot, fixed);
 }
 }  // namespace skidloc

@@ -28,10 +28,45 @@ MeasurementSet MeasurementSet::scheme(int n)
 
 MeasurementSet SlipAwareEKF::measurementSet() const
 {
-	MeasurementSet m = MeasurementSet::scheme(params_.scheme);
-	m.standstill = params_.standstill_updates;
-	m.gated = true;
+	MeasurementSet m;
+	switch (params_.constraints)
+	{
+		case Parameters::Constraints::slip_aware:
+			m = MeasurementSet::scheme(params_.scheme);
+			m.standstill = params_.standstill_updates;
+			m.gated = true;
+			break;
+		case Parameters::Constraints::no_slip:
+			m.vz = m.vx = true;  // no-slip wheel speed
+			m.vy_zero = true;    // the nonholonomic "no lateral velocity" constraint
+			break;
+		case Parameters::Constraints::none:
+			break;
+	}
 	return m;
+}
+
+const std::vector<std::string>& SlipAwareEKF::Parameters::inapplicableKeys(Constraints c)
+{
+	// no_slip: no scheme, no slide gate (so no slide σ), no S_hat(gamma) in v_By, no standstill
+	// updates. none: nor any constraint's σ, what the constraints may correct or the online
+	// calibration, which learns from them.
+	static const std::vector<std::string> none_of_slip_aware = {
+	    "scheme",        "gate_raise",         "gate_clear",      "gate_time",
+	    "gate_max_time", "gate_holdoff",       "slide_error_std", "vy_huber",
+	    "s_std",         "standstill_updates", "zupt_std"};
+	static const std::vector<std::string> imu_only = []
+	{
+		auto k = none_of_slip_aware;
+		for (const char* x : {"vx_std", "vx_rel", "vy_std", "vz_std", "response_time",
+		                      "constraint_white_std", "constraints_correct", "online_calibration",
+		                      "s_anchor_std", "s_anchor_walk", "wheel_scale_std",
+		                      "wheel_scale_walk", "calibration_max_z", "calibration_min_yaw_rate"})
+			k.push_back(x);
+		return k;
+	}();
+	static const std::vector<std::string> all;
+	return c == Constraints::none ? imu_only : c == Constraints::no_slip ? none_of_slip_aware : all;
 }
 
 namespace
@@ -56,6 +91,17 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 {
 	using io::YamlSection;
 	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
+	const std::string cons = p.string("constraints", "slip_aware");
+	if (cons == "slip_aware")
+		constraints = Constraints::slip_aware;
+	else if (cons == "no_slip")
+		constraints = Constraints::no_slip;
+	else if (cons == "none")
+		constraints = Constraints::none;
+	else
+		p.fail("constraints", "must be slip_aware, no_slip or none, got '" + cons + "'");
+	for (const auto& k : inapplicableKeys(constraints))
+		if (p.has(k)) p.fail(k, "has no effect with constraints: " + cons);
 	scheme = static_cast<int>(p.integer("scheme", scheme, YamlSection::between(1, 3)));
 	estimate_biases = p.boolean("estimate_biases", estimate_biases);
 	model_errors = p.boolean("model_errors", model_errors);
@@ -138,13 +184,6 @@ void SlipAwareEKF::initialize(const io::RobotConfig& robot, io::YamlSection& par
 	standstill_ = StandstillDetector(sp);
 	alignment_ = StaticAlignment(params_.alignment_time, 10);
 	gate_ = ConstraintGate(params_.gate);
-}
-
-void SlipAwareEKF::setScheme(int scheme)
-{
-	if (scheme < 1 || scheme > 3)
-		throw std::invalid_argument("scheme must be 1, 2 or 3, got " + std::to_string(scheme));
-	params_.scheme = scheme;
 }
 
 bool SlipAwareEKF::onWheelSpeeds(const WheelSpeedSample& s)

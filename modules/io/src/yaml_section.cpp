@@ -46,6 +46,13 @@ void YamlSection::fail(const std::string& key, const std::string& what) const
 	throw ConfigError(file_ + ": key '" + keyPath(key) + "': " + what);
 }
 
+YamlSection YamlSection::with(const std::string& key, const std::string& value) const
+{
+	YamlSection s(*this);
+	s.node_[key] = value;
+	return s;
+}
+
 bool YamlSection::has(const std::string& key) const
 {
 	known_.insert(key);

@@ -198,11 +198,8 @@ TEST(SlipAwareEKF, DivergenceIsResetAndCounted)
 
 TEST(SlipAwareEKF, SchemeOptionIsChecked)
 {
-	auto ekf = makeEkf("{}");
-	EXPECT_EQ(ekf->parameters().scheme, 3);
-	ekf->setScheme(1);
-	EXPECT_EQ(ekf->parameters().scheme, 1);
-	EXPECT_THROW(ekf->setScheme(4), std::invalid_argument);
+	EXPECT_EQ(makeEkf("{}")->parameters().scheme, 3);
+	EXPECT_EQ(makeEkf("{scheme: 1}")->parameters().scheme, 1);  // what --scheme 1 sets
 	EXPECT_THROW(makeEkf("{scheme: 5}"), io::ConfigError);
 	EXPECT_THROW(makeEkf("{s_std: -1}"), io::ConfigError);
 	EXPECT_THROW(makeEkf("{bogus: 1}"), io::ConfigError);
@@ -257,4 +254,89 @@ TEST(EkfCore, CachedTrigonometryFollowsEveryChangeOfTheAttitude)
 	const double v_pure = EkfCore<15>::bodyVelocity(d.x, 0, &H);
 	const double y = v_pure + 0.1;
 	EXPECT_EQ(d.updateBodyVelocity(0, y, 1e-3), y - v_pure);
+}
+
+namespace
+{
+std::shared_ptr<Estimator> makeNamed(const std::string& cls, const std::string& yaml)
+{
+	registerAllClasses_skidloc_mrpt();
+	auto e = estimation::createEstimator(cls);
+	io::YamlSection p(mrpt::containers::yaml::FromText(yaml), "test.yaml", "estimator.params");
+	e->initialize(test::testRobot(), p);
+	return e;
+}
+
+std::string configError(const std::string& cls, const std::string& yaml)
+{
+	try
+	{
+		makeNamed(cls, yaml);
+	}
+	catch (const io::ConfigError& e)
+	{
+		return e.what();
+	}
+	return "";
+}
+}  // namespace
+
+// Issue 17: the baselines are configurations of one filter, not subclasses, and their YAML
+// has no key they would ignore.
+TEST(SlipAwareEKF, TheBaselinesAreItsConstraintsParameter)
+{
+	const auto conv = makeNamed("skidloc::ConventionalEKF", "{vx_std: 0.02}");
+	const auto* fixed = dynamic_cast<const FixedConstraintsEKF*>(conv.get());
+	ASSERT_NE(fixed, nullptr);
+	EXPECT_EQ(fixed->parameters().constraints, SlipAwareEKF::Parameters::Constraints::no_slip);
+	EXPECT_EQ(fixed->parameters().vx_std, 0.02);
+	EXPECT_EQ(dynamic_cast<const SlipAwareEKF*>(conv.get()), nullptr);  // composition
+	const auto imu = makeNamed("skidloc::ImuStrapdown", "{}");
+	EXPECT_EQ(dynamic_cast<const FixedConstraintsEKF&>(*imu).parameters().constraints,
+	          SlipAwareEKF::Parameters::Constraints::none);
+
+	// The same filter by either name: identical estimates, sample for sample.
+	const auto by_param = makeNamed("skidloc::SlipAwareEKF", "{constraints: no_slip}");
+	const auto by_name = makeNamed("skidloc::ConventionalEKF", "{}");
+	double t = 0;
+	for (int k = 0; k < 2000; ++k, t += 0.008)
+	{
+		estimation::ImuSample s;
+		s.t = t;
+		s.accel_body = {0.2 * std::sin(t), 0.1, 9.81};
+		s.gyro_body = {0, 0, 0.3 * std::sin(0.5 * t)};
+		if (k % 5 == 0)
+		{
+			const estimation::WheelSpeedSample w{t, 0.04, 2.0 + std::sin(t), 2.5};
+			by_param->onWheelSpeeds(w);
+			by_name->onWheelSpeeds(w);
+		}
+		by_param->onImu(s);
+		by_name->onImu(s);
+	}
+	const auto a = by_param->state(), b = by_name->state();
+	EXPECT_EQ(a.position, b.position);
+	EXPECT_EQ(a.euler, b.euler);
+	EXPECT_EQ(a.pose_cov, b.pose_cov);
+	EXPECT_GT(a.position.norm(), 0.1);  // it moved: the comparison is not of two zeros
+}
+
+TEST(SlipAwareEKF, KeysWithoutEffectForAConstraintSetAreErrors)
+{
+	// Each names the key, the file, and why.
+	auto e = configError("skidloc::ConventionalEKF", "{scheme: 2}");
+	EXPECT_NE(e.find("test.yaml"), std::string::npos) << e;
+	EXPECT_NE(e.find("estimator.params.scheme"), std::string::npos) << e;
+	EXPECT_NE(e.find("no effect with constraints: no_slip"), std::string::npos) << e;
+	for (const char* k : {"gate_raise: 9", "vy_huber: 1", "s_std: 0.04", "zupt_std: 0.01"})
+		EXPECT_NE(configError("skidloc::ConventionalEKF", std::string("{") + k + "}"), "") << k;
+	for (const char* k : {"vx_std: 0.01", "online_calibration: auto", "constraints_correct: [yaw]"})
+		EXPECT_NE(configError("skidloc::ImuStrapdown", std::string("{") + k + "}"), "") << k;
+	// What applies is accepted.
+	EXPECT_EQ(configError("skidloc::ConventionalEKF", "{vx_std: 0.01, estimate_biases: true}"), "");
+	EXPECT_EQ(configError("skidloc::ImuStrapdown", "{gyro_noise_density: 1.0e-4}"), "");
+	// The class fixes its constraints.
+	e = configError("skidloc::ImuStrapdown", "{constraints: slip_aware}");
+	EXPECT_NE(e.find("is fixed by skidloc::ImuStrapdown (none)"), std::string::npos) << e;
+	EXPECT_NE(configError("skidloc::SlipAwareEKF", "{constraints: bogus}"), "");
 }

@@ -17,6 +17,8 @@
 
 #include <map>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace skidloc
 {
@@ -45,6 +47,18 @@ class SlipAwareEKF : public Estimator
 public:
 	struct Parameters
 	{
+		/** Which body-velocity pseudo-measurements the filter applies (`constraints`):
+		 *  slip_aware, the paper's (5)–(10) as `scheme` selects, gated, with standstill
+		 *  updates; no_slip, a conventional EKF with differential-drive odometry (v_Bz = 0,
+		 *  v_Bx from the wheels without slip, v_Gy = 0: what a robot_localization user gets);
+		 *  none, IMU-only strapdown integration. Keys that have no effect with a choice are
+		 *  errors (inapplicableKeys()). */
+		enum class Constraints
+		{
+			slip_aware,
+			no_slip,
+			none
+		} constraints = Constraints::slip_aware;
 		int scheme = 3;                ///< the paper's measurement set 1, 2 or 3
 		bool estimate_biases = false;  ///< 15 states with IMU biases instead of 9
 		/** 20 states (needs estimate_biases): the constraints' errors e_x, e_y as first-order
@@ -132,6 +146,8 @@ public:
 		double init_accel_bias_std = 0.05, init_gyro_bias_std = 0.005;
 
 		void loadFrom(io::YamlSection& p);
+		/** The keys that do nothing with `c` (none for slip_aware). */
+		static const std::vector<std::string>& inapplicableKeys(Constraints c);
 	};
 
 	void initialize(const io::RobotConfig& robot, io::YamlSection& params) override;
@@ -142,16 +158,11 @@ public:
 	std::map<std::string, std::size_t> events() const override { return events_; }
 
 	const Parameters& parameters() const { return params_; }
-	/** Overrides the scheme after initialize() (the `--scheme` option). */
-	void setScheme(int scheme);
-
-protected:
-	/** Baselines fix their own measurement set and parameters. */
-	virtual MeasurementSet measurementSet() const;
-
-	Parameters params_;
 
 private:
+	MeasurementSet measurementSet() const;
+
+	Parameters params_;
 	io::RobotConfig robot_;
 	bool calibrating_s_ = false, calibrating_wheels_ = false;  ///< in effect (after `auto`)
 	double s_anchor_std_ = 0.03;                               ///< in effect [m]
@@ -205,22 +216,46 @@ private:
 	bool wheelsFresh(double t) const;
 };
 
+/** The baselines, by their own class names: a SlipAwareEKF with `constraints` fixed, by
+ *  composition (their YAML is the filter's, less the keys that do nothing for them). */
+class FixedConstraintsEKF : public Estimator
+{
+public:
+	void initialize(const io::RobotConfig& robot, io::YamlSection& params) override;
+	bool needsImu() const override { return true; }
+	bool onImu(const estimation::ImuSample& s) override { return ekf_.onImu(s); }
+	bool onWheelSpeeds(const estimation::WheelSpeedSample& s) override
+	{
+		return ekf_.onWheelSpeeds(s);
+	}
+	estimation::EstimatorState state() const override { return ekf_.state(); }
+	std::map<std::string, std::size_t> events() const override { return ekf_.events(); }
+	const SlipAwareEKF::Parameters& parameters() const { return ekf_.parameters(); }
+
+protected:
+	explicit FixedConstraintsEKF(const char* constraints) : constraints_(constraints) {}
+
+private:
+	const char* constraints_;
+	SlipAwareEKF ekf_;
+};
+
 /** IMU-only strapdown integration: the same prediction, no constraints at all. */
-class ImuStrapdown : public SlipAwareEKF
+class ImuStrapdown : public FixedConstraintsEKF
 {
 	DEFINE_MRPT_OBJECT(ImuStrapdown, skidloc)
-protected:
-	MeasurementSet measurementSet() const override { return {}; }
+public:
+	ImuStrapdown() : FixedConstraintsEKF("none") {}
 };
 
 /** A conventional EKF fusing the IMU with differential-drive odometry and no slip model
  *  (what a robot_localization user gets): v_Bx from the wheels without slip, v_Gy = 0,
  *  v_Bz = 0. */
-class ConventionalEKF : public SlipAwareEKF
+class ConventionalEKF : public FixedConstraintsEKF
 {
 	DEFINE_MRPT_OBJECT(ConventionalEKF, skidloc)
-protected:
-	MeasurementSet measurementSet() const override;
+public:
+	ConventionalEKF() : FixedConstraintsEKF("no_slip") {}
 };
 
 }  // namespace skidloc

@@ -48,6 +48,9 @@ public:
 	/** The raw node of a key (marks it as used); for values with their own schema. */
 	mrpt::containers::yaml node(const std::string& key);
 
+	/** A copy of this map with `key` set to `value` (e.g. a parameter fixed by the caller). */
+	YamlSection with(const std::string& key, const std::string& value) const;
+
 	/** Throws ConfigError if the map holds keys that were never read. */
 	void rejectUnknownKeys() const;
 
