@@ -7,6 +7,10 @@ estimator:
                             # SlipAwareEKF, ConventionalEKF, ImuStrapdown, WheelOdometry
   params:                   # of SlipAwareEKF; every key optional (defaults shown where they differ
                             # from the code's, which are the paper's 9-state filter's)
+    constraints: slip_aware # body-velocity pseudo-measurements: slip_aware (the paper's (5)-(10),
+                            # as `scheme` selects), no_slip (a conventional EKF: v_Bx from the wheels
+                            # without slip, v_Gy = 0; = skidloc::ConventionalEKF) or none (IMU-only
+                            # strapdown; = skidloc::ImuStrapdown); keys without effect are errors
     scheme: 3               # measurement set of paper §V: 1, 2 or 3 (--scheme overrides)
     estimate_biases: true   # accelerometer and gyro biases as states (false: the paper's 9 states)
     model_errors: true      # 20 states: + the constraints' correlated errors e_x, e_y and the robot
@@ -146,3 +150,7 @@ live_reorder_window: 0.0    # the same for `skidloc live` [s]: 0 = each sample a
 fallback_estimator: skidloc::WheelOdometry   # used, with a warning, when the data has no IMU
 
 # plugins: [path/to/libother.so]   # extra libraries to load (same as --plugins)
+# stages:                   # more stages fed every estimate and slide alert, by class name
+#   - class_name: skidloc::DdsPublisher   # = replay --dds: odometry, pose, alerts over DDS
+#     params: {flush_timeout: 2.0}        # wait this long for acknowledgements at the end [s]
+#   - class_name: acme::EstimateCounter   # another library's (load it with plugins:)

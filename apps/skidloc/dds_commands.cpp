@@ -3,6 +3,7 @@
 #include "dds_commands.h"
 
 #include "config_loading.h"
+#include "run_report.h"
 
 #include "signals.h"
 
@@ -14,6 +15,7 @@
 #include <skidloc/io/errors.h>
 #include <skidloc/io/robot_config.h>
 #include <skidloc/io/yaml_section.h>
+#include <skidloc/pipeline/dds_stages.h>
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>
 
@@ -68,111 +70,35 @@ int runPlay(const PlayArgs& a)
 // ---------------------------------------------------------------------------------- live
 struct LiveArgs
 {
-	std::string config, out = "out/live", estimator;
+	std::string config, out = "out/live", estimator, plugins;
 	std::optional<int> scheme;
 	bool no_map = false, quiet = false;
 	double idle_exit = 0;
 	DdsArgs dds;
 };
 
+/** replay's pipeline on a DdsSource, with replay's outputs, summary.json and messages. */
 int runLive(const LiveArgs& a)
 {
-	pipeline::ReplayOptions opt;
+	pipeline::loadPlugins(pipeline::splitList(a.plugins));
+	pipeline::PipelineOptions opt;
 	opt.config = loadPipelineConfig(a.config);
 	pipeline::loadPlugins(opt.config.plugins);
 	opt.config.overrideEstimator(a.estimator, a.scheme);
-	opt.rawlog = "dds";
-	opt.live = true;
 	opt.out_dir = a.out;
 	opt.map = !a.no_map;
-	const auto dopt = a.dds.resolve(opt.config.dds, opt.config.file);
+	pipeline::DdsSourceOptions so;
+	so.dds = a.dds.resolve(opt.config.dds, opt.config.file);
+	so.encoder_ticks_per_rev = opt.config.robot.encoder_ticks_per_rev;
+	so.idle_exit = a.idle_exit;
+	so.quiet = a.quiet;
+	opt.stages.push_back(
+	    std::make_shared<pipeline::DdsPublisherStage>(so.dds, /*flush_timeout=*/2.0));
+	pipeline::DdsSource source(so);
 
-	dds::StatePublisher pub(dopt);
-	opt.on_estimate = [&pub](const estimation::EstimatorState& s) { pub.publish(s); };
-	opt.on_alert = [&pub](const monitor::SlideEvent& e, bool started)
-	{ pub.publishAlert(e, started); };
-	const auto t0 = Clock::now();
-	pipeline::PipelineRun run(opt);
-
-	// Each sample goes through the pipeline on the DDS thread that delivered it, under one
-	// lock: no hand-over to another thread, whose wake-up would add to the latency.
-	std::mutex run_mutex, report_mutex;
-	std::string error;
-	std::optional<Clock::time_point> last_sample;
-	std::vector<float> handling_us;  // per sample: pipeline + publication, inside skidloc
-	handling_us.reserve(1 << 16);
-	auto sub = std::make_unique<dds::SensorSubscriber>(
-	    dopt, opt.config.robot.encoder_ticks_per_rev,
-	    [&](const mrpt::serialization::CSerializable::Ptr& o)
-	    {
-		    std::lock_guard<std::mutex> l(run_mutex);
-		    last_sample = Clock::now();
-		    if (!error.empty()) return;
-		    try
-		    {
-			    const auto t = Clock::now();
-			    run.handle(o);
-			    handling_us.push_back(
-			        std::chrono::duration<float, std::micro>(Clock::now() - t).count());
-		    }
-		    catch (const std::exception& e)
-		    {
-			    error = io::oneLine(e);
-		    }
-	    },
-	    [&](const std::string& line)
-	    {
-		    std::lock_guard<std::mutex> l(report_mutex);
-		    std::cerr << "[live] " << line << "\n";
-	    });
-	if (!a.quiet)
-		std::cerr << "[live] listening on " << dopt.topic_imu << " and " << dopt.topic_joints
-		          << " (domain " << dopt.domain_id << ", profile " << dopt.profile_file
-		          << "); Ctrl-C stops\n";
-
-	while (!stopRequested().load())
-	{
-		std::this_thread::sleep_for(std::chrono::milliseconds(20));
-		std::lock_guard<std::mutex> l(run_mutex);
-		if (!error.empty()) break;
-		if (a.idle_exit > 0 && last_sample &&
-		    Clock::now() - *last_sample > std::chrono::duration<double>(a.idle_exit))
-			break;
-	}
-	const auto dds_stats = sub->stats();
-	sub.reset();  // no more callbacks from here on
-	try
-	{
-		if (error.empty()) run.finish();
-	}
-	catch (const std::exception& e)
-	{
-		error = io::oneLine(e);
-	}
-	pub.flush(2.0);
-	const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-	auto summary = run.summary(wall,
-	                           !error.empty()           ? "error"
-	                           : stopRequested().load() ? "interrupted"
-	                                                    : "ok",
-	                           error);
-	summary["dds"] = dds_stats;
-	if (!handling_us.empty())
-	{
-		// How long skidloc itself takes per sample (estimator, monitor, outputs, publication).
-		std::sort(handling_us.begin(), handling_us.end());
-		const auto q = [&](double p)
-		{ return handling_us[std::size_t(p * (handling_us.size() - 1))]; };
-		summary["dds"]["handling_us"] = {
-		    {"median", q(0.5)}, {"p99", q(0.99)}, {"max", handling_us.back()}};
-	}
-	summary["dds"]["published_estimates"] = pub.published();
-	run.commitOutputs();
-	io::writeFileAtomically(a.out + "/summary.json", summary.dump(2) + "\n");
-	if (!error.empty()) throw std::runtime_error(error);
-	if (!a.quiet)
-		std::cerr << "[live] " << summary["poses_written"] << " poses, " << summary["alerts"]
-		          << " slide alerts; outputs in " << a.out << "/\n";
+	const auto res = pipeline::runPipeline(source, opt, stopRequested());
+	reportErrorOrWarnings(res);
+	if (!a.quiet) reportRun("live", res, a.out);
 	return 0;
 }
 
@@ -233,17 +159,7 @@ void DdsArgs::addOptions(CLI::App* cmd)
 dds::DdsOptions DdsArgs::resolve(const mrpt::containers::yaml& section,
                                  const std::string& file) const
 {
-	dds::DdsOptions o;
-	if (!section.isNullNode() && section.isMap())
-	{
-		io::YamlSection y(section, file, "dds");
-		o = dds::DdsOptions::fromYaml(y);
-		// A relative profile path is relative to the config file, as robot: is.
-		if (!o.profile_file.empty() && std::filesystem::path(o.profile_file).is_relative())
-			o.profile_file = (std::filesystem::path(file).parent_path() / o.profile_file)
-			                     .lexically_normal()
-			                     .string();
-	}
+	dds::DdsOptions o = dds::DdsOptions::fromConfig(section, file);
 	if (!profile.empty()) o.profile_file = profile;
 	if (o.profile_file.empty()) o.profile_file = dds::defaultProfilePath();
 	if (domain >= 0) o.domain_id = domain;
@@ -293,6 +209,9 @@ void addLiveCommand(CLI::App& app)
 	cmd->add_option("--estimator", a->estimator, "Estimator class name, overriding the config");
 	cmd->add_option("--scheme", a->scheme, "Measurement set of skidloc::SlipAwareEKF (1, 2, 3)")
 	    ->check(CLI::Range(1, 3));
+	cmd->add_option("--plugins", a->plugins,
+	                "Comma-separated shared libraries to load first (they may register "
+	                "estimators or observation classes)");
 	cmd->add_flag("--no-map", a->no_map, "Do not build the OctoMap");
 	cmd->add_option("--idle-exit", a->idle_exit,
 	                "Stop this many seconds after the last sample (0: only on a signal) [s]");

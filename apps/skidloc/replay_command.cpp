@@ -4,11 +4,12 @@
 
 #include "config_loading.h"
 #include "dds_commands.h"
+#include "run_report.h"
 #include "signals.h"
 
-#include <skidloc/dds/state_publisher.h>
 #include <skidloc/io/errors.h>
 #include <skidloc/io/robot_config.h>
+#include <skidloc/pipeline/dds_stages.h>
 #include <skidloc/pipeline/mrpt_odometry.h>
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>
@@ -52,31 +53,24 @@ int runReplayCommand(const ReplayArgs& a)
 	opt.rate = a.rate;
 	opt.max_object_mb = a.max_object_mb;
 	opt.allow_truncated = a.allow_truncated;
-	std::unique_ptr<dds::StatePublisher> pub;
+	std::shared_ptr<pipeline::DdsPublisherStage> pub;
 	if (a.dds)
 	{
-		pub = std::make_unique<dds::StatePublisher>(
-		    a.dds_args.resolve(opt.config.dds, opt.config.file));
-		opt.on_estimate = [p = pub.get()](const estimation::EstimatorState& s) { p->publish(s); };
-		opt.on_alert = [p = pub.get()](const monitor::SlideEvent& e, bool started)
-		{ p->publishAlert(e, started); };
+		pub = std::make_shared<pipeline::DdsPublisherStage>(
+		    a.dds_args.resolve(opt.config.dds, opt.config.file), /*flush_timeout=*/5.0);
+		opt.stages.push_back(pub);
 	}
 
 	const auto res = pipeline::runReplay(opt, stopRequested());
 	if (pub)
 	{
-		pub->flush(5.0);
 		// Late subscribers get the current alerts from the writers' transient-local history
 		// while they live.
 		const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.linger);
 		while (std::chrono::steady_clock::now() < end && !stopRequested().load())
 			std::this_thread::sleep_for(std::chrono::milliseconds(20));
 	}
-	// A failed run says one line, its error (its warnings are in summary.json).
-	if (!res.error.empty()) throw std::runtime_error(res.error);
-	if (res.summary.contains("warnings"))
-		for (const auto& w : res.summary["warnings"])
-			std::cerr << "skidloc: warning: " << w.get<std::string>() << "\n";
+	reportErrorOrWarnings(res);
 	if (!a.mrpt_simplemap.empty() && !res.interrupted)
 	{
 		const auto st = pipeline::writeMrptSimpleMap(a.out + "/estimates.rawlog", a.map_poses,
@@ -95,15 +89,7 @@ int runReplayCommand(const ReplayArgs& a)
 			          << " holds the odometry alone (a frame every 0.2 s), with nothing for "
 			             "MRPT's mapping apps to match\n";
 	}
-	if (!a.quiet)
-		std::cerr << "[replay] " << res.summary["poses_written"] << " poses, "
-		          << res.summary["skipped_total"] << " samples skipped, " << res.summary["alerts"]
-		          << " slide alerts"
-		          << (res.summary.contains("mapping")
-		                  ? ", " + res.summary["mapping"]["observations_inserted"].dump() +
-		                        " scans mapped"
-		                  : std::string())
-		          << (res.interrupted ? " (interrupted)" : "") << "; outputs in " << a.out << "/\n";
+	if (!a.quiet) reportRun("replay", res, a.out);
 	return 0;
 }
 }  // namespace
@@ -124,7 +110,8 @@ void addReplayCommand(CLI::App& app)
 	cmd->add_option("--rawlog", args->rawlog, "Input rawlog (.rawlog, plain or gzip)")->required();
 	cmd->add_option(
 	    "--config", args->config,
-	    "Pipeline YAML (robot, estimator); default: config/skidloc.yaml of the source tree");
+	    "Pipeline YAML (robot, estimator); default: config/skidloc.yaml of the data folder "
+	    "($SKIDLOC_DATA_DIR, else share/skidloc of the installation, else the source tree)");
 	cmd->add_option("--out", args->out, "Output folder (created if missing)")
 	    ->capture_default_str();
 	cmd->add_option("--robot", args->robot,

@@ -37,8 +37,7 @@ skidloc_add_module(dds
     src/sensor_subscriber.cpp
     src/topic_echo.cpp
     src/rawlog_player.cpp
+    src/bare_relay.cpp
   DEPS skidloc::io skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS}
   PRIVATE_DEPS skidloc_dds_types)
-target_compile_definitions(skidloc_dds PRIVATE
-  SKIDLOC_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/config/dds/loopback.xml")

@@ -5,6 +5,7 @@ skidloc_add_module(pipeline
     src/plugins.cpp
     src/progress.cpp
     src/read_ahead.cpp
+    src/rawlog_source.cpp
     src/replay.cpp
     src/replay_outputs.cpp
     src/time_orderer.cpp
@@ -13,7 +14,7 @@ skidloc_add_module(pipeline
     src/data_checks.cpp
     src/calibration_run.cpp
     src/mrpt_odometry.cpp
-  DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::mapping skidloc::dynamics skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
+    src/dds_stages.cpp
+    src/stages.cpp
+  DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::mapping skidloc::dynamics skidloc::skidloc_mrpt skidloc::dds nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS})
-target_compile_definitions(skidloc_pipeline PRIVATE
-  SKIDLOC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/skidloc.yaml")

@@ -399,6 +399,65 @@ TEST_F(Replay, EstimatorFromAnotherLibraryByClassName)
 	EXPECT_EQ(r3.exit_code, 0) << r3.output;
 }
 
+// Issue 17: stages by class name from the config's `stages:` list; one from another library.
+TEST_F(Replay, StageFromAnotherLibraryByClassName)
+{
+	const auto dir = freshDir("stage_plugin");
+	const std::string file = (dir / "e.rawlog").string();
+	writeRawlog(file, encoderDrive(robot_, 2.0, 50.0));
+	const auto config = [&](const std::string& name, const std::string& stages)
+	{
+		const auto cfg = dir / (name + ".yaml");
+		std::ofstream(cfg) << "robot: " << kRobot
+		                   << "\nestimator: skidloc::WheelOdometry\nplugins: ["
+		                   << SKIDLOC_EXAMPLE_STAGE << "]\nstages:\n"
+		                   << stages;
+		return "--config " + quote(cfg.string());
+	};
+	const auto r =
+	    replay(file, dir / "out",
+	           config("ok", "  - {class_name: acme::EstimateCounter, params: {file: n.txt}}\n"));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	EXPECT_EQ(slurp(dir / "out" / "n.txt"), "100 0\n");  // every estimate, after the run
+	EXPECT_EQ(summaryOf(dir / "out")["acme_counter"]["estimates"], 100);
+
+	// A class that is not registered: one line naming the entry, the class and what exists.
+	const auto bad = replay(file, dir / "out_bad",
+	                        config("bad",
+	                               "  - {class_name: acme::EstimateCounter}\n"
+	                               "  - {class_name: acme::Nope}\n"));
+	EXPECT_NE(bad.exit_code, 0);
+	EXPECT_EQ(lines(bad.err), 1) << bad.err;
+	EXPECT_NE(bad.err.find("stages[1].class_name"), std::string::npos) << bad.err;
+	EXPECT_NE(bad.err.find("acme::Nope"), std::string::npos) << bad.err;
+	EXPECT_NE(bad.err.find("acme::EstimateCounter"), std::string::npos) << bad.err;  // registered
+	// A wrong parameter: the entry and the key.
+	const auto key =
+	    replay(file, dir / "out_key",
+	           config("key", "  - {class_name: acme::EstimateCounter, params: {fle: x}}\n"));
+	EXPECT_NE(key.exit_code, 0);
+	EXPECT_EQ(lines(key.err), 1) << key.err;
+	EXPECT_NE(key.err.find("stages[0].params.fle"), std::string::npos) << key.err;
+
+	// A stage that throws mid-run: exit non-zero, one line naming it, the other outputs
+	// committed and valid (the estimates up to there).
+	const auto out = dir / "out_throw";
+	const auto t =
+	    replay(file, out,
+	           config("throw", "  - {class_name: acme::EstimateCounter, params: {fail_at: 40}}\n"));
+	EXPECT_NE(t.exit_code, 0);
+	EXPECT_EQ(lines(t.err), 1) << t.err;
+	EXPECT_NE(t.err.find("stage 'acme::EstimateCounter': the counter overflowed"),
+	          std::string::npos)
+	    << t.err;
+	const auto s = summaryOf(out);
+	EXPECT_EQ(s["status"], "error");
+	const auto traj = skidloc::io::readTum((out / "trajectory.tum").string());
+	EXPECT_GE(traj.size(), 40u);
+	EXPECT_LT(traj.size(), 100u);
+	EXPECT_EQ(s["poses_written"].get<std::size_t>(), traj.size());
+}
+
 TEST(ReplaySignals, SigintStopsCleanlyWithValidOutputs)
 {
 	const auto dir = freshDir("sigint");

@@ -1,16 +1,15 @@
 #include <skidloc/dds/dds_options.h>
 
-#include <cstdlib>
+#include <skidloc/io/data_dir.h>
 
-#ifndef SKIDLOC_DEFAULT_DDS_PROFILE
-#define SKIDLOC_DEFAULT_DDS_PROFILE "config/dds/loopback.xml"
-#endif
+#include <cstdlib>
+#include <filesystem>
 
 namespace skidloc::dds
 {
 std::string defaultProfilePath()
 {
-	return SKIDLOC_DEFAULT_DDS_PROFILE;
+	return io::findDataFile("config/dds/loopback.xml");
 }
 
 int DdsOptions::defaultDomain()
@@ -20,6 +19,21 @@ int DdsOptions::defaultDomain()
 	char* end = nullptr;
 	const long d = std::strtol(e, &end, 10);
 	return (*end == '\0' && d >= 0 && d <= 232) ? static_cast<int>(d) : 0;
+}
+
+DdsOptions DdsOptions::fromConfig(const mrpt::containers::yaml& section, const std::string& file)
+{
+	DdsOptions o;
+	if (!section.isNullNode() && section.isMap())
+	{
+		io::YamlSection y(section, file, "dds");
+		o = fromYaml(y);
+		if (!o.profile_file.empty() && std::filesystem::path(o.profile_file).is_relative())
+			o.profile_file = (std::filesystem::path(file).parent_path() / o.profile_file)
+			                     .lexically_normal()
+			                     .string();
+	}
+	return o;
 }
 
 DdsOptions DdsOptions::fromYaml(io::YamlSection& y)

@@ -1,10 +1,8 @@
 #include <skidloc/pipeline/pipeline_config.h>
 
-#include <filesystem>
+#include <skidloc/io/data_dir.h>
 
-#ifndef SKIDLOC_DEFAULT_CONFIG
-#define SKIDLOC_DEFAULT_CONFIG "config/skidloc.yaml"
-#endif
+#include <filesystem>
 
 namespace skidloc::pipeline
 {
@@ -12,7 +10,7 @@ namespace fs = std::filesystem;
 
 std::string defaultConfigPath()
 {
-	return SKIDLOC_DEFAULT_CONFIG;
+	return io::findDataFile("config/skidloc.yaml");
 }
 
 void PipelineConfig::overrideEstimator(const std::string& cls, std::optional<int> scheme_override)
@@ -94,6 +92,25 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 		if (!c.dds.isMap()) root.fail("dds", "expected a map of DDS settings");
 	}
 	if (root.has("plugins")) c.plugins = root.strings("plugins");
+	if (root.has("stages"))
+	{
+		// Classes are checked when the run starts: a plugin may register them.
+		std::size_t i = 0;
+		for (auto& st : root.sections("stages"))
+		{
+			StageConfig sc;
+			sc.path = "stages[" + std::to_string(i++) + "]";
+			sc.class_name = st.string("class_name");
+			if (st.has("params"))
+			{
+				sc.params = st.node("params");
+				if (!sc.params.isMap())
+					st.fail("params", "expected a map of the stage's parameters");
+			}
+			st.rejectUnknownKeys();
+			c.stages.push_back(std::move(sc));
+		}
+	}
 	root.rejectUnknownKeys();
 	return c;
 }

@@ -12,7 +12,7 @@
 #include <skidloc/pipeline/data_checks.h>
 #include <skidloc/pipeline/estimator_gate.h>
 #include <skidloc/pipeline/observation_adapter.h>
-#include <skidloc/pipeline/progress.h>
+#include <skidloc/pipeline/rawlog_source.h>
 #include <skidloc/pipeline/read_ahead.h>
 #include <skidloc/pipeline/replay.h>
 #include <skidloc/pipeline/replay_outputs.h>
@@ -42,16 +42,12 @@ std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::str
                                          const mrpt::containers::yaml& params)
 {
 	auto est = estimation::createEstimator(cls);
-	io::YamlSection p(params, c.file, "estimator.params");
+	// `scheme:` (the config's top level, or --scheme) is the estimator's parameter `scheme`,
+	// checked like any other: an estimator without one says so.
+	mrpt::containers::yaml with_scheme = params;
+	if (c.scheme) with_scheme["scheme"] = *c.scheme;
+	io::YamlSection p(with_scheme, c.file, "estimator.params");
 	est->initialize(c.robot, p);
-	if (c.scheme)
-	{
-		auto* ekf = dynamic_cast<SlipAwareEKF*>(est.get());
-		if (!ekf || cls != "skidloc::SlipAwareEKF")
-			throw std::runtime_error(
-			    "--scheme applies to skidloc::SlipAwareEKF, not to estimator '" + cls + "'");
-		ekf->setScheme(*c.scheme);
-	}
 	return est;
 }
 
@@ -93,13 +89,13 @@ std::string prepareOut(const std::string& dir)
 	return dir;
 }
 
-std::unique_ptr<mapping::OccupancyMapper> makeMapper(const ReplayOptions& o)
+std::unique_ptr<mapping::OccupancyMapper> makeMapper(const PipelineOptions& o, bool live)
 {
 	if (!o.map || !o.config.mapping.enabled) return nullptr;
 	auto m = std::make_unique<mapping::OccupancyMapper>(
 	    o.config.mapping, o.out_dir,
-	    o.live ? mapping::OccupancyMapper::WhenBehind::Drop
-	           : mapping::OccupancyMapper::WhenBehind::Wait);
+	    live ? mapping::OccupancyMapper::WhenBehind::Drop
+	         : mapping::OccupancyMapper::WhenBehind::Wait);
 	m->stopOn(o.stop);
 	if (o.static_pose)
 		m->useStaticPose();
@@ -136,21 +132,25 @@ static json calibrationJson(const estimation::EstimatorState& st, const Pipeline
 class PipelineRun::Impl
 {
 public:
-	explicit Impl(const ReplayOptions& o)
+	Impl(const PipelineOptions& o, const Source& src)
 	    : opt_(o),
+	      live_(src.live()),
+	      source_key_(src.summaryKey()),
+	      source_name_(src.name()),
 	      adapter_(o.config.robot),
 	      checks_(o.config.robot),
 	      out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
-	      mapper_(makeMapper(o)),
-	      orderer_(o.live ? o.config.live_reorder_window : o.config.reorder_window, o.live,
-	               o.live ? std::max(1.0, o.config.reorder_window) : -1.0),
+	      mapper_(makeMapper(o, live_)),
+	      orderer_(live_ ? o.config.live_reorder_window : o.config.reorder_window, live_,
+	               live_ ? std::max(1.0, o.config.reorder_window) : -1.0),
 	      jumps_(o.config.max_time_jump),
 	      alerts_(o.out_dir + "/alerts.jsonl"),
 	      monitor_(makeMonitor(o.config,
 	                           [this](const monitor::SlideEvent& e, bool started)
 	                           {
 		                           alerts_.write(e, started);
-		                           if (opt_.on_alert) opt_.on_alert(e, started);
+		                           for (const auto& st : opt_.stages)
+			                           guarded(*st, [&] { st->onAlert(e, started); });
 	                           })),
 	      gate_(makeEstimator(o.config, o.config.estimator_class, o.config.estimator_params),
 	            o.config.fallback_estimator,
@@ -195,11 +195,15 @@ public:
 	{
 		if (mapper_) mapper_->finish();
 	}
+	void finishStages()
+	{
+		for (const auto& st : opt_.stages) guarded(*st, [&] { st->finish(); });
+	}
 
 	json summary(double wall_time, const std::string& status, const std::string& error) const
 	{
 		json s;
-		s[opt_.live ? "source" : "rawlog"] = opt_.rawlog;
+		s[source_key_] = source_name_;
 		s["config"] = opt_.config.file;
 		s["estimator"] =
 		    gate_.fellBackTo().empty() ? opt_.config.estimator_class : gate_.fellBackTo();
@@ -250,6 +254,7 @@ public:
 		if (mapper_)
 			for (const auto& w : mapper_->warnings()) warnings.push_back(w);
 		if (!warnings.empty()) s["warnings"] = warnings;
+		for (const auto& stage : opt_.stages) stage->addToSummary(s);
 		return s;
 	}
 
@@ -265,7 +270,9 @@ public:
 	const std::string& fellBackTo() const { return gate_.fellBackTo(); }
 
 private:
-	const ReplayOptions& opt_;
+	const PipelineOptions& opt_;
+	const bool live_;
+	const std::string source_key_, source_name_;
 	ObservationAdapter adapter_;
 	DataChecks checks_;
 	ReplayOutputs out_;
@@ -279,13 +286,15 @@ private:
 	double first_time_ = INFINITY, last_time_ = -INFINITY;
 	std::size_t observations_ = 0, other_objects_ = 0, objects_handled_ = 0;
 	std::string warning_;
+	const Stage* failed_stage_ = nullptr;  ///< the stage that stopped the run, if one did
 
 	// Built once: a std::function per sample would allocate in the per-sample path.
 	const EstimatorGate::OnEstimate sink_ = [this](const estimation::EstimatorState& st)
 	{
+		if (failed_stage_) return;  // the run has stopped: nothing after the failed estimate
 		out_.estimate(st, monitor_.update(st));
 		if (mapper_) mapper_->onPose(bodyPose(st));
-		if (opt_.on_estimate) opt_.on_estimate(st);
+		for (const auto& s : opt_.stages) guarded(*s, [&] { s->onEstimate(st); });
 	};
 	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
 	{
@@ -304,6 +313,23 @@ private:
 	};
 	const EstimatorGate::OnEstimate& sink() const { return sink_; }
 	const std::function<void(const Sample&)>& release() const { return release_; }
+
+	/** Runs `f` of a stage: what it throws stops the run with one line naming the stage,
+	 *  which is not called again (the others are still flushed and finished). */
+	template <class F>
+	void guarded(const Stage& st, F&& f)
+	{
+		if (failed_stage_ == &st) return;
+		try
+		{
+			f();
+		}
+		catch (const std::exception& e)
+		{
+			failed_stage_ = &st;
+			throw std::runtime_error("stage '" + st.name() + "': " + io::oneLine(e));
+		}
+	}
 
 	void handleObservation(const mrpt::obs::CObservation::Ptr& o)
 	{
@@ -347,7 +373,10 @@ private:
 	}
 };
 
-PipelineRun::PipelineRun(const ReplayOptions& o) : impl_(std::make_unique<Impl>(o)) {}
+PipelineRun::PipelineRun(const PipelineOptions& o, const Source& src)
+    : impl_(std::make_unique<Impl>(o, src))
+{
+}
 PipelineRun::~PipelineRun() = default;
 void PipelineRun::handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
 {
@@ -361,6 +390,7 @@ void PipelineRun::finish()
 {
 	impl_->finish();
 	impl_->finishMap();
+	impl_->finishStages();
 }
 nlohmann::json PipelineRun::summary(double wall, const std::string& status,
                                     const std::string& error) const
@@ -384,72 +414,31 @@ const std::string& PipelineRun::fellBackTo() const
 	return impl_->fellBackTo();
 }
 
-namespace
-{
-/** The next object; with allow_truncated, a file that ends early ends the data (`truncated`
- *  says how). */
-mrpt::serialization::CSerializable::Ptr nextObject(ReadAhead& ahead, const ReplayOptions& o,
-                                                   std::string& truncated)
-{
-	try
-	{
-		return ahead.next();
-	}
-	catch (const io::TruncatedInput& e)
-	{
-		if (!o.allow_truncated) throw;
-		truncated = io::oneLine(e);
-		return nullptr;
-	}
-}
-}  // namespace
-
-ReplayResult runReplay(const ReplayOptions& options, const std::atomic<bool>& stop)
+ReplayResult runPipeline(Source& source, const PipelineOptions& options,
+                         const std::atomic<bool>& stop)
 {
 	const auto t0 = std::chrono::steady_clock::now();
-	ReplayOptions opt = options;
-	opt.stop = &stop;  // also ends the mapper's backlog
-	io::RawlogReader reader(opt.rawlog, opt.max_object_mb << 20);
-	// Reading starts while the pipeline is set up. estimates.rawlog repeats each input object
-	// as stored, not serialised again.
-	ReadAhead ahead(reader, 64, 4, opt.write_estimates_rawlog);
-	PipelineRun run(opt);
-	Progress progress(opt.progress, "replay");
+	PipelineOptions opt = options;
+	opt.stop = &stop;                         // also ends the mapper's backlog
+	for (const auto& sc : opt.config.stages)  // the config's `stages:`, after those in code
+		opt.stages.push_back(createStage(opt.config, sc, opt.out_dir));
+	PipelineRun run(opt, source);
 
 	ReplayResult res;
-	std::string truncated;
+	SourceEnd end;
 	try
 	{
-		run.recycleInputsTo(ahead.recycler());
-		std::size_t objects = 0;
-		double first_t = NAN;
-		while (auto obj = nextObject(ahead, opt, truncated))
-		{
-			run.handle(obj, ahead.lastRaw());
-			progress.update(++objects, run.lastTime());
-			if (opt.rate > 0 && std::isfinite(run.lastTime()))
-			{
-				// Paced: data time / rate since the first timestamp.
-				if (std::isnan(first_t)) first_t = run.lastTime();
-				std::this_thread::sleep_until(
-				    t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-				             std::chrono::duration<double>((run.lastTime() - first_t) / opt.rate)));
-			}
-			if (stop.load())
-			{
-				res.interrupted = true;
-				break;
-			}
-		}
+		end = source.feed(run, stop);
+		res.interrupted = end.interrupted;
 		run.finish();
-		if (!res.interrupted && !run.hasMotionSource() && !opt.static_pose)
-			res.error = opt.rawlog +
+		if (!res.interrupted && source.complete() && !run.hasMotionSource() && !opt.static_pose)
+			res.error = source.name() +
 			            ": no motion source: the rawlog holds no CObservationOdometry, "
 			            "CActionSkidSteerMovement or CActionRobotMovement2D";
 	}
 	catch (const std::exception& e)
 	{
-		res.error = io::oneLine(e);  // reader errors already name the file and object
+		res.error = io::oneLine(e);  // sources' errors already name the file and object
 		try
 		{
 			run.finish();
@@ -459,24 +448,37 @@ ReplayResult runReplay(const ReplayOptions& options, const std::atomic<bool>& st
 			// the first error is the one to report
 		}
 	}
-	progress.done();
 	res.fallback = run.fellBackTo();
 
 	const double wall =
 	    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-	const std::string status = !res.error.empty()  ? "error"
-	                           : res.interrupted   ? "interrupted"
-	                           : truncated.empty() ? "ok"
-	                                               : "truncated";
+	const std::string status = !res.error.empty()      ? "error"
+	                           : res.interrupted       ? "interrupted"
+	                           : end.truncated.empty() ? "ok"
+	                                                   : "truncated";
 	res.summary = run.summary(wall, status, res.error);
-	if (!truncated.empty())
-		res.summary["warnings"].push_back(truncated +
+	source.addToSummary(res.summary);
+	if (!end.truncated.empty())
+		res.summary["warnings"].push_back(end.truncated +
 		                                  " (--allow-truncated: the data before is used)");
 	run.commitOutputs();
 	io::writeFileAtomically(
 	    opt.out_dir + "/summary.json",
 	    res.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 	return res;
+}
+
+ReplayResult runReplay(const ReplayOptions& options, const std::atomic<bool>& stop)
+{
+	RawlogSourceOptions ro;
+	ro.path = options.rawlog;
+	ro.progress = options.progress;
+	ro.rate = options.rate;
+	ro.max_object_mb = options.max_object_mb;
+	ro.allow_truncated = options.allow_truncated;
+	ro.keep_raw = options.write_estimates_rawlog;  // estimates.rawlog repeats objects as stored
+	RawlogSource source(ro);
+	return runPipeline(source, options, stop);
 }
 
 }  // namespace skidloc::pipeline

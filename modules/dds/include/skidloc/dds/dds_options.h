@@ -30,11 +30,15 @@ struct DdsOptions
 
 	/** The keys of a `dds:` YAML section (all optional). */
 	static DdsOptions fromYaml(io::YamlSection& y);
+	/** A pipeline config's `dds:` section (a null node: none) of `file`: fromYaml(), a
+	 *  relative profile path taken relative to the file (as robot: is). profile_file stays
+	 *  empty when none is named (defaultProfilePath() is the caller's default). */
+	static DdsOptions fromConfig(const mrpt::containers::yaml& section, const std::string& file);
 	/** $ROS_DOMAIN_ID if it is a number in [0, 232] (ROS 2's convention), else 0. */
 	static int defaultDomain();
 };
 
-/** config/dds/loopback.xml of the source tree. */
+/** config/dds/loopback.xml of the data folder (io::findDataFile). */
 std::string defaultProfilePath();
 
 }  // namespace skidloc::dds

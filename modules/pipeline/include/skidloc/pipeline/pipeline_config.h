@@ -12,6 +12,15 @@
 
 namespace skidloc::pipeline
 {
+/** One entry of `stages:`: a registered stage class (skidloc::ConfigurableStage) and its
+ *  params. */
+struct StageConfig
+{
+	std::string class_name;
+	mrpt::containers::yaml params = mrpt::containers::yaml::Map();
+	std::string path;  ///< "stages[i]", for errors
+};
+
 struct PipelineConfig
 {
 	std::string file;  ///< where it was loaded from ("" for built-in defaults)
@@ -27,6 +36,8 @@ struct PipelineConfig
 	mrpt::containers::yaml monitor = mrpt::containers::yaml::Map();  ///< SlideMonitor params
 	mapping::MappingConfig mapping;  ///< `mapping:`: OctoMap occupancy along the trajectory
 	mrpt::containers::yaml dds;      ///< `dds:` (read by the DDS commands); null if absent
+	/** `stages:`, fed every estimate and alert after the built-in outputs, in order. */
+	std::vector<StageConfig> stages;
 
 	/** Loads and validates `file`. `robot:` is a path (relative to the file) or an inline
 	 *  map; `estimator:` is a class name or {class_name, params}. */
@@ -39,7 +50,8 @@ struct PipelineConfig
 	void overrideEstimator(const std::string& cls, std::optional<int> scheme_override);
 };
 
-/** The default config shipped in the source tree, config/skidloc.yaml. */
+/** config/skidloc.yaml of the data folder (io::findDataFile: $SKIDLOC_DATA_DIR, the installed
+ *  share/skidloc or the source tree). */
 std::string defaultConfigPath();
 
 }  // namespace skidloc::pipeline

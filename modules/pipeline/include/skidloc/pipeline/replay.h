@@ -5,6 +5,7 @@
 #include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/pipeline_config.h>
 #include <skidloc/pipeline/read_ahead.h>
+#include <skidloc/pipeline/source.h>
 
 #include <mrpt/serialization/CSerializable.h>
 
@@ -14,27 +15,32 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace skidloc::pipeline
 {
-struct ReplayOptions
+/** How a run is set up, whatever its source. */
+struct PipelineOptions
 {
-	std::string rawlog;
 	PipelineConfig config;
 	std::string out_dir = "out";
-	bool progress = false;               ///< progress line on stderr
 	bool write_estimates_rawlog = true;  ///< estimates.rawlog (input + state observations)
 	bool map = true;                     ///< OctoMap of the range observations (--no-map)
 	bool static_pose = false;  ///< map every scan at the identity pose; no motion source needed
 	std::string map_poses;     ///< TUM trajectory to map with instead of the estimates
-	double rate = 0;           ///< pace to data time / rate (1: real time); 0: as fast as possible
-	bool live = false;         ///< a live source: the mapper drops scans when behind
+	/** Fed every estimate and alert, in this order (e.g. the DDS publishers). */
+	std::vector<std::shared_ptr<Stage>> stages;
+	const std::atomic<bool>* stop = nullptr;  ///< set by runPipeline(): ends the mapper's backlog
+};
+
+/** `replay`: a rawlog through the pipeline. */
+struct ReplayOptions : PipelineOptions
+{
+	std::string rawlog;
+	bool progress = false;            ///< progress line on stderr
+	double rate = 0;                  ///< pace to data time / rate (1: real time); 0: at once
 	std::size_t max_object_mb = 256;  ///< memory one rawlog object may take while read [MB]
 	bool allow_truncated = false;     ///< a rawlog that ends early: a warning, status "truncated"
-	const std::atomic<bool>* stop = nullptr;  ///< set: the mapper drops the scans still queued
-	/** Called for every estimate and for every alert start/end (e.g. DDS publishers). */
-	std::function<void(const estimation::EstimatorState&)> on_estimate;
-	std::function<void(const monitor::SlideEvent&, bool started)> on_alert;
 };
 
 struct ReplayResult
@@ -46,12 +52,12 @@ struct ReplayResult
 };
 
 /** The pipeline without its source: objects in (rawlog objects, or the MRPT observations a
- *  live source makes), estimator → monitor → mapper → outputs. What `replay` and `live` share.
- *  Throws like runReplay() when the run cannot start. */
+ *  live source makes), estimator → monitor → mapper → outputs → stages. Throws like
+ *  runPipeline() when the run cannot start. */
 class PipelineRun
 {
 public:
-	explicit PipelineRun(const ReplayOptions& o);
+	PipelineRun(const PipelineOptions& o, const Source& source);
 	~PipelineRun();
 	/** One input object; `raw`, when given, is its bytes as stored in the rawlog, which
 	 *  estimates.rawlog then repeats instead of serialising the object again. */
@@ -59,7 +65,7 @@ public:
 	/** Input objects copied to estimates.rawlog are handed back there once written. */
 	void recycleInputsTo(std::shared_ptr<ObjectRecycler> r);
 	/** Flushes the time orderer, the estimator and the monitor, then writes the map files
-	 *  (throws naming a map file that cannot be written). */
+	 *  (throws naming a map file that cannot be written), then finishes the stages. */
 	void finish();
 	nlohmann::json summary(double wall_time, const std::string& status,
 	                       const std::string& error) const;
@@ -74,10 +80,15 @@ private:
 	std::unique_ptr<Impl> impl_;
 };
 
-/** Runs the replay until the end of the rawlog, an error, or `stop` becoming true. Outputs
- *  written so far are always committed (trajectory.tum, states.csv, estimates.rawlog,
- *  alerts.jsonl, occupancy.csv, map.ot, map.bt, summary.json in out_dir). Throws only
- *  when the run cannot start (bad estimator, unwritable output folder, missing rawlog). */
+/** Runs `source` through the pipeline until its data ends, an error, or `stop` becoming true:
+ *  what `replay` and `live` both are. Outputs written so far are always committed
+ *  (trajectory.tum, states.csv, estimates.rawlog, alerts.jsonl, occupancy.csv, map.ot, map.bt,
+ *  summary.json in out_dir). Throws only when the run cannot start (bad estimator, unwritable
+ *  output folder). */
+ReplayResult runPipeline(Source& source, const PipelineOptions& options,
+                         const std::atomic<bool>& stop);
+
+/** runPipeline() on a RawlogSource (throws, too, when the rawlog cannot be opened). */
 ReplayResult runReplay(const ReplayOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace skidloc::pipeline
