@@ -28,6 +28,21 @@ if(SKIDLOC_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Sanitizer builds of everything, the tests included (scripts/sanitize.sh; .ci/run through
+# scripts/test.sh): "address,undefined" or "thread".
+set(SKIDLOC_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined or thread")
+if(SKIDLOC_SANITIZE)
+  if(SKIDLOC_BUILD_FUZZERS)
+    message(FATAL_ERROR "skidloc: SKIDLOC_SANITIZE and SKIDLOC_BUILD_FUZZERS are separate builds")
+  endif()
+  add_compile_options(-fsanitize=${SKIDLOC_SANITIZE} -fno-omit-frame-pointer -g1)
+  if(SKIDLOC_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)  # undefined behaviour fails the test
+  endif()
+  add_link_options(-fsanitize=${SKIDLOC_SANITIZE})
+  add_compile_definitions(SKIDLOC_SANITIZED=1)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(skidloc_functions)
 include(skidloc_dependencies)
@@ -44,6 +59,7 @@ add_subdirectory(modules/dds)
 add_subdirectory(modules/pipeline)
 add_subdirectory(modules/eval)
 add_subdirectory(apps/skidloc)
+skidloc_install_sdk()
 
 if(SKIDLOC_BUILD_TESTS)
   enable_testing()

@@ -7,6 +7,7 @@ skidloc_add_module(io
     src/stderr_capture.cpp
     src/robot_config.cpp
     src/atomic_file.cpp
+    src/channel.cpp
     src/allocation_budget.cpp
     src/gzip_input.cpp
     src/rawlog_reader.cpp
@@ -14,8 +15,9 @@ skidloc_add_module(io
     src/csv_table.cpp
     src/gnuplot.cpp
     src/number_format.cpp
-  DEPS skidloc::kinematics skidloc::dynamics ${SKIDLOC_MRPT_CORE} ${SKIDLOC_MRPT_OBS}
-  PRIVATE_DEPS ZLIB::ZLIB)
+    src/data_dir.cpp
+  DEPS skidloc::kinematics skidloc::dynamics ${SKIDLOC_MRPT_CORE} ${SKIDLOC_MRPT_OBS} Threads::Threads
+  PRIVATE_DEPS ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # The allocation guard (allocation_budget.h): a replacement operator new and aligned_alloc,
 # for programs (skidloc, the tests and fuzz targets that read rawlogs), exported so that the

@@ -12,5 +12,3 @@ skidloc_add_module(sim
     src/s_model_calibration.cpp
   DEPS skidloc::dynamics skidloc::io skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS} mrpt::maps)
-target_compile_definitions(skidloc_sim PRIVATE
-  SKIDLOC_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios")

@@ -1,12 +1,10 @@
 #include <skidloc/sim/scenario.h>
 
+#include <skidloc/io/data_dir.h>
+
 #include <cmath>
 #include <filesystem>
 #include <random>
-
-#ifndef SKIDLOC_SCENARIO_DIR
-#define SKIDLOC_SCENARIO_DIR "config/scenarios"
-#endif
 
 namespace skidloc::sim
 {
@@ -278,7 +276,7 @@ std::string Scenario::resolve(const std::string& n)
 {
 	const bool is_path = n.find('/') != std::string::npos ||
 	                     (n.size() > 5 && n.compare(n.size() - 5, 5, ".yaml") == 0);
-	return is_path ? n : std::string(SKIDLOC_SCENARIO_DIR) + "/" + n + ".yaml";
+	return is_path ? n : io::findDataFile("config/scenarios/" + n + ".yaml");
 }
 
 Scenario Scenario::load(const std::string& file, const io::RobotConfig& robot)

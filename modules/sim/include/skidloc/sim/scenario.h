@@ -60,7 +60,8 @@ struct Scenario
 	 *  max_wheel_speed. Throws io::ConfigError naming the file and key. */
 	static Scenario load(const std::string& file, const io::RobotConfig& robot);
 
-	/** Resolves NAME to config/scenarios/NAME.yaml of the source tree, or returns a path. */
+	/** Resolves NAME to config/scenarios/NAME.yaml of the data folder (io::findDataFile), or
+	 *  returns a path. */
 	static std::string resolve(const std::string& name_or_file);
 
 	/** Commanded wheel speeds at time t [s] (keyframes, or the random drive for `seed`). */
