@@ -112,7 +112,8 @@ TEST(DdsEndToEnd, LateSubscriberGetsTheCurrentAlert)
 	const auto r = run(
 	    kExe + " replay --dds --linger 8 --no-map --quiet --robot-id rover1 --rawlog " +
 	    quote(kSrc + "/rawlogs/circle_sand.rawlog") + " --out " + quote(out.string()) +
-	    " & while [ ! -f " + quote((out / "summary.json").string()) + " ]; do sleep 0.1; done; " +
+	    " & i=0; while [ ! -f " + quote((out / "summary.json").string()) +
+	    " ] && [ $i -lt 1800 ]; do sleep 0.1; i=$((i+1)); done; " +  // at most 3 min: a crash fails
 	    kExe + " echo --topic alerts --count 1 --timeout 6; e=$?; wait; exit $e");
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	const auto line = r.output.substr(r.output.find('{'));
@@ -132,7 +133,8 @@ TEST(DdsEndToEnd, CalibrationIsPublishedWithTheState)
 	const auto r = run(
 	    kExe + " replay --dds --linger 8 --no-map --quiet --robot-id rover1 --rawlog " +
 	    quote(kSrc + "/rawlogs/figure8.rawlog") + " --out " + quote(out.string()) +
-	    " & while [ ! -f " + quote((out / "summary.json").string()) + " ]; do sleep 0.1; done; " +
+	    " & i=0; while [ ! -f " + quote((out / "summary.json").string()) +
+	    " ] && [ $i -lt 1800 ]; do sleep 0.1; i=$((i+1)); done; " +  // at most 3 min: a crash fails
 	    kExe + " echo --topic calibration --count 1 --timeout 6; e=$?; wait; exit $e");
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	const auto line = r.output.substr(r.output.find('{'));

@@ -22,18 +22,25 @@ double FrictionCurve::mu(double lambda) const
 	return lambda < 0 ? -m : m;
 }
 
-std::map<std::string, TerrainMaterial> builtinMaterials()
+const std::map<std::string, TerrainMaterial>& builtinMaterials()
 {
-	// {name, longitudinal (K, λ_m, α), lateral (K_y, β_m, α_y), rolling resistance}.
-	// Chosen so that S on concrete falls in the paper's range and sand makes the robot slide
-	// (docs/simulator.md, "Terrain materials").
-	std::map<std::string, TerrainMaterial> m;
-	m["concrete"] = {"concrete", FrictionCurve{8.0, 0.10, 0.7}, FrictionCurve{1.0, 0.70, 0.8},
-	                 0.02};
-	m["sand"] = {"sand", FrictionCurve{3.0, 0.12, 0.5}, FrictionCurve{0.3, 0.25, 0.4}, 0.12};
-	m["grass"] = {"grass", FrictionCurve{5.0, 0.12, 0.6}, FrictionCurve{0.7, 0.60, 0.7}, 0.06};
-	m["gravel"] = {"gravel", FrictionCurve{6.0, 0.15, 0.6}, FrictionCurve{0.8, 0.60, 0.7}, 0.05};
-	return m;
+	// One table for the whole program: callers may keep references into it (a map returned by
+	// value had left `const auto& m = builtinMaterials().at(..)` dangling: AddressSanitizer).
+	static const std::map<std::string, TerrainMaterial> table = []
+	{
+		// {name, longitudinal (K, λ_m, α), lateral (K_y, β_m, α_y), rolling resistance}.
+		// Chosen so that S on concrete falls in the paper's range and sand makes the robot slide
+		// (docs/simulator.md, "Terrain materials").
+		std::map<std::string, TerrainMaterial> m;
+		m["concrete"] = {"concrete", FrictionCurve{8.0, 0.10, 0.7}, FrictionCurve{1.0, 0.70, 0.8},
+		                 0.02};
+		m["sand"] = {"sand", FrictionCurve{3.0, 0.12, 0.5}, FrictionCurve{0.3, 0.25, 0.4}, 0.12};
+		m["grass"] = {"grass", FrictionCurve{5.0, 0.12, 0.6}, FrictionCurve{0.7, 0.60, 0.7}, 0.06};
+		m["gravel"] = {"gravel", FrictionCurve{6.0, 0.15, 0.6}, FrictionCurve{0.8, 0.60, 0.7},
+		               0.05};
+		return m;
+	}();
+	return table;
 }
 
 }  // namespace skidloc::dynamics

@@ -84,7 +84,9 @@ TEST(BufferedInput, TapCopiesExactlyTheBytesHandedOutWhileOn)
 		}
 		in.stopTap();
 		ASSERT_EQ(tap.size(), pos - from) << "tap " << taps;
-		ASSERT_EQ(std::memcmp(tap.data(), data.data() + from, tap.size()), 0) << "tap " << taps;
+		// (memcmp on an empty tap would pass it a null pointer: undefined behaviour)
+		ASSERT_TRUE(tap.empty() || std::memcmp(tap.data(), data.data() + from, tap.size()) == 0)
+		    << "tap " << taps;
 		// Bytes read with the tap off are not copied.
 		const std::size_t tapped = tap.size();
 		std::vector<unsigned char> skip(size(rng) / 3);

@@ -35,6 +35,6 @@ struct TerrainMaterial
 
 /** The built-in materials concrete, sand, grass and gravel (docs/simulator.md, "Terrain
  *  materials"), by name. */
-std::map<std::string, TerrainMaterial> builtinMaterials();
+const std::map<std::string, TerrainMaterial>& builtinMaterials();
 
 }  // namespace skidloc::dynamics
