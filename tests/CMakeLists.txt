@@ -1,3 +1,16 @@
+# ASan builds: MRPT's rawlog-edit (not instrumented) runs with the ASan runtime preloaded, so
+# that it can load the instrumented plugin (tests/sanitizers/with_asan_runtime.sh.in).
+if(SKIDLOC_SANITIZE MATCHES "address" AND SKIDLOC_RAWLOG_EDIT)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(TOOL ${SKIDLOC_RAWLOG_EDIT})
+  set(TOOL_NAME rawlog-edit)
+  configure_file(sanitizers/with_asan_runtime.sh.in ${PROJECT_BINARY_DIR}/rawlog-edit-asan @ONLY)
+  file(CHMOD ${PROJECT_BINARY_DIR}/rawlog-edit-asan PERMISSIONS OWNER_READ OWNER_WRITE
+       OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(SKIDLOC_RAWLOG_EDIT ${PROJECT_BINARY_DIR}/rawlog-edit-asan)
+endif()
+
 skidloc_add_test(kinematics_test
   SOURCES
     unit/kinematics/rotation_test.cpp
@@ -6,10 +19,15 @@ skidloc_add_test(kinematics_test
     unit/kinematics/motion_test.cpp
   DEPS skidloc::kinematics)
 
+# LABELS threads: the tests of what runs on several threads (the channels, read-ahead,
+# writers, mapping, DDS, and whole replays through the real executable), which
+# scripts/sanitize.sh tsan runs under ThreadSanitizer.
 skidloc_add_test(io_test
   SOURCES unit/io/config_test.cpp unit/io/atomic_file_test.cpp unit/io/number_format_test.cpp
-    unit/io/buffered_input_test.cpp unit/io/class_cast_test.cpp
-  DEPS skidloc::io ${SKIDLOC_MRPT_OBS})
+    unit/io/buffered_input_test.cpp unit/io/class_cast_test.cpp unit/io/data_dir_test.cpp
+    unit/io/channel_test.cpp
+  DEPS skidloc::io ${SKIDLOC_MRPT_OBS}
+  LABELS threads)
 
 add_library(skidloc_test_utils STATIC common/test_utils.cpp)
 target_link_libraries(skidloc_test_utils PUBLIC ${SKIDLOC_MRPT_CORE})
@@ -24,8 +42,9 @@ target_compile_definitions(plugin_test PRIVATE
 
 skidloc_add_test(replay_test
   SOURCES integration/replay_test.cpp unit/pipeline/read_ahead_test.cpp unit/pipeline/replay_outputs_test.cpp
-    unit/pipeline/time_jump_filter_test.cpp
-  DEPS skidloc::pipeline skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils)
+    unit/pipeline/time_jump_filter_test.cpp unit/pipeline/source_stage_test.cpp
+  DEPS skidloc::pipeline skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils
+  LABELS threads)
 target_compile_definitions(replay_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(replay_test skidloc)
 
@@ -48,6 +67,13 @@ target_link_libraries(skidloc_example_estimator PRIVATE skidloc::estimation)
 target_compile_definitions(replay_test PRIVATE
   SKIDLOC_EXAMPLE_PLUGIN="$<TARGET_FILE:skidloc_example_estimator>")
 add_dependencies(replay_test skidloc_example_estimator)
+
+# A third-party pipeline stage (links only skidloc's pipeline interface).
+add_library(skidloc_example_stage SHARED plugins/example_stage.cpp)
+target_link_libraries(skidloc_example_stage PRIVATE skidloc::pipeline)
+target_compile_definitions(replay_test PRIVATE
+  SKIDLOC_EXAMPLE_STAGE="$<TARGET_FILE:skidloc_example_stage>")
+add_dependencies(replay_test skidloc_example_stage)
 
 skidloc_add_test(dynamics_test
   SOURCES unit/dynamics/friction_test.cpp unit/dynamics/dynamics_test.cpp unit/dynamics/stability_test.cpp
@@ -101,11 +127,13 @@ add_dependencies(monitor_integration_test skidloc)
 
 skidloc_add_test(mapping_test
   SOURCES unit/mapping/scan_inserter_test.cpp unit/mapping/mapper_test.cpp
-  DEPS skidloc::mapping skidloc_test_utils)
+  DEPS skidloc::mapping skidloc_test_utils
+  LABELS threads)
 
 skidloc_add_test(mapping_integration_test
   SOURCES integration/mapping_test.cpp
-  DEPS nlohmann_json::nlohmann_json skidloc_test_utils)
+  DEPS nlohmann_json::nlohmann_json skidloc_test_utils
+  LABELS threads)
 target_compile_definitions(mapping_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(mapping_integration_test skidloc)
 
@@ -114,12 +142,14 @@ set(SKIDLOC_NETNS ${PROJECT_SOURCE_DIR}/tests/tools/loopback_netns.sh)
 skidloc_add_test(dds_test
   SOURCES unit/dds/dds_test.cpp
   DEPS skidloc::dds
-  EXECUTOR ${SKIDLOC_NETNS})
+  EXECUTOR ${SKIDLOC_NETNS}
+  LABELS threads)
 
 skidloc_add_test(dds_integration_test
   SOURCES integration/dds_test.cpp
   DEPS nlohmann_json::nlohmann_json skidloc_test_utils
-  EXECUTOR ${SKIDLOC_NETNS})
+  EXECUTOR ${SKIDLOC_NETNS}
+  LABELS threads)
 target_compile_definitions(dds_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(dds_integration_test skidloc)
 
@@ -155,3 +185,34 @@ skidloc_add_test(hardening_test
   DEPS nlohmann_json::nlohmann_json skidloc_test_utils)
 target_compile_definitions(hardening_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(hardening_test skidloc)
+
+# Every output file on the committed rawlogs against tests/golden/outputs.txt (refactors must
+# not change what a run writes).
+skidloc_add_test(golden_outputs_test
+  SOURCES integration/golden_outputs_test.cpp
+  DEPS nlohmann_json::nlohmann_json skidloc_test_utils
+  LABELS threads)
+target_compile_definitions(golden_outputs_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(golden_outputs_test skidloc)
+
+# The installed SDK: cmake --install into a temporary prefix, an estimator plugin built out of
+# tree against it (tests/install/example_project), the installed skidloc and rawlog-edit run
+# with the source and build trees hidden.
+# Not in sanitizer builds: MRPT's rawlog-edit, not instrumented, cannot load an instrumented
+# plugin, and an out-of-tree project does not link the sanitizer runtimes.
+if(NOT SKIDLOC_SANITIZE)
+  add_test(NAME install_test
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER} ${SKIDLOC_RAWLOG_EDIT})
+  set_tests_properties(install_test PROPERTIES TIMEOUT 300 LABELS install)
+endif()
+
+# The bare DDS relay of scripts/bench_dds_latency.sh (the transport's floor).
+add_executable(dds_relay tools/dds_relay.cpp)
+target_link_libraries(dds_relay PRIVATE skidloc::dds)
+set_target_properties(dds_relay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+
+# MRPT's plain reading loop as a process (scripts/bench_replay_long.sh).
+add_executable(read_rawlog tools/read_rawlog.cpp)
+target_link_libraries(read_rawlog PRIVATE skidloc::skidloc_mrpt ${SKIDLOC_MRPT_OBS})
+set_target_properties(read_rawlog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
