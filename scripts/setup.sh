@@ -23,6 +23,8 @@ PACKAGES=(
   time
   # JSON in scripts/results.sh and scripts/velocity_error_check.sh
   jq
+  # run-by-run statistics in scripts/compare_variants.sh
+  python3
   # libFuzzer with ASan/UBSan: scripts/fuzz.sh (CI runs its bounded mode)
   clang libclang-rt-14-dev
 )

@@ -4,21 +4,63 @@
 #include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+#include <vector>
 
 namespace skidloc::test
 {
+namespace
+{
+/** The folders freshDir() made in this process, removed when it exits if every test passed
+ *  (a failed test's are kept to look at; SKIDLOC_KEEP_TEST_DIRS=1 keeps them all). A full
+ *  test run had left gigabytes in /tmp. Created on the first freshDir() call, inside a test,
+ *  so destroyed before GoogleTest's UnitTest singleton. */
+class MadeDirs
+{
+public:
+	void add(const std::filesystem::path& d)
+	{
+		std::lock_guard<std::mutex> lock(mutex_);
+		dirs_.push_back(d);
+	}
+	~MadeDirs()
+	{
+		const char* keep = std::getenv("SKIDLOC_KEEP_TEST_DIRS");
+		if ((keep && *keep && std::string(keep) != "0") ||
+		    !::testing::UnitTest::GetInstance()->Passed())
+			return;
+		std::error_code ec;
+		for (const auto& d : dirs_) std::filesystem::remove_all(d, ec);
+	}
+
+private:
+	std::mutex mutex_;
+	std::vector<std::filesystem::path> dirs_;
+};
+
+MadeDirs& madeDirs()
+{
+	static MadeDirs m;
+	return m;
+}
+}  // namespace
+
 std::filesystem::path freshDir(const std::string& name)
 {
 	const auto d = std::filesystem::temp_directory_path() /
 	               ("skidloc_test_" + std::to_string(::getpid()) + "_" + name);
 	std::filesystem::remove_all(d);
 	std::filesystem::create_directories(d);
+	madeDirs().add(d);
 	return d;
 }
 

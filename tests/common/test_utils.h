@@ -9,7 +9,8 @@
 
 namespace skidloc::test
 {
-/** A fresh folder under the system temp dir, unique per process and name. */
+/** A fresh folder under the system temp dir, unique per process and name; removed when the
+ *  process exits with every test passed (SKIDLOC_KEEP_TEST_DIRS=1 keeps it). */
 std::filesystem::path freshDir(const std::string& name);
 
 struct CommandResult

@@ -94,8 +94,8 @@ public:
 		a.header().frame_id(p_.options().odom_frame);
 		toTime(started ? e.start : e.end, a.header().stamp());
 		a.active(started);
-		a.cause(e.cause);
-		a.severity(e.severity);
+		a.cause(monitor::toString(e.cause));
+		a.severity(monitor::toString(e.severity));
 		toTime(e.start, a.start());
 		if (!started) toTime(e.end, a.end());
 		a.peak_s(e.peak_S);

@@ -17,6 +17,29 @@ namespace skidloc
 using namespace skidloc::estimation;
 using kinematics::Euler;
 
+std::map<std::string, std::size_t> SlipAwareEKF::Events::named() const
+{
+	std::map<std::string, std::size_t> m;
+	const auto add = [&](const char* name, std::size_t n)
+	{
+		if (n) m[name] = n;
+	};
+	add("calibration_s_samples", calibration_s_samples);
+	add("calibration_wheel_samples", calibration_wheel_samples);
+	add("filter_resets", filter_resets);
+	add("gate_slides", gate_slides);
+	add("gate_sliding_samples", gate_sliding_samples);
+	add("imu_gaps", imu_gaps);
+	add("imu_non_finite", imu_non_finite);
+	add("imu_out_of_order", imu_out_of_order);
+	add("standstill_periods", standstill_periods);
+	add("standstill_rate_rejected", standstill_rate_rejected);
+	add("static_alignment", static_alignment);
+	add("wheel_data_stale", wheel_data_stale);
+	add("wheel_out_of_order", wheel_out_of_order);
+	return m;
+}
+
 MeasurementSet MeasurementSet::scheme(int n)
 {
 	MeasurementSet m;
@@ -54,7 +77,7 @@ const std::vector<std::string>& SlipAwareEKF::Parameters::inapplicableKeys(Const
 	static const std::vector<std::string> none_of_slip_aware = {
 	    "scheme",        "gate_raise",         "gate_clear",      "gate_time",
 	    "gate_max_time", "gate_holdoff",       "slide_error_std", "vy_huber",
-	    "s_std",         "standstill_updates", "zupt_std"};
+	    "s_std",         "standstill_updates", "zupt_std",        "vx_slip"};
 	static const std::vector<std::string> imu_only = []
 	{
 		auto k = none_of_slip_aware;
@@ -128,6 +151,15 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	gate.holdoff = p.number("gate_holdoff", gate.holdoff, nonneg);
 	if (gate.raise > 0 && gate.clear > gate.raise)
 		p.fail("gate_clear", "must not exceed gate_raise");
+	const std::string vs = p.string("vx_slip", "auto");
+	if (vs == "true")
+		vx_slip = VxSlip::always;
+	else if (vs == "false")
+		vx_slip = VxSlip::never;
+	else if (vs == "auto")
+		vx_slip = VxSlip::automatic;
+	else
+		p.fail("vx_slip", "must be true, false or auto, got '" + vs + "'");
 	slip_time_constant = p.number("slip_time_constant", slip_time_constant, nonneg);
 	min_rim_speed = p.number("min_rim_speed", min_rim_speed, pos);
 	s_min_yaw_rate = p.number("s_min_yaw_rate", s_min_yaw_rate, pos);
@@ -190,7 +222,7 @@ bool SlipAwareEKF::onWheelSpeeds(const WheelSpeedSample& s)
 {
 	if (wheels_ && s.t <= wheels_->t)
 	{
-		++events_["wheel_out_of_order"];
+		++events_.wheel_out_of_order;
 		return false;
 	}
 	if (wheels_ && s.t - wheels_->t <= params_.wheel_timeout)
@@ -228,12 +260,12 @@ bool SlipAwareEKF::onImu(const ImuSample& s)
 {
 	if (!s.accel_body.allFinite() || !s.gyro_body.allFinite() || !std::isfinite(s.t))
 	{
-		++events_["imu_non_finite"];
+		++events_.imu_non_finite;
 		return false;
 	}
 	if (initialized_ && s.t <= t_)
 	{
-		++events_["imu_out_of_order"];
+		++events_.imu_out_of_order;
 		return false;
 	}
 	if (!params_.estimate_biases) return step(core9_, s);
@@ -353,7 +385,7 @@ bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 	// Static alignment: average the IMU while the wheels stand still at the start, then
 	// restart level, with the gyro bias removed, at the origin.
 	if (alignment_.active() && alignment_.add(s, standstill_))
-		start(c, s, true), ++events_["static_alignment"];
+		start(c, s, true), ++events_.static_alignment;
 
 	const double dt = s.t - t_;
 	last_dt_ = t_ > 0 ? dt : 0.0;
@@ -363,7 +395,7 @@ bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 	{
 		// No IMU for a while: the motion in between is unknown. Keep the estimate, inflate
 		// the velocity and attitude uncertainty, and say so.
-		++events_["imu_gaps"];
+		++events_.imu_gaps;
 		c.P.template block<3, 3>(kV, kV).diagonal().array() += 1.0;
 		c.P.template block<3, 3>(kTh, kTh).diagonal().array() += 1e-3 * dt;
 	}
@@ -396,7 +428,7 @@ bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 	                      (c.P.diagonal().array() >= 0).all();
 	if (!cheap_ok || (++steps_ % 32 == 0 && !c.healthy()))
 	{
-		++events_["filter_resets"];
+		++events_.filter_resets;
 		c.x = backup_x;
 		c.P = backup_P;
 		c.P.diagonal().template segment<3>(kV).array() += std::pow(params_.init_velocity_std, 2);
@@ -411,7 +443,7 @@ template <class Core>
 void SlipAwareEKF::applyStandstill(Core& c, double t, const ImuSample& s, double dt)
 {
 	const bool still = standstill_.still(t);
-	if (still && !was_still_) ++events_["standstill_periods"];
+	if (still && !was_still_) ++events_.standstill_periods;
 	was_still_ = still;
 	if (!still) return;
 	// Rest needs the IMU's word too: the body may still settle after the wheels stop (or be
@@ -425,7 +457,7 @@ void SlipAwareEKF::applyStandstill(Core& c, double t, const ImuSample& s, double
 			const int k = kBg + i;
 			if (std::abs(s.gyro_body[i] - c.x[k]) > 5.0 * std::sqrt(c.P(k, k) + Rg))
 			{
-				++events_["standstill_rate_rejected"];
+				++events_.standstill_rate_rejected;
 				return;
 			}
 		}

@@ -79,13 +79,16 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	}
 	if (!wheelsFresh(t))
 	{
-		if (wheels_) ++events_["wheel_data_stale"];
+		if (wheels_) ++events_.wheel_data_stale;
 		return;
 	}
 	const auto& wh = *wheels_;
 	// The model values. With the 20-state filter the wheel-radius scale k, Ŝ(0), Ŝ(±1) and
 	// the errors e_x, e_y are states, and the values depend on them (gradients dy_x, dy_y).
-	const double ll = m.vx_slip ? slip_l_ : 0.0, lr = m.vx_slip ? slip_r_ : 0.0;
+	// (6) with the slip estimates (7) unless the wheel-radius scale carries the slip common to
+	// both sides (vx_slip, docs/equations.md "Slip and the wheel-radius scale").
+	const bool use_slip = m.vx_slip && slipInVx();
+	const double ll = use_slip ? slip_l_ : 0.0, lr = use_slip ? slip_r_ : 0.0;
 	const double v_wheels =
 	    kinematics::forwardSpeedFromWheels(robot_.wheel_radius, {wh.omega_l, wh.omega_r, ll, lr});
 	const double gamma =
@@ -157,8 +160,8 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		const double nis = (m.vx ? std::pow(px.normalised(Rx), 2) : 0.0) +
 		                   (vy ? std::pow(py.normalised(Ry), 2) : 0.0);
 		const bool sliding = gate_.sliding(nis, last_dt_);
-		if (sliding && !was_sliding_) ++events_["gate_slides"];
-		if (sliding) ++events_["gate_sliding_samples"];
+		if (sliding && !was_sliding_) ++events_.gate_slides;
+		if (sliding) ++events_.gate_sliding_samples;
 		was_sliding_ = sliding;
 	}
 	// Without e_x, e_y a slide widens the constraints themselves.
@@ -178,9 +181,9 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		// What the calibration has learned from, for `skidloc calibrate` and summary.json.
 		if (calibrating_s_ && mask[kS0] != 0 && m.vy &&
 		    std::abs(yaw_rate_) >= params_.s_min_yaw_rate)
-			++events_["calibration_s_samples"];
+			++events_.calibration_s_samples;
 		if (calibrating_wheels_ && mask[kWheelScale] != 0 && m.vx)
-			++events_["calibration_wheel_samples"];
+			++events_.calibration_wheel_samples;
 	}
 	if (m.vx) c.apply(px, Rx, &K, 0, &mask), keep(0);
 	if (vy)

@@ -12,8 +12,8 @@ std::string AlertWriter::toJson(const SlideEvent& e, bool started)
 {
 	nlohmann::ordered_json j;
 	j["event"] = started ? "start" : "end";
-	j["cause"] = e.cause;
-	j["severity"] = e.severity;
+	j["cause"] = toString(e.cause);
+	j["severity"] = toString(e.severity);
 	j["start"] = e.start;
 	if (!started)
 	{
@@ -21,7 +21,7 @@ std::string AlertWriter::toJson(const SlideEvent& e, bool started)
 		j["peak_S"] = e.peak_S;
 		j["peak_residual"] = e.peak_residual;
 		j["max_slip"] = e.max_slip;
-		if (e.cause == "stability_margin") j["min_margin"] = e.min_margin;
+		if (e.cause == SlideCause::stability_margin) j["min_margin"] = e.min_margin;
 	}
 	j["position"] = {{"x", e.x}, {"y", e.y}};
 	return j.dump();

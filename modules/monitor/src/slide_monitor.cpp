@@ -9,6 +9,28 @@ namespace skidloc::monitor
 {
 using io::YamlSection;
 
+const char* toString(SlideCause c)
+{
+	switch (c)
+	{
+		case SlideCause::S_spike: return "S_spike";
+		case SlideCause::slip: return "slip";
+		case SlideCause::stability_margin: return "stability_margin";
+	}
+	return "?";
+}
+
+const char* toString(Severity s)
+{
+	switch (s)
+	{
+		case Severity::warning: return "warning";
+		case Severity::alert: return "alert";
+		case Severity::critical: return "critical";
+	}
+	return "?";
+}
+
 void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 {
 	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
@@ -82,11 +104,11 @@ SlideMonitor::SlideMonitor(const Parameters& p, MinStableRadius min_stable_radiu
       min_radius_(std::move(min_stable_radius)),
       s_clear_ratio_(sClearRatio(p)),
       sink_(std::move(sink)),
-      s_spike_{
-          "S_spike", Hysteresis(1.0, s_clear_ratio_, p.min_duration, p.clear_duration), {}, {}},
-      slip_{
-          "slip", Hysteresis(p.slip_raise, p.slip_clear, p.min_duration, p.clear_duration), {}, {}},
-      margin_{"stability_margin",
+      s_spike_{SlideCause::S_spike,
+               Hysteresis(1.0, s_clear_ratio_, p.min_duration, p.clear_duration), {}, {}},
+      slip_{SlideCause::slip,
+            Hysteresis(p.slip_raise, p.slip_clear, p.min_duration, p.clear_duration), {}, {}},
+      margin_{SlideCause::stability_margin,
               Hysteresis(-p.margin_raise, -p.margin_clear, p.min_duration, p.clear_duration),
               {},
               {}}
@@ -210,7 +232,7 @@ void SlideMonitor::step(Channel& c, const estimation::EstimatorState& st, double
 		flushEnded(c, st.t, true);
 		SlideEvent e;
 		e.cause = c.cause;
-		e.severity = c.cause == "stability_margin" ? "warning" : "alert";
+		e.severity = c.cause == SlideCause::stability_margin ? Severity::warning : Severity::alert;
 		e.start = e.end = tr->t;
 		e.x = st.position.x();
 		e.y = st.position.y();
@@ -231,9 +253,9 @@ void SlideMonitor::flushEnded(Channel& c, double t, bool force)
 {
 	if (!c.ended || (!force && t - c.ended->end < p_.merge_gap)) return;
 	auto& e = *c.ended;
-	if (e.cause != "stability_margin" &&
+	if (e.cause != SlideCause::stability_margin &&
 	    (std::abs(e.peak_residual) >= 2 * p_.residual_raise || e.max_slip >= 2 * p_.slip_raise))
-		e.severity = "critical";
+		e.severity = Severity::critical;
 	sink_(e, false);
 	c.ended.reset();
 }

@@ -227,7 +227,7 @@ public:
 		s["poses_written"] = out_.estimates();
 		json alerts = json::object();
 		std::size_t n_alerts = 0;
-		for (const auto& [k, v] : monitor_.counts()) alerts[k] = v, n_alerts += v;
+		for (const auto& [k, v] : monitor_.counts()) alerts[toString(k)] = v, n_alerts += v;
 		s["alerts"] = n_alerts;
 		s["alerts_by_cause"] = alerts;
 		if (monitor_.skipped()) s["monitor_skipped_states"] = monitor_.skipped();

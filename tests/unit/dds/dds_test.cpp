@@ -113,8 +113,8 @@ TEST(DdsAlerts, LateSubscriberGetsTheCurrentAlertOfEveryRobotOfAFleet)
 		o.robot_id = "robot_" + std::to_string(i);
 		pubs.push_back(std::make_unique<dds::StatePublisher>(o));
 		monitor::SlideEvent e;
-		e.cause = "S_spike";
-		e.severity = "alert";
+		e.cause = monitor::SlideCause::S_spike;
+		e.severity = monitor::Severity::alert;
 		e.start = 1700000000.0 + i;
 		e.end = e.start + 0.5;
 		e.peak_S = 0.25;

@@ -15,6 +15,8 @@
 
 using namespace skidloc;
 using monitor::Hysteresis;
+using monitor::Severity;
+using monitor::SlideCause;
 using monitor::SlideEvent;
 using monitor::SlideMonitor;
 
@@ -111,12 +113,12 @@ TEST(SlideMonitor, SSpikesBecomeEvents)
 	    run([](double t) { return (t > 2 && t < 3) || (t > 6 && t < 6.5) ? 0.20 : 0.07; }, 10,
 	        &skipped, &flags);
 	ASSERT_EQ(ev.size(), 2u);
-	EXPECT_EQ(ev[0].cause, "S_spike");
+	EXPECT_EQ(ev[0].cause, SlideCause::S_spike);
 	EXPECT_NEAR(ev[0].start, 2.0, 0.05);  // the low-pass delays the crossing by ~τ·ln(...)
 	EXPECT_NEAR(ev[0].end, 3.0, 0.1);
 	EXPECT_NEAR(ev[0].peak_S, 0.20, 1e-9);
 	EXPECT_NEAR(ev[0].peak_residual, 0.13, 1e-9);
-	EXPECT_EQ(ev[0].severity, "critical");  // residual above twice the raise level
+	EXPECT_EQ(ev[0].severity, Severity::critical);  // residual above twice the raise level
 	EXPECT_NEAR(ev[1].start, 6.0, 0.05);
 	EXPECT_EQ(skipped, 1u);
 	EXPECT_TRUE(flags[int(2.5 * 125)]);
@@ -183,8 +185,8 @@ TEST(SlideMonitor, StabilityMarginWarnsBeforeAnySliding)
 		m.update(st);
 	}
 	ASSERT_EQ(started.size(), 1u);
-	EXPECT_EQ(started[0].cause, "stability_margin");
-	EXPECT_EQ(started[0].severity, "warning");
+	EXPECT_EQ(started[0].cause, SlideCause::stability_margin);
+	EXPECT_EQ(started[0].severity, Severity::warning);
 }
 
 TEST(SlideMonitor, NonsensicalThresholdsAreConfigErrors)
@@ -244,7 +246,7 @@ TEST(SlideMonitor, StabilityMarginUsesTheRadiusOfTheCommandedWheelSpeeds)
 		ASSERT_EQ(ended.size(), scale < 1 ? 0u : 1u) << scale;
 		if (scale == 1.0)
 		{
-			EXPECT_EQ(ended[0].cause, "stability_margin");
+			EXPECT_EQ(ended[0].cause, SlideCause::stability_margin);
 			EXPECT_NEAR(ended[0].min_margin, 0.6 / 0.8 - 1, 1e-9);
 		}
 		ASSERT_FALSE(asked.empty());
@@ -260,8 +262,8 @@ TEST(AlertWriter, OneLineAtStartAndOneAtEnd)
 	{
 		monitor::AlertWriter w(f.string());
 		SlideEvent e;
-		e.cause = "slip";
-		e.severity = "alert";
+		e.cause = SlideCause::slip;
+		e.severity = Severity::alert;
 		e.start = 10;
 		e.end = 11.5;
 		e.max_slip = 0.4;
@@ -275,6 +277,8 @@ TEST(AlertWriter, OneLineAtStartAndOneAtEnd)
 	std::getline(in, b);
 	const auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
 	EXPECT_EQ(ja["event"], "start");
+	EXPECT_EQ(ja["cause"], "slip");  // the cause and severity by their names
+	EXPECT_EQ(ja["severity"], "alert");
 	EXPECT_FALSE(ja.contains("end"));
 	EXPECT_EQ(jb["event"], "end");
 	EXPECT_EQ(jb["end"], 11.5);
@@ -324,7 +328,7 @@ TEST(SlideMonitor, SlipRightAfterStartingFromRestIsNotASlide)
 		                      if (t >= 4 && t < 5) st.slip_l = 0.5;  // a real one, later
 	                      });
 	ASSERT_EQ(ev.size(), 1u);
-	EXPECT_EQ(ev[0].cause, "slip");
+	EXPECT_EQ(ev[0].cause, SlideCause::slip);
 	EXPECT_NEAR(ev[0].start, 4.0, 0.05);
 }
 
@@ -372,7 +376,7 @@ TEST(SlideMonitor, InnovationNeedsSToMoveToo)
 		                      if (t > 3 && t < 4) st.innovation.y() = 0.1, st.s_measured = 0.10;
 	                      });
 	ASSERT_EQ(ev.size(), 1u);
-	EXPECT_EQ(ev[0].cause, "S_spike");
+	EXPECT_EQ(ev[0].cause, SlideCause::S_spike);
 }
 
 TEST(SlideMonitor, ATurnWindingDownIsNoSlide)
@@ -393,7 +397,7 @@ TEST(SlideMonitor, ATurnWindingDownIsNoSlide)
 	unweighted.full_yaw_rate = unweighted.min_yaw_rate;
 	const auto ev = drive(5, windDown, nullptr, nullptr, unweighted);
 	ASSERT_EQ(ev.size(), 1u);
-	EXPECT_EQ(ev[0].cause, "S_spike");
+	EXPECT_EQ(ev[0].cause, SlideCause::S_spike);
 	EXPECT_GT(ev[0].start, 3.0);
 	// A real spike at full yaw rate still raises with the weighting (SSpikesBecomeEvents has
 	// more); and the event reports the residual itself, not the weighted one.
@@ -416,14 +420,14 @@ TEST(SlideMonitor, SFallingBelowTheModelIsASlideToo)
 	};
 	const auto ev = drive(5, fall);
 	ASSERT_EQ(ev.size(), 1u);
-	EXPECT_EQ(ev[0].cause, "S_spike");
+	EXPECT_EQ(ev[0].cause, SlideCause::S_spike);
 	EXPECT_NEAR(ev[0].start, 2.0, 0.1);  // the low-pass reaches 3.25 of 6 cm after ~0.05 s
 	// S back at the model is, for a moment, a rise above the fallen baseline: the event ends
 	// once the baseline has caught up (measured 3.57 s), not at 3 s.
 	EXPECT_GT(ev[0].end, 3.0);
 	EXPECT_LT(ev[0].end, 3.7);
 	EXPECT_NEAR(ev[0].peak_residual, -0.06, 1e-9);
-	EXPECT_EQ(ev[0].severity, "alert");  // |−6 cm| < twice the raise level (8 cm)
+	EXPECT_EQ(ev[0].severity, Severity::alert);  // |−6 cm| < twice the raise level (8 cm)
 	// With falls switched off the same series is quiet, and a fall smaller than the raise
 	// level (3 cm < 3.25 cm) is quiet too.
 	SlideMonitor::Parameters no_falls;

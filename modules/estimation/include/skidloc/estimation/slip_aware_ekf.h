@@ -92,6 +92,20 @@ public:
 		 *  slide_error_std, and they teach no bias, tilt or robot parameter) until it falls
 		 *  below `gate_clear`. gate_raise 0: off. */
 		estimation::ConstraintGate::Parameters gate;
+		/** Whether v_Bx (6) uses the slip estimates (7) (schemes 2 and 3): `vx_slip` true (the
+		 *  paper's (6)), false, or auto (the default): yes unless the online calibration learns
+		 *  the wheel-radius scale. While turning, the slip common to both sides and the scale
+		 *  are one observable (the ratio of the body's speed to the rims'); fed back as both,
+		 *  the scale took the part of the slip that ends with the turn and carried it into
+		 *  the straights (+3 % on the kinematic ICR data). The slips are still estimated: γ
+		 *  (9), the monitor and states.csv use them (docs/equations.md, "Slip and the
+		 *  wheel-radius scale"). */
+		enum class VxSlip
+		{
+			always,
+			never,
+			automatic
+		} vx_slip = VxSlip::automatic;
 		/** Low-pass of the slip estimates [s]. The raw estimate (2) comes from the filter's own
 		 *  v_Gx, whose error swings with the body rotation; 3 s averages that out
 		 *  (docs/results.md, "Slip estimate low-pass"). */
@@ -155,7 +169,7 @@ public:
 	bool onImu(const estimation::ImuSample& s) override;
 	bool onWheelSpeeds(const estimation::WheelSpeedSample& s) override;
 	estimation::EstimatorState state() const override;
-	std::map<std::string, std::size_t> events() const override { return events_; }
+	std::map<std::string, std::size_t> events() const override { return events_.named(); }
 
 	const Parameters& parameters() const { return params_; }
 
@@ -191,7 +205,18 @@ private:
 	Eigen::Vector2d accel_ref_ = Eigen::Vector2d::Zero();  ///< speeds at accel_ref_t_
 	double accel_ref_t_ = -1;
 	Eigen::Vector3d innovation_ = Eigen::Vector3d::Constant(estimation::EstimatorState::kNaN);
-	std::map<std::string, std::size_t> events_;
+	/** What happened, counted per sample: plain counters (a string map in the per-sample path
+	 *  cost a lookup and an allocation per IMU step), named for summary.json by named(). */
+	struct Events
+	{
+		std::size_t wheel_data_stale = 0, wheel_out_of_order = 0, imu_non_finite = 0,
+		            imu_out_of_order = 0, imu_gaps = 0, static_alignment = 0, filter_resets = 0,
+		            gate_slides = 0, gate_sliding_samples = 0, standstill_periods = 0,
+		            standstill_rate_rejected = 0, calibration_s_samples = 0,
+		            calibration_wheel_samples = 0;
+		/** The non-zero counters by name (summary.json's estimator_events). */
+		std::map<std::string, std::size_t> named() const;
+	} events_;
 
 	template <class Core>
 	bool step(Core& c, const estimation::ImuSample& s);
@@ -214,6 +239,12 @@ private:
 	template <class Core>
 	estimation::EstimatorState stateOf(const Core& c) const;
 	bool wheelsFresh(double t) const;
+	/** (6) takes the slip estimates (Parameters::vx_slip, after `auto`). */
+	bool slipInVx() const
+	{
+		return params_.vx_slip == Parameters::VxSlip::always ||
+		       (params_.vx_slip == Parameters::VxSlip::automatic && !calibrating_wheels_);
+	}
 };
 
 /** The baselines, by their own class names: a SlipAwareEKF with `constraints` fixed, by

@@ -18,11 +18,28 @@
 
 namespace skidloc::monitor
 {
+/** What raised an event. Its name (toString) is what alerts.jsonl, summary.json and the DDS
+ *  SlideAlert carry. */
+enum class SlideCause
+{
+	S_spike,          ///< S far from Ŝ(γ), or a large v_By innovation with it
+	slip,             ///< a large slip estimate
+	stability_margin  ///< the commanded turn close to the smallest stable radius (a warning)
+};
+enum class Severity
+{
+	warning,  ///< a stability margin
+	alert,    ///< a slide
+	critical  ///< a slide whose evidence reached twice the raise level
+};
+/** "S_spike", "slip", "stability_margin"; "warning", "alert", "critical". */
+const char* toString(SlideCause c);
+const char* toString(Severity s);
+
 struct SlideEvent
 {
-	std::string cause;  ///< "S_spike" | "slip" | "stability_margin"
-	std::string
-	    severity;  ///< "warning" (stability margin), "alert", "critical" (twice the raise level)
+	SlideCause cause = SlideCause::S_spike;
+	Severity severity = Severity::alert;
 	double start = 0, end = 0;  ///< [s]
 	double peak_S = 0;          ///< largest measured S during the event [m]
 	double peak_residual = 0;   ///< S − Ŝ(γ) of largest magnitude (< 0: S fell below) [m]
@@ -103,12 +120,13 @@ public:
 	void finish();
 
 	std::size_t skipped() const { return skipped_; }
-	const std::map<std::string, std::size_t>& counts() const { return counts_; }
+	/** Events started, by cause (causes without any are absent). */
+	const std::map<SlideCause, std::size_t>& counts() const { return counts_; }
 
 private:
 	struct Channel
 	{
-		std::string cause;
+		SlideCause cause;
 		Hysteresis h;
 		std::optional<SlideEvent> open, ended;  ///< `ended` waits merge_gap before it is final
 	};
@@ -123,7 +141,7 @@ private:
 	bool smoothed_ = false;
 	double commanded_radius_ = 1e9;
 	std::size_t skipped_ = 0;
-	std::map<std::string, std::size_t> counts_;
+	std::map<SlideCause, std::size_t> counts_;
 	double moving_since_ = NAN;                ///< since when |v_x| ≥ min_speed (NaN: not moving)
 	double last_rise_t_ = NAN;                 ///< last time S rose above its clear level
 	double last_valid_t_ = NAN;                ///< last time S was observed

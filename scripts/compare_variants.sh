@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Compares variants of the default pipeline (config/skidloc.yaml edited by sed expressions)
+# with it and with ConventionalEKF, run by run, over scenarios and seeds: for finding out what
+# a change does before scripts/results.sh reports it (tune on these seeds, report on others).
+#
+#   bash scripts/compare_variants.sh "SCENARIOS" "SEEDS" [NAME=SED_EXPRESSION ...]
+#   e.g. bash scripts/compare_variants.sh "kin_figure8 figure8" "301 302 303 304" \
+#          'nocal=s/online_calibration: auto/online_calibration: false/'
+#
+# Prints per scenario and over all of them, for each variant: the median ATE RMSE [m], the
+# median time-averaged NEES, the median run-by-run ratio of ATE to ConventionalEKF's, how many
+# runs are no worse than it, and the median final wheel-radius scale of the online
+# calibration (summary.json). Needs a build (scripts/build.sh), jq and python3.
+# ROBOT=config/robots/jackal_like.yaml for the second robot; P=2 replays two at a time.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ $# -ge 2 ] || { sed -n '2,14p' "$0" >&2; exit 2; }
+scenarios=$1 seeds=$2
+shift 2
+bin=${SKIDLOC_BIN:-build/bin/skidloc}
+robot=$(realpath "${ROBOT:-config/robot.yaml}")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+declare -A cfg
+with_robot() { sed -e "s#^robot:.*#robot: $robot#" "$@" config/skidloc.yaml; }
+with_robot > "$work/default.yaml"
+cfg[default]="--config $work/default.yaml"
+cfg[conv]="--config $work/default.yaml --estimator skidloc::ConventionalEKF"
+for v in "$@"; do
+  name=${v%%=*}
+  with_robot -e "${v#*=}" > "$work/$name.yaml"
+  if cmp -s "$work/$name.yaml" "$work/default.yaml"; then
+    echo "compare_variants.sh: variant '$name' does not change config/skidloc.yaml" >&2
+    exit 2
+  fi
+  cfg[$name]="--config $work/$name.yaml"
+done
+for sc in $scenarios; do
+  for k in "${!cfg[@]}"; do mkdir -p "$work/$sc/$k"; done
+  for s in $seeds; do
+    "$bin" sim --quiet --scenario "$sc" --seed "$s" --robot "$robot" --out "$work/$sc.$s.rawlog"
+    for k in "${!cfg[@]}"; do
+      d="$work/$sc/$k/$s" e="$work/$sc.$k.$s"
+      echo "$bin replay --quiet --no-map --rawlog $work/$sc.$s.rawlog --out $d ${cfg[$k]}" \
+        "> /dev/null 2> $e.err && rm -f $d/estimates.rawlog || { cat $e.err >&2; exit 255; }"
+    done | xargs -d '\n' -n1 -P"${P:-1}" bash -c
+  done
+  for k in "${!cfg[@]}"; do
+    "$bin" eval --json --runs "$work/$sc/$k"/* |
+      jq -r --arg sc "$sc" --arg k "$k" '.runs[] | [$sc, $k, .seed, .ate_rmse, (.nees.mean // "nan")] | @tsv'
+    for s in $seeds; do
+      jq -r --arg sc "$sc" --arg k "$k" --arg s "$s" \
+        '["ws", $sc, $k, $s, (.calibration.wheel_scale // "nan")] | @tsv' "$work/$sc/$k/$s/summary.json"
+    done
+  done
+done > "$work/all.tsv"
+python3 - "$work/all.tsv" <<'PY'
+import collections, statistics as st, sys
+runs, ws = collections.defaultdict(dict), collections.defaultdict(dict)
+for line in open(sys.argv[1]):
+    f = line.rstrip("\n").split("\t")
+    if f[0] == "ws":
+        ws[(f[1], f[3])][f[2]] = float(f[4])
+    else:
+        runs[(f[0], f[2])][f[1]] = (float(f[3]), float(f[4]))
+variants = sorted({k for v in runs.values() for k in v})
+scenarios = sorted({sc for sc, _ in runs})
+for sc in scenarios + ["all"]:
+    keys = [key for key in runs if sc in ("all", key[0])]
+    print(f"{sc} ({len(keys)} runs)")
+    for k in variants:
+        ate = [runs[key][k][0] for key in keys]
+        nees = [runs[key][k][1] for key in keys]
+        ratio = [runs[key][k][0] / runs[key]["conv"][0] for key in keys]
+        scale = [ws[key][k] for key in keys if ws[key].get(k) == ws[key].get(k)]
+        print(f"  {k:12s} ATE {st.median(ate):.3f} m  NEES {st.median(nees):7.2f}  "
+              f"ATE/conv {st.median(ratio):.2f}  no worse {sum(r <= 1 for r in ratio)}/{len(ratio)}"
+              + (f"  wheel scale {st.median(scale):.4f}" if scale else ""))
+PY
