@@ -53,8 +53,9 @@ estimator:
     imu_timestamp: end      # end: a sample is the mean over the interval ending at its stamp
                             # (MEMS parts, the simulator); start: eq. (13) as printed
     vx_slip: true           # v_Bx of eq. (6) with the slip estimates (7): true (the paper), false,
-                            # or auto: unless the wheel-radius scale is learned online, which then
-                            # carries the slip common to both sides (docs/equations.md)
+                            # or auto: not while the wheel-radius scale is learned online, which
+                            # then carries the slip common to both sides (docs/equations.md;
+                            # better on the kinematic ICR data, docs/results.md)
     slip_time_constant: 3.0 # low-pass of the slip estimates [s], >= 0 (the raw estimate swings
                             # with the filter's forward-speed error; docs/results.md)
     min_rim_speed: 0.05     # no slip estimate below this rim speed [m/s]

@@ -74,13 +74,28 @@ const std::vector<Setting> kImuSettings = {
 const Setting kImuOnly{"IMU integration", "{class_name: skidloc::ImuStrapdown}"};
 
 /** Replays a run; returns the folder with states.csv. */
-fs::path replay(const SimRun& r, const Setting& s)
+fs::path replay(const SimRun& r, const Setting& s, const std::string& default_edit_from = "",
+                const std::string& default_edit_to = "")
 {
 	const auto out = fs::path(r.base).parent_path() /
 	                 ("out_" + std::to_string(std::hash<std::string>{}(s.name)));
 	if (fs::exists(out / "states.csv")) return out;
 	std::string cfg;
-	if (!s.estimator.empty())
+	if (!default_edit_from.empty())
+	{
+		// config/skidloc.yaml with one line changed (and its robot by absolute path).
+		std::string text = slurp(kSrc + "/config/skidloc.yaml");
+		const auto at = text.find(default_edit_from), robot = text.find("robot: robot.yaml");
+		EXPECT_NE(at, std::string::npos) << default_edit_from;
+		EXPECT_NE(robot, std::string::npos);
+		text.replace(at, default_edit_from.size(), default_edit_to);
+		text.replace(text.find("robot: robot.yaml"), 17, "robot: " + kSrc + "/config/robot.yaml");
+		const auto f =
+		    fs::path(r.base).parent_path() / ("cfg_" + out.filename().string() + ".yaml");
+		std::ofstream(f) << text;
+		cfg = " --config " + quote(f.string());
+	}
+	else if (!s.estimator.empty())
 	{
 		const auto f =
 		    fs::path(r.base).parent_path() / ("cfg_" + out.filename().string() + ".yaml");
@@ -187,7 +202,8 @@ TEST(ExactImu, TheDefaultStaysNearIntegrationWhileItsModelHolds)
 
 TEST(HeldOutSeeds, TheDefaultDoesNotDiverge)
 {
-	// Seeds 301 and 302 were not used to choose anything. Final yaw error under 5 degrees on
+	// Seeds 311 and 312 were not used to choose anything (301-304 chose vx_slip's default,
+	// scripts/compare_variants.sh). Final yaw error under 5 degrees on
 	// every scenario with a standstill at the start (without one the gyro's turn-on bias is
 	// never measured: the heading is then the gyro's own); ATE under 2 % of the path where no
 	// slide lasts longer than the gate's 3 s (the long sand slides of random_mixed and the
@@ -197,27 +213,29 @@ TEST(HeldOutSeeds, TheDefaultDoesNotDiverge)
 	                                      "mm_geometry", "mm_imu",      "mm_encoders"};
 	const std::vector<std::string> bounded = {
 	    "figure8", "circle_sand", "spiral", "straight", "kin_figure8", "kin_random", "mm_geometry"};
-	for (int seed : {301, 302})
+	for (int seed : {311, 312})
 		for (const auto& sc : all)
 		{
 			const SimRun r = simulate(sc, seed, false);
 			const Errors e = errorsOf(r, replay(r, kImuSettings[0]));
 			EXPECT_LT(e.yaw_deg.back(), 5.0) << sc << " seed " << seed;
 			if (std::find(bounded.begin(), bounded.end(), sc) != bounded.end())
+			{
 				EXPECT_LT(e.ate(), 0.02 * e.distance.back()) << sc << " seed " << seed;
+			}
 		}
 }
 
 TEST(HeldOutSeeds, TheDefaultIsAheadOfTheConventionalEkfOnTheTyreForceDynamics)
 {
-	// Median over the runs of the five dynamics scenarios (seeds 301, 302) of the ATE ratio
+	// Median over the runs of the five dynamics scenarios (seeds 311, 312) of the ATE ratio
 	// default / conventional EKF at most 0.5 (measured 0.18 on the tuning seeds 101-110), and
 	// the default no worse on 90 % of the runs but straight driving, where nothing slips and
 	// wheel odometry is nearly exact (the conventional EKF's 9 mm against the default's 3 cm:
 	// the default's constraint errors are correlated by construction, docs/results.md).
 	std::vector<double> ratios;
 	int no_worse = 0, turning = 0;
-	for (int seed : {301, 302})
+	for (int seed : {311, 312})
 		for (const std::string sc :
 		     {"figure8", "circle_sand", "random_mixed", "spiral", "straight"})
 		{
@@ -231,6 +249,27 @@ TEST(HeldOutSeeds, TheDefaultIsAheadOfTheConventionalEkfOnTheTyreForceDynamics)
 	const double median = 0.5 * (ratios[ratios.size() / 2 - 1] + ratios[ratios.size() / 2]);
 	EXPECT_LE(median, 0.5);
 	EXPECT_GE(no_worse, 0.9 * turning);
+}
+
+TEST(HeldOutSeeds, WithVxSlipAutoTheWheelScaleLearnsTheRimsNotTheTurnsSlip)
+{
+	// The kinematic ICR model's rims roll without a slip common to both sides: the true
+	// wheel-radius scale is 1 (robot.yaml's radius). With the slips also fed back into (6)
+	// (`vx_slip: true`, the default) the online scale takes the common slip of the first turn
+	// and ended 3.2 % high on kin_figure8 (seeds 301-304, docs/equations.md "Slip and the
+	// wheel-radius scale"); with `vx_slip: auto` within 1 % (measured on 301-304: 0.04 % and
+	// 0.35 %).
+	for (int seed : {311, 312})
+		for (const std::string sc : {"kin_figure8", "kin_random"})
+		{
+			const SimRun r = simulate(sc, seed, false);
+			const auto out =
+			    replay(r, {"default, vx_slip auto", ""}, "vx_slip: true ", "vx_slip: auto ");
+			const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+			ASSERT_TRUE(summary.contains("calibration")) << sc << " seed " << seed;
+			EXPECT_NEAR(summary["calibration"]["wheel_scale"].get<double>(), 1.0, 0.01)
+			    << sc << " seed " << seed;
+		}
 }
 
 TEST(BadInput, ARobotFileThatContradictsTheDataIsReportedWithTheMeasuredNumbers)

@@ -328,7 +328,8 @@ TEST(SlipAwareEKF, KeysWithoutEffectForAConstraintSetAreErrors)
 	EXPECT_NE(e.find("test.yaml"), std::string::npos) << e;
 	EXPECT_NE(e.find("estimator.params.scheme"), std::string::npos) << e;
 	EXPECT_NE(e.find("no effect with constraints: no_slip"), std::string::npos) << e;
-	for (const char* k : {"gate_raise: 9", "vy_huber: 1", "s_std: 0.04", "zupt_std: 0.01"})
+	for (const char* k :
+	     {"gate_raise: 9", "vy_huber: 1", "s_std: 0.04", "zupt_std: 0.01", "vx_slip: true"})
 		EXPECT_NE(configError("skidloc::ConventionalEKF", std::string("{") + k + "}"), "") << k;
 	for (const char* k : {"vx_std: 0.01", "online_calibration: auto", "constraints_correct: [yaw]"})
 		EXPECT_NE(configError("skidloc::ImuStrapdown", std::string("{") + k + "}"), "") << k;

@@ -101,7 +101,7 @@ TEST(ConstraintGate, RaisesOnPersistentOutliersClearsWithHysteresisAndIsBounded)
 	EXPECT_EQ(g.slides(), 1u);
 	// A residual that never goes away: the slide ends after max_duration, and none starts
 	// during the hold-off.
-	double t = 0, raised_for = 0;
+	double t = 0;
 	while (t < 0.5) g.sliding(1, dt), t += dt;  // past the hold-off of the first end
 	bool was = false;
 	std::vector<double> starts, lengths;
@@ -245,7 +245,9 @@ TEST(SlipAwareEKF, AlignsWhenTheWheelDataComesAfterTheImu)
 		EXPECT_EQ(ekf->events().at("static_alignment"), 1u) << cfg;
 		EXPECT_LT(std::abs(st.euler.z()), 0.002) << cfg;  // 0.075 rad without the alignment
 		if (std::string(cfg).find("biases") != std::string::npos)
+		{
 			EXPECT_NEAR(st.gyro_bias.z(), 0.015, 5e-4) << cfg;
+		}
 	}
 }
 
@@ -319,6 +321,7 @@ TEST(SlipAwareEKF, ConfigErrorsNameTheKey)
 	};
 	expectError("{model_errors: true}", "model_errors");
 	expectError("{online_calibration: maybe}", "online_calibration");
+	expectError("{vx_slip: sometimes}", "vx_slip");
 	expectError("{imu_timestamp: middle}", "imu_timestamp");
 	expectError("{constraints_correct: [velocity, heading]}", "constraints_correct");
 	expectError("{gate_raise: 4, gate_clear: 5}", "gate_clear");

@@ -93,19 +93,20 @@ public:
 		 *  below `gate_clear`. gate_raise 0: off. */
 		estimation::ConstraintGate::Parameters gate;
 		/** Whether v_Bx (6) uses the slip estimates (7) (schemes 2 and 3): `vx_slip` true (the
-		 *  paper's (6)), false, or auto (the default): yes unless the online calibration learns
+		 *  paper's (6), the default), false, or auto: yes unless the online calibration learns
 		 *  the wheel-radius scale. While turning, the slip common to both sides and the scale
 		 *  are one observable (the ratio of the body's speed to the rims'); fed back as both,
-		 *  the scale took the part of the slip that ends with the turn and carried it into
-		 *  the straights (+3 % on the kinematic ICR data). The slips are still estimated: γ
-		 *  (9), the monitor and states.csv use them (docs/equations.md, "Slip and the
-		 *  wheel-radius scale"). */
+		 *  the scale takes the part of the slip that ends with the turn and carries it into
+		 *  the straights (+3 % on the kinematic ICR data; auto: within 0.4 %). The slips are
+		 *  still estimated: γ (9), the monitor and states.csv use them (docs/equations.md,
+		 *  "Slip and the wheel-radius scale"). Not yet the default: with it one sand slide of
+		 *  the second robot was alerted 0.11 s later (docs/results.md). */
 		enum class VxSlip
 		{
 			always,
 			never,
 			automatic
-		} vx_slip = VxSlip::automatic;
+		} vx_slip = VxSlip::always;
 		/** Low-pass of the slip estimates [s]. The raw estimate (2) comes from the filter's own
 		 *  v_Gx, whose error swings with the body rotation; 3 s averages that out
 		 *  (docs/results.md, "Slip estimate low-pass"). */
