@@ -13,9 +13,12 @@ const char* toString(SlideCause c)
 {
 	switch (c)
 	{
-		case SlideCause::S_spike: return "S_spike";
-		case SlideCause::slip: return "slip";
-		case SlideCause::stability_margin: return "stability_margin";
+		case SlideCause::S_spike:
+			return "S_spike";
+		case SlideCause::slip:
+			return "slip";
+		case SlideCause::stability_margin:
+			return "stability_margin";
 	}
 	return "?";
 }
@@ -24,9 +27,12 @@ const char* toString(Severity s)
 {
 	switch (s)
 	{
-		case Severity::warning: return "warning";
-		case Severity::alert: return "alert";
-		case Severity::critical: return "critical";
+		case Severity::warning:
+			return "warning";
+		case Severity::alert:
+			return "alert";
+		case Severity::critical:
+			return "critical";
 	}
 	return "?";
 }
@@ -105,9 +111,13 @@ SlideMonitor::SlideMonitor(const Parameters& p, MinStableRadius min_stable_radiu
       s_clear_ratio_(sClearRatio(p)),
       sink_(std::move(sink)),
       s_spike_{SlideCause::S_spike,
-               Hysteresis(1.0, s_clear_ratio_, p.min_duration, p.clear_duration), {}, {}},
+               Hysteresis(1.0, s_clear_ratio_, p.min_duration, p.clear_duration),
+               {},
+               {}},
       slip_{SlideCause::slip,
-            Hysteresis(p.slip_raise, p.slip_clear, p.min_duration, p.clear_duration), {}, {}},
+            Hysteresis(p.slip_raise, p.slip_clear, p.min_duration, p.clear_duration),
+            {},
+            {}},
       margin_{SlideCause::stability_margin,
               Hysteresis(-p.margin_raise, -p.margin_clear, p.min_duration, p.clear_duration),
               {},
