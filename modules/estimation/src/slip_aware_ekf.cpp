@@ -114,15 +114,11 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 {
 	using io::YamlSection;
 	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
+	constraints = p.choice("constraints", constraints,
+	                       {{"slip_aware", Constraints::slip_aware},
+	                        {"no_slip", Constraints::no_slip},
+	                        {"none", Constraints::none}});
 	const std::string cons = p.string("constraints", "slip_aware");
-	if (cons == "slip_aware")
-		constraints = Constraints::slip_aware;
-	else if (cons == "no_slip")
-		constraints = Constraints::no_slip;
-	else if (cons == "none")
-		constraints = Constraints::none;
-	else
-		p.fail("constraints", "must be slip_aware, no_slip or none, got '" + cons + "'");
 	for (const auto& k : inapplicableKeys(constraints))
 		if (p.has(k)) p.fail(k, "has no effect with constraints: " + cons);
 	scheme = static_cast<int>(p.integer("scheme", scheme, YamlSection::between(1, 3)));
@@ -151,15 +147,9 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	gate.holdoff = p.number("gate_holdoff", gate.holdoff, nonneg);
 	if (gate.raise > 0 && gate.clear > gate.raise)
 		p.fail("gate_clear", "must not exceed gate_raise");
-	const std::string vs = p.string("vx_slip", "auto");
-	if (vs == "true")
-		vx_slip = VxSlip::always;
-	else if (vs == "false")
-		vx_slip = VxSlip::never;
-	else if (vs == "auto")
-		vx_slip = VxSlip::automatic;
-	else
-		p.fail("vx_slip", "must be true, false or auto, got '" + vs + "'");
+	vx_slip =
+	    p.choice("vx_slip", vx_slip,
+	             {{"true", VxSlip::always}, {"false", VxSlip::never}, {"auto", VxSlip::automatic}});
 	slip_time_constant = p.number("slip_time_constant", slip_time_constant, nonneg);
 	min_rim_speed = p.number("min_rim_speed", min_rim_speed, pos);
 	s_min_yaw_rate = p.number("s_min_yaw_rate", s_min_yaw_rate, pos);
@@ -174,15 +164,12 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	standstill_settle = p.number("standstill_settle", standstill_settle, nonneg);
 	zupt_std = p.number("zupt_std", zupt_std, pos);
 	loadConstraintStates(p, *this);
-	const std::string cal = p.string("online_calibration", "auto");
-	if (cal == "true" || cal == "on")
-		online_calibration = Calibration::on;
-	else if (cal == "false" || cal == "off")
-		online_calibration = Calibration::off;
-	else if (cal == "auto")
-		online_calibration = Calibration::automatic;
-	else
-		p.fail("online_calibration", "must be true, false or auto, got '" + cal + "'");
+	online_calibration = p.choice("online_calibration", online_calibration,
+	                              {{"true", Calibration::on},
+	                               {"on", Calibration::on},
+	                               {"false", Calibration::off},
+	                               {"off", Calibration::off},
+	                               {"auto", Calibration::automatic}});
 	if (p.has("s_anchor_std")) s_anchor_std = p.number("s_anchor_std", pos);
 	s_anchor_walk = p.number("s_anchor_walk", s_anchor_walk, nonneg);
 	wheel_scale_std = p.number("wheel_scale_std", wheel_scale_std, pos);

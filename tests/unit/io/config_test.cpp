@@ -2,6 +2,7 @@
 
 #include <skidloc/io/errors.h>
 #include <skidloc/io/robot_config.h>
+#include <skidloc/io/yaml_section.h>
 #include <skidloc/io/yaml_text.h>
 
 #include <gtest/gtest.h>
@@ -175,4 +176,32 @@ TEST(YamlText, DirectivesAndBinaryAreErrorsNotHangs)
 		}
 	}
 	EXPECT_NO_THROW(skidloc::io::checkYamlText("name: caf\xc3\xa9  # UTF-8\n", "f.yaml"));
+}
+
+TEST(YamlSection, ChoiceMapsNamesToValuesAndNamesTheChoicesWhenWrong)
+{
+	enum class Mode
+	{
+		a,
+		b
+	};
+	const std::vector<std::pair<std::string, Mode>> names = {
+	    {"first", Mode::a}, {"one", Mode::a}, {"second", Mode::b}};
+	auto doc = mrpt::containers::yaml::FromText("{m: second, n: one, bad: third}");
+	skidloc::io::YamlSection y(doc, "f.yaml", "sec");
+	EXPECT_EQ(y.choice("m", Mode::a, names), Mode::b);
+	EXPECT_EQ(y.choice("n", Mode::b, names), Mode::a);       // an alias
+	EXPECT_EQ(y.choice("absent", Mode::b, names), Mode::b);  // the default
+	try
+	{
+		y.choice("bad", Mode::a, names);
+		ADD_FAILURE() << "no error";
+	}
+	catch (const ConfigError& e)
+	{
+		const std::string w = e.what();
+		EXPECT_NE(w.find("f.yaml"), std::string::npos) << w;
+		EXPECT_NE(w.find("sec.bad"), std::string::npos) << w;
+		EXPECT_NE(w.find("must be first, one or second, got 'third'"), std::string::npos) << w;
+	}
 }

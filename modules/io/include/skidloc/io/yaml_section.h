@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace skidloc::io
@@ -34,6 +35,24 @@ public:
 	std::string string(const std::string& key);
 	std::string string(const std::string& key, const std::string& default_value);
 	bool boolean(const std::string& key, bool default_value);
+	/** One of a fixed set of names, as the value it stands for (`names` may give several names
+	 *  to one value); absent: `default_value`. Anything else fails naming the choices. */
+	template <class E>
+	E choice(const std::string& key, E default_value,
+	         const std::vector<std::pair<std::string, E>>& names)
+	{
+		std::string default_name;
+		for (const auto& [n, v] : names)
+			if (v == default_value && default_name.empty()) default_name = n;
+		const std::string got = string(key, default_name);
+		std::string list;
+		for (std::size_t i = 0; i < names.size(); ++i)
+		{
+			if (names[i].first == got) return names[i].second;
+			list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i].first;
+		}
+		fail(key, "must be " + list + ", got '" + got + "'");
+	}
 
 	/** A fixed-size list of numbers, e.g. `[x, y, z]` (size 0: any size). */
 	std::vector<double> numbers(const std::string& key, std::size_t size = 0);
