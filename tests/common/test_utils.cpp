@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -30,7 +31,7 @@ public:
 	void add(const std::filesystem::path& d)
 	{
 		std::lock_guard<std::mutex> lock(mutex_);
-		dirs_.push_back(d);
+		dirs_.insert(d);  // run() reuses one folder per process
 	}
 	~MadeDirs()
 	{
@@ -44,7 +45,7 @@ public:
 
 private:
 	std::mutex mutex_;
-	std::vector<std::filesystem::path> dirs_;
+	std::set<std::filesystem::path> dirs_;
 };
 
 MadeDirs& madeDirs()

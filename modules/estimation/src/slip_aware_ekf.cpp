@@ -114,13 +114,15 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 {
 	using io::YamlSection;
 	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
-	constraints = p.choice("constraints", constraints,
-	                       {{"slip_aware", Constraints::slip_aware},
-	                        {"no_slip", Constraints::no_slip},
-	                        {"none", Constraints::none}});
-	const std::string cons = p.string("constraints", "slip_aware");
+	const std::vector<std::pair<std::string, Constraints>> constraint_names = {
+	    {"slip_aware", Constraints::slip_aware},
+	    {"no_slip", Constraints::no_slip},
+	    {"none", Constraints::none}};
+	constraints = p.choice("constraints", constraints, constraint_names);
 	for (const auto& k : inapplicableKeys(constraints))
-		if (p.has(k)) p.fail(k, "has no effect with constraints: " + cons);
+		if (p.has(k))
+			for (const auto& [name, c] : constraint_names)
+				if (c == constraints) p.fail(k, "has no effect with constraints: " + name);
 	scheme = static_cast<int>(p.integer("scheme", scheme, YamlSection::between(1, 3)));
 	estimate_biases = p.boolean("estimate_biases", estimate_biases);
 	model_errors = p.boolean("model_errors", model_errors);
