@@ -154,6 +154,13 @@ live_reorder_window: 0.0    # the same for `skidloc live` [s]: 0 = each sample a
 fallback_estimator: skidloc::WheelOdometry   # used, with a warning, when the data has no IMU
 
 # plugins: [path/to/libother.so]   # extra libraries to load (same as --plugins)
+# pipeline:                 # the run's own stages, in order (absent: these four); drop or
+#   - class_name: skidloc::SlideMonitorStage    # reorder them. Alerts, states.csv's slide flag
+#   - class_name: skidloc::EstimateFilesStage   # trajectory.tum, states.csv, estimates.rawlog
+#   - class_name: skidloc::AlertFileStage       # alerts.jsonl
+#   - class_name: skidloc::OccupancyMapStage    # map.ot, map.bt, occupancy.csv (--no-map: off)
+#                           # the monitor's and mapper's params: `monitor:`, `mapping:` above, or
+#                           # `params:` of their entry (not both)
 # stages:                   # more stages fed every estimate and slide alert, by class name
 #   - class_name: skidloc::DdsPublisher   # = replay --dds: odometry, pose, alerts over DDS
 #     params: {flush_timeout: 2.0}        # wait this long for acknowledgements at the end [s]

@@ -71,6 +71,12 @@ int runReplayCommand(const ReplayArgs& a)
 			std::this_thread::sleep_for(std::chrono::milliseconds(20));
 	}
 	reportErrorOrWarnings(res);
+	if ((!a.mrpt_simplemap.empty() || !a.mrpt_odometry.empty()) &&
+	    !res.summary.contains("poses_written"))
+		throw std::runtime_error(
+		    (a.mrpt_odometry.empty() ? "--mrpt-simplemap" : "--mrpt-odometry") +
+		    std::string(" is made from estimates.rawlog: the config's `pipeline:` needs "
+		                "skidloc::EstimateFilesStage"));
 	if (!a.mrpt_simplemap.empty() && !res.interrupted)
 	{
 		const auto st = pipeline::writeMrptSimpleMap(a.out + "/estimates.rawlog", a.map_poses,

@@ -15,12 +15,15 @@ void reportErrorOrWarnings(const pipeline::ReplayResult& res)
 
 void reportRun(const std::string& tag, const pipeline::ReplayResult& res, const std::string& out)
 {
+	// What the run's stages reported: a `pipeline:` list may leave some out.
 	const auto& s = res.summary;
-	std::cerr << "[" << tag << "] " << s["poses_written"] << " poses, " << s["skipped_total"]
-	          << " samples skipped, " << s["alerts"] << " slide alerts"
-	          << (s.contains("mapping")
-	                  ? ", " + s["mapping"]["observations_inserted"].dump() + " scans mapped"
-	                  : std::string())
+	const auto part = [&](const char* key, const std::string& what) -> std::string
+	{ return s.contains(key) ? ", " + s[key].dump() + what : std::string(); };
+	std::string line = part("poses_written", " poses") + part("skipped_total", " samples skipped") +
+	                   part("alerts", " slide alerts");
+	if (s.contains("mapping"))
+		line += ", " + s["mapping"]["observations_inserted"].dump() + " scans mapped";
+	std::cerr << "[" << tag << "] " << (line.empty() ? "done" : line.substr(2))
 	          << (res.interrupted ? " (interrupted)" : "") << "; outputs in " << out << "/\n";
 }
 }  // namespace skidloc::app

@@ -203,6 +203,27 @@ TEST(MrptOdometry, WithoutRangeObservationsTheOdometryAloneAndAWarning)
 	for (const auto& f : frames) EXPECT_EQ(f.observations, 0u);
 }
 
+TEST(MrptOdometry, APipelineWithoutTheEstimateFilesSaysWhatItNeeds)
+{
+	// The odometry rawlog is made from estimates.rawlog: a `pipeline:` list without the
+	// stage that writes it is one line naming that stage, not a missing-file error.
+	const auto dir = freshDir("mrpt_odo_nofiles");
+	const auto cfg = dir / "c.yaml";
+	std::ofstream(cfg) << "robot: " << kSrc << "/config/robot.yaml\n"
+	                   << "pipeline: [{class_name: skidloc::SlideMonitorStage}]\n";
+	const auto r =
+	    run(kExe + " replay --quiet --rawlog " + quote(kSrc + "/rawlogs/figure8.rawlog") +
+	        " --config " + quote(cfg.string()) + " --out " + quote((dir / "run").string()) +
+	        " --mrpt-odometry " + quote((dir / "odometry.rawlog").string()));
+	EXPECT_EQ(r.exit_code, 1) << r.output;
+	EXPECT_NE(r.err.find("--mrpt-odometry is made from estimates.rawlog: the config's "
+	                     "`pipeline:` needs skidloc::EstimateFilesStage"),
+	          std::string::npos)
+	    << r.err;
+	EXPECT_FALSE(fs::exists(dir / "odometry.rawlog"));
+	EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));  // the run itself was written
+}
+
 TEST(MrptOdometry, SimpleMapAtTheGroundTruthPoses)
 {
 	const auto dir = freshDir("mrpt_simplemap");

@@ -41,6 +41,11 @@ std::string YamlSection::keyPath(const std::string& key) const
 	return path_.empty() ? key : path_ + "." + key;
 }
 
+bool YamlSection::empty() const
+{
+	return node_.isNullNode() || (node_.isMap() && node_.asMap().empty());
+}
+
 void YamlSection::fail(const std::string& key, const std::string& what) const
 {
 	throw ConfigError(file_ + ": key '" + keyPath(key) + "': " + what);

@@ -21,8 +21,8 @@ double toSeconds(const mrpt::Clock::time_point& t)
 
 bool ObservationAdapter::checkInterval(double dt)
 {
-	if (!std::isfinite(dt)) return skip("non_finite"), false;
-	if (dt <= 0) return skip("non_positive_interval"), false;
+	if (!std::isfinite(dt)) return ++skipped_.non_finite, false;
+	if (dt <= 0) return ++skipped_.non_positive_interval, false;
 	return true;
 }
 
@@ -32,13 +32,13 @@ std::optional<Sample> ObservationAdapter::fromObservation(const mrpt::obs::CObse
 	{
 		using namespace mrpt::obs;
 		for (auto k : {IMU_X_ACC, IMU_Y_ACC, IMU_Z_ACC, IMU_WX, IMU_WY, IMU_WZ})
-			if (!imu->has(k)) return skip("imu_missing_fields"), std::nullopt;
+			if (!imu->has(k)) return ++skipped_.imu_missing_fields, std::nullopt;
 		ImuSample s;
 		s.t = toSeconds(imu->timestamp);
 		s.accel_body = {imu->get(IMU_X_ACC), imu->get(IMU_Y_ACC), imu->get(IMU_Z_ACC)};
 		s.gyro_body = {imu->get(IMU_WX), imu->get(IMU_WY), imu->get(IMU_WZ)};
 		if (!s.accel_body.allFinite() || !s.gyro_body.allFinite() || s.t == kUnknownTime)
-			return skip("non_finite"), std::nullopt;
+			return ++skipped_.non_finite, std::nullopt;
 		return s;
 	}
 	if (const auto* odo = io::classCast<mrpt::obs::CObservationOdometry>(obs))
@@ -52,13 +52,13 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 	                    std::isfinite(o.odometry.phi()) &&
 	                    (!o.hasVelocities || (std::isfinite(o.velocityLocal.vx) &&
 	                                          std::isfinite(o.velocityLocal.omega)));
-	if (!finite || o.timestamp == INVALID_TIMESTAMP) return skip("non_finite"), std::nullopt;
+	if (!finite || o.timestamp == INVALID_TIMESTAMP) return ++skipped_.non_finite, std::nullopt;
 
 	const std::optional<OdometryReading> prev = last_odom_;
 	if (prev && o.timestamp < prev->timestamp)
 	{
 		// A reading from the past: keep the newest as reference, drop this one.
-		return skip("non_positive_interval"), std::nullopt;
+		return ++skipped_.non_positive_interval, std::nullopt;
 	}
 	last_odom_ = OdometryReading{o.timestamp, o.hasEncodersInfo, o.encoderLeftTicks,
 	                             o.encoderRightTicks, o.odometry};
@@ -101,13 +101,13 @@ std::optional<Sample> ObservationAdapter::fromAction(const mrpt::obs::CAction& a
 	if (const auto* ss = io::classCast<CActionSkidSteerMovement>(act))
 	{
 		if (!std::isfinite(ss->omega_left) || !std::isfinite(ss->omega_right))
-			return skip("non_finite"), std::nullopt;
+			return ++skipped_.non_finite, std::nullopt;
 		if (!checkInterval(ss->dt)) return std::nullopt;
 		return WheelSpeedSample{toSeconds(ss->timestamp), ss->dt, ss->omega_left, ss->omega_right};
 	}
 	if (const auto* mv = io::classCast<mrpt::obs::CActionRobotMovement2D>(act))
 	{
-		if (!mv->poseChange) return skip("odometry_without_pose_change"), std::nullopt;
+		if (!mv->poseChange) return ++skipped_.odometry_without_pose_change, std::nullopt;
 		mrpt::poses::CPosePDFGaussian g;
 		g.copyFrom(*mv->poseChange);
 		OdometryIncrementSample s;
@@ -115,7 +115,7 @@ std::optional<Sample> ObservationAdapter::fromAction(const mrpt::obs::CAction& a
 		s.delta = {g.mean.x(), g.mean.y(), g.mean.phi()};
 		for (int i = 0; i < 3; ++i)
 			for (int j = 0; j < 3; ++j) s.cov(i, j) = g.cov(i, j);
-		if (!s.delta.allFinite() || !s.cov.allFinite()) return skip("non_finite"), std::nullopt;
+		if (!s.delta.allFinite() || !s.cov.allFinite()) return ++skipped_.non_finite, std::nullopt;
 		return s;
 	}
 	return std::nullopt;

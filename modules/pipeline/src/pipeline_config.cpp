@@ -23,6 +23,21 @@ void PipelineConfig::overrideEstimator(const std::string& cls, std::optional<int
 	if (scheme_override) scheme = scheme_override;
 }
 
+std::vector<StageConfig> PipelineConfig::pipelineStages() const
+{
+	if (pipeline) return *pipeline;
+	std::vector<StageConfig> list;
+	for (const char* cls : {"skidloc::SlideMonitorStage", "skidloc::EstimateFilesStage",
+	                        "skidloc::AlertFileStage", "skidloc::OccupancyMapStage"})
+	{
+		StageConfig sc;
+		sc.class_name = cls;
+		sc.path = "pipeline[" + std::to_string(list.size()) + "]";
+		list.push_back(std::move(sc));
+	}
+	return list;
+}
+
 PipelineConfig PipelineConfig::loadOrDefault(const std::string& file)
 {
 	return load(file.empty() ? defaultConfigPath() : file);
@@ -85,6 +100,7 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 	{
 		io::YamlSection m = root.section("mapping");
 		c.mapping = mapping::MappingConfig::fromYaml(m);
+		c.mapping_given = true;
 	}
 	if (root.has("dds"))
 	{
@@ -92,25 +108,29 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 		if (!c.dds.isMap()) root.fail("dds", "expected a map of DDS settings");
 	}
 	if (root.has("plugins")) c.plugins = root.strings("plugins");
-	if (root.has("stages"))
+	// Classes are checked when the run starts: a plugin may register them.
+	const auto stageList = [&](const std::string& key)
 	{
-		// Classes are checked when the run starts: a plugin may register them.
+		std::vector<StageConfig> list;
 		std::size_t i = 0;
-		for (auto& st : root.sections("stages"))
+		for (auto& st : root.sections(key))
 		{
 			StageConfig sc;
-			sc.path = "stages[" + std::to_string(i++) + "]";
+			sc.path = key + "[" + std::to_string(i++) + "]";
 			sc.class_name = st.string("class_name");
-			if (st.has("params"))
+			if ((sc.has_params = st.has("params")))
 			{
 				sc.params = st.node("params");
 				if (!sc.params.isMap())
 					st.fail("params", "expected a map of the stage's parameters");
 			}
 			st.rejectUnknownKeys();
-			c.stages.push_back(std::move(sc));
+			list.push_back(std::move(sc));
 		}
-	}
+		return list;
+	};
+	if (root.has("pipeline")) c.pipeline = stageList("pipeline");
+	if (root.has("stages")) c.stages = stageList("stages");
 	root.rejectUnknownKeys();
 	return c;
 }

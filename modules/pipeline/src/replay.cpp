@@ -51,35 +51,6 @@ std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::str
 	return est;
 }
 
-monitor::SlideMonitor::Parameters monitorParams(const PipelineConfig& c)
-{
-	monitor::SlideMonitor::Parameters p;
-	io::YamlSection y(c.monitor, c.file, "monitor");
-	p.loadFrom(y);
-	return p;
-}
-
-/** R_min of the slide monitor's stability margin, chosen by monitor.stability_model. */
-monitor::SlideMonitor::MinStableRadius minStableRadius(const io::RobotConfig& r,
-                                                       const monitor::SlideMonitor::Parameters& p)
-{
-	if (p.stability_model == "derived")
-	{
-		auto b = std::make_shared<dynamics::DerivedStabilityBoundary>(
-		    r.dynamicsParams(), dynamics::builtinMaterials().at(p.stability_terrain));
-		return [b](double wl, double wr) { return (*b)(wl, wr); };
-	}
-	const double r_min = dynamics::minStableTurningRadius(
-	    {r.wheel_radius, r.track_width, r.wheelbase, r.mass, r.yaw_inertia});  // eq. (31)
-	return [r_min](double, double) { return r_min; };
-}
-
-monitor::SlideMonitor makeMonitor(const PipelineConfig& c, monitor::SlideMonitor::Sink sink)
-{
-	const auto p = monitorParams(c);
-	return monitor::SlideMonitor(p, minStableRadius(c.robot, p), std::move(sink));
-}
-
 std::string prepareOut(const std::string& dir)
 {
 	std::error_code ec;
@@ -87,25 +58,6 @@ std::string prepareOut(const std::string& dir)
 	if (!fs::is_directory(dir))
 		throw std::runtime_error("cannot create output folder '" + dir + "'");
 	return dir;
-}
-
-std::unique_ptr<mapping::OccupancyMapper> makeMapper(const PipelineOptions& o, bool live)
-{
-	if (!o.map || !o.config.mapping.enabled) return nullptr;
-	auto m = std::make_unique<mapping::OccupancyMapper>(
-	    o.config.mapping, o.out_dir,
-	    live ? mapping::OccupancyMapper::WhenBehind::Drop
-	         : mapping::OccupancyMapper::WhenBehind::Wait);
-	m->stopOn(o.stop);
-	if (o.static_pose)
-		m->useStaticPose();
-	else if (!o.map_poses.empty())
-	{
-		mapping::PoseHistory h(-1);
-		for (const auto& p : io::readTum(o.map_poses)) h.push(p);
-		m->usePoses(std::move(h));
-	}
-	return m;
 }
 
 }  // namespace
@@ -128,7 +80,7 @@ static json calibrationJson(const estimation::EstimatorState& st, const Pipeline
 	        {"wheel_radius", cal.wheel_scale * c.robot.wheel_radius}};
 }
 
-/** The per-run state: adapter → time order → estimator → monitor → mapper → outputs. */
+/** The per-run state: adapter → time order → estimator → stages. */
 class PipelineRun::Impl
 {
 public:
@@ -139,19 +91,10 @@ public:
 	      source_name_(src.name()),
 	      adapter_(o.config.robot),
 	      checks_(o.config.robot),
-	      out_(prepareOut(o.out_dir), o.write_estimates_rawlog),
-	      mapper_(makeMapper(o, live_)),
+	      out_dir_(prepareOut(o.out_dir)),
 	      orderer_(live_ ? o.config.live_reorder_window : o.config.reorder_window, live_,
 	               live_ ? std::max(1.0, o.config.reorder_window) : -1.0),
 	      jumps_(o.config.max_time_jump),
-	      alerts_(o.out_dir + "/alerts.jsonl"),
-	      monitor_(makeMonitor(o.config,
-	                           [this](const monitor::SlideEvent& e, bool started)
-	                           {
-		                           alerts_.write(e, started);
-		                           for (const auto& st : opt_.stages)
-			                           guarded(*st, [&] { st->onAlert(e, started); });
-	                           })),
 	      gate_(makeEstimator(o.config, o.config.estimator_class, o.config.estimator_params),
 	            o.config.fallback_estimator,
 	            [&](const std::string& cls)
@@ -161,12 +104,23 @@ public:
 		            return makeEstimator(c, cls, mrpt::containers::yaml::Map());
 	            })
 	{
+		// The pipeline's stages (`pipeline:` or the default list), those of code (e.g. the
+		// DDS publishers), the config's `stages:`.
+		const StageContext ctx{o.config, o, live_, notes_,
+		                       [this](const monitor::SlideEvent& e, bool started)
+		                       {
+			                       for (const auto& st : stages_)
+				                       guarded(*st, [&] { st->onAlert(e, started); });
+		                       }};
+		for (const auto& sc : o.config.pipelineStages()) stages_.push_back(createStage(ctx, sc));
+		for (const auto& st : o.stages) stages_.push_back(st);
+		for (const auto& sc : o.config.stages) stages_.push_back(createStage(ctx, sc));
 	}
 
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
 	{
 		++objects_handled_;
-		out_.input(obj, raw);
+		for (const auto& st : stages_) guarded(*st, [&] { st->onInput(obj, raw); });
 		if (auto sf = io::classPointerCast<mrpt::obs::CSensoryFrame>(obj))
 		{
 			for (const auto& o : *sf) handleObservation(o);
@@ -182,22 +136,14 @@ public:
 			++other_objects_;
 	}
 
+	/** Flushes the time orderer and the estimator, then finishes the stages in order (the
+	 *  monitor's last alerts reach the stages after it; the mapper writes the map files). */
 	void finish()
 	{
 		flushPending(last_time_);
 		orderer_.flush(release());
 		gate_.finish(sink());
-		monitor_.finish();
-	}
-
-	/** Writes the map files; throws naming a file that cannot be written. */
-	void finishMap()
-	{
-		if (mapper_) mapper_->finish();
-	}
-	void finishStages()
-	{
-		for (const auto& st : opt_.stages) guarded(*st, [&] { st->finish(); });
+		for (const auto& st : stages_) guarded(*st, [&] { st->finish(); });
 	}
 
 	json summary(double wall_time, const std::string& status, const std::string& error) const
@@ -217,20 +163,17 @@ public:
 		                {"odometry_increments", gate_.odometrySamples()}};
 		std::size_t total = 0;
 		json sk = json::object();
-		for (const auto& [k, v] : adapter_.skipped()) sk[k] = v, total += v;
+		adapter_.skipped().forEach(
+		    [&](const char* k, std::size_t v)
+		    {
+			    if (v) sk[k] = v, total += v;
+		    });
 		if (orderer_.late()) sk["late"] = orderer_.late(), total += orderer_.late();
 		if (orderer_.passedLate()) s["samples_out_of_order"] = orderer_.passedLate();
 		s["skipped"] = sk;
 		s["skipped_total"] = total;
 		s["estimator_events"] = json::object();
 		for (const auto& [k, v] : gate_.estimator().events()) s["estimator_events"][k] = v;
-		s["poses_written"] = out_.estimates();
-		json alerts = json::object();
-		std::size_t n_alerts = 0;
-		for (const auto& [k, v] : monitor_.counts()) alerts[toString(k)] = v, n_alerts += v;
-		s["alerts"] = n_alerts;
-		s["alerts_by_cause"] = alerts;
-		if (monitor_.skipped()) s["monitor_skipped_states"] = monitor_.skipped();
 		const bool have_t = first_time_ <= last_time_;
 		s["data_start"] = have_t ? json(first_time_) : json(nullptr);
 		s["data_end"] = have_t ? json(last_time_) : json(nullptr);
@@ -246,25 +189,37 @@ public:
 		if (std::isfinite(st.calibration.s0)) s["calibration"] = calibrationJson(st, opt_.config);
 		s["status"] = status;
 		if (!error.empty()) s["error"] = error;
-		if (mapper_) s["mapping"] = mapper_->summary();
 		json warnings = json::array();
 		if (!warning_.empty()) warnings.push_back(warning_);
 		for (const auto& w : checks_.warnings()) warnings.push_back(w);
 		if (const auto q = checks_.yawRateRatio()) s["wheel_to_gyro_yaw_rate"] = *q;
-		if (mapper_)
-			for (const auto& w : mapper_->warnings()) warnings.push_back(w);
 		if (!warnings.empty()) s["warnings"] = warnings;
-		for (const auto& stage : opt_.stages) stage->addToSummary(s);
+		for (const auto& stage : stages_) stage->addToSummary(s);
 		return s;
 	}
 
 	bool hasMotionSource() const { return gate_.wheelSamples() + gate_.odometrySamples() > 0; }
-	void recycleInputsTo(std::shared_ptr<ObjectRecycler> r) { out_.recycleInputsTo(std::move(r)); }
+	void recycleInputsTo(const std::shared_ptr<ObjectRecycler>& r)
+	{
+		for (const auto& st : stages_) pipeline::recycleInputsTo(*st, r);
+	}
+	/** In list order; the first error (e.g. of the estimate files' writing thread) is thrown
+	 *  after the other stages committed theirs. */
 	void commitOutputs()
 	{
-		out_.commit();
-		alerts_.commit();
-		if (mapper_) mapper_->commit();
+		std::exception_ptr first;
+		for (const auto& st : stages_)
+		{
+			try
+			{
+				st->commit();
+			}
+			catch (...)
+			{
+				if (!first) first = std::current_exception();
+			}
+		}
+		if (first) std::rethrow_exception(first);
 	}
 	double lastTime() const { return last_time_; }
 	const std::string& fellBackTo() const { return gate_.fellBackTo(); }
@@ -275,13 +230,12 @@ private:
 	const std::string source_key_, source_name_;
 	ObservationAdapter adapter_;
 	DataChecks checks_;
-	ReplayOutputs out_;
-	std::unique_ptr<mapping::OccupancyMapper> mapper_;  ///< null with --no-map
+	const std::string out_dir_;  ///< created before anything else (its error comes first)
 	TimeOrderer orderer_;
 	TimeJumpFilter jumps_;
-	monitor::AlertWriter alerts_;
-	monitor::SlideMonitor monitor_;
 	EstimatorGate gate_;
+	EstimateNotes notes_;  ///< the current estimate's, written and read by the stages
+	std::vector<std::shared_ptr<Stage>> stages_;
 	std::vector<Sample> pending_;  ///< samples waiting for a timestamp
 	double first_time_ = INFINITY, last_time_ = -INFINITY;
 	std::size_t observations_ = 0, other_objects_ = 0, objects_handled_ = 0;
@@ -292,15 +246,14 @@ private:
 	const EstimatorGate::OnEstimate sink_ = [this](const estimation::EstimatorState& st)
 	{
 		if (failed_stage_) return;  // the run has stopped: nothing after the failed estimate
-		out_.estimate(st, monitor_.update(st));
-		if (mapper_) mapper_->onPose(bodyPose(st));
-		for (const auto& s : opt_.stages) guarded(*s, [&] { s->onEstimate(st); });
+		notes_ = {};
+		for (const auto& s : stages_) guarded(*s, [&] { s->onEstimate(st); });
 	};
 	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
 	{
 		if (const auto* w = std::get_if<estimation::WheelSpeedSample>(&s))
 		{
-			monitor_.onWheels(*w, opt_.config.robot.wheel_radius, opt_.config.robot.track_width);
+			for (const auto& st : stages_) guarded(*st, [&] { st->onWheels(*w); });
 			checks_.onWheels(*w);
 		}
 		else if (const auto* i = std::get_if<estimation::ImuSample>(&s))
@@ -314,8 +267,9 @@ private:
 	const EstimatorGate::OnEstimate& sink() const { return sink_; }
 	const std::function<void(const Sample&)>& release() const { return release_; }
 
-	/** Runs `f` of a stage: what it throws stops the run with one line naming the stage,
-	 *  which is not called again (the others are still flushed and finished). */
+	/** Runs `f` of a stage: what it throws stops the run with one line naming the stage
+	 *  (unless its errors name their file already), and the stage is not called again (the
+	 *  others are still flushed, finished and committed). */
 	template <class F>
 	void guarded(const Stage& st, F&& f)
 	{
@@ -324,12 +278,22 @@ private:
 		{
 			f();
 		}
+		catch (const StageError&)
+		{
+			throw;  // of a stage that `f` called (an alert handed on): it names that one
+		}
 		catch (const std::exception& e)
 		{
-			failed_stage_ = &st;
-			throw std::runtime_error("stage '" + st.name() + "': " + io::oneLine(e));
+			if (!failed_stage_) failed_stage_ = &st;
+			if (st.errorsNameTheirSource()) throw;
+			throw StageError("stage '" + st.name() + "': " + io::oneLine(e));
 		}
 	}
+	/** What guarded() throws for a stage: passed through by the stage calls around it. */
+	struct StageError : std::runtime_error
+	{
+		using std::runtime_error::runtime_error;
+	};
 
 	void handleObservation(const mrpt::obs::CObservation::Ptr& o)
 	{
@@ -337,10 +301,15 @@ private:
 		const double t = toSeconds(o->timestamp);
 		if (t != kUnknownTime && std::isfinite(t))
 		{
-			if (!jumps_.accept(t)) return adapter_.skip("time_jump");
+			if (!jumps_.accept(t)) return adapter_.skipTimeJump();
 			flushPending(t), noteTime(t);
 		}
-		if (mapper_ && mapper_->observe(o)) return;
+		for (const auto& st : stages_)
+		{
+			bool taken = false;
+			guarded(*st, [&] { taken = st->onObservation(o); });
+			if (taken) return;
+		}
 		if (const auto* imu = io::classCast<mrpt::obs::CObservationIMU>(*o))
 			checks_.onImuMounting(imu->sensorPose);
 		if (auto s = adapter_.fromObservation(*o)) route(*s);
@@ -367,7 +336,7 @@ private:
 	void route(const Sample& s)
 	{
 		if (sampleTime(s) == kUnknownTime) return pending_.push_back(s);
-		if (!jumps_.accept(sampleTime(s))) return adapter_.skip("time_jump");
+		if (!jumps_.accept(sampleTime(s))) return adapter_.skipTimeJump();
 		noteTime(sampleTime(s));
 		orderer_.push(s, release());
 	}
@@ -389,8 +358,6 @@ void PipelineRun::recycleInputsTo(std::shared_ptr<ObjectRecycler> r)
 void PipelineRun::finish()
 {
 	impl_->finish();
-	impl_->finishMap();
-	impl_->finishStages();
 }
 nlohmann::json PipelineRun::summary(double wall, const std::string& status,
                                     const std::string& error) const
@@ -419,9 +386,7 @@ ReplayResult runPipeline(Source& source, const PipelineOptions& options,
 {
 	const auto t0 = std::chrono::steady_clock::now();
 	PipelineOptions opt = options;
-	opt.stop = &stop;                         // also ends the mapper's backlog
-	for (const auto& sc : opt.config.stages)  // the config's `stages:`, after those in code
-		opt.stages.push_back(createStage(opt.config, sc, opt.out_dir));
+	opt.stop = &stop;  // also ends the mapper's backlog
 	PipelineRun run(opt, source);
 
 	ReplayResult res;

@@ -171,3 +171,266 @@ TEST(LatencyHistogram, QuantilesWithinOnePercentOfTheExactOnes)
 	EXPECT_EQ(edge.quantile(0.0), 0.1);
 	EXPECT_EQ(edge.max(), 5e7);
 }
+
+// The run's own stages as a list (`pipeline:`): the default list is what runs without one,
+// a list can drop stages, and entries are checked like `stages:`.
+namespace
+{
+std::string slurpFile(const fs::path& p)
+{
+	std::ifstream f(p, std::ios::binary);
+	return {std::istreambuf_iterator<char>(f), {}};
+}
+
+StageConfig entry(const std::string& cls, std::size_t i)
+{
+	StageConfig sc;
+	sc.class_name = cls;
+	sc.path = "pipeline[" + std::to_string(i) + "]";
+	return sc;
+}
+
+std::vector<StageConfig> list(const std::vector<std::string>& classes)
+{
+	std::vector<StageConfig> l;
+	for (const auto& c : classes) l.push_back(entry(c, l.size()));
+	return l;
+}
+
+ReplayOptions circleSand(const fs::path& out)
+{
+	auto o = figure8(out);
+	o.rawlog = kSrc + "/rawlogs/circle_sand.rawlog";
+	return o;
+}
+
+/** Counts every call of each kind. */
+class CallCounter : public Stage
+{
+public:
+	std::string name() const override { return "call_counter"; }
+	void onInput(const mrpt::serialization::CSerializable::Ptr&, const RawBytes&) override
+	{
+		++inputs;
+	}
+	bool onObservation(const mrpt::obs::CObservation::Ptr&) override
+	{
+		++observations;
+		return false;
+	}
+	void onWheels(const estimation::WheelSpeedSample&) override { ++wheels; }
+	void onEstimate(const estimation::EstimatorState&) override { ++estimates; }
+	void onAlert(const monitor::SlideEvent&, bool) override { ++alerts; }
+	std::size_t inputs = 0, observations = 0, wheels = 0, estimates = 0, alerts = 0;
+};
+}  // namespace
+
+TEST(PipelineList, TheDefaultListWrittenOutWritesEveryFileAsWithoutIt)
+{
+	const auto a = freshOut("list_implicit"), b = freshOut("list_explicit");
+	auto oa = circleSand(a), ob = circleSand(b);
+	ASSERT_FALSE(oa.config.pipeline);
+	ob.config.pipeline = list({"skidloc::SlideMonitorStage", "skidloc::EstimateFilesStage",
+	                           "skidloc::AlertFileStage", "skidloc::OccupancyMapStage"});
+	std::atomic<bool> stop{false};
+	const auto ra = runReplay(oa, stop), rb = runReplay(ob, stop);
+	ASSERT_TRUE(ra.error.empty()) << ra.error;
+	ASSERT_TRUE(rb.error.empty()) << rb.error;
+	std::size_t files = 0;
+	for (const auto& e : fs::directory_iterator(a))
+	{
+		const auto name = e.path().filename();
+		if (name == "summary.json") continue;
+		EXPECT_EQ(slurpFile(e.path()), slurpFile(b / name)) << name;
+		++files;
+	}
+	EXPECT_EQ(files, 7u);  // trajectory, states, estimates.rawlog, alerts, occupancy, ot, bt
+	// summary.json too, but for what measures the machine.
+	auto sa = ra.summary, sb = rb.summary;
+	for (auto* s : {&sa, &sb})
+	{
+		for (const char* k : {"wall_time", "realtime_factor"}) s->erase(k);
+		for (const char* k : {"insertion_seconds", "points_per_second"}) (*s)["mapping"].erase(k);
+	}
+	EXPECT_EQ(sa, sb);
+	EXPECT_GT(ra.summary["alerts"].get<int>(), 5);  // circle_sand's sand slides
+}
+
+TEST(PipelineList, DroppingTheMonitorAndTheMapperLeavesTheEstimatesAsTheyWere)
+{
+	const auto a = freshOut("list_full"), b = freshOut("list_files_only");
+	auto oa = circleSand(a), ob = circleSand(b);
+	oa.map = false;
+	ob.config.pipeline = list({"skidloc::EstimateFilesStage"});
+	auto counter = std::make_shared<CallCounter>();
+	ob.stages.push_back(counter);
+	std::atomic<bool> stop{false};
+	const auto ra = runReplay(oa, stop), rb = runReplay(ob, stop);
+	ASSERT_TRUE(ra.error.empty()) << ra.error;
+	ASSERT_TRUE(rb.error.empty()) << rb.error;
+	// The estimator does not depend on the monitor: the same trajectory.
+	EXPECT_EQ(slurpFile(a / "trajectory.tum"), slurpFile(b / "trajectory.tum"));
+	for (const char* f : {"alerts.jsonl", "map.bt", "map.ot", "occupancy.csv"})
+		EXPECT_FALSE(fs::exists(b / f)) << f;
+	EXPECT_FALSE(rb.summary.contains("alerts"));
+	EXPECT_FALSE(rb.summary.contains("mapping"));
+	EXPECT_EQ(counter->alerts, 0u);
+	// states.csv: the slide flag is what the monitor found; without it, never set.
+	std::ifstream fa(a / "states.csv"), fb(b / "states.csv");
+	std::string la, lb, header;
+	std::getline(fa, header), std::getline(fb, lb);
+	std::size_t col = 0;
+	for (std::size_t p = 0; p < header.find(",slide,"); p = header.find(',', p + 1)) ++col;
+	std::size_t rows = 0, sliding = 0;
+	while (std::getline(fa, la) && std::getline(fb, lb))
+	{
+		std::stringstream sa(la), sb(lb);
+		std::string ca, cb;
+		for (std::size_t k = 0; k <= col; ++k) std::getline(sa, ca, ','), std::getline(sb, cb, ',');
+		sliding += ca == "1";
+		EXPECT_EQ(cb, "0") << "row " << rows;
+		++rows;
+	}
+	EXPECT_GT(sliding, 100u) << "the full pipeline flags the slides of circle_sand";
+	EXPECT_EQ(rows, rb.summary["poses_written"].get<std::size_t>());
+	// A stage of code after the list sees every input, observation, wheel sample, estimate.
+	EXPECT_EQ(counter->inputs, rb.summary["objects_read"].get<std::size_t>());
+	EXPECT_EQ(counter->observations, rb.summary["observations"].get<std::size_t>());
+	EXPECT_EQ(counter->wheels, rb.summary["samples"]["wheel_speeds"].get<std::size_t>());
+	EXPECT_EQ(counter->estimates, rows);
+}
+
+TEST(PipelineList, TheMapperTakesTheRangeScansFromTheStagesAfterIt)
+{
+	const auto out = freshOut("list_mapper_takes");
+	auto o = circleSand(out);
+	auto counter = std::make_shared<CallCounter>();
+	o.stages.push_back(counter);
+	std::atomic<bool> stop{false};
+	const auto r = runReplay(o, stop);
+	ASSERT_TRUE(r.error.empty()) << r.error;
+	const auto scans = r.summary["mapping"]["observations"].get<std::size_t>();
+	ASSERT_GT(scans, 0u);
+	EXPECT_EQ(counter->observations + scans, r.summary["observations"].get<std::size_t>());
+}
+
+TEST(PipelineList, EntriesAreCheckedLikeStages)
+{
+	std::atomic<bool> stop{false};
+	{
+		auto o = figure8(freshOut("list_unknown"));
+		o.config.pipeline = list({"skidloc::EstimateFilesStage", "skidloc::Nope"});
+		try
+		{
+			runReplay(o, stop);
+			FAIL() << "an unknown class ran";
+		}
+		catch (const std::exception& e)
+		{
+			const std::string m = e.what();
+			EXPECT_NE(m.find("key 'pipeline[1].class_name': 'skidloc::Nope' is not a registered "
+			                 "stage"),
+			          std::string::npos)
+			    << m;
+			EXPECT_NE(m.find("skidloc::SlideMonitorStage"), std::string::npos) << m;
+		}
+	}
+	{
+		// The default config has `monitor:`: the entry's params as well are one place too many.
+		auto o = figure8(freshOut("list_twice"));
+		auto e = entry("skidloc::SlideMonitorStage", 0);
+		e.params["residual_raise"] = 0.05;
+		e.has_params = true;
+		o.config.pipeline = std::vector<StageConfig>{e};
+		try
+		{
+			runReplay(o, stop);
+			FAIL() << "monitor parameters given twice ran";
+		}
+		catch (const std::exception& ex)
+		{
+			EXPECT_NE(std::string(ex.what()).find("key 'pipeline[0].params': the parameters "
+			                                      "are also given in `monitor:`"),
+			          std::string::npos)
+			    << ex.what();
+		}
+	}
+	{
+		// Without `monitor:`, the entry's params are the monitor's, checked key by key.
+		auto o = figure8(freshOut("list_bad_param"));
+		o.config.monitor = mrpt::containers::yaml::Map();
+		auto e = entry("skidloc::SlideMonitorStage", 0);
+		e.params["residual_rasie"] = 0.05;
+		e.has_params = true;
+		o.config.pipeline = std::vector<StageConfig>{e};
+		try
+		{
+			runReplay(o, stop);
+			FAIL() << "a misspelt monitor parameter ran";
+		}
+		catch (const std::exception& ex)
+		{
+			EXPECT_NE(std::string(ex.what()).find("pipeline[0].params.residual_rasie"),
+			          std::string::npos)
+			    << ex.what();
+		}
+	}
+}
+
+TEST(PipelineList, TheMonitorsParamsInItsEntryActLikeTheMonitorSection)
+{
+	const auto a = freshOut("list_section"), b = freshOut("list_entry");
+	auto oa = circleSand(a), ob = circleSand(b);
+	oa.map = ob.map = false;
+	oa.config.monitor["residual_raise"] = 0.06;  // not the default: the params must arrive
+	auto e = entry("skidloc::SlideMonitorStage", 0);
+	e.params = oa.config.monitor;
+	e.has_params = true;
+	ob.config.monitor = mrpt::containers::yaml::Map();
+	ob.config.pipeline = std::vector<StageConfig>{e, entry("skidloc::AlertFileStage", 1)};
+	std::atomic<bool> stop{false};
+	const auto ra = runReplay(oa, stop), rb = runReplay(ob, stop);
+	ASSERT_TRUE(ra.error.empty()) << ra.error;
+	ASSERT_TRUE(rb.error.empty()) << rb.error;
+	EXPECT_EQ(slurpFile(a / "alerts.jsonl"), slurpFile(b / "alerts.jsonl"));
+	EXPECT_FALSE(fs::exists(b / "trajectory.tum"));  // no estimate files in that list
+
+	// And the default threshold gives other alerts: the entry's params were used.
+	const auto c = freshOut("list_default_params");
+	auto oc = circleSand(c);
+	oc.map = false;
+	ASSERT_TRUE(runReplay(oc, stop).error.empty());
+	EXPECT_NE(slurpFile(a / "alerts.jsonl"), slurpFile(c / "alerts.jsonl"));
+}
+
+TEST(PipelineList, ConfigFileListsParse)
+{
+	const auto dir = freshOut("list_yaml");
+	fs::create_directories(dir);
+	const auto cfg = dir / "c.yaml";
+	std::ofstream(cfg)
+	    << "robot: " << kSrc << "/config/robot.yaml\n"
+	    << "pipeline:\n"
+	    << "  - class_name: skidloc::SlideMonitorStage\n"
+	    << "  - {class_name: skidloc::OccupancyMapStage, params: {resolution: 0.1}}\n"
+	    << "stages:\n"
+	    << "  - {class_name: skidloc::DdsPublisher}\n";
+	const auto c = PipelineConfig::load(cfg.string());
+	ASSERT_TRUE(c.pipeline);
+	ASSERT_EQ(c.pipeline->size(), 2u);
+	EXPECT_EQ((*c.pipeline)[0].class_name, "skidloc::SlideMonitorStage");
+	EXPECT_FALSE((*c.pipeline)[0].has_params);
+	EXPECT_EQ((*c.pipeline)[1].path, "pipeline[1]");
+	EXPECT_TRUE((*c.pipeline)[1].has_params);
+	EXPECT_EQ(c.stages.size(), 1u);
+	EXPECT_EQ(c.pipelineStages().size(), 2u);
+	// Without `pipeline:`, the default list.
+	std::ofstream(cfg) << "robot: " << kSrc << "/config/robot.yaml\n";
+	const auto d = PipelineConfig::load(cfg.string());
+	EXPECT_FALSE(d.pipeline);
+	std::vector<std::string> names;
+	for (const auto& sc : d.pipelineStages()) names.push_back(sc.class_name);
+	EXPECT_EQ(names,
+	          (std::vector<std::string>{"skidloc::SlideMonitorStage", "skidloc::EstimateFilesStage",
+	                                    "skidloc::AlertFileStage", "skidloc::OccupancyMapStage"}));
+}

@@ -74,6 +74,10 @@ public:
 	void rejectUnknownKeys() const;
 
 	const std::string& file() const { return file_; }
+	/** This map's own key path ("" for the document root). */
+	const std::string& path() const { return path_; }
+	/** The map holds no key at all. */
+	bool empty() const;
 	std::string keyPath(const std::string& key) const;
 	[[noreturn]] void fail(const std::string& key, const std::string& what) const;
 

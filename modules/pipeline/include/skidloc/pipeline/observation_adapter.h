@@ -34,9 +34,25 @@ public:
 	std::optional<Sample> fromObservation(const mrpt::obs::CObservation& obs);
 	std::optional<Sample> fromAction(const mrpt::obs::CAction& act);
 
-	/** Skipped samples by reason ("non_finite", "non_positive_interval", ...). */
-	const std::map<std::string, std::size_t>& skipped() const { return skipped_; }
-	void skip(const std::string& reason) { ++skipped_[reason]; }
+	/** Samples skipped, by reason (summary.json's "skipped"). */
+	struct Skipped
+	{
+		std::size_t non_finite = 0, non_positive_interval = 0, imu_missing_fields = 0,
+		            odometry_without_pose_change = 0, time_jump = 0;
+		/** (summary.json key, count), in the key order of summary.json. */
+		template <class F>
+		void forEach(F&& f) const
+		{
+			f("imu_missing_fields", imu_missing_fields);
+			f("non_finite", non_finite);
+			f("non_positive_interval", non_positive_interval);
+			f("odometry_without_pose_change", odometry_without_pose_change);
+			f("time_jump", time_jump);
+		}
+	};
+	const Skipped& skipped() const { return skipped_; }
+	/** A sample the pipeline skipped for a reason of its own (a time jump). */
+	void skipTimeJump() { ++skipped_.time_jump; }
 
 private:
 	io::RobotConfig robot_;
@@ -50,7 +66,7 @@ private:
 		mrpt::poses::CPose2D pose;
 	};
 	std::optional<OdometryReading> last_odom_;
-	std::map<std::string, std::size_t> skipped_;
+	Skipped skipped_;
 
 	std::optional<Sample> fromOdometry(const mrpt::obs::CObservationOdometry& o);
 	bool checkInterval(double dt);

@@ -12,13 +12,14 @@
 
 namespace skidloc::pipeline
 {
-/** One entry of `stages:`: a registered stage class (skidloc::ConfigurableStage) and its
- *  params. */
+/** One entry of `pipeline:` or `stages:`: a registered stage class
+ *  (skidloc::ConfigurableStage) and its params. */
 struct StageConfig
 {
 	std::string class_name;
 	mrpt::containers::yaml params = mrpt::containers::yaml::Map();
-	std::string path;  ///< "stages[i]", for errors
+	bool has_params = false;  ///< `params:` was given
+	std::string path;         ///< "stages[i]", "pipeline[i]", for errors
 };
 
 struct PipelineConfig
@@ -35,9 +36,16 @@ struct PipelineConfig
 	std::string fallback_estimator = "skidloc::WheelOdometry";       ///< when there is no IMU
 	mrpt::containers::yaml monitor = mrpt::containers::yaml::Map();  ///< SlideMonitor params
 	mapping::MappingConfig mapping;  ///< `mapping:`: OctoMap occupancy along the trajectory
+	bool mapping_given = false;      ///< the config has a `mapping:` section
 	mrpt::containers::yaml dds;      ///< `dds:` (read by the DDS commands); null if absent
-	/** `stages:`, fed every estimate and alert after the built-in outputs, in order. */
+	/** `pipeline:`, the run's own stages in order; absent: defaultPipeline(). */
+	std::optional<std::vector<StageConfig>> pipeline;
+	/** `stages:`, fed every estimate and alert after the pipeline's (and code's), in order. */
 	std::vector<StageConfig> stages;
+
+	/** `pipeline:`, or the default list when absent: skidloc::SlideMonitorStage,
+	 *  skidloc::EstimateFilesStage, skidloc::AlertFileStage, skidloc::OccupancyMapStage. */
+	std::vector<StageConfig> pipelineStages() const;
 
 	/** Loads and validates `file`. `robot:` is a path (relative to the file) or an inline
 	 *  map; `estimator:` is a class name or {class_name, params}. */

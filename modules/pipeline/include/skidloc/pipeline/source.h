@@ -1,25 +1,33 @@
 #pragma once
-// Where a run's input comes from, and what else it feeds: the two ends of skidloc's pipeline.
+// Where a run's input comes from, and the stages it goes through: skidloc's pipeline.
 //
-//   Source ──objects──▶ PipelineRun (adapter → time order → estimator → monitor → mapper →
-//                                    files) ──estimates, alerts──▶ Stages
+//   Source ──objects──▶ PipelineRun: adapter → time order → estimator ──estimates──▶ stages
 //
 // A Source (RawlogSource for `replay`, DdsSource for `live`) pushes MRPT objects into a
 // PipelineRun until its data ends, a stop is requested or it fails; runPipeline() (replay.h)
 // is the one function that runs any source, so replay and live share status, summary.json,
-// the commit of the outputs and the error rules. A Stage is fed every estimate and every
-// slide alert (the DDS publishers are one), adds its own part to summary.json, and a stage
-// that throws stops the run with one line naming it.
+// the commit of the outputs and the error rules.
+//
+// Everything after the estimator is a Stage, in a list: by default the slide monitor, the
+// estimate files, the alert file and the occupancy mapper (the config's `pipeline:` list
+// replaces that list, to drop or reorder them), then the stages of code (the DDS publishers of
+// `replay --dds` and `live`), then the config's `stages:`. Each stage sees every input object,
+// may take observations (the mapper takes range scans), sees the wheel samples, every estimate
+// and every slide alert, in list order, adds its own part to summary.json, and commits its
+// files at the end. A stage that throws stops the run with one line naming it.
 
 #include <skidloc/estimation/estimator_state.h>
 #include <skidloc/io/yaml_section.h>
 #include <skidloc/monitor/slide_monitor.h>
+#include <skidloc/pipeline/read_ahead.h>
 
+#include <mrpt/obs/CObservation.h>
 #include <mrpt/rtti/CObject.h>
 
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,37 +66,77 @@ public:
 	virtual void addToSummary(nlohmann::json&) const {}
 };
 
+/** What the stages before one found about the current estimate, for the stages after it
+ *  (reset before each estimate). */
+struct EstimateNotes
+{
+	bool sliding = false;  ///< the slide monitor: a slide alert is open (states.csv's `slide`)
+};
+
 class Stage
 {
 public:
 	virtual ~Stage() = default;
 	/** What errors and summary.json call it. */
 	virtual std::string name() const = 0;
+	/** Every input object as the source handed it over; `raw`, when not empty, is its bytes as
+	 *  stored in the rawlog (estimates.rawlog repeats them). */
+	virtual void onInput(const mrpt::serialization::CSerializable::Ptr&, const RawBytes&) {}
+	/** Every observation (those of sensory frames too), before the estimator's adapter.
+	 *  Returning true takes it: the stages after this one and the estimator do not see it (the
+	 *  mapper takes the range scans it maps). */
+	virtual bool onObservation(const mrpt::obs::CObservation::Ptr&) { return false; }
+	/** Every wheel-speed sample, in time order, just before the estimator gets it. */
+	virtual void onWheels(const estimation::WheelSpeedSample&) {}
 	virtual void onEstimate(const estimation::EstimatorState&) {}
 	virtual void onAlert(const monitor::SlideEvent&, bool /*started*/) {}
-	/** At the end of the run, before summary.json is written (e.g. wait for delivery). */
+	/** At the end of the run, before summary.json is written (e.g. wait for delivery, write
+	 *  a map). */
 	virtual void finish() {}
+	/** After summary.json's content is known: renames the stage's files onto their names. */
+	virtual void commit() {}
 	virtual void addToSummary(nlohmann::json&) const {}
+	/** Its errors name the file or key they are about already: the run reports them as
+	 *  they are, without "stage 'name': " (the built-in writers and the mapper). */
+	virtual bool errorsNameTheirSource() const { return false; }
 };
 struct PipelineConfig;
+struct PipelineOptions;
 struct StageConfig;
+
+/** What a stage created by class name is set up with. */
+struct StageContext
+{
+	const PipelineConfig& config;
+	const PipelineOptions& options;  ///< out_dir, map, static_pose, map_poses, stop, ...
+	bool live = false;               ///< the source is live (samples may arrive late)
+	/** The current estimate's notes: the stages before one write them, it reads them. */
+	EstimateNotes& notes;
+	/** Hands a slide alert to every stage of the run (the slide monitor's output). */
+	std::function<void(const monitor::SlideEvent&, bool started)> alert;
+};
 }  // namespace skidloc::pipeline
 
 namespace skidloc
 {
-/** A stage that a config's `stages:` list creates by class name (mrpt-rtti, like the
- *  estimators), so that a library loaded with --plugins can add one:
+/** A stage that a config's `pipeline:` or `stages:` list creates by class name (mrpt-rtti,
+ *  like the estimators), so that a library loaded with --plugins can add one:
  *    stages:
  *      - {class_name: skidloc::DdsPublisher, params: {flush_timeout: 2.0}}
- *  Built in: skidloc::DdsPublisher. */
+ *  Built in: skidloc::SlideMonitorStage, skidloc::EstimateFilesStage,
+ *  skidloc::AlertFileStage, skidloc::OccupancyMapStage (the default `pipeline:`) and
+ *  skidloc::DdsPublisher. */
 class ConfigurableStage : public mrpt::rtti::CObject, public pipeline::Stage
 {
 	DEFINE_VIRTUAL_MRPT_OBJECT(ConfigurableStage)
 public:
 	/** Reads `params` (unknown keys are errors: params.rejectUnknownKeys()); `out_dir` is the
-	 *  run's output folder. Throws io::ConfigError naming the key. */
+	 *  run's output folder. Throws io::ConfigError naming the key. By default: no params. */
 	virtual void initialize(const pipeline::PipelineConfig& config, const std::string& out_dir,
-	                        io::YamlSection& params) = 0;
+	                        io::YamlSection& params);
+	/** What the run calls: initialize(config, out_dir, params) unless a stage needs more of
+	 *  the run (its options, the estimate notes, the alert hand-over). */
+	virtual void setUp(const pipeline::StageContext& ctx, io::YamlSection& params);
 };
 }  // namespace skidloc
 
@@ -96,8 +144,11 @@ namespace skidloc::pipeline
 {
 /** The registered stage classes. */
 std::vector<std::string> registeredStages();
-/** Creates and initialises the stage of `sc`. Throws io::ConfigError naming the list entry
- *  (`stages[i].class_name`) when the class is not a registered stage, or its key. */
-std::shared_ptr<Stage> createStage(const PipelineConfig& config, const StageConfig& sc,
-                                   const std::string& out_dir);
+/** Creates and sets up the stage of `sc`. Throws io::ConfigError naming the list entry
+ *  (`stages[i].class_name`, `pipeline[i].class_name`) when the class is not a registered
+ *  stage, or its key. */
+std::shared_ptr<Stage> createStage(const StageContext& ctx, const StageConfig& sc);
+/** Input objects that `stage` keeps go back to `r` once it is done with them (the estimate
+ *  files hand them back after writing; other stages keep none). */
+void recycleInputsTo(Stage& stage, std::shared_ptr<ObjectRecycler> r);
 }  // namespace skidloc::pipeline
