@@ -161,7 +161,7 @@ fallback_estimator: skidloc::WheelOdometry   # used, with a warning, when the da
 #   - class_name: skidloc::OccupancyMapStage    # map.ot, map.bt, occupancy.csv (--no-map: off)
 #                           # the monitor's and mapper's params: `monitor:`, `mapping:` above, or
 #                           # `params:` of their entry (not both)
-# stages:                   # more stages fed every estimate and slide alert, by class name
+# stages:                   # more stages after those of `pipeline:`, by class name
 #   - class_name: skidloc::DdsPublisher   # = replay --dds: odometry, pose, alerts over DDS
 #     params: {flush_timeout: 2.0}        # wait this long for acknowledgements at the end [s]
 #   - class_name: acme::EstimateCounter   # another library's (load it with plugins:)

@@ -14,6 +14,7 @@
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -61,6 +62,17 @@ int runReplayCommand(const ReplayArgs& a)
 		opt.stages.push_back(pub);
 	}
 
+	if (!a.mrpt_simplemap.empty() || !a.mrpt_odometry.empty())
+	{
+		const auto list = opt.config.pipelineStages();
+		if (std::none_of(list.begin(), list.end(),
+		                 [](const pipeline::StageConfig& s)
+		                 { return s.class_name == "skidloc::EstimateFilesStage"; }))
+			throw std::runtime_error(
+			    (a.mrpt_odometry.empty() ? "--mrpt-simplemap" : "--mrpt-odometry") +
+			    std::string(" is made from estimates.rawlog: the config's `pipeline:` needs "
+			                "skidloc::EstimateFilesStage"));
+	}
 	const auto res = pipeline::runReplay(opt, stopRequested());
 	if (pub)
 	{
@@ -71,12 +83,6 @@ int runReplayCommand(const ReplayArgs& a)
 			std::this_thread::sleep_for(std::chrono::milliseconds(20));
 	}
 	reportErrorOrWarnings(res);
-	if ((!a.mrpt_simplemap.empty() || !a.mrpt_odometry.empty()) &&
-	    !res.summary.contains("poses_written"))
-		throw std::runtime_error(
-		    (a.mrpt_odometry.empty() ? "--mrpt-simplemap" : "--mrpt-odometry") +
-		    std::string(" is made from estimates.rawlog: the config's `pipeline:` needs "
-		                "skidloc::EstimateFilesStage"));
 	if (!a.mrpt_simplemap.empty() && !res.interrupted)
 	{
 		const auto st = pipeline::writeMrptSimpleMap(a.out + "/estimates.rawlog", a.map_poses,

@@ -221,7 +221,7 @@ TEST(MrptOdometry, APipelineWithoutTheEstimateFilesSaysWhatItNeeds)
 	          std::string::npos)
 	    << r.err;
 	EXPECT_FALSE(fs::exists(dir / "odometry.rawlog"));
-	EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));  // the run itself was written
+	EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));  // said before the run, not after
 }
 
 TEST(MrptOdometry, SimpleMapAtTheGroundTruthPoses)

@@ -29,6 +29,10 @@ PipelineConfig calibratingConfig(PipelineConfig c)
 	p["estimate_biases"] = true;
 	p["model_errors"] = true;
 	p["online_calibration"] = "true";
+	// The run's states.csv, with the monitor's slide flags, is what the residual is read
+	// from: the default stages, whatever the config's `pipeline:` and `stages:` say.
+	c.pipeline.reset();
+	c.stages.clear();
 	return c;
 }
 

@@ -99,8 +99,8 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 	if (root.has("mapping"))
 	{
 		io::YamlSection m = root.section("mapping");
+		c.mapping_given = !m.empty();
 		c.mapping = mapping::MappingConfig::fromYaml(m);
-		c.mapping_given = true;
 	}
 	if (root.has("dds"))
 	{

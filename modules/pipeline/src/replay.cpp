@@ -24,6 +24,7 @@
 #include <mrpt/obs/CObservationIMU.h>
 #include <mrpt/obs/CSensoryFrame.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -49,6 +50,23 @@ std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::str
 	io::YamlSection p(with_scheme, c.file, "estimator.params");
 	est->initialize(c.robot, p);
 	return est;
+}
+
+/** A built-in stage listed twice (in `pipeline:` and `stages:` together) would write the
+ *  same files twice: an error naming the second entry. */
+void rejectDuplicateBuiltins(const PipelineConfig& c, const std::vector<StageConfig>& list)
+{
+	const auto builtin = PipelineConfig().pipelineStages();
+	for (std::size_t i = 0; i < list.size(); ++i)
+		for (std::size_t j = 0; j < i; ++j)
+			if (list[j].class_name == list[i].class_name &&
+			    std::any_of(builtin.begin(), builtin.end(),
+			                [&](const StageConfig& b)
+			                { return b.class_name == list[i].class_name; }))
+				throw io::ConfigError(c.file + ": key '" + list[i].path + ".class_name': '" +
+				                      list[i].class_name + "' is already " + list[j].path +
+				                      (c.pipeline ? "" : " (of the default `pipeline:`)") +
+				                      ": a built-in stage runs once");
 }
 
 std::string prepareOut(const std::string& dir)
@@ -112,7 +130,11 @@ public:
 			                       for (const auto& st : stages_)
 				                       guarded(*st, [&] { st->onAlert(e, started); });
 		                       }};
-		for (const auto& sc : o.config.pipelineStages()) stages_.push_back(createStage(ctx, sc));
+		const auto own = o.config.pipelineStages();
+		auto all = own;
+		all.insert(all.end(), o.config.stages.begin(), o.config.stages.end());
+		rejectDuplicateBuiltins(o.config, all);
+		for (const auto& sc : own) stages_.push_back(createStage(ctx, sc));
 		for (const auto& st : o.stages) stages_.push_back(st);
 		for (const auto& sc : o.config.stages) stages_.push_back(createStage(ctx, sc));
 	}
@@ -285,8 +307,9 @@ private:
 		catch (const std::exception& e)
 		{
 			if (!failed_stage_) failed_stage_ = &st;
-			if (st.errorsNameTheirSource()) throw;
-			throw StageError("stage '" + st.name() + "': " + io::oneLine(e));
+			throw StageError(st.errorsNameTheirSource()
+			                     ? io::oneLine(e)
+			                     : "stage '" + st.name() + "': " + io::oneLine(e));
 		}
 	}
 	/** What guarded() throws for a stage: passed through by the stage calls around it. */

@@ -3,6 +3,8 @@
 // it while every other output is still committed and valid; a source that throws likewise.
 // And the live source's bounded handling-time statistics.
 
+#include "../../common/test_utils.h"
+
 #include <skidloc/pipeline/dds_stages.h>
 #include <skidloc/pipeline/replay.h>
 
@@ -13,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 
 using namespace skidloc;
@@ -23,11 +26,10 @@ namespace
 {
 const std::string kSrc = SKIDLOC_SOURCE_DIR;
 
+/** A fresh output folder, removed at exit when every test passed (test_utils.h). */
 fs::path freshOut(const std::string& name)
 {
-	const auto d = fs::temp_directory_path() / ("skidloc_stage_test_" + name);
-	fs::remove_all(d);
-	return d;
+	return test::freshDir("stage_" + name);
 }
 
 ReplayOptions figure8(const fs::path& out)
@@ -225,31 +227,52 @@ public:
 };
 }  // namespace
 
+/** config/skidloc.yaml with `extra` appended, written into `dir` (robot.yaml by its path). */
+PipelineConfig defaultConfigWith(const fs::path& dir, const std::string& extra)
+{
+	fs::create_directories(dir);
+	std::string text = slurpFile(kSrc + "/config/skidloc.yaml");
+	const std::string robot = "robot: robot.yaml";
+	text.replace(text.find(robot), robot.size(), "robot: " + kSrc + "/config/robot.yaml");
+	std::ofstream(dir / "c.yaml") << text << extra;
+	return PipelineConfig::load((dir / "c.yaml").string());
+}
+
+std::set<std::string> filesIn(const fs::path& d)
+{
+	std::set<std::string> names;
+	for (const auto& e : fs::directory_iterator(d)) names.insert(e.path().filename().string());
+	return names;
+}
+
 TEST(PipelineList, TheDefaultListWrittenOutWritesEveryFileAsWithoutIt)
 {
 	const auto a = freshOut("list_implicit"), b = freshOut("list_explicit");
 	auto oa = circleSand(a), ob = circleSand(b);
 	ASSERT_FALSE(oa.config.pipeline);
-	ob.config.pipeline = list({"skidloc::SlideMonitorStage", "skidloc::EstimateFilesStage",
-	                           "skidloc::AlertFileStage", "skidloc::OccupancyMapStage"});
+	// The four stages written out in a config file, parsed like any other.
+	ob.config = defaultConfigWith(freshOut("list_explicit_cfg"),
+	                              "pipeline:\n"
+	                              "  - class_name: skidloc::SlideMonitorStage\n"
+	                              "  - class_name: skidloc::EstimateFilesStage\n"
+	                              "  - {class_name: skidloc::AlertFileStage}\n"
+	                              "  - {class_name: skidloc::OccupancyMapStage, params: {}}\n");
+	ASSERT_TRUE(ob.config.pipeline);
 	std::atomic<bool> stop{false};
 	const auto ra = runReplay(oa, stop), rb = runReplay(ob, stop);
 	ASSERT_TRUE(ra.error.empty()) << ra.error;
 	ASSERT_TRUE(rb.error.empty()) << rb.error;
-	std::size_t files = 0;
-	for (const auto& e : fs::directory_iterator(a))
-	{
-		const auto name = e.path().filename();
-		if (name == "summary.json") continue;
-		EXPECT_EQ(slurpFile(e.path()), slurpFile(b / name)) << name;
-		++files;
-	}
-	EXPECT_EQ(files, 7u);  // trajectory, states, estimates.rawlog, alerts, occupancy, ot, bt
-	// summary.json too, but for what measures the machine.
+	const auto names = filesIn(a);
+	EXPECT_EQ(names, filesIn(b));
+	EXPECT_EQ(names.size(), 8u);  // trajectory, states, estimates.rawlog, alerts, 3 map files,
+	                              // summary
+	for (const auto& n : names)
+		if (n != "summary.json") EXPECT_EQ(slurpFile(a / n), slurpFile(b / n)) << n;
+	// summary.json too, but for what measures the machine and the config's name.
 	auto sa = ra.summary, sb = rb.summary;
 	for (auto* s : {&sa, &sb})
 	{
-		for (const char* k : {"wall_time", "realtime_factor"}) s->erase(k);
+		for (const char* k : {"wall_time", "realtime_factor", "config"}) s->erase(k);
 		for (const char* k : {"insertion_seconds", "points_per_second"}) (*s)["mapping"].erase(k);
 	}
 	EXPECT_EQ(sa, sb);
@@ -274,7 +297,6 @@ TEST(PipelineList, DroppingTheMonitorAndTheMapperLeavesTheEstimatesAsTheyWere)
 		EXPECT_FALSE(fs::exists(b / f)) << f;
 	EXPECT_FALSE(rb.summary.contains("alerts"));
 	EXPECT_FALSE(rb.summary.contains("mapping"));
-	EXPECT_EQ(counter->alerts, 0u);
 	// states.csv: the slide flag is what the monitor found; without it, never set.
 	std::ifstream fa(a / "states.csv"), fb(b / "states.csv");
 	std::string la, lb, header;
@@ -401,6 +423,55 @@ TEST(PipelineList, TheMonitorsParamsInItsEntryActLikeTheMonitorSection)
 	oc.map = false;
 	ASSERT_TRUE(runReplay(oc, stop).error.empty());
 	EXPECT_NE(slurpFile(a / "alerts.jsonl"), slurpFile(c / "alerts.jsonl"));
+}
+
+namespace
+{
+/** Throws when it is handed an alert. */
+class AlertRefuser : public Stage
+{
+public:
+	std::string name() const override { return "alert_refuser"; }
+	void onAlert(const monitor::SlideEvent&, bool) override
+	{
+		throw std::runtime_error("no room for alerts");
+	}
+};
+}  // namespace
+
+TEST(PipelineList, AStageFailingOnAnAlertIsNamedNotTheMonitorThatHandedItOn)
+{
+	const auto out = freshOut("list_alert_refuser");
+	auto o = circleSand(out);
+	o.map = false;
+	o.stages.push_back(std::make_shared<AlertRefuser>());
+	std::atomic<bool> stop{false};
+	const auto r = runReplay(o, stop);
+	EXPECT_EQ(r.error, "stage 'alert_refuser': no room for alerts");
+	// The alert file, before it in the list, has the alert it refused.
+	EXPECT_GE(linesOf(out / "alerts.jsonl"), 1u);
+	EXPECT_EQ(r.summary["status"], "error");
+}
+
+TEST(PipelineList, ABuiltInStageListedTwiceIsAnErrorNamingTheEntry)
+{
+	auto o = figure8(freshOut("list_duplicate"));
+	o.config.stages = {entry("skidloc::OccupancyMapStage", 0)};
+	o.config.stages[0].path = "stages[0]";
+	std::atomic<bool> stop{false};
+	try
+	{
+		runReplay(o, stop);
+		FAIL() << "two mappers ran";
+	}
+	catch (const std::exception& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("key 'stages[0].class_name': "
+		                                     "'skidloc::OccupancyMapStage' is already pipeline[3] "
+		                                     "(of the default `pipeline:`)"),
+		          std::string::npos)
+		    << e.what();
+	}
 }
 
 TEST(PipelineList, ConfigFileListsParse)

@@ -18,7 +18,7 @@ struct StageConfig
 {
 	std::string class_name;
 	mrpt::containers::yaml params = mrpt::containers::yaml::Map();
-	bool has_params = false;  ///< `params:` was given
+	bool has_params = false;  ///< `params:` was given (possibly empty)
 	std::string path;         ///< "stages[i]", "pipeline[i]", for errors
 };
 
@@ -36,7 +36,7 @@ struct PipelineConfig
 	std::string fallback_estimator = "skidloc::WheelOdometry";       ///< when there is no IMU
 	mrpt::containers::yaml monitor = mrpt::containers::yaml::Map();  ///< SlideMonitor params
 	mapping::MappingConfig mapping;  ///< `mapping:`: OctoMap occupancy along the trajectory
-	bool mapping_given = false;      ///< the config has a `mapping:` section
+	bool mapping_given = false;      ///< the config has a `mapping:` section with keys
 	mrpt::containers::yaml dds;      ///< `dds:` (read by the DDS commands); null if absent
 	/** `pipeline:`, the run's own stages in order; absent: defaultPipeline(). */
 	std::optional<std::vector<StageConfig>> pipeline;

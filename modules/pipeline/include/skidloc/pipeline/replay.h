@@ -28,7 +28,8 @@ struct PipelineOptions
 	bool map = true;                     ///< OctoMap of the range observations (--no-map)
 	bool static_pose = false;  ///< map every scan at the identity pose; no motion source needed
 	std::string map_poses;     ///< TUM trajectory to map with instead of the estimates
-	/** Fed every estimate and alert, in this order (e.g. the DDS publishers). */
+	/** Stages of code (e.g. the DDS publishers), run after the config's `pipeline:` and
+	 *  before its `stages:`, in this order. */
 	std::vector<std::shared_ptr<Stage>> stages;
 	const std::atomic<bool>* stop = nullptr;  ///< set by runPipeline(): ends the mapper's backlog
 };

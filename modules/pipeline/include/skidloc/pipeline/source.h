@@ -82,7 +82,8 @@ public:
 	/** Every input object as the source handed it over; `raw`, when not empty, is its bytes as
 	 *  stored in the rawlog (estimates.rawlog repeats them). */
 	virtual void onInput(const mrpt::serialization::CSerializable::Ptr&, const RawBytes&) {}
-	/** Every observation (those of sensory frames too), before the estimator's adapter.
+	/** Every observation (those of sensory frames too) whose time the run accepted (not a
+	 *  time jump), before the estimator's adapter.
 	 *  Returning true takes it: the stages after this one and the estimator do not see it (the
 	 *  mapper takes the range scans it maps). */
 	virtual bool onObservation(const mrpt::obs::CObservation::Ptr&) { return false; }
@@ -104,7 +105,11 @@ struct PipelineConfig;
 struct PipelineOptions;
 struct StageConfig;
 
-/** What a stage created by class name is set up with. */
+/** What a stage created by class name is set up with; valid during setUp() only, but the
+ *  references it holds (config, options, notes) live as long as the run. Everything a stage
+ *  is called with, `alert` included, happens on the pipeline's thread: one call at a time.
+ *  Adding a virtual function to Stage changes its layout: a stage library is rebuilt
+ *  against the skidloc it is loaded into. */
 struct StageContext
 {
 	const PipelineConfig& config;
