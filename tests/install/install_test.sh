@@ -3,11 +3,13 @@
 #  1. `cmake --install BUILD --prefix P` (a temporary P) and the layout it gives: bin/skidloc,
 #     every lib/libskidloc_*.so, every public header, share/skidloc/config/, the CMake package;
 #     no test program, no build-tree file, no source or build path in any installed binary;
-#  2. tests/plugins/example_estimator.cpp built out of tree from a copy, against P only
-#     (tests/install/example_project: find_package(skidloc), skidloc::estimation);
+#  2. tests/plugins/example_estimator.cpp and example_stage.cpp built out of tree from a copy,
+#     against P only (tests/install/example_project: find_package(skidloc), skidloc::estimation,
+#     skidloc::pipeline);
 #  3. with the source and build trees hidden (a private mount namespace, when run as root):
 #     P/bin/skidloc replays a committed rawlog with the defaults of P/share/skidloc, with the
-#     out-of-tree plugin's estimator, with SKIDLOC_DATA_DIR; MRPT's rawlog-edit reads the
+#     out-of-tree plugin's estimator, with its stage in a config's `stages:`, with
+#     SKIDLOC_DATA_DIR; MRPT's rawlog-edit reads the
 #     replay's estimates.rawlog with P/lib/libskidloc_mrpt.so; errors name SKIDLOC_DATA_DIR.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR CMAKE CXX RAWLOG_EDIT
 set -euo pipefail
@@ -50,7 +52,7 @@ for f in "${expected[@]}"; do [ -f "$prefix/$f" ] || fail "not installed: $f"; d
 step "  ${#expected[@]} files where expected"
 [ "$(ls "$prefix/bin")" = skidloc ] || fail "bin/ holds more than skidloc: $(ls "$prefix/bin" | tr '\n' ' ')"
 extra=$(cd "$prefix" && find . \( -name '*_test' -o -name '*benchmark*' -o -name 'fuzz_*' -o \
-	-name '*example_estimator*' -o -name 'skidloc_build_tree.txt' -o -name '*.cpp' \) -print)
+	-name '*example_estimator*' -o -name '*example_stage*' -o -name 'skidloc_build_tree.txt' -o -name '*.cpp' \) -print)
 [ -z "$extra" ] || fail "installed but not part of the SDK: $extra"
 
 step "no source or build path in the installed binaries and package"
@@ -65,11 +67,13 @@ done
 
 step "out-of-tree plugin: find_package(skidloc) with CMAKE_PREFIX_PATH=$prefix"
 mkdir -p "$tmp/example" "$tmp/data"
-cp "$src/tests/install/example_project/CMakeLists.txt" "$src/tests/plugins/example_estimator.cpp" "$tmp/example/"
+cp "$src/tests/install/example_project/CMakeLists.txt" "$src/tests/plugins/example_estimator.cpp" \
+	"$src/tests/plugins/example_stage.cpp" "$tmp/example/"
 cp "$src/rawlogs/straight.rawlog" "$tmp/data/"
 "$cmake" -S "$tmp/example" -B "$tmp/example/build" -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix" \
-	-DEXAMPLE_ESTIMATOR_SOURCE="$tmp/example/example_estimator.cpp" > "$tmp/example.log" 2>&1 ||
+	-DEXAMPLE_ESTIMATOR_SOURCE="$tmp/example/example_estimator.cpp" \
+	-DEXAMPLE_STAGE_SOURCE="$tmp/example/example_stage.cpp" > "$tmp/example.log" 2>&1 ||
 	fail "configuring the example project failed: $(grep -A3 -m1 'Error' "$tmp/example.log" || tail -n 5 "$tmp/example.log")"
 grep -qx "skidloc_DIR:PATH=$prefix/lib/cmake/skidloc" "$tmp/example/build/CMakeCache.txt" ||
 	fail "find_package(skidloc) did not use $prefix: $(grep skidloc_DIR "$tmp/example/build/CMakeCache.txt")"
@@ -78,12 +82,15 @@ grep -qx "skidloc_DIR:PATH=$prefix/lib/cmake/skidloc" "$tmp/example/build/CMakeC
 plugin=$tmp/example/build/libexample_estimator.so
 [ -f "$plugin" ] || fail "no $plugin"
 ! readelf -d "$plugin" | grep -qF -e "$src" -e "$build" || fail "$plugin links the build tree"
+stage=$tmp/example/build/libexample_stage.so
+[ -f "$stage" ] || fail "no $stage"
+! readelf -d "$stage" | grep -qF -e "$src" -e "$build" || fail "$stage links the build tree"
 
 # The runs of the installed program: in a script of their own, so that they can run with the
 # source and build trees hidden.
 cat > "$tmp/run_installed.sh" << 'RUNS'
 set -euo pipefail
-prefix=$1 tmp=$2 plugin=$3 rawlog_edit=$4 hidden=$5
+prefix=$1 tmp=$2 plugin=$3 rawlog_edit=$4 hidden=$5 stage=$6
 fail() {
 	echo "install_test: FAIL: $*" >&2
 	exit 1
@@ -124,6 +131,18 @@ awk '/^#/ { next } n++ == 0 { t0 = $1 } { d = $2 - ($1 - t0); if (d < 0) d = -d;
 runs "$exe" replay --quiet --no-map --rawlog "$rawlog" --out "$tmp/run_noplugin" --estimator acme::ConstantVelocity
 [ "$rc" != 0 ] && grep -q -- --plugins "$tmp/err" || fail "without --plugins acme::ConstantVelocity was found"
 
+step "replay with the out-of-tree plugin's stage in a config's stages:"
+cfg=$tmp/stage.yaml
+sed "s|^robot: robot.yaml|robot: $prefix/share/skidloc/config/robot.yaml|" \
+	"$prefix/share/skidloc/config/skidloc.yaml" > "$cfg"
+printf 'stages:\n  - {class_name: acme::EstimateCounter, params: {file: counted.txt}}\n' >> "$cfg"
+runs "$exe" replay --quiet --no-map --rawlog "$rawlog" --out "$tmp/run_stage" --config "$cfg" --plugins "$stage"
+[ "$rc" = 0 ] || fail "replay with the stage: exit $rc: $(cat "$tmp/err")"
+counted=$(cut -d' ' -f1 "$tmp/run_stage/counted.txt" 2> /dev/null || true)
+[ -n "$counted" ] && [ "$counted" = "$(json "$tmp/run_stage" .poses_written)" ] &&
+	[ "$(json "$tmp/run_stage" .acme_counter.estimates)" = "$counted" ] ||
+	fail "the stage counted ${counted:-nothing}, not the $(json "$tmp/run_stage" .poses_written) estimates written"
+
 step "rawlog-edit --plugins $prefix/lib/libskidloc_mrpt.so --info"
 objects() { sed -n 's/^Overall number of objects *: *//p'; }
 n_in=$("$rawlog_edit" --info -i "$rawlog" 2>&1 | objects || true)
@@ -163,13 +182,14 @@ RUNS
 hidden=$src
 case "$build/" in "$src"/*) ;; *) hidden="$hidden $build" ;; esac
 args=("$prefix" "$tmp" "$plugin" "$rawlog_edit")
+# run_installed.sh's 5th argument is the hidden trees; the stage comes after it.
 if [ "$(id -u)" = 0 ] && unshare -m -n true 2> /dev/null; then
 	# A private mount and network namespace: the trees are empty folders there, and only the
 	# loopback interface exists (for echo's DDS participant). Nothing changes outside it.
 	unshare -m -n bash -c 'set -e; for d in $1; do mount -t tmpfs none "$d"; done; ip link set lo up 2> /dev/null || true
-		shift; exec bash "$@"' sh "$hidden" "$tmp/run_installed.sh" "${args[@]}" "$hidden"
+		shift; exec bash "$@"' sh "$hidden" "$tmp/run_installed.sh" "${args[@]}" "$hidden" "$stage"
 else
 	echo "install_test: not root or no unshare: the source and build trees stay visible"
-	bash "$tmp/run_installed.sh" "${args[@]}" ""
+	bash "$tmp/run_installed.sh" "${args[@]}" "" "$stage"
 fi
 step "PASS"
