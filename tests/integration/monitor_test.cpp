@@ -207,7 +207,7 @@ TEST(MonitorOtherSeeds, StartsFromRestRaiseNothing)
 	// the instant, its error at the start (0.17 m/s of forward speed) made the filter's S dip
 	// 4.5 cm below the model 1 s into the drive, a false S_spike on all four runs. Now the one
 	// event is the stability-margin warning ahead of the slide.
-	for (const std::string robot : {std::string(), kRobot2})
+	for (const std::string& robot : {std::string(), kRobot2})
 		for (int seed : {8, 11})
 		{
 			const auto s = simulateAndScore("spiral", seed, robot);
@@ -223,7 +223,7 @@ TEST(MonitorOtherSeeds, TurnsWindingDownAreNoSlides)
 	// S = −v_Gy/ψ̇ magnifies the filter's lateral-velocity error; before the S residual was
 	// weighted by |ψ̇|/full_yaw_rate this raised two false alarms on the first robot
 	// (precision 0.33) and one on the second (0.50). Measured now: precision and recall 1.00.
-	for (const std::string robot : {std::string(), kRobot2})
+	for (const std::string& robot : {std::string(), kRobot2})
 	{
 		const auto s = simulateAndScore("random_mixed", 5, robot);
 		EXPECT_EQ(s.score["true_slides"], 1) << robot;
