@@ -16,9 +16,10 @@ case "$mode" in
   tsan) flags="thread"
         for t in skidloc io_test replay_test mapping_test mapping_integration_test dds_test \
                  dds_integration_test golden_outputs_test; do targets+=(--target "$t"); done
-        # LiveSurvivesAPublisherThatDiesAndComesBack times a publisher's restart against
-        # live's --idle-exit; 5-15x slower under TSan, the timing no longer holds.
-        ctest_args=(-L threads -E 'LiveSurvivesAPublisherThatDiesAndComesBack') ;;
+        # Tests that time processes against each other (a publisher's restart against
+        # live's --idle-exit) stretch their times by this much: 5-15x slower under TSan.
+        export SKIDLOC_TEST_TIME_SCALE=3
+        ctest_args=(-L threads) ;;
   *) echo "sanitize.sh: unknown mode '$mode' (asan or tsan)" >&2; exit 2 ;;
 esac
 dir=build-$mode

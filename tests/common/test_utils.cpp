@@ -15,6 +15,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 namespace skidloc::test
@@ -54,6 +55,25 @@ MadeDirs& madeDirs()
 	return m;
 }
 }  // namespace
+
+double timeScale()
+{
+	const char* v = std::getenv("SKIDLOC_TEST_TIME_SCALE");
+	if (!v || !*v) return 1.0;
+	char* end = nullptr;
+	const double s = std::strtod(v, &end);
+	if (*end || !(s >= 1.0))
+		throw std::runtime_error(std::string("SKIDLOC_TEST_TIME_SCALE: not a number >= 1: '") + v +
+		                         "'");
+	return s;
+}
+
+std::string scaledSeconds(double seconds)
+{
+	std::ostringstream o;
+	o << seconds * timeScale();
+	return o.str();
+}
 
 std::filesystem::path freshDir(const std::string& name)
 {

@@ -30,4 +30,11 @@ void writeRawlog(const std::string& path,
 std::string slurp(const std::filesystem::path& p);
 std::string quote(const std::string& s);
 
+/** How much slower than a normal build this one runs (`SKIDLOC_TEST_TIME_SCALE`, ≥ 1; 1 when
+ *  unset): scripts/sanitize.sh sets it for the ThreadSanitizer build, whose programs run
+ *  5–15× slower, so that a test timing processes against each other stretches its times. */
+double timeScale();
+/** `seconds` × timeScale(), as a command-line number. */
+std::string scaledSeconds(double seconds);
+
 }  // namespace skidloc::test

@@ -152,11 +152,15 @@ TEST(DdsEndToEnd, LiveSurvivesAPublisherThatDiesAndComesBack)
 {
 	const auto dir = freshDir("dds_restart");
 	const std::string rawlog = quote(kSrc + "/rawlogs/figure8.rawlog");
+	// The times stretch with the build's speed (SKIDLOC_TEST_TIME_SCALE: the TSan build), the
+	// data rate shrinks by as much: the same data in the same phases.
+	const std::string rate = std::to_string(4.0 / timeScale());
 	const auto r =
-	    run(kExe + " live --no-map --idle-exit 8 --out " + quote(dir.string()) + " 2> " +
-	        quote((dir / "live.err").string()) + " & " + "timeout -s INT --preserve-status 3 " +
-	        kExe + " play --rate 4 --rawlog " + rawlog + "; p1=$?; sleep 3; " + kExe +
-	        " play --rate 4 --from 20 --rawlog " + rawlog +
+	    run(kExe + " live --no-map --idle-exit " + scaledSeconds(8) + " --out " +
+	        quote(dir.string()) + " 2> " + quote((dir / "live.err").string()) + " & " +
+	        "timeout -s INT --preserve-status " + scaledSeconds(3) + " " + kExe + " play --rate " +
+	        rate + " --rawlog " + rawlog + "; p1=$?; sleep " + scaledSeconds(3) + "; " + kExe +
+	        " play --rate " + rate + " --from 20 --rawlog " + rawlog +
 	        "; p2=$?; wait; l=$?; echo codes $p1 $p2 $l; [ $p1 = 0 ] && [ $p2 = 0 ] && [ $l = 0 ]");
 	ASSERT_EQ(r.exit_code, 0) << r.output << slurp(dir / "live.err");
 	const auto s = json::parse(slurp(dir / "summary.json"));
