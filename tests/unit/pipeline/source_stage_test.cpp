@@ -267,9 +267,10 @@ TEST(PipelineList, TheDefaultListWrittenOutWritesEveryFileAsWithoutIt)
 	EXPECT_EQ(names.size(), 8u);  // trajectory, states, estimates.rawlog, alerts, 3 map files,
 	                              // summary
 	for (const auto& n : names)
-	{
-		if (n != "summary.json") EXPECT_EQ(slurpFile(a / n), slurpFile(b / n)) << n;
-	}
+		if (n != "summary.json")
+		{
+			EXPECT_EQ(slurpFile(a / n), slurpFile(b / n)) << n;
+		}
 	// summary.json too, but for what measures the machine and the config's name.
 	auto sa = ra.summary, sb = rb.summary;
 	for (auto* s : {&sa, &sb})
