@@ -204,7 +204,8 @@ void addLiveCommand(CLI::App& app)
 	    "run the same pipeline as replay (estimator, slide monitor, mapping), publish odometry, "
 	    "pose and slide alerts, and write replay's outputs. Stops cleanly on SIGINT/SIGTERM.");
 	cmd->add_option("--config", a->config,
-	                "Pipeline YAML (robot, estimator, monitor, mapping, dds)");
+	                "Pipeline YAML (robot, estimator, monitor, mapping, dds, the `pipeline:` and "
+	                "`stages:` lists)");
 	cmd->add_option("--out", a->out, "Output folder")->capture_default_str();
 	cmd->add_option("--estimator", a->estimator, "Estimator class name, overriding the config");
 	cmd->add_option("--scheme", a->scheme, "Measurement set of skidloc::SlipAwareEKF (1, 2, 3)")

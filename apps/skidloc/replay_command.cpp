@@ -122,7 +122,8 @@ void addReplayCommand(CLI::App& app)
 	cmd->add_option("--rawlog", args->rawlog, "Input rawlog (.rawlog, plain or gzip)")->required();
 	cmd->add_option(
 	    "--config", args->config,
-	    "Pipeline YAML (robot, estimator); default: config/skidloc.yaml of the data folder "
+	    "Pipeline YAML (robot, estimator, monitor, mapping, the `pipeline:` and `stages:` lists); "
+	    "default: config/skidloc.yaml of the data folder "
 	    "($SKIDLOC_DATA_DIR, else share/skidloc of the installation, else the source tree)");
 	cmd->add_option("--out", args->out, "Output folder (created if missing)")
 	    ->capture_default_str();
