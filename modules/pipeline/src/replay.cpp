@@ -29,8 +29,12 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
+
+#include <sys/stat.h>
 
 namespace skidloc::pipeline
 {
@@ -67,6 +71,46 @@ void rejectDuplicateBuiltins(const PipelineConfig& c, const std::vector<StageCon
 				                      list[i].class_name + "' is already " + list[j].path +
 				                      (c.pipeline ? "" : " (of the default `pipeline:`)") +
 				                      ": a built-in stage runs once");
+}
+
+/** The built-in stages' output files. */
+constexpr const char* kOutputFiles[] = {"trajectory.tum", "states.csv", "estimates.rawlog",
+                                        "alerts.jsonl",   "map.ot",     "map.bt",
+                                        "occupancy.csv"};
+
+/** The file behind a path (device, inode), or nothing. */
+std::optional<std::pair<dev_t, ino_t>> fileIdentity(const fs::path& p)
+{
+	struct stat st;
+	if (::stat(p.c_str(), &st) != 0) return std::nullopt;
+	return std::pair{st.st_dev, st.st_ino};
+}
+
+/** Which of kOutputFiles `dir` holds before the run, by file identity: every output a run
+ *  commits is a new file renamed onto the name, so one that is still the same file afterwards
+ *  is an earlier run's. */
+std::vector<std::optional<std::pair<dev_t, ino_t>>> outputIdentities(const std::string& dir)
+{
+	std::vector<std::optional<std::pair<dev_t, ino_t>>> ids;
+	for (const char* f : kOutputFiles) ids.push_back(fileIdentity(fs::path(dir) / f));
+	return ids;
+}
+
+/** The built-in stages' output files in `dir` that this run did not write (`before`, of
+ *  outputIdentities() when it started): an earlier run's, left there because this run's
+ *  pipeline has no stage for them (or --no-map). Said, not deleted: they are not this run's to
+ *  remove. */
+std::vector<std::string> earlierRunsFiles(
+    const std::string& dir, const std::vector<std::optional<std::pair<dev_t, ino_t>>>& before)
+{
+	std::vector<std::string> w;
+	const auto after = outputIdentities(dir);
+	for (std::size_t i = 0; i < after.size(); ++i)
+		if (after[i] && after[i] == before[i])
+			w.push_back((fs::path(dir) / kOutputFiles[i]).string() +
+			            " is an earlier run's: this run did not write it (its pipeline has no "
+			            "stage for it, or --no-map)");
+	return w;
 }
 
 std::string prepareOut(const std::string& dir)
@@ -408,6 +452,7 @@ ReplayResult runPipeline(Source& source, const PipelineOptions& options,
                          const std::atomic<bool>& stop)
 {
 	const auto t0 = std::chrono::steady_clock::now();
+	const auto earlier = outputIdentities(options.out_dir);
 	PipelineOptions opt = options;
 	opt.stop = &stop;  // also ends the mapper's backlog
 	PipelineRun run(opt, source);
@@ -450,6 +495,8 @@ ReplayResult runPipeline(Source& source, const PipelineOptions& options,
 		res.summary["warnings"].push_back(end.truncated +
 		                                  " (--allow-truncated: the data before is used)");
 	run.commitOutputs();
+	for (const auto& w : earlierRunsFiles(opt.out_dir, earlier))
+		res.summary["warnings"].push_back(w);
 	io::writeFileAtomically(
 	    opt.out_dir + "/summary.json",
 	    res.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");

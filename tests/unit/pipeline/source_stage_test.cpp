@@ -477,6 +477,38 @@ TEST(PipelineList, ABuiltInStageListedTwiceIsAnErrorNamingTheEntry)
 	}
 }
 
+TEST(PipelineList, FilesAnEarlierRunLeftInTheFolderAreNamedNotTakenForThisRuns)
+{
+	const auto out = freshOut("list_reused_folder");
+	std::atomic<bool> stop{false};
+	const auto earlier = [](const nlohmann::json& summary)
+	{
+		std::set<std::string> names;
+		for (const auto& w : summary.value("warnings", nlohmann::json::array()))
+			if (w.get<std::string>().find("is an earlier run's") != std::string::npos)
+				names.insert(
+				    fs::path(w.get<std::string>().substr(0, w.get<std::string>().find(' ')))
+				        .filename()
+				        .string());
+		return names;
+	};
+	auto full = figure8(out);
+	ASSERT_TRUE(runReplay(full, stop).error.empty());
+	const auto again = runReplay(full, stop);  // the same pipeline again: all its own
+	ASSERT_TRUE(again.error.empty());
+	EXPECT_TRUE(earlier(again.summary).empty()) << again.summary["warnings"];
+	auto files = figure8(out);
+	files.config.pipeline = list({"skidloc::EstimateFilesStage"});
+	const auto r = runReplay(files, stop);
+	ASSERT_TRUE(r.error.empty()) << r.error;
+	EXPECT_EQ(earlier(r.summary),
+	          (std::set<std::string>{"alerts.jsonl", "map.bt", "map.ot", "occupancy.csv"}));
+	// Said in summary.json too, and nothing of the earlier run removed.
+	const auto s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+	EXPECT_EQ(earlier(s), earlier(r.summary));
+	EXPECT_TRUE(fs::exists(out / "map.bt"));
+}
+
 TEST(PipelineList, ConfigFileListsParse)
 {
 	const auto dir = freshOut("list_yaml");
