@@ -178,9 +178,13 @@ public:
 		auto all = own;
 		all.insert(all.end(), o.config.stages.begin(), o.config.stages.end());
 		rejectDuplicateBuiltins(o.config, all);
-		for (const auto& sc : own) stages_.push_back(createStage(ctx, sc));
-		for (const auto& st : o.stages) stages_.push_back(st);
-		for (const auto& sc : o.config.stages) stages_.push_back(createStage(ctx, sc));
+		const auto add = [&](std::shared_ptr<Stage> st)
+		{
+			if (!st->idle()) stages_.push_back(std::move(st));
+		};
+		for (const auto& sc : own) add(createStage(ctx, sc));
+		for (const auto& st : o.stages) add(st);
+		for (const auto& sc : o.config.stages) add(createStage(ctx, sc));
 	}
 
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
@@ -260,6 +264,9 @@ public:
 		for (const auto& w : checks_.warnings()) warnings.push_back(w);
 		if (const auto q = checks_.yawRateRatio()) s["wheel_to_gyro_yaw_rate"] = *q;
 		if (!warnings.empty()) s["warnings"] = warnings;
+		// What ran after the estimator, in order: a `pipeline:` list may leave stages out.
+		s["stages"] = json::array();
+		for (const auto& stage : stages_) s["stages"].push_back(stage->name());
 		for (const auto& stage : stages_) stage->addToSummary(s);
 		return s;
 	}

@@ -196,6 +196,7 @@ public:
 			mapper_->usePoses(std::move(h));
 		}
 	}
+	bool idle() const override { return !mapper_; }
 	bool onObservation(const mrpt::obs::CObservation::Ptr& obs) override
 	{
 		return mapper_ && mapper_->observe(obs);

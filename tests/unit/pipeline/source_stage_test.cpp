@@ -300,6 +300,11 @@ TEST(PipelineList, DroppingTheMonitorAndTheMapperLeavesTheEstimatesAsTheyWere)
 		EXPECT_FALSE(fs::exists(b / f)) << f;
 	EXPECT_FALSE(rb.summary.contains("alerts"));
 	EXPECT_FALSE(rb.summary.contains("mapping"));
+	// summary.json says what ran: the mapper of the default list, idle with --no-map, is not
+	// among them.
+	EXPECT_EQ(ra.summary["stages"],
+	          nlohmann::json::parse(R"(["slide_monitor", "estimate_files", "alert_file"])"));
+	EXPECT_EQ(rb.summary["stages"], nlohmann::json::parse(R"(["estimate_files", "call_counter"])"));
 	// states.csv: the slide flag is what the monitor found; without it, never set.
 	std::ifstream fa(a / "states.csv"), fb(b / "states.csv");
 	std::string la, lb, header;

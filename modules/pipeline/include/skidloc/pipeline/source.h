@@ -100,6 +100,9 @@ public:
 	/** Its errors name the file or key they are about already: the run reports them as
 	 *  they are, without "stage 'name': " (the built-in writers and the mapper). */
 	virtual bool errorsNameTheirSource() const { return false; }
+	/** After set-up: it has nothing to do in this run (the mapper with --no-map), and the run
+	 *  leaves it out (summary.json's `stages` lists the others). */
+	virtual bool idle() const { return false; }
 };
 struct PipelineConfig;
 struct PipelineOptions;
