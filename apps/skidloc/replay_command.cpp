@@ -62,17 +62,12 @@ int runReplayCommand(const ReplayArgs& a)
 		opt.stages.push_back(pub);
 	}
 
-	if (!a.mrpt_simplemap.empty() || !a.mrpt_odometry.empty())
-	{
-		const auto list = opt.config.pipelineStages();
-		if (std::none_of(list.begin(), list.end(),
-		                 [](const pipeline::StageConfig& s)
-		                 { return s.class_name == "skidloc::EstimateFilesStage"; }))
-			throw std::runtime_error(
-			    (a.mrpt_odometry.empty() ? "--mrpt-simplemap" : "--mrpt-odometry") +
-			    std::string(" is made from estimates.rawlog: the config's `pipeline:` needs "
-			                "skidloc::EstimateFilesStage"));
-	}
+	if ((!a.mrpt_simplemap.empty() || !a.mrpt_odometry.empty()) &&
+	    !opt.config.runs("skidloc::EstimateFilesStage"))
+		throw std::runtime_error(
+		    (a.mrpt_odometry.empty() ? "--mrpt-simplemap" : "--mrpt-odometry") +
+		    std::string(" is made from estimates.rawlog: the config's `pipeline:` needs "
+		                "skidloc::EstimateFilesStage"));
 	const auto res = pipeline::runReplay(opt, stopRequested());
 	if (pub)
 	{

@@ -2,6 +2,7 @@
 
 #include <skidloc/io/data_dir.h>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace skidloc::pipeline
@@ -23,12 +24,26 @@ void PipelineConfig::overrideEstimator(const std::string& cls, std::optional<int
 	if (scheme_override) scheme = scheme_override;
 }
 
+const std::vector<std::string>& PipelineConfig::builtinStages()
+{
+	static const std::vector<std::string> names = {
+	    "skidloc::SlideMonitorStage", "skidloc::EstimateFilesStage", "skidloc::AlertFileStage",
+	    "skidloc::OccupancyMapStage"};
+	return names;
+}
+
+bool PipelineConfig::runs(const std::string& class_name) const
+{
+	const auto list = pipelineStages();
+	return std::any_of(list.begin(), list.end(),
+	                   [&](const StageConfig& s) { return s.class_name == class_name; });
+}
+
 std::vector<StageConfig> PipelineConfig::pipelineStages() const
 {
 	if (pipeline) return *pipeline;
 	std::vector<StageConfig> list;
-	for (const char* cls : {"skidloc::SlideMonitorStage", "skidloc::EstimateFilesStage",
-	                        "skidloc::AlertFileStage", "skidloc::OccupancyMapStage"})
+	for (const auto& cls : builtinStages())
 	{
 		StageConfig sc;
 		sc.class_name = cls;

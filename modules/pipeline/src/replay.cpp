@@ -60,13 +60,11 @@ std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::str
  *  same files twice: an error naming the second entry. */
 void rejectDuplicateBuiltins(const PipelineConfig& c, const std::vector<StageConfig>& list)
 {
-	const auto builtin = PipelineConfig().pipelineStages();
+	const auto& builtin = PipelineConfig::builtinStages();
 	for (std::size_t i = 0; i < list.size(); ++i)
 		for (std::size_t j = 0; j < i; ++j)
 			if (list[j].class_name == list[i].class_name &&
-			    std::any_of(builtin.begin(), builtin.end(),
-			                [&](const StageConfig& b)
-			                { return b.class_name == list[i].class_name; }))
+			    std::find(builtin.begin(), builtin.end(), list[i].class_name) != builtin.end())
 				throw io::ConfigError(c.file + ": key '" + list[i].path + ".class_name': '" +
 				                      list[i].class_name + "' is already " + list[j].path +
 				                      (c.pipeline ? "" : " (of the default `pipeline:`)") +
@@ -274,7 +272,7 @@ public:
 	bool hasMotionSource() const { return gate_.wheelSamples() + gate_.odometrySamples() > 0; }
 	void recycleInputsTo(const std::shared_ptr<ObjectRecycler>& r)
 	{
-		for (const auto& st : stages_) pipeline::recycleInputsTo(*st, r);
+		for (const auto& st : stages_) st->recycleInputsTo(r);
 	}
 	/** In list order; the first error (e.g. of the estimate files' writing thread) is thrown
 	 *  after the other stages committed theirs. */

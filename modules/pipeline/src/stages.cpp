@@ -134,7 +134,7 @@ public:
 	}
 	void commit() override { out_->commit(); }
 	void addToSummary(nlohmann::json& s) const override { s["poses_written"] = out_->estimates(); }
-	void recycleInputsTo(std::shared_ptr<pipeline::ObjectRecycler> r)
+	void recycleInputsTo(std::shared_ptr<pipeline::ObjectRecycler> r) override
 	{
 		out_->recycleInputsTo(std::move(r));
 	}
@@ -301,9 +301,4 @@ std::shared_ptr<Stage> createStage(const StageContext& ctx, const StageConfig& s
 	return st;
 }
 
-void recycleInputsTo(Stage& stage, std::shared_ptr<ObjectRecycler> r)
-{
-	if (auto* f = dynamic_cast<skidloc::EstimateFilesStage*>(&stage))
-		f->recycleInputsTo(std::move(r));
-}
 }  // namespace skidloc::pipeline

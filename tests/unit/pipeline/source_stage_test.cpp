@@ -344,26 +344,36 @@ TEST(PipelineList, TheMapperTakesTheRangeScansFromTheStagesAfterIt)
 	EXPECT_EQ(counter->observations + scans, r.summary["observations"].get<std::size_t>());
 }
 
-TEST(PipelineList, EntriesAreCheckedLikeStages)
+namespace
+{
+/** What runReplay() throws for `o` when the run cannot start ("" when it ran). */
+std::string startError(const ReplayOptions& o)
 {
 	std::atomic<bool> stop{false};
+	try
+	{
+		runReplay(o, stop);
+	}
+	catch (const std::exception& e)
+	{
+		return e.what();
+	}
+	return "";
+}
+}  // namespace
+
+TEST(PipelineList, EntriesAreCheckedLikeStages)
+{
 	{
 		auto o = figure8(freshOut("list_unknown"));
 		o.config.pipeline = list({"skidloc::EstimateFilesStage", "skidloc::Nope"});
-		try
-		{
-			runReplay(o, stop);
-			FAIL() << "an unknown class ran";
-		}
-		catch (const std::exception& e)
-		{
-			const std::string m = e.what();
-			EXPECT_NE(m.find("key 'pipeline[1].class_name': 'skidloc::Nope' is not a registered "
-			                 "stage"),
-			          std::string::npos)
-			    << m;
-			EXPECT_NE(m.find("skidloc::SlideMonitorStage"), std::string::npos) << m;
-		}
+		const auto m = startError(o);
+		ASSERT_FALSE(m.empty()) << "an unknown class ran";
+		EXPECT_NE(m.find("key 'pipeline[1].class_name': 'skidloc::Nope' is not a registered "
+		                 "stage"),
+		          std::string::npos)
+		    << m;
+		EXPECT_NE(m.find("skidloc::SlideMonitorStage"), std::string::npos) << m;
 	}
 	{
 		// The default config has `monitor:`: the entry's params as well are one place too many.
@@ -372,18 +382,11 @@ TEST(PipelineList, EntriesAreCheckedLikeStages)
 		e.params["residual_raise"] = 0.05;
 		e.has_params = true;
 		o.config.pipeline = std::vector<StageConfig>{e};
-		try
-		{
-			runReplay(o, stop);
-			FAIL() << "monitor parameters given twice ran";
-		}
-		catch (const std::exception& ex)
-		{
-			EXPECT_NE(std::string(ex.what()).find("key 'pipeline[0].params': the parameters "
-			                                      "are also given in `monitor:`"),
-			          std::string::npos)
-			    << ex.what();
-		}
+		const auto m = startError(o);
+		ASSERT_FALSE(m.empty()) << "monitor parameters given twice ran";
+		EXPECT_NE(m.find("key 'pipeline[0].params': the parameters are also given in `monitor:`"),
+		          std::string::npos)
+		    << m;
 	}
 	{
 		// Without `monitor:`, the entry's params are the monitor's, checked key by key.
@@ -393,17 +396,9 @@ TEST(PipelineList, EntriesAreCheckedLikeStages)
 		e.params["residual_rasie"] = 0.05;
 		e.has_params = true;
 		o.config.pipeline = std::vector<StageConfig>{e};
-		try
-		{
-			runReplay(o, stop);
-			FAIL() << "a misspelt monitor parameter ran";
-		}
-		catch (const std::exception& ex)
-		{
-			EXPECT_NE(std::string(ex.what()).find("pipeline[0].params.residual_rasie"),
-			          std::string::npos)
-			    << ex.what();
-		}
+		const auto m = startError(o);
+		ASSERT_FALSE(m.empty()) << "a misspelt monitor parameter ran";
+		EXPECT_NE(m.find("pipeline[0].params.residual_rasie"), std::string::npos) << m;
 	}
 }
 
@@ -466,20 +461,12 @@ TEST(PipelineList, ABuiltInStageListedTwiceIsAnErrorNamingTheEntry)
 	auto o = figure8(freshOut("list_duplicate"));
 	o.config.stages = {entry("skidloc::OccupancyMapStage", 0)};
 	o.config.stages[0].path = "stages[0]";
-	std::atomic<bool> stop{false};
-	try
-	{
-		runReplay(o, stop);
-		FAIL() << "two mappers ran";
-	}
-	catch (const std::exception& e)
-	{
-		EXPECT_NE(std::string(e.what()).find("key 'stages[0].class_name': "
-		                                     "'skidloc::OccupancyMapStage' is already pipeline[3] "
-		                                     "(of the default `pipeline:`)"),
-		          std::string::npos)
-		    << e.what();
-	}
+	const auto m = startError(o);
+	ASSERT_FALSE(m.empty()) << "two mappers ran";
+	EXPECT_NE(m.find("key 'stages[0].class_name': 'skidloc::OccupancyMapStage' is already "
+	                 "pipeline[3] (of the default `pipeline:`)"),
+	          std::string::npos)
+	    << m;
 }
 
 TEST(PipelineList, FilesAnEarlierRunLeftInTheFolderAreNamedNotTakenForThisRuns)

@@ -43,9 +43,13 @@ struct PipelineConfig
 	/** `stages:`, fed every estimate and alert after the pipeline's (and code's), in order. */
 	std::vector<StageConfig> stages;
 
-	/** `pipeline:`, or the default list when absent: skidloc::SlideMonitorStage,
-	 *  skidloc::EstimateFilesStage, skidloc::AlertFileStage, skidloc::OccupancyMapStage. */
+	/** `pipeline:`, or the default list when absent: builtinStages(), in that order. */
 	std::vector<StageConfig> pipelineStages() const;
+	/** The built-in stages, the default `pipeline:`: skidloc::SlideMonitorStage,
+	 *  skidloc::EstimateFilesStage, skidloc::AlertFileStage, skidloc::OccupancyMapStage. */
+	static const std::vector<std::string>& builtinStages();
+	/** Whether the run's own stages include `class_name`. */
+	bool runs(const std::string& class_name) const;
 
 	/** Loads and validates `file`. `robot:` is a path (relative to the file) or an inline
 	 *  map; `estimator:` is a class name or {class_name, params}. */

@@ -103,6 +103,9 @@ public:
 	/** After set-up: it has nothing to do in this run (the mapper with --no-map), and the run
 	 *  leaves it out (summary.json's `stages` lists the others). */
 	virtual bool idle() const { return false; }
+	/** Input objects it keeps (onInput) go back to `r` once it is done with them, to be
+	 *  destroyed on the reading thread (the estimate files; stages that keep none ignore it). */
+	virtual void recycleInputsTo(std::shared_ptr<ObjectRecycler>) {}
 };
 struct PipelineConfig;
 struct PipelineOptions;
@@ -156,7 +159,4 @@ std::vector<std::string> registeredStages();
  *  (`stages[i].class_name`, `pipeline[i].class_name`) when the class is not a registered
  *  stage, or its key. */
 std::shared_ptr<Stage> createStage(const StageContext& ctx, const StageConfig& sc);
-/** Input objects that `stage` keeps go back to `r` once it is done with them (the estimate
- *  files hand them back after writing; other stages keep none). */
-void recycleInputsTo(Stage& stage, std::shared_ptr<ObjectRecycler> r);
 }  // namespace skidloc::pipeline
