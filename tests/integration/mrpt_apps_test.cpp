@@ -267,7 +267,7 @@ TEST(MrptOdometry, SimpleMapAtTheGroundTruthPoses)
 	EXPECT_GE(checked, 25u);
 }
 
-TEST(MrptOdometry, IcpSlamAndPfLocalizationRunHeadlessOnItAndOnTheWheelOdometry)
+TEST(MrptOdometry, IcpSlamPfLocalizationAndRbpfSlamRunHeadlessOnItAndOnTheWheelOdometry)
 {
 	const auto dir = freshDir("mrpt_icp_slam");
 	// pf-localization's map: the scans of another run of the same world at its ground truth.
@@ -278,14 +278,31 @@ TEST(MrptOdometry, IcpSlamAndPfLocalizationRunHeadlessOnItAndOnTheWheelOdometry)
 	const auto r =
 	    run("bash " + quote(kSrc + "/scripts/mrpt_apps.sh") + " " +
 	        quote(kSrc + "/rawlogs/figure8.rawlog") + " " + quote((dir / "out").string()) +
-	        " --json --pf " + quote((dir / "map.rawlog").string()));
+	        " --json --rbpf --pf " + quote((dir / "map.rawlog").string()));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	const auto j = json::parse(r.output.substr(r.output.find('{')));
 	std::map<std::string, double> ate;
 	for (const auto& e : j["estimates"]) ate[e["name"]] = e["ate"]["rmse"].get<double>();
-	ASSERT_EQ(ate.size(), 6u) << j.dump(2);
+	ASSERT_EQ(ate.size(), 8u) << j.dump(2);
+	// The planar apps read the planar scanner alone: figure8 also has 3-D clouds, whose
+	// ground hits pull 2-D ICP back towards earlier frames (docs/results.md: MRPT's apps).
+	const auto apps = dir / "out" / "corrected.lidar2d.rawlog";
+	ASSERT_TRUE(fs::exists(apps));
+	std::size_t scans = 0;
+	{
+		io::RawlogReader in(apps.string());
+		while (auto obj = in.next())
+			if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
+				for (const auto& o : *sf)
+				{
+					EXPECT_EQ(o->sensorLabel, "lidar2d");
+					EXPECT_TRUE(IS_CLASS(*o, mrpt::obs::CObservation2DRangeScan));
+					++scans;
+				}
+	}
+	EXPECT_GE(scans, 100u);
 	// icp-slam's path exists for every frame, and with the 2-D LiDAR it is centimetre-good on
-	// either odometry (docs/results.md: MRPT's apps); the raw wheel odometry alone is not.
+	// either odometry; the raw wheel odometry alone is not.
 	EXPECT_GT(
 	    fs::file_size(dir / "out" / "icp_corrected" / "LOG_ICP-SLAM" / "log_estimated_path.txt"),
 	    1000u);
@@ -293,8 +310,25 @@ TEST(MrptOdometry, IcpSlamAndPfLocalizationRunHeadlessOnItAndOnTheWheelOdometry)
 	EXPECT_LT(ate["icp-slam_on_wheels"], 0.05);
 	EXPECT_GT(ate["wheel_odometry"], 0.2);
 	EXPECT_LT(ate["skidloc"], 0.05);
-	// The particle filter moves its particles with each action's PDF: skidloc's keeps it in
-	// the map (docs/results.md: about 1-2 cm), the wheels' drift (their odometry is 4 % off).
+	// The particle filters move their particles with each action's PDF: skidloc's keeps them
+	// in the map (docs/results.md: about 1-2 cm), the wheels' drift (their odometry is 4 % off).
 	EXPECT_LT(ate["pf-localization_on_skidloc"], 0.1);
 	EXPECT_LT(ate["pf-localization_on_skidloc"], 0.5 * ate["pf-localization_on_wheels"]);
+	EXPECT_GT(
+	    fs::file_size(dir / "out" / "rbpf_corrected" / "LOG_RBPF-SLAM" / "log_estimated_path.txt"),
+	    1000u);
+	EXPECT_LT(ate["rbpf-slam_on_skidloc"], 0.05);
+	EXPECT_LT(ate["rbpf-slam_on_skidloc"], ate["rbpf-slam_on_wheels"]);
+}
+
+TEST(MrptOdometry, TheScriptNamesAScanLabelTheDataDoesNotHave)
+{
+	const auto dir = freshDir("mrpt_apps_scans");
+	const auto r = run("bash " + quote(kSrc + "/scripts/mrpt_apps.sh") + " " +
+	                   quote(kSrc + "/rawlogs/figure8.rawlog") + " " +
+	                   quote((dir / "out").string()) + " --scans lidar2d,sonar");
+	EXPECT_EQ(r.exit_code, 1) << r.output;
+	EXPECT_NE(r.output.find("--scans sonar:"), std::string::npos) << r.output;
+	EXPECT_NE(r.output.find("it has: lidar lidar2d"), std::string::npos) << r.output;
+	EXPECT_FALSE(fs::exists(dir / "out" / "icp_corrected")) << "nothing run after the error";
 }
