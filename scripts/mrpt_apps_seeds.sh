@@ -33,7 +33,7 @@ for sc in figure8 circle_sand random_mixed; do
       jq -r --arg sc "$sc" --arg set "$set" --arg seed "$seed" \
         '[.estimates[].ate.rmse] | "\($sc) \($set) \($seed) \(map(. * 10000 | round / 10000) | join(" "))"' \
         "$d/ate.json" | awk '{ printf "%-12s %-6s %5s %10s %10s %10s %10s %10s %10s\n", $1, $2, $3, $4, $5, $6, $7,
-                               NF > 7 ? $8 : "-", NF > 8 ? $9 : "-" }' \
+                               (NF > 7 ? $8 : "-"), (NF > 8 ? $9 : "-") }' \
         | tee -a "$tmp/rows.txt"
     done
   done
