@@ -1,6 +1,7 @@
 skidloc_add_module(pipeline
   SOURCES
     src/pipeline_config.cpp
+    src/encoder_speed.cpp
     src/observation_adapter.cpp
     src/plugins.cpp
     src/progress.cpp

@@ -62,9 +62,10 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 	}
 	last_odom_ = OdometryReading{o.timestamp, o.hasEncodersInfo, o.encoderLeftTicks,
 	                             o.encoderRightTicks, o.odometry};
+	const double t = toSeconds(o.timestamp);
+	if (o.hasEncodersInfo) encoders_.add({t, o.encoderLeftTicks, o.encoderRightTicks});
 	if (!prev) return std::nullopt;  // the first reading only sets the reference
 
-	const double t = toSeconds(o.timestamp);
 	const double dt = t - toSeconds(prev->timestamp);
 	if (!checkInterval(dt)) return std::nullopt;
 
@@ -72,13 +73,16 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 	if (o.hasEncodersInfo && prev->has_ticks)
 	{
 		// Absolute tick counts (CObservationOdometry's convention); int32 wrap-around handled
-		// by the unsigned difference.
+		// by the unsigned difference. The speed is taken from the previous reading, or from
+		// further back when the encoder is coarser than one interval allows (EncoderSpeed).
 		const auto diff = [](int32_t a, int32_t b)
 		{ return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b)); };
 		const double rad_per_tick = 2.0 * M_PI / static_cast<double>(robot_.encoder_ticks_per_rev);
+		const EncoderSpeed::Reading* from = encoders_.from();
+		const double T = t - from->t;
 		WheelSpeedSample s{t, dt, 0, 0};
-		s.omega_l = diff(o.encoderLeftTicks, prev->ticks_l) * rad_per_tick / dt;
-		s.omega_r = diff(o.encoderRightTicks, prev->ticks_r) * rad_per_tick / dt;
+		s.omega_l = diff(o.encoderLeftTicks, from->ticks_l) * rad_per_tick / T;
+		s.omega_r = diff(o.encoderRightTicks, from->ticks_r) * rad_per_tick / T;
 		return s;
 	}
 	if (o.hasVelocities)

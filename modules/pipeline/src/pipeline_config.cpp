@@ -105,6 +105,15 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 	c.max_time_jump =
 	    root.number("max_time_jump", c.max_time_jump, io::YamlSection::between(0.1, 1e6));
 	c.fallback_estimator = root.string("fallback_estimator", c.fallback_estimator);
+	if (root.has("wheel_speeds"))
+	{
+		io::YamlSection w = root.section("wheel_speeds");
+		auto& p = c.wheel_speeds;
+		p.quantisation_std = w.number("quantisation_std", p.quantisation_std,
+		                              io::YamlSection::between(1e-5, 1.0));
+		p.max_window = w.number("max_window", p.max_window, io::YamlSection::between(0.001, 2.0));
+		w.rejectUnknownKeys();
+	}
 	if (root.has("monitor"))
 	{
 		c.monitor = root.node("monitor");

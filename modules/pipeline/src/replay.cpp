@@ -149,7 +149,7 @@ public:
 	      live_(src.live()),
 	      source_key_(src.summaryKey()),
 	      source_name_(src.name()),
-	      adapter_(o.config.robot),
+	      adapter_(o.config.robot, o.config.wheel_speeds),
 	      checks_(o.config.robot),
 	      out_dir_(prepareOut(o.out_dir)),
 	      orderer_(live_ ? o.config.live_reorder_window : o.config.reorder_window, live_,
@@ -260,6 +260,10 @@ public:
 		json warnings = json::array();
 		if (!warning_.empty()) warnings.push_back(warning_);
 		for (const auto& w : checks_.warnings()) warnings.push_back(w);
+		if (const auto w = adapter_.encoders().warning()) warnings.push_back(*w);
+		if (adapter_.encoders().window() > 0)
+			s["wheel_speeds"] = {{"encoder_step_ticks", adapter_.encoders().step()},
+			                     {"window", adapter_.encoders().window()}};
 		if (const auto q = checks_.yawRateRatio()) s["wheel_to_gyro_yaw_rate"] = *q;
 		if (!warnings.empty()) s["warnings"] = warnings;
 		// What ran after the estimator, in order: a `pipeline:` list may leave stages out.

@@ -6,6 +6,7 @@
 
 #include <skidloc/estimation/samples.h>
 #include <skidloc/io/robot_config.h>
+#include <skidloc/pipeline/encoder_speed.h>
 
 #include <mrpt/obs/CAction.h>
 #include <mrpt/obs/CObservation.h>
@@ -28,7 +29,10 @@ constexpr double kUnknownTime = -1.0;
 class ObservationAdapter
 {
 public:
-	explicit ObservationAdapter(const io::RobotConfig& robot) : robot_(robot) {}
+	ObservationAdapter(const io::RobotConfig& robot, const EncoderSpeed::Parameters& wheel_speeds)
+	    : robot_(robot), encoders_(robot.encoder_ticks_per_rev, robot.wheel_radius, wheel_speeds)
+	{
+	}
 
 	/** A sample from an observation, or nothing (not a motion/IMU source, or skipped). */
 	std::optional<Sample> fromObservation(const mrpt::obs::CObservation& obs);
@@ -51,6 +55,8 @@ public:
 		}
 	};
 	const Skipped& skipped() const { return skipped_; }
+	/** Wheel speeds from tick counts: the encoders' step and the window (summary.json). */
+	const EncoderSpeed& encoders() const { return encoders_; }
 	/** A sample the pipeline skipped for a reason of its own (a time jump). */
 	void skipTimeJump() { ++skipped_.time_jump; }
 
@@ -66,6 +72,7 @@ private:
 		mrpt::poses::CPose2D pose;
 	};
 	std::optional<OdometryReading> last_odom_;
+	EncoderSpeed encoders_;
 	Skipped skipped_;
 
 	std::optional<Sample> fromOdometry(const mrpt::obs::CObservationOdometry& o);

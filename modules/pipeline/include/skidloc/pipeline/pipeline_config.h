@@ -3,6 +3,7 @@
 
 #include <skidloc/io/robot_config.h>
 #include <skidloc/mapping/mapping_config.h>
+#include <skidloc/pipeline/encoder_speed.h>
 
 #include <mrpt/containers/yaml.h>
 
@@ -34,6 +35,7 @@ struct PipelineConfig
 	double live_reorder_window = 0.0;  ///< the same in live mode (latency: 0 = none) [s]
 	double max_time_jump = 60.0;       ///< a timestamp this far from the stream's is skipped [s]
 	std::string fallback_estimator = "skidloc::WheelOdometry";       ///< when there is no IMU
+	EncoderSpeed::Parameters wheel_speeds;  ///< `wheel_speeds:`: speeds from encoder ticks
 	mrpt::containers::yaml monitor = mrpt::containers::yaml::Map();  ///< SlideMonitor params
 	mapping::MappingConfig mapping;  ///< `mapping:`: OctoMap occupancy along the trajectory
 	bool mapping_given = false;      ///< the config has a `mapping:` section with keys

@@ -1,0 +1,217 @@
+// Wheel speeds from tick counts: an encoder coarser than robot.yaml says is found from its
+// counts and its speeds are taken over a window that keeps the rounding small; an encoder
+// that resolves robot.yaml's ticks keeps the one-reading speed.
+
+#include <skidloc/pipeline/encoder_speed.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+using skidloc::pipeline::EncoderSpeed;
+
+namespace
+{
+constexpr long kTicks = 19150;    // robot.yaml's ticks per revolution
+constexpr double kRadius = 0.108;  // [m]
+constexpr double kRate = 50.0;     // readings [Hz]
+
+/** A drive of `duration` s: at rest, a ramp from rest, steady speeds, a slow sine, a stop,
+ *  the two sides different. Wheel angle [rad] at t [s], integrated finely. */
+struct Drive
+{
+	std::vector<double> t, angle_l, angle_r;
+	static double omega(double t, double scale)
+	{
+		if (t < 0.5) return 0;
+		if (t < 1.5) return scale * 8.0 * (t - 0.5);  // a constant acceleration from rest
+		if (t < 4.0) return scale * 8.0;
+		if (t < 9.0) return scale * (6.0 + 2.0 * std::sin(1.3 * (t - 4.0)));
+		if (t < 10.0) return scale * 6.0 * (10.0 - t);
+		return scale * 3.0;
+	}
+	explicit Drive(double duration)
+	{
+		const double h = 1e-4;
+		double al = 0, ar = 0, tt = 0;
+		for (int k = 0; tt <= duration; ++k)
+		{
+			if (k % static_cast<int>(1.0 / (kRate * h) + 0.5) == 0)
+				t.push_back(tt), angle_l.push_back(al), angle_r.push_back(ar);
+			al += h * omega(tt, 1.0);
+			ar += h * omega(tt, 0.6);
+			tt += h;
+		}
+	}
+};
+
+/** Counts of an encoder with `real` ticks per revolution, reported in kTicks (floor of
+ *  each, as firmware that scales its counts does). */
+int32_t counts(double angle, long real)
+{
+	const double own = std::floor(angle * real / (2 * M_PI));
+	return static_cast<int32_t>(real == kTicks ? own : std::floor(own * kTicks / real));
+}
+
+struct Scored
+{
+	EncoderSpeed speed{kTicks, kRadius, {}};
+	double rms_error = 0;          ///< of the left rim speed against the truth over its interval
+	double rms_error_one = 0;      ///< the same with the one-reading speed
+	double detected_at = std::numeric_limits<double>::quiet_NaN();  ///< when coarse() first held
+};
+
+/** Feeds the drive's readings (skipping those `lost` says) and scores the left rim speed
+ *  against the true mean speed over the interval it was taken from, after `settle` s. */
+Scored feed(const Drive& d, long real, double settle = 3.0,
+         const std::function<bool(std::size_t)>& lost = [](std::size_t) { return false; })
+{
+	Scored r;
+	const double rad = 2 * M_PI / kTicks;
+	double se = 0, se1 = 0;
+	std::size_t n = 0, prev = 0;
+	for (std::size_t k = 0; k < d.t.size(); ++k)
+	{
+		if (lost(k)) continue;
+		r.speed.add({d.t[k], counts(d.angle_l[k], real), counts(d.angle_r[k], real)});
+		if (r.speed.coarse() && std::isnan(r.detected_at)) r.detected_at = d.t[k];
+		const auto* from = r.speed.from();
+		if (from && d.t[k] >= settle)
+		{
+			// The truth over the same interval the estimate spans.
+			std::size_t j = k;
+			while (j > 0 && d.t[j] > from->t + 1e-9) --j;
+			const double T = d.t[k] - d.t[j];
+			const double truth = kRadius * (d.angle_l[k] - d.angle_l[j]) / T;
+			const double est = kRadius * (counts(d.angle_l[k], real) - from->ticks_l) * rad / T;
+			const double T1 = d.t[k] - d.t[prev];
+			const double truth1 = kRadius * (d.angle_l[k] - d.angle_l[prev]) / T1;
+			const double one =
+			    kRadius * (counts(d.angle_l[k], real) - counts(d.angle_l[prev], real)) * rad / T1;
+			se += std::pow(est - truth, 2);
+			se1 += std::pow(one - truth1, 2);
+			++n;
+		}
+		prev = k;
+	}
+	r.rms_error = std::sqrt(se / static_cast<double>(n));
+	r.rms_error_one = std::sqrt(se1 / static_cast<double>(n));
+	return r;
+}
+}  // namespace
+
+TEST(EncoderSpeed, AnEncoderThatResolvesRobotYamlsTicksKeepsTheOneReadingSpeed)
+{
+	const Drive d(20.0);
+	EncoderSpeed s(kTicks, kRadius, {});
+	for (std::size_t k = 0; k < d.t.size(); ++k)
+	{
+		s.add({d.t[k], counts(d.angle_l[k], kTicks), counts(d.angle_r[k], kTicks)});
+		EXPECT_FALSE(s.coarse()) << "t = " << d.t[k];
+		EXPECT_EQ(s.window(), 0.0);
+		if (k > 0)
+		{
+			ASSERT_NE(s.from(), nullptr);
+			EXPECT_EQ(s.from()->t, d.t[k - 1]);  // the previous reading, as before
+		}
+	}
+	EXPECT_EQ(s.step(), 1.0);
+	EXPECT_FALSE(s.warning());
+}
+
+TEST(EncoderSpeed, A500LineEncoderReportedInFinerTicksIsFoundAndAveraged)
+{
+	const Drive d(20.0);
+	const Scored r = feed(d, 500);
+	const double step = static_cast<double>(kTicks) / 500;  // 38.3
+	EXPECT_NEAR(r.speed.step(), step, 0.02 * step);
+	// The window that keeps the rounding at quantisation_std: r q (2π/N) / (√6 σ) = 0.110 s.
+	const double expected = kRadius * step * (2 * M_PI / kTicks) / (std::sqrt(6.0) * 0.005);
+	EXPECT_NEAR(r.speed.window(), expected, 0.03 * expected);
+	EXPECT_NEAR(r.speed.roundingStd(r.speed.step(), r.speed.window()), 0.005, 2e-4);
+	// Found within the first seconds of driving (it starts at 0.5 s).
+	EXPECT_LT(r.detected_at, 4.0);
+	// The speed's error is the rounding σ asked for, not the 2.8 cm/s of one reading.
+	EXPECT_LT(r.rms_error, 1.5 * 0.005);
+	EXPECT_GT(r.rms_error_one, 4.0 * r.rms_error);
+	const auto w = r.speed.warning();
+	ASSERT_TRUE(w);
+	EXPECT_NE(w->find("steps of 38."), std::string::npos) << *w;
+	EXPECT_NE(w->find(" per wheel revolution; robot.yaml says 19150"), std::string::npos) << *w;
+	EXPECT_NE(w->find("0.11 s"), std::string::npos) << *w;
+}
+
+TEST(EncoderSpeed, LostReadingsNeitherHideTheStepNorShortenTheWindow)
+{
+	const Drive d(20.0);
+	// 5 % of the readings lost, in bursts of 3.
+	const Scored r = feed(d, 500, 3.0, [](std::size_t k) { return (k / 3) % 20 == 7; });
+	EXPECT_NEAR(r.speed.step(), 38.3, 0.8);
+	EXPECT_LT(r.rms_error, 1.5 * 0.005);
+}
+
+TEST(EncoderSpeed, ACoarseEncoderThatRobotYamlDescribesIsAveragedFromTheConfigAlone)
+{
+	// robot.yaml says 500 ticks and the counts are 500 ticks: no step to find, but one
+	// reading's rounding (r 2π/500 / (√6 · 20 ms) = 2.8 cm/s) needs the same window.
+	EncoderSpeed s(500, kRadius, {});
+	const Drive d(10.0);
+	const auto own = [](double angle)
+	{ return static_cast<int32_t>(std::floor(angle * 500 / (2 * M_PI))); };
+	for (std::size_t k = 0; k < d.t.size(); ++k)
+		s.add({d.t[k], own(d.angle_l[k]), own(d.angle_r[k])});
+	EXPECT_FALSE(s.coarse());
+	EXPECT_NEAR(s.window(), kRadius * (2 * M_PI / 500) / (std::sqrt(6.0) * 0.005), 1e-3);
+	ASSERT_NE(s.from(), nullptr);
+	EXPECT_GE(d.t.back() - s.from()->t, s.window() - 1e-9);
+	EXPECT_FALSE(s.warning());
+}
+
+TEST(EncoderSpeed, TheWindowIsBoundedByMaxWindow)
+{
+	EncoderSpeed::Parameters p;
+	p.quantisation_std = 1e-4;  // would need 5.5 s
+	p.max_window = 0.2;
+	EncoderSpeed s(kTicks, kRadius, p);
+	const Drive d(20.0);
+	for (std::size_t k = 0; k < d.t.size(); ++k)
+		s.add({d.t[k], counts(d.angle_l[k], 500), counts(d.angle_r[k], 500)});
+	EXPECT_DOUBLE_EQ(s.window(), 0.2);
+	ASSERT_NE(s.from(), nullptr);
+	const double span = d.t.back() - s.from()->t;
+	EXPECT_GE(span, 0.2 - 1e-9);
+	EXPECT_LT(span, 0.2 + 1.5 / kRate);
+}
+
+TEST(EncoderSpeed, CountsAcrossTheInt32WrapAroundAreStillSteps)
+{
+	const Drive d(20.0);
+	EncoderSpeed s(kTicks, kRadius, {});
+	const int64_t offset = std::numeric_limits<int32_t>::max() - 200000;  // wraps after ~5 rev
+	const auto wrap = [&](int32_t c)
+	{ return static_cast<int32_t>(static_cast<uint32_t>(static_cast<int64_t>(c) + offset)); };
+	for (std::size_t k = 0; k < d.t.size(); ++k)
+		s.add({d.t[k], wrap(counts(d.angle_l[k], 500)), wrap(counts(d.angle_r[k], 500))});
+	EXPECT_NEAR(s.step(), 38.3, 0.8);
+}
+
+TEST(EncoderSpeed, AReadingThatDoesNotFollowReplacesTheOnesItDoesNotFollow)
+{
+	EncoderSpeed s(kTicks, kRadius, {});
+	EXPECT_EQ(s.from(), nullptr);
+	s.add({1.00, 0, 0});
+	EXPECT_EQ(s.from(), nullptr);
+	s.add({1.02, 100, 100});
+	s.add({1.04, 200, 200});
+	ASSERT_NE(s.from(), nullptr);
+	EXPECT_EQ(s.from()->t, 1.02);
+	s.add({1.04, 210, 210});  // the same time again: replaces the reading at 1.04
+	EXPECT_EQ(s.from()->t, 1.02);
+	s.add({1.03, 150, 150});  // older: replaces 1.04 as well
+	EXPECT_EQ(s.from()->t, 1.02);
+	EXPECT_EQ(s.from()->ticks_l, 100);
+}
