@@ -152,6 +152,12 @@ live_reorder_window: 0.0    # the same for `skidloc live` [s]: 0 = each sample a
                             # latency); a sample older than one already used is still passed on
                             # (a late wheel reading stays the newest the estimator has) and counted
 fallback_estimator: skidloc::WheelOdometry   # used, with a warning, when the data has no IMU
+wheel_speeds:               # wheel speeds from encoder tick counts (every key optional; defaults shown)
+  quantisation_std: 0.005   # the counts' rounding may add at most this sigma to a rim speed [m/s]:
+                            # an encoder coarser than that over one reading (robot.yaml's ticks, or
+                            # steps the counts show, reported in summary.json and warned about) has
+                            # its speeds taken over a longer window; 1.0: always one reading
+  max_window: 0.25          # ... of at most this [s]
 
 # plugins: [path/to/libother.so]   # extra libraries to load (same as --plugins)
 # pipeline:                 # the run's own stages, in order (absent: these four); drop or

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <map>
 
 using namespace skidloc;
@@ -29,24 +30,32 @@ struct SimRun
 };
 
 /** Simulates a committed scenario with a seed; with `exact`, its IMU has no noise and no
- *  bias (the scenario's `imu: {rate: 125}` line gets the zero noise keys). */
-SimRun simulate(const std::string& scenario, int seed, bool exact)
+ *  bias (the scenario's `imu: {rate: 125}` line gets the zero noise keys); `edit` (named by
+ *  `edit_name`) changes the scenario's text otherwise. */
+SimRun simulate(const std::string& scenario, int seed, bool exact,
+                const std::string& edit_name = "",
+                const std::function<std::string(std::string)>& edit = nullptr)
 {
 	static std::map<std::string, SimRun> cache;
-	const std::string key = scenario + "_" + std::to_string(seed) + (exact ? "_exact" : "");
+	const std::string key =
+	    scenario + "_" + std::to_string(seed) + (exact ? "_exact" : "") + edit_name;
 	if (auto it = cache.find(key); it != cache.end()) return it->second;
 	const auto dir = freshDir("robust_" + key);
 	std::string file = kSrc + "/config/scenarios/" + scenario + ".yaml";
-	if (exact)
+	if (exact || edit)
 	{
 		std::string text = slurp(file);
-		const std::string line = "imu: {rate: 125}";
-		const auto at = text.find(line);
-		EXPECT_NE(at, std::string::npos) << scenario;
-		text.replace(at, line.size(),
-		             "imu: {rate: 125, accel_noise_density: 0, gyro_noise_density: 0, "
-		             "accel_bias_sigma: 0, gyro_bias_sigma: 0, accel_bias_walk: 0, "
-		             "gyro_bias_walk: 0}");
+		if (exact)
+		{
+			const std::string line = "imu: {rate: 125}";
+			const auto at = text.find(line);
+			EXPECT_NE(at, std::string::npos) << scenario;
+			text.replace(at, line.size(),
+			             "imu: {rate: 125, accel_noise_density: 0, gyro_noise_density: 0, "
+			             "accel_bias_sigma: 0, gyro_bias_sigma: 0, accel_bias_walk: 0, "
+			             "gyro_bias_walk: 0}");
+		}
+		if (edit) text = edit(text);
 		file = (dir / (scenario + ".yaml")).string();
 		std::ofstream(file) << text;
 	}
@@ -211,8 +220,9 @@ TEST(HeldOutSeeds, TheDefaultDoesNotDiverge)
 	const std::vector<std::string> all = {"figure8",     "circle_sand", "random_mixed", "spiral",
 	                                      "straight",    "kin_figure8", "kin_random",   "kin_strip",
 	                                      "mm_geometry", "mm_imu",      "mm_encoders"};
-	const std::vector<std::string> bounded = {
-	    "figure8", "circle_sand", "spiral", "straight", "kin_figure8", "kin_random", "mm_geometry"};
+	const std::vector<std::string> bounded = {"figure8",     "circle_sand", "spiral",
+	                                          "straight",    "kin_figure8", "kin_random",
+	                                          "mm_geometry", "mm_encoders"};
 	for (int seed : {311, 312})
 		for (const auto& sc : all)
 		{
@@ -270,6 +280,62 @@ TEST(HeldOutSeeds, WithVxSlipAutoTheWheelScaleLearnsTheRimsNotTheTurnsSlip)
 			EXPECT_NEAR(summary["calibration"]["wheel_scale"].get<double>(), 1.0, 0.01)
 			    << sc << " seed " << seed;
 		}
+}
+
+TEST(CoarseEncoders, TheStepIsFoundAndTheSpeedsAreTakenOverTheWindowItNeeds)
+{
+	// mm_encoders: 500-line encoders whose firmware reports robot.yaml's 19150 ticks per
+	// revolution (steps of 38.3), 5 % of the readings lost. One reading's rounding is 2.8 cm/s
+	// per side; the filter took it for slip and the monitor for slides (seeds 301-306: ATE
+	// 0.38 m against 0.11 m with exact encoders, 26 alerts for 6 slides). Held-out seeds.
+	for (int seed : {311, 312})
+	{
+		const SimRun r = simulate("mm_encoders", seed, false);
+		const auto out = replay(r, kImuSettings[0]);
+		const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+		ASSERT_TRUE(summary.contains("wheel_speeds")) << summary.dump();
+		EXPECT_NEAR(summary["wheel_speeds"]["encoder_step_ticks"].get<double>(), 19150.0 / 500,
+		            0.5);
+		// r q (2π/N) / (√6 · 5 mm/s) = 0.110 s
+		EXPECT_NEAR(summary["wheel_speeds"]["window"].get<double>(), 0.110, 0.003);
+		ASSERT_TRUE(summary.contains("warnings"));
+		EXPECT_NE(
+		    summary["warnings"].dump().find("wheel encoders: the tick counts move in steps of 38."),
+		    std::string::npos)
+		    << summary["warnings"].dump();
+		const double windowed = errorsOf(r, out).ate();
+		const double one_reading =
+		    errorsOf(r, replay(r, {"default, one reading", ""}, "quantisation_std: 0.005",
+		                       "quantisation_std: 1.0"))
+		        .ate();
+		EXPECT_LT(windowed, 0.6 * one_reading) << "seed " << seed;
+		// The same drive with exact encoders (the mismatch block removed).
+		const SimRun exact_encoders = simulate("mm_encoders", seed, false, "_exact_encoders",
+		                                       [](std::string text)
+		                                       {
+			                                       const auto at = text.find("\nmismatch:");
+			                                       const auto end = text.find("\nterrain:");
+			                                       EXPECT_NE(at, std::string::npos);
+			                                       EXPECT_NE(end, std::string::npos);
+			                                       return text.erase(at, end - at);
+		                                       });
+		const auto clean = replay(exact_encoders, kImuSettings[0]);
+		EXPECT_FALSE(nlohmann::json::parse(slurp(clean / "summary.json")).contains("wheel_speeds"));
+		EXPECT_LT(windowed, 1.5 * errorsOf(exact_encoders, clean).ate()) << "seed " << seed;
+	}
+}
+
+TEST(CoarseEncoders, EncodersThatResolveRobotYamlsTicksAreTakenAsTheyAre)
+{
+	// No step on any committed scenario but mm_encoders (both robots, seeds 301-303 and
+	// 311-312 were checked by hand, docs/results.md): summary.json has no "wheel_speeds".
+	for (const std::string sc : {"figure8", "mm_nostill", "kin_random", "random_mixed"})
+	{
+		const SimRun r = simulate(sc, 311, false);
+		const auto summary =
+		    nlohmann::json::parse(slurp(replay(r, kImuSettings[0]) / "summary.json"));
+		EXPECT_FALSE(summary.contains("wheel_speeds")) << sc << ": " << summary.dump();
+	}
 }
 
 TEST(BadInput, ARobotFileThatContradictsTheDataIsReportedWithTheMeasuredNumbers)

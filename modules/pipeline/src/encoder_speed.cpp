@@ -89,8 +89,8 @@ void EncoderSpeed::chooseWindow()
 		findStep(), jumps_changed_ = false, since_step_ = 0;
 	// The shortest window whose rounding σ is within quantisation_std: roundingStd ∝ 1/window.
 	const double needed = roundingStd(step_, 1.0) / p_.quantisation_std;
-	window_ = interval_ > 0 && needed > interval_ * (1.0 + 1e-9) ? std::min(needed, p_.max_window)
-	                                                               : 0.0;
+	window_ =
+	    interval_ > 0 && needed > interval_ * (1.0 + 1e-9) ? std::min(needed, p_.max_window) : 0.0;
 }
 
 void EncoderSpeed::findStep()
@@ -145,8 +145,10 @@ std::optional<std::string> EncoderSpeed::warning() const
 	              step_, static_cast<double>(ticks_per_rev_) / step_, ticks_per_rev_);
 	std::string w = b;
 	if (window_ > 0)
-		std::snprintf(b, sizeof b, "wheel speeds are differentiated over %.2f s instead of one "
-		              "reading", window_);
+		std::snprintf(b, sizeof b,
+		              "wheel speeds are differentiated over %.2f s instead of one "
+		              "reading",
+		              window_);
 	else
 		std::snprintf(b, sizeof b, "one reading still keeps the rounding within %g m/s",
 		              p_.quantisation_std);

@@ -109,8 +109,8 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 	{
 		io::YamlSection w = root.section("wheel_speeds");
 		auto& p = c.wheel_speeds;
-		p.quantisation_std = w.number("quantisation_std", p.quantisation_std,
-		                              io::YamlSection::between(1e-5, 1.0));
+		p.quantisation_std =
+		    w.number("quantisation_std", p.quantisation_std, io::YamlSection::between(1e-5, 1.0));
 		p.max_window = w.number("max_window", p.max_window, io::YamlSection::between(0.001, 2.0));
 		w.rejectUnknownKeys();
 	}

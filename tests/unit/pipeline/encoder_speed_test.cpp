@@ -16,7 +16,7 @@ using skidloc::pipeline::EncoderSpeed;
 
 namespace
 {
-constexpr long kTicks = 19150;    // robot.yaml's ticks per revolution
+constexpr long kTicks = 19150;     // robot.yaml's ticks per revolution
 constexpr double kRadius = 0.108;  // [m]
 constexpr double kRate = 50.0;     // readings [Hz]
 
@@ -60,15 +60,16 @@ int32_t counts(double angle, long real)
 struct Scored
 {
 	EncoderSpeed speed{kTicks, kRadius, {}};
-	double rms_error = 0;          ///< of the left rim speed against the truth over its interval
-	double rms_error_one = 0;      ///< the same with the one-reading speed
+	double rms_error = 0;      ///< of the left rim speed against the truth over its interval
+	double rms_error_one = 0;  ///< the same with the one-reading speed
 	double detected_at = std::numeric_limits<double>::quiet_NaN();  ///< when coarse() first held
 };
 
 /** Feeds the drive's readings (skipping those `lost` says) and scores the left rim speed
  *  against the true mean speed over the interval it was taken from, after `settle` s. */
-Scored feed(const Drive& d, long real, double settle = 3.0,
-         const std::function<bool(std::size_t)>& lost = [](std::size_t) { return false; })
+Scored feed(
+    const Drive& d, long real, double settle = 3.0,
+    const std::function<bool(std::size_t)>& lost = [](std::size_t) { return false; })
 {
 	Scored r;
 	const double rad = 2 * M_PI / kTicks;

@@ -34,7 +34,7 @@ struct PipelineConfig
 	double reorder_window = 0.05;      ///< samples are put in time order within this [s]
 	double live_reorder_window = 0.0;  ///< the same in live mode (latency: 0 = none) [s]
 	double max_time_jump = 60.0;       ///< a timestamp this far from the stream's is skipped [s]
-	std::string fallback_estimator = "skidloc::WheelOdometry";       ///< when there is no IMU
+	std::string fallback_estimator = "skidloc::WheelOdometry";  ///< when there is no IMU
 	EncoderSpeed::Parameters wheel_speeds;  ///< `wheel_speeds:`: speeds from encoder ticks
 	mrpt::containers::yaml monitor = mrpt::containers::yaml::Map();  ///< SlideMonitor params
 	mapping::MappingConfig mapping;  ///< `mapping:`: OctoMap occupancy along the trajectory
