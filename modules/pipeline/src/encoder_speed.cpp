@@ -29,6 +29,11 @@ double EncoderSpeed::roundingStd(double step, double window) const
 
 void EncoderSpeed::add(const Reading& r)
 {
+	// The same reading twice (a rawlog with both a CActionSkidSteerMovement and the
+	// CObservationOdometry it was made from) is one reading.
+	if (!history_.empty() && history_.back().t == r.t && history_.back().ticks_l == r.ticks_l &&
+	    history_.back().ticks_r == r.ticks_r)
+		return;
 	if (!history_.empty() && history_.back().t >= r.t)
 	{
 		// A reading that does not follow the last: it replaces what it does not follow, and
@@ -133,6 +138,17 @@ const EncoderSpeed::Reading* EncoderSpeed::from() const
 	for (std::size_t j = newest; j-- > 0;)
 		if (t - history_[j].t >= window_ - 1e-9) return &history_[j];
 	return &history_.front();
+}
+
+std::optional<std::pair<double, double>> EncoderSpeed::speeds() const
+{
+	const Reading* a = from();
+	if (!a) return std::nullopt;
+	const Reading& b = history_.back();
+	const double rad_per_tick = 2.0 * M_PI / static_cast<double>(ticks_per_rev_);
+	const double T = b.t - a->t;
+	return std::pair{ticksBetween(a->ticks_l, b.ticks_l) * rad_per_tick / T,
+	                 ticksBetween(a->ticks_r, b.ticks_r) * rad_per_tick / T};
 }
 
 std::optional<std::string> EncoderSpeed::warning() const

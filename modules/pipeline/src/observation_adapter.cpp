@@ -8,6 +8,7 @@
 #include <mrpt/system/datetime.h>
 
 #include <cmath>
+#include <tuple>
 
 namespace skidloc::pipeline
 {
@@ -72,17 +73,10 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 	const double r = robot_.wheel_radius, W = robot_.track_width;
 	if (o.hasEncodersInfo && prev->has_ticks)
 	{
-		// Absolute tick counts (CObservationOdometry's convention); int32 wrap-around handled
-		// by the unsigned difference. The speed is taken from the previous reading, or from
-		// further back when the encoder is coarser than one interval allows (EncoderSpeed).
-		const auto diff = [](int32_t a, int32_t b)
-		{ return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b)); };
-		const double rad_per_tick = 2.0 * M_PI / static_cast<double>(robot_.encoder_ticks_per_rev);
-		const EncoderSpeed::Reading* from = encoders_.from();
-		const double T = t - from->t;
+		// Absolute tick counts (CObservationOdometry's convention), taken from the previous
+		// reading, or from further back when the encoder is coarser than one interval allows.
 		WheelSpeedSample s{t, dt, 0, 0};
-		s.omega_l = diff(o.encoderLeftTicks, from->ticks_l) * rad_per_tick / T;
-		s.omega_r = diff(o.encoderRightTicks, from->ticks_r) * rad_per_tick / T;
+		std::tie(s.omega_l, s.omega_r) = *encoders_.speeds();
 		return s;
 	}
 	if (o.hasVelocities)
@@ -107,7 +101,18 @@ std::optional<Sample> ObservationAdapter::fromAction(const mrpt::obs::CAction& a
 		if (!std::isfinite(ss->omega_left) || !std::isfinite(ss->omega_right))
 			return ++skipped_.non_finite, std::nullopt;
 		if (!checkInterval(ss->dt)) return std::nullopt;
-		return WheelSpeedSample{toSeconds(ss->timestamp), ss->dt, ss->omega_left, ss->omega_right};
+		WheelSpeedSample s{toSeconds(ss->timestamp), ss->dt, ss->omega_left, ss->omega_right};
+		if (ss->has_encoder_ticks)
+		{
+			// Its ticks are absolute counts too: a coarse encoder's speeds are taken over the
+			// window it needs (the action's own speeds otherwise).
+			const auto low32 = [](int64_t c)
+			{ return static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(c))); };
+			encoders_.add({s.t, low32(ss->encoder_ticks_left), low32(ss->encoder_ticks_right)});
+			if (const auto w = encoders_.speeds(); w && encoders_.window() > 0)
+				std::tie(s.omega_l, s.omega_r) = *w;
+		}
+		return s;
 	}
 	if (const auto* mv = io::classCast<mrpt::obs::CActionRobotMovement2D>(act))
 	{

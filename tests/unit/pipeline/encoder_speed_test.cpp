@@ -2,7 +2,9 @@
 // counts and its speeds are taken over a window that keeps the rounding small; an encoder
 // that resolves robot.yaml's ticks keeps the one-reading speed.
 
+#include <skidloc/mrpt/CActionSkidSteerMovement.h>
 #include <skidloc/pipeline/encoder_speed.h>
+#include <skidloc/pipeline/observation_adapter.h>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +14,7 @@
 #include <limits>
 #include <vector>
 
+using skidloc::CActionSkidSteerMovement;
 using skidloc::pipeline::EncoderSpeed;
 
 namespace
@@ -20,8 +23,9 @@ constexpr long kTicks = 19150;     // robot.yaml's ticks per revolution
 constexpr double kRadius = 0.108;  // [m]
 constexpr double kRate = 50.0;     // readings [Hz]
 
-/** A drive of `duration` s: at rest, a ramp from rest, steady speeds, a slow sine, a stop,
- *  the two sides different. Wheel angle [rad] at t [s], integrated finely. */
+/** A drive of `duration` s: at rest, a ramp from rest, a steady speed, a slow sine, a ramp
+ *  down to a slower steady speed, the two sides different; the speed is continuous. Wheel angle
+ * [rad] at t [s], integrated finely. */
 struct Drive
 {
 	std::vector<double> t, angle_l, angle_r;
@@ -30,8 +34,9 @@ struct Drive
 		if (t < 0.5) return 0;
 		if (t < 1.5) return scale * 8.0 * (t - 0.5);  // a constant acceleration from rest
 		if (t < 4.0) return scale * 8.0;
-		if (t < 9.0) return scale * (6.0 + 2.0 * std::sin(1.3 * (t - 4.0)));
-		if (t < 10.0) return scale * 6.0 * (10.0 - t);
+		const double end_of_sine = 8.0 + 2.0 * std::sin(1.3 * 5.0);
+		if (t < 9.0) return scale * (8.0 + 2.0 * std::sin(1.3 * (t - 4.0)));
+		if (t < 10.0) return scale * (end_of_sine + (3.0 - end_of_sine) * (t - 9.0));
 		return scale * 3.0;
 	}
 	explicit Drive(double duration)
@@ -215,4 +220,129 @@ TEST(EncoderSpeed, AReadingThatDoesNotFollowReplacesTheOnesItDoesNotFollow)
 	s.add({1.03, 150, 150});  // older: replaces 1.04 as well
 	EXPECT_EQ(s.from()->t, 1.02);
 	EXPECT_EQ(s.from()->ticks_l, 100);
+}
+
+TEST(EncoderSpeed, TheSameReadingTwiceIsOneReading)
+{
+	const Drive d(20.0);
+	EncoderSpeed once(kTicks, kRadius, {}), twice(kTicks, kRadius, {});
+	for (std::size_t k = 0; k < d.t.size(); ++k)
+	{
+		const EncoderSpeed::Reading r{d.t[k], counts(d.angle_l[k], 500), counts(d.angle_r[k], 500)};
+		once.add(r);
+		twice.add(r);
+		twice.add(r);
+	}
+	EXPECT_TRUE(twice.coarse());
+	EXPECT_EQ(twice.step(), once.step());
+	EXPECT_EQ(twice.window(), once.window());
+}
+
+namespace
+{
+skidloc::io::RobotConfig robotWithTicks(long ticks)
+{
+	skidloc::io::RobotConfig r;
+	r.wheel_radius = kRadius;
+	r.track_width = 0.4;
+	r.encoder_ticks_per_rev = ticks;
+	return r;
+}
+
+/** The wheel samples an adapter makes of the drive's readings, as CObservationOdometry ticks
+ *  (`observations`) and/or CActionSkidSteerMovement with ticks and its own one-reading speeds
+ *  (`actions`), in that order for each reading. */
+std::vector<skidloc::estimation::WheelSpeedSample> adapt(const Drive& d, long real,
+                                                         bool observations, bool actions)
+{
+	using namespace skidloc;
+	pipeline::ObservationAdapter adapter(robotWithTicks(kTicks), {});
+	std::vector<estimation::WheelSpeedSample> out;
+	const auto keep = [&](const std::optional<pipeline::Sample>& s)
+	{
+		if (s) out.push_back(std::get<estimation::WheelSpeedSample>(*s));
+	};
+	const double rad = 2 * M_PI / kTicks;
+	for (std::size_t k = 0; k < d.t.size(); ++k)
+	{
+		const int32_t l = counts(d.angle_l[k], real), r = counts(d.angle_r[k], real);
+		const auto stamp = mrpt::Clock::fromDouble(1.7e9 + d.t[k]);
+		if (actions && k > 0)
+		{
+			CActionSkidSteerMovement a;
+			a.timestamp = stamp;
+			a.dt = d.t[k] - d.t[k - 1];
+			a.omega_left = (l - counts(d.angle_l[k - 1], real)) * rad / a.dt;
+			a.omega_right = (r - counts(d.angle_r[k - 1], real)) * rad / a.dt;
+			a.has_encoder_ticks = true;
+			a.encoder_ticks_left = l;
+			a.encoder_ticks_right = r;
+			keep(adapter.fromAction(a));
+		}
+		if (observations)
+		{
+			mrpt::obs::CObservationOdometry o;
+			o.timestamp = stamp;
+			o.hasEncodersInfo = true;
+			o.encoderLeftTicks = l;
+			o.encoderRightTicks = r;
+			keep(adapter.fromObservation(o));
+		}
+	}
+	return out;
+}
+
+double rmsLeftSpeedError(const Drive& d,
+                         const std::vector<skidloc::estimation::WheelSpeedSample>& w)
+{
+	// Against the true speed 55 ms before (the middle of a 0.11 s window; one reading's is
+	// off by its rounding anyway), over the slow sine (3-9 s), where that offset costs
+	// at most 2.6 rad/s² · 5 ms.
+	double se = 0;
+	std::size_t n = 0;
+	for (const auto& s : w)
+	{
+		const double t = s.t - 1.7e9;
+		if (t < 3.0 || t > 9.0) continue;
+		se += std::pow(s.omega_l - Drive::omega(t - 0.055, 1.0), 2);
+		++n;
+	}
+	return std::sqrt(se / static_cast<double>(n));
+}
+}  // namespace
+
+TEST(EncoderSpeed, TheAdapterTakesObservationsAndActionsTicksAlike)
+{
+	const Drive d(20.0);
+	// Fine counts: the action's own speeds, bit for bit.
+	const auto fine = adapt(d, kTicks, false, true);
+	ASSERT_EQ(fine.size(), d.t.size() - 1);
+	for (std::size_t k = 0; k < fine.size(); ++k)
+	{
+		const double dt = d.t[k + 1] - d.t[k];
+		EXPECT_EQ(fine[k].omega_l,
+		          (counts(d.angle_l[k + 1], kTicks) - counts(d.angle_l[k], kTicks)) *
+		              (2 * M_PI / kTicks) / dt);
+	}
+	// Coarse counts: windowed in either form, and in both interleaved (one reading each).
+	const auto obs = adapt(d, 500, true, false), act = adapt(d, 500, false, true),
+	           both = adapt(d, 500, true, true);
+	const double e_obs = rmsLeftSpeedError(d, obs), e_act = rmsLeftSpeedError(d, act),
+	             e_both = rmsLeftSpeedError(d, both);
+	// The rounding of one 500-line reading is 2π/500 / (√6 · 20 ms) = 0.26 rad/s; windowed
+	// it is 0.046 rad/s (5 mm/s at the rim).
+	EXPECT_LT(e_obs, 0.08);
+	EXPECT_NEAR(e_act, e_obs, 1e-9);
+	EXPECT_NEAR(e_both, e_obs, 1e-9);
+	// Against the coarse counts' one-reading speeds (what the action carries).
+	std::vector<skidloc::estimation::WheelSpeedSample> raw;
+	for (std::size_t k = 1; k < d.t.size(); ++k)
+	{
+		const double dt = d.t[k] - d.t[k - 1];
+		raw.push_back(
+		    {1.7e9 + d.t[k], dt,
+		     (counts(d.angle_l[k], 500) - counts(d.angle_l[k - 1], 500)) * (2 * M_PI / kTicks) / dt,
+		     0.0});
+	}
+	EXPECT_LT(e_obs, 0.35 * rmsLeftSpeedError(d, raw));
 }

@@ -23,6 +23,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace skidloc::pipeline
 {
@@ -47,11 +48,15 @@ public:
 	EncoderSpeed(long ticks_per_rev, double wheel_radius, const Parameters& p);
 
 	/** Feeds a reading, newer than the previous one (an older or equal time replaces the
-	 *  readings it does not follow). */
+	 *  readings it does not follow; the previous reading again is ignored). */
 	void add(const Reading& r);
 	/** The reading the speed at the newest one is differentiated from: the previous one, or
 	 *  further back on a coarse encoder. Nothing before the second reading. */
 	const Reading* from() const;
+
+	/** ω_L, ω_R [rad/s] at the newest reading, from from() (int32 wrap-around handled by
+	 *  the unsigned difference). Nothing before the second reading. */
+	std::optional<std::pair<double, double>> speeds() const;
 
 	/** The encoder's step in robot.yaml's ticks: 1 until a coarser one is detected. */
 	double step() const { return step_; }
