@@ -298,6 +298,9 @@ TEST(CoarseEncoders, TheStepIsFoundAndTheSpeedsAreTakenOverTheWindowItNeeds)
 		            0.5);
 		// r q (2π/N) / (√6 · 5 mm/s) = 0.110 s
 		EXPECT_NEAR(summary["wheel_speeds"]["window"].get<double>(), 0.110, 0.003);
+		// Found within the first seconds: most readings are differentiated over the window.
+		EXPECT_GT(summary["wheel_speeds"]["readings_windowed"].get<double>(),
+		          0.8 * summary["samples"]["wheel_speeds"].get<double>());
 		ASSERT_TRUE(summary.contains("warnings"));
 		EXPECT_NE(
 		    summary["warnings"].dump().find("wheel encoders: the tick counts move in steps of 38."),
@@ -328,7 +331,8 @@ TEST(CoarseEncoders, TheStepIsFoundAndTheSpeedsAreTakenOverTheWindowItNeeds)
 TEST(CoarseEncoders, EncodersThatResolveRobotYamlsTicksAreTakenAsTheyAre)
 {
 	// No step on any committed scenario but mm_encoders (both robots, seeds 301-303 and
-	// 311-312 were checked by hand, docs/results.md): summary.json has no "wheel_speeds".
+	// 311-312 were checked by hand, docs/results.md): summary.json has no "wheel_speeds",
+	// which it has as soon as one reading's speed was taken over more than its interval.
 	for (const std::string sc : {"figure8", "mm_nostill", "kin_random", "random_mixed"})
 	{
 		const SimRun r = simulate(sc, 311, false);

@@ -7,14 +7,10 @@
 
 namespace skidloc::pipeline
 {
-namespace
-{
-/** b − a of absolute int32 counts, across a wrap-around. */
-int64_t ticksBetween(int32_t a, int32_t b)
+int64_t EncoderSpeed::ticksBetween(int32_t a, int32_t b)
 {
 	return static_cast<int32_t>(static_cast<uint32_t>(b) - static_cast<uint32_t>(a));
 }
-}  // namespace
 
 EncoderSpeed::EncoderSpeed(long ticks_per_rev, double wheel_radius, const Parameters& p)
     : ticks_per_rev_(ticks_per_rev), wheel_radius_(wheel_radius), p_(p)
@@ -50,15 +46,19 @@ void EncoderSpeed::add(const Reading& r)
 	}
 	history_.push_back(r);
 	// Keep the newest reading at least max_window old, and everything after it.
-	while (history_.size() > 2 && r.t - history_[1].t >= p_.max_window) history_.pop_front();
+	while (history_.size() > 2 && r.t - history_[1].t >= p_.max_window + kTimeTolerance)
+		history_.pop_front();
 	chooseWindow();
+	if (window_ > 0 && history_.size() >= 2) ++windowed_;
 }
 
 void EncoderSpeed::learnStep(int64_t delta_l, int64_t delta_r, double dt)
 {
-	// Increments are compared over equal intervals only: across a lost reading an increment
-	// covers two.
-	const bool comparable = last_dt_ > 0 && std::abs(dt - last_dt_) <= 0.25 * last_dt_;
+	// Increments are compared over equal intervals only: intervals so different that the
+	// increment changes by a tick from that alone (timestamp jitter, a lost reading) would
+	// show as steps.
+	const double fastest = static_cast<double>(std::max(std::llabs(delta_l), std::llabs(delta_r)));
+	const bool comparable = last_dt_ > 0 && std::abs(dt - last_dt_) * fastest / dt < 1.0;
 	for (Wheel* w : {&left_, &right_})
 	{
 		const int64_t delta = w == &left_ ? delta_l : delta_r;
@@ -70,6 +70,7 @@ void EncoderSpeed::learnStep(int64_t delta_l, int64_t delta_r, double dt)
 			{
 				// Constant acceleration cancels; what is left is the rounding (and jerk).
 				const int64_t E = std::llabs(change - *w->change);
+				compared_ += delta != 0 || *w->delta != 0;  // a wheel at rest says nothing
 				if (E >= 5 && E < kBins)
 				{
 					++jumps_[static_cast<std::size_t>(E)];
@@ -94,8 +95,8 @@ void EncoderSpeed::chooseWindow()
 		findStep(), jumps_changed_ = false, since_step_ = 0;
 	// The shortest window whose rounding σ is within quantisation_std: roundingStd ∝ 1/window.
 	const double needed = roundingStd(step_, 1.0) / p_.quantisation_std;
-	window_ =
-	    interval_ > 0 && needed > interval_ * (1.0 + 1e-9) ? std::min(needed, p_.max_window) : 0.0;
+	window_ = interval_ > 0 && needed > interval_ + kTimeTolerance ? std::min(needed, p_.max_window)
+	                                                               : 0.0;
 }
 
 void EncoderSpeed::findStep()
@@ -112,7 +113,11 @@ void EncoderSpeed::findStep()
 			n += c;
 			sum += e * c;
 		}
-		if (n >= static_cast<double>(kMinCluster))
+		// A step is the rounding of every reading that crosses one, a large share of them;
+		// a jerk (the corner of a planner's acceleration profile) is a few readings in
+		// thousands.
+		if (n >= static_cast<double>(kMinCluster) &&
+		    n >= kMinShare * static_cast<double>(compared_))
 		{
 			// Refined with the clusters of its multiples (2q, 3q, ...): the rounding's ±4
 			// ticks then count less.
@@ -136,7 +141,7 @@ const EncoderSpeed::Reading* EncoderSpeed::from() const
 	if (window_ <= 0) return &history_[newest - 1];
 	const double t = history_[newest].t;
 	for (std::size_t j = newest; j-- > 0;)
-		if (t - history_[j].t >= window_ - 1e-9) return &history_[j];
+		if (t - history_[j].t >= window_ - kTimeTolerance) return &history_[j];
 	return &history_.front();
 }
 

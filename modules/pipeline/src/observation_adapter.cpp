@@ -73,10 +73,21 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 	const double r = robot_.wheel_radius, W = robot_.track_width;
 	if (o.hasEncodersInfo && prev->has_ticks)
 	{
-		// Absolute tick counts (CObservationOdometry's convention), taken from the previous
-		// reading, or from further back when the encoder is coarser than one interval allows.
+		// Absolute tick counts (CObservationOdometry's convention); int32 wrap-around handled
+		// by the unsigned difference. From the previous reading, or from further back when
+		// the encoder is coarser than one interval allows (EncoderSpeed).
 		WheelSpeedSample s{t, dt, 0, 0};
-		std::tie(s.omega_l, s.omega_r) = *encoders_.speeds();
+		if (const auto w = encoders_.speeds(); w && encoders_.window() > 0)
+			std::tie(s.omega_l, s.omega_r) = *w;
+		else
+		{
+			const double rad_per_tick =
+			    2.0 * M_PI / static_cast<double>(robot_.encoder_ticks_per_rev);
+			s.omega_l =
+			    EncoderSpeed::ticksBetween(prev->ticks_l, o.encoderLeftTicks) * rad_per_tick / dt;
+			s.omega_r =
+			    EncoderSpeed::ticksBetween(prev->ticks_r, o.encoderRightTicks) * rad_per_tick / dt;
+		}
 		return s;
 	}
 	if (o.hasVelocities)
@@ -102,7 +113,7 @@ std::optional<Sample> ObservationAdapter::fromAction(const mrpt::obs::CAction& a
 			return ++skipped_.non_finite, std::nullopt;
 		if (!checkInterval(ss->dt)) return std::nullopt;
 		WheelSpeedSample s{toSeconds(ss->timestamp), ss->dt, ss->omega_left, ss->omega_right};
-		if (ss->has_encoder_ticks)
+		if (ss->has_encoder_ticks && s.t != kUnknownTime)
 		{
 			// Its ticks are absolute counts too: a coarse encoder's speeds are taken over the
 			// window it needs (the action's own speeds otherwise).

@@ -261,9 +261,10 @@ public:
 		if (!warning_.empty()) warnings.push_back(warning_);
 		for (const auto& w : checks_.warnings()) warnings.push_back(w);
 		if (const auto w = adapter_.encoders().warning()) warnings.push_back(*w);
-		if (adapter_.encoders().window() > 0)
-			s["wheel_speeds"] = {{"encoder_step_ticks", adapter_.encoders().step()},
-			                     {"window", adapter_.encoders().window()}};
+		if (const auto& e = adapter_.encoders(); e.windowedReadings() > 0)
+			s["wheel_speeds"] = {{"encoder_step_ticks", e.step()},
+			                     {"window", e.window()},
+			                     {"readings_windowed", e.windowedReadings()}};
 		if (const auto q = checks_.yawRateRatio()) s["wheel_to_gyro_yaw_rate"] = *q;
 		if (!warnings.empty()) s["warnings"] = warnings;
 		// What ran after the estimator, in order: a `pipeline:` list may leave stages out.

@@ -157,6 +157,7 @@ TEST(EncoderSpeed, LostReadingsNeitherHideTheStepNorShortenTheWindow)
 	// 5 % of the readings lost, in bursts of 3.
 	const Scored r = feed(d, 500, 3.0, [](std::size_t k) { return (k / 3) % 20 == 7; });
 	EXPECT_NEAR(r.speed.step(), 38.3, 0.8);
+	EXPECT_NEAR(r.speed.window(), 0.110, 0.003);
 	EXPECT_LT(r.rms_error, 1.5 * 0.005);
 }
 
@@ -196,13 +197,63 @@ TEST(EncoderSpeed, TheWindowIsBoundedByMaxWindow)
 TEST(EncoderSpeed, CountsAcrossTheInt32WrapAroundAreStillSteps)
 {
 	const Drive d(20.0);
-	EncoderSpeed s(kTicks, kRadius, {});
-	const int64_t offset = std::numeric_limits<int32_t>::max() - 200000;  // wraps after ~5 rev
+	EncoderSpeed s(kTicks, kRadius, {}), unwrapped(kTicks, kRadius, {});
+	// The left wheel's count wraps after about 10 revolutions (near 9.3 s).
+	const int64_t offset = std::numeric_limits<int32_t>::max() - 200000;
 	const auto wrap = [&](int32_t c)
 	{ return static_cast<int32_t>(static_cast<uint32_t>(static_cast<int64_t>(c) + offset)); };
+	bool crossed = false;
 	for (std::size_t k = 0; k < d.t.size(); ++k)
-		s.add({d.t[k], wrap(counts(d.angle_l[k], 500)), wrap(counts(d.angle_r[k], 500))});
+	{
+		const int32_t l = counts(d.angle_l[k], 500), r = counts(d.angle_r[k], 500);
+		s.add({d.t[k], wrap(l), wrap(r)});
+		unwrapped.add({d.t[k], l, r});
+		crossed = crossed || wrap(l) < 0;
+		if (k > 0)
+		{
+			ASSERT_TRUE(s.speeds());
+			EXPECT_EQ(s.speeds()->first, unwrapped.speeds()->first) << "t = " << d.t[k];
+		}
+	}
+	EXPECT_TRUE(crossed);
 	EXPECT_NEAR(s.step(), 38.3, 0.8);
+}
+
+TEST(EncoderSpeed, APlannersAccelerationCornersAreNoStep)
+{
+	// A fine encoder under a trapezoidal profile: the acceleration jumps between 0 and
+	// ±20 rad/s² (2.2 m/s² at the rim) at once, 40 times in a minute. Each corner is an E of
+	// 20 · 0.02² / (2π/19150) = 24 ticks (or two of 12 when it falls inside an interval), and
+	// nothing else exceeds 3: a cluster, but on 5 % of the readings, not the 16-42 % of a
+	// coarse encoder's steps.
+	EncoderSpeed s(kTicks, kRadius, {});
+	double angle = 0, omega = 0, t = 0;
+	const double h = 1e-4;
+	for (int k = 0; t < 60.0; ++k)
+	{
+		if (k % 200 == 0) s.add({t, counts(angle, kTicks), counts(angle, kTicks)});
+		const double phase = std::fmod(t, 3.0);
+		const double alpha = phase < 0.5 ? 20.0 : (phase >= 1.5 && phase < 2.0 ? -20.0 : 0.0);
+		omega += alpha * h;
+		angle += omega * h;
+		t += h;
+	}
+	EXPECT_FALSE(s.coarse()) << s.step();
+	EXPECT_EQ(s.window(), 0.0);
+}
+
+TEST(EncoderSpeed, TimestampJitterIsNoStep)
+{
+	// Stamps rounded to whole milliseconds at 30 Hz (intervals of 33 and 34 ms) at a steady
+	// 8 rad/s: a millisecond more moves a 19150-tick wheel by 24 ticks, which shows as E of
+	// 24 and 48 every third reading unless intervals that differ are not compared.
+	EncoderSpeed s(kTicks, kRadius, {});
+	for (int k = 0; k < 1800; ++k)
+	{
+		const double t = std::round(k * 1000.0 / 30) / 1000;
+		s.add({t, counts(8.0 * t, kTicks), counts(5.0 * t, kTicks)});
+	}
+	EXPECT_FALSE(s.coarse()) << s.step();
 }
 
 TEST(EncoderSpeed, AReadingThatDoesNotFollowReplacesTheOnesItDoesNotFollow)
@@ -310,6 +361,25 @@ double rmsLeftSpeedError(const Drive& d,
 	return std::sqrt(se / static_cast<double>(n));
 }
 }  // namespace
+
+TEST(EncoderSpeed, TheAdaptersObservationSpeedsOnAFineEncoderAreThoseOfOneReading)
+{
+	// Bit for bit what the adapter computed before EncoderSpeed: the int32 difference from
+	// the previous reading times 2π/N over the epoch timestamps' interval.
+	const Drive d(20.0);
+	const auto w = adapt(d, kTicks, true, false);
+	ASSERT_EQ(w.size(), d.t.size() - 1);
+	for (std::size_t k = 0; k < w.size(); ++k)
+	{
+		const double t1 = mrpt::Clock::toDouble(mrpt::Clock::fromDouble(1.7e9 + d.t[k + 1])),
+		             t0 = mrpt::Clock::toDouble(mrpt::Clock::fromDouble(1.7e9 + d.t[k]));
+		const int32_t dl = counts(d.angle_l[k + 1], kTicks) - counts(d.angle_l[k], kTicks),
+		              dr = counts(d.angle_r[k + 1], kTicks) - counts(d.angle_r[k], kTicks);
+		EXPECT_EQ(w[k].omega_l, dl * (2.0 * M_PI / static_cast<double>(kTicks)) / (t1 - t0));
+		EXPECT_EQ(w[k].omega_r, dr * (2.0 * M_PI / static_cast<double>(kTicks)) / (t1 - t0));
+		EXPECT_EQ(w[k].dt, t1 - t0);
+	}
+}
 
 TEST(EncoderSpeed, TheAdapterTakesObservationsAndActionsTicksAlike)
 {

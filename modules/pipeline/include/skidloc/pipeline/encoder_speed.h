@@ -62,6 +62,8 @@ public:
 	double step() const { return step_; }
 	/** The window a speed is currently taken over [s] (0: the last interval). */
 	double window() const { return window_; }
+	/** Readings whose speed was taken over more than the last interval so far. */
+	std::size_t windowedReadings() const { return windowed_; }
 	/** Whether the counts were found to move in steps of more than a tick. */
 	bool coarse() const { return step_ > 1.0; }
 	/** A one-line warning when coarse(), naming the step, robot.yaml's ticks and the window. */
@@ -71,7 +73,15 @@ public:
 	 *  detected (smaller ones overlap the rounding of the counts themselves). */
 	static constexpr int kMinJump = 8;
 	static constexpr std::size_t kMinCluster = 20;  ///< E values near the step it needs
+	/** ... and this share of the E computed while the wheel turns: a coarse encoder's steps
+	 *  show on 16-42 % of the readings (speeds of 1.6-8 rad/s), a planner's acceleration
+	 *  corners on a few. */
+	static constexpr double kMinShare = 0.1;
+	/** Times closer than this are equal [s] (an epoch time in a double resolves 0.24 µs). */
+	static constexpr double kTimeTolerance = 1e-6;
 
+	/** b − a of absolute int32 counts, across a wrap-around. */
+	static int64_t ticksBetween(int32_t a, int32_t b);
 	/** The rounding σ of a rim speed over `window` [s] with steps of `step` ticks [m/s]. */
 	double roundingStd(double step, double window) const;
 
@@ -96,7 +106,9 @@ private:
 	int smallest_jump_ = kBins, largest_jump_ = 0;  ///< the smallest and largest E ≥ 5 seen
 	bool jumps_changed_ = false;
 	static constexpr int kStepEvery = 25;
-	int since_step_ = 0;  ///< readings since the step was last found
+	int since_step_ = 0;        ///< readings since the step was last found
+	std::size_t compared_ = 0;  ///< E values computed while the wheel turned
+	std::size_t windowed_ = 0;
 	double step_ = 1.0, window_ = 0.0;
 	double interval_ = 0.0;  ///< the last reading interval [s]
 };
