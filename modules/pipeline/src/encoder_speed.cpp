@@ -7,20 +7,41 @@
 
 namespace skidloc::pipeline
 {
-int64_t EncoderSpeed::ticksBetween(int32_t a, int32_t b)
+namespace
+{
+/** b − a of absolute int32 counts, across a wrap-around. */
+int64_t ticksBetween(int32_t a, int32_t b)
 {
 	return static_cast<int32_t>(static_cast<uint32_t>(b) - static_cast<uint32_t>(a));
 }
+}  // namespace
 
 EncoderSpeed::EncoderSpeed(long ticks_per_rev, double wheel_radius, const Parameters& p)
-    : ticks_per_rev_(ticks_per_rev), wheel_radius_(wheel_radius), p_(p)
+    : ticks_per_rev_(ticks_per_rev),
+      wheel_radius_(wheel_radius),
+      p_(p),
+      rad_per_tick_(2.0 * M_PI / static_cast<double>(ticks_per_rev))
 {
+}
+
+void EncoderSpeed::History::push_back(const Reading& r)
+{
+	if (size_ == buf_.size())
+	{
+		std::vector<Reading> grown;
+		grown.reserve(std::max<std::size_t>(8, 2 * buf_.size()));
+		for (std::size_t i = 0; i < size_; ++i) grown.push_back((*this)[i]);
+		grown.resize(grown.capacity());
+		buf_ = std::move(grown);
+		head_ = 0;
+	}
+	buf_[(head_ + size_) % buf_.size()] = r;
+	++size_;
 }
 
 double EncoderSpeed::roundingStd(double step, double window) const
 {
-	const double rad_per_tick = 2.0 * M_PI / static_cast<double>(ticks_per_rev_);
-	return wheel_radius_ * step * rad_per_tick / (std::sqrt(6.0) * window);
+	return wheel_radius_ * step * rad_per_tick_ / (std::sqrt(6.0) * window);
 }
 
 void EncoderSpeed::add(const Reading& r)
@@ -149,11 +170,14 @@ std::optional<std::pair<double, double>> EncoderSpeed::speeds() const
 {
 	const Reading* a = from();
 	if (!a) return std::nullopt;
-	const Reading& b = history_.back();
-	const double rad_per_tick = 2.0 * M_PI / static_cast<double>(ticks_per_rev_);
-	const double T = b.t - a->t;
-	return std::pair{ticksBetween(a->ticks_l, b.ticks_l) * rad_per_tick / T,
-	                 ticksBetween(a->ticks_r, b.ticks_r) * rad_per_tick / T};
+	return speedsBetween(*a, history_.back());
+}
+
+std::pair<double, double> EncoderSpeed::speedsBetween(const Reading& a, const Reading& b) const
+{
+	const double T = b.t - a.t;
+	return {ticksBetween(a.ticks_l, b.ticks_l) * rad_per_tick_ / T,
+	        ticksBetween(a.ticks_r, b.ticks_r) * rad_per_tick_ / T};
 }
 
 std::optional<std::string> EncoderSpeed::warning() const

@@ -80,14 +80,9 @@ std::optional<Sample> ObservationAdapter::fromOdometry(const mrpt::obs::CObserva
 		if (const auto w = encoders_.speeds(); w && encoders_.window() > 0)
 			std::tie(s.omega_l, s.omega_r) = *w;
 		else
-		{
-			const double rad_per_tick =
-			    2.0 * M_PI / static_cast<double>(robot_.encoder_ticks_per_rev);
-			s.omega_l =
-			    EncoderSpeed::ticksBetween(prev->ticks_l, o.encoderLeftTicks) * rad_per_tick / dt;
-			s.omega_r =
-			    EncoderSpeed::ticksBetween(prev->ticks_r, o.encoderRightTicks) * rad_per_tick / dt;
-		}
+			std::tie(s.omega_l, s.omega_r) =
+			    encoders_.speedsBetween({toSeconds(prev->timestamp), prev->ticks_l, prev->ticks_r},
+			                            {t, o.encoderLeftTicks, o.encoderRightTicks});
 		return s;
 	}
 	if (o.hasVelocities)

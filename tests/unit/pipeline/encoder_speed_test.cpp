@@ -343,8 +343,7 @@ std::vector<skidloc::estimation::WheelSpeedSample> adapt(const Drive& d, long re
 	return out;
 }
 
-double rmsLeftSpeedError(const Drive& d,
-                         const std::vector<skidloc::estimation::WheelSpeedSample>& w)
+double rmsLeftSpeedError(const std::vector<skidloc::estimation::WheelSpeedSample>& w)
 {
 	// Against the true speed 55 ms before (the middle of a 0.11 s window; one reading's is
 	// off by its rounding anyway), over the slow sine (3-9 s), where that offset costs
@@ -397,8 +396,8 @@ TEST(EncoderSpeed, TheAdapterTakesObservationsAndActionsTicksAlike)
 	// Coarse counts: windowed in either form, and in both interleaved (one reading each).
 	const auto obs = adapt(d, 500, true, false), act = adapt(d, 500, false, true),
 	           both = adapt(d, 500, true, true);
-	const double e_obs = rmsLeftSpeedError(d, obs), e_act = rmsLeftSpeedError(d, act),
-	             e_both = rmsLeftSpeedError(d, both);
+	const double e_obs = rmsLeftSpeedError(obs), e_act = rmsLeftSpeedError(act),
+	             e_both = rmsLeftSpeedError(both);
 	// The rounding of one 500-line reading is 2π/500 / (√6 · 20 ms) = 0.26 rad/s; windowed
 	// it is 0.046 rad/s (5 mm/s at the rim).
 	EXPECT_LT(e_obs, 0.08);
@@ -414,5 +413,5 @@ TEST(EncoderSpeed, TheAdapterTakesObservationsAndActionsTicksAlike)
 		     (counts(d.angle_l[k], 500) - counts(d.angle_l[k - 1], 500)) * (2 * M_PI / kTicks) / dt,
 		     0.0});
 	}
-	EXPECT_LT(e_obs, 0.35 * rmsLeftSpeedError(d, raw));
+	EXPECT_LT(e_obs, 0.35 * rmsLeftSpeedError(raw));
 }

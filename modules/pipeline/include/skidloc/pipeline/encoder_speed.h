@@ -20,10 +20,10 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace skidloc::pipeline
 {
@@ -57,6 +57,8 @@ public:
 	/** ω_L, ω_R [rad/s] at the newest reading, from from() (int32 wrap-around handled by
 	 *  the unsigned difference). Nothing before the second reading. */
 	std::optional<std::pair<double, double>> speeds() const;
+	/** ω_L, ω_R [rad/s] over (a.t, b.t]. */
+	std::pair<double, double> speedsBetween(const Reading& a, const Reading& b) const;
 
 	/** The encoder's step in robot.yaml's ticks: 1 until a coarser one is detected. */
 	double step() const { return step_; }
@@ -80,8 +82,6 @@ public:
 	/** Times closer than this are equal [s] (an epoch time in a double resolves 0.24 µs). */
 	static constexpr double kTimeTolerance = 1e-6;
 
-	/** b − a of absolute int32 counts, across a wrap-around. */
-	static int64_t ticksBetween(int32_t a, int32_t b);
 	/** The rounding σ of a rim speed over `window` [s] with steps of `step` ticks [m/s]. */
 	double roundingStd(double step, double window) const;
 
@@ -93,7 +93,27 @@ private:
 	long ticks_per_rev_;
 	double wheel_radius_;
 	Parameters p_;
-	std::deque<Reading> history_;  ///< covers max_window back from the newest
+	/** The readings of the last max_window, oldest first: a ring that grows to the
+	 *  working size once, so that the per-reading path does not allocate (a deque would, a
+	 *  block every 32 readings). */
+	class History
+	{
+	public:
+		bool empty() const { return size_ == 0; }
+		std::size_t size() const { return size_; }
+		const Reading& operator[](std::size_t i) const { return buf_[(head_ + i) % buf_.size()]; }
+		const Reading& front() const { return (*this)[0]; }
+		const Reading& back() const { return (*this)[size_ - 1]; }
+		void push_back(const Reading& r);
+		void pop_back() { --size_; }
+		void pop_front() { head_ = (head_ + 1) % buf_.size(), --size_; }
+
+	private:
+		std::vector<Reading> buf_;
+		std::size_t head_ = 0, size_ = 0;
+	};
+	History history_;
+	double rad_per_tick_;  ///< 2π / ticks_per_rev
 	struct Wheel
 	{
 		std::optional<int64_t> delta, change;  ///< the last increment and its change [ticks]
