@@ -122,6 +122,7 @@ void EncoderSpeed::chooseWindow()
 
 void EncoderSpeed::findStep()
 {
+	const bool found = coarse();
 	step_ = 1.0;
 	if (smallest_jump_ >= kMinJump && smallest_jump_ < kBins)
 	{
@@ -136,9 +137,10 @@ void EncoderSpeed::findStep()
 		}
 		// A step is the rounding of every reading that crosses one, a large share of them;
 		// a jerk (the corner of a planner's acceleration profile) is a few readings in
-		// thousands.
+		// thousands. Once found it stays: an encoder's resolution does not change during a
+		// run, while a long drive at a speed that seldom crosses a step dilutes its share.
 		if (n >= static_cast<double>(kMinCluster) &&
-		    n >= kMinShare * static_cast<double>(compared_))
+		    (found || n >= kMinShare * static_cast<double>(compared_)))
 		{
 			// Refined with the clusters of its multiples (2q, 3q, ...): the rounding's ±4
 			// ticks then count less.

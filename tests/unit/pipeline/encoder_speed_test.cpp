@@ -242,6 +242,40 @@ TEST(EncoderSpeed, APlannersAccelerationCornersAreNoStep)
 	EXPECT_EQ(s.window(), 0.0);
 }
 
+TEST(EncoderSpeed, AFoundStepIsKeptThroughALongCruise)
+{
+	// A coarse encoder's resolution does not change during a run. After the drive that finds
+	// it, ten minutes at a steady speed that moves the wheels by almost exactly 10 steps per
+	// reading: the counts then cross a step about once in 200 readings, so the steps show on
+	// 1 % of the readings instead of 16-42 %. The step found stays, and so does the window
+	// (one reading's speed would be 38 ticks off at every crossing: 0.24 m/s).
+	const Drive d(20.0);
+	EncoderSpeed s(kTicks, kRadius, {});
+	for (std::size_t k = 0; k < d.t.size(); ++k)
+		s.add({d.t[k], counts(d.angle_l[k], 500), counts(d.angle_r[k], 500)});
+	ASSERT_TRUE(s.coarse());
+	const double step = s.step();
+	const double q = 2 * M_PI / 500;          // one step [rad]
+	const double omega = 10.005 * q * kRate;  // [rad/s]
+	const double t0 = d.t.back(), al0 = d.angle_l.back(), ar0 = d.angle_r.back();
+	// From the drive's last speeds to the cruise speed in 2 s, then 600 s at it.
+	const double wl0 = Drive::omega(t0, 1.0), wr0 = Drive::omega(t0, 0.6);
+	const auto angle = [&](double tau, double w0, double a0)
+	{
+		const double T = 2.0;
+		if (tau < T) return a0 + w0 * tau + 0.5 * (omega - w0) / T * tau * tau;
+		return a0 + 0.5 * (w0 + omega) * T + omega * (tau - T);
+	};
+	for (int k = 1; k <= 602 * 50; ++k)
+	{
+		const double tau = k / kRate;
+		s.add({t0 + tau, counts(angle(tau, wl0, al0), 500), counts(angle(tau, wr0, ar0), 500)});
+		ASSERT_TRUE(s.coarse()) << "lost at " << tau << " s into the cruise";
+		ASSERT_NEAR(s.window(), 0.110, 0.003) << tau;
+	}
+	EXPECT_NEAR(s.step(), step, 0.01 * step);
+}
+
 TEST(EncoderSpeed, TimestampJitterIsNoStep)
 {
 	// Stamps rounded to whole milliseconds at 30 Hz (intervals of 33 and 34 ms) at a steady

@@ -77,7 +77,8 @@ public:
 	static constexpr std::size_t kMinCluster = 20;  ///< E values near the step it needs
 	/** ... and this share of the E computed while the wheel turns: a coarse encoder's steps
 	 *  show on 16-42 % of the readings (speeds of 1.6-8 rad/s), a planner's acceleration
-	 *  corners on a few. */
+	 *  corners on a few. Asked until the step is found, not after (a steady speed that
+	 *  seldom crosses a step lowers the share, not the resolution). */
 	static constexpr double kMinShare = 0.1;
 	/** Times closer than this are equal [s] (an epoch time in a double resolves 0.24 µs). */
 	static constexpr double kTimeTolerance = 1e-6;
