@@ -22,6 +22,14 @@ estimator:
     s_anchor_walk: 0.01     # their random walk [1/sqrt(s)], >= 0
     wheel_scale_std: 0.05   # prior sigma of the wheel-radius scale [-], > 0
     wheel_scale_walk: 1.0e-4  # its random walk [1/sqrt(s)], >= 0
+    imu_pitch_std: 0.0      # prior sigma of the IMU's mounting pitch against the body [rad], learned
+                            # from v_Bz (with model_errors; summary.json's calibration.imu_pitch_deg);
+                            # while turning; 0: the IMU's axes are the body's. Set 0.035 (2 deg) when
+                            # the IMU is not known to be level with the body to a few tenths of a
+                            # degree: 0.5 deg unknown makes the height drift at 1 % of the speed
+                            # (2.6x the 3-D ATE, 2 deg 10x); learning it costs ~1 mm/s of height drift
+                            # where it is level, nothing horizontally (docs/results.md, "The IMU's
+                            # mounting pitch")
     accel_noise_density: 0.003   # [m/s^2/sqrt(Hz)], > 0
     gyro_noise_density: 1.7e-4   # [rad/s/sqrt(Hz)], > 0
     accel_bias_walk: 1.0e-4      # [m/s^3/sqrt(Hz)], >= 0

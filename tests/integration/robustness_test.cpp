@@ -282,6 +282,71 @@ TEST(HeldOutSeeds, WithVxSlipAutoTheWheelScaleLearnsTheRimsNotTheTurnsSlip)
 		}
 }
 
+namespace
+{
+/** The ATE RMSE of out/trajectory.tum against X.gt.tum in 3-D, as `skidloc eval` gives it. */
+double ate3d(const SimRun& r, const fs::path& out)
+{
+	const auto res = run(quote(SKIDLOC_EXE) + " eval --json --gt " + quote(r.base + ".gt.tum") +
+	                     " --est " + quote((out / "trajectory.tum").string()));
+	EXPECT_EQ(res.exit_code, 0) << res.output;
+	const auto j = nlohmann::json::parse(res.output.substr(0, res.output.rfind('}') + 1));
+	return j["estimates"][0]["ate"]["rmse"].get<double>();
+}
+
+const Setting kLearnPitch{"default, imu_pitch_std 0.035", ""};
+fs::path replayLearningPitch(const SimRun& r)
+{
+	return replay(r, kLearnPitch, "imu_pitch_std: 0.0 ", "imu_pitch_std: 0.035 ");
+}
+}  // namespace
+
+TEST(ImuMounting, APitchedImuIsLearnedAndTheAltitudeHolds)
+{
+	// mm_imu's IMU is pitched by -2 degrees against the body, which robot.yaml does not say.
+	// Taken as level, v_Bz = 0 (5) holds the IMU's own z velocity at 0: the filter climbs at
+	// 2 % of the forward speed (seeds 301-304: ATE 0.441 m in 3-D, 0.133 m of it horizontal).
+	// Learned (imu_pitch_std), β ends within a degree of the truth and the altitude holds
+	// (measured on 301-304: 0.134 m in 3-D, 0.131 m horizontal).
+	for (int seed : {311, 312})
+	{
+		const SimRun r = simulate("mm_imu", seed, false);
+		const auto level = replay(r, kImuSettings[0]);
+		const auto learned = replayLearningPitch(r);
+		const auto cal = nlohmann::json::parse(slurp(learned / "summary.json"))["calibration"];
+		ASSERT_TRUE(cal.contains("imu_pitch_deg")) << cal.dump();
+		EXPECT_NEAR(cal["imu_pitch_deg"].get<double>(), -2.0, 0.75) << seed;
+		EXPECT_LT(cal["imu_pitch_std_deg"].get<double>(), 0.5) << seed;
+		EXPECT_FALSE(nlohmann::json::parse(slurp(level / "summary.json"))["calibration"].contains(
+		    "imu_pitch_deg"));
+		EXPECT_LT(ate3d(r, learned), 0.5 * ate3d(r, level)) << seed;
+		EXPECT_LT(errorsOf(r, learned).ate(), 1.1 * errorsOf(r, level).ate()) << seed;
+	}
+}
+
+TEST(ImuMounting, ALevelImuCostsLittleAndDrivingStraightNothing)
+{
+	// Where the IMU is level, β is learned to within its σ (0.2-0.3 degrees: the
+	// accelerometer's bias and β are both fixed to the body), which leaves the horizontal
+	// position as it was and lets the altitude drift by about 1 mm/s. Driving straight β is
+	// not learned (it is told apart from the tilt only by turning): the run is the default's.
+	const SimRun r = simulate("figure8", 311, false);
+	const auto level = replay(r, kImuSettings[0]);
+	const auto learned = replayLearningPitch(r);
+	const auto cal = nlohmann::json::parse(slurp(learned / "summary.json"))["calibration"];
+	EXPECT_NEAR(cal["imu_pitch_deg"].get<double>(), 0.0, 0.75);
+	EXPECT_LT(errorsOf(r, learned).ate(), 1.05 * errorsOf(r, level).ate());
+	EXPECT_LT(ate3d(r, learned), ate3d(r, level) + 0.03);
+
+	const SimRun s = simulate("straight", 311, false);
+	const auto straight = replayLearningPitch(s);
+	EXPECT_EQ(slurp(straight / "trajectory.tum"),
+	          slurp(replay(s, kImuSettings[0]) / "trajectory.tum"));
+	const auto cs = nlohmann::json::parse(slurp(straight / "summary.json"))["calibration"];
+	EXPECT_EQ(cs["imu_pitch_deg"].get<double>(), 0.0);
+	EXPECT_NEAR(cs["imu_pitch_std_deg"].get<double>(), 0.035 * 180 / M_PI, 1e-3);
+}
+
 TEST(CoarseEncoders, TheStepIsFoundAndTheSpeedsAreTakenOverTheWindowItNeeds)
 {
 	// mm_encoders: 500-line encoders whose firmware reports robot.yaml's 19150 ticks per

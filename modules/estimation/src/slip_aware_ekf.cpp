@@ -81,10 +81,11 @@ const std::vector<std::string>& SlipAwareEKF::Parameters::inapplicableKeys(Const
 	static const std::vector<std::string> imu_only = []
 	{
 		auto k = none_of_slip_aware;
-		for (const char* x : {"vx_std", "vx_rel", "vy_std", "vz_std", "response_time",
-		                      "constraint_white_std", "constraints_correct", "online_calibration",
-		                      "s_anchor_std", "s_anchor_walk", "wheel_scale_std",
-		                      "wheel_scale_walk", "calibration_max_z", "calibration_min_yaw_rate"})
+		for (const char* x :
+		     {"vx_std", "vx_rel", "vy_std", "vz_std", "response_time", "constraint_white_std",
+		      "constraints_correct", "online_calibration", "s_anchor_std", "s_anchor_walk",
+		      "wheel_scale_std", "wheel_scale_walk", "calibration_max_z",
+		      "calibration_min_yaw_rate", "imu_pitch_std"})
 			k.push_back(x);
 		return k;
 	}();
@@ -176,6 +177,9 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	s_anchor_walk = p.number("s_anchor_walk", s_anchor_walk, nonneg);
 	wheel_scale_std = p.number("wheel_scale_std", wheel_scale_std, pos);
 	wheel_scale_walk = p.number("wheel_scale_walk", wheel_scale_walk, nonneg);
+	imu_pitch_std = p.number("imu_pitch_std", imu_pitch_std, nonneg);
+	if (imu_pitch_std > 0 && !model_errors)
+		p.fail("imu_pitch_std", "needs model_errors: true (a state of the 20-state filter)");
 	calibration_max_z = p.number("calibration_max_z", calibration_max_z, pos);
 	calibration_min_yaw_rate =
 	    p.number("calibration_min_yaw_rate", calibration_min_yaw_rate, nonneg);
@@ -258,13 +262,15 @@ bool SlipAwareEKF::onImu(const ImuSample& s)
 		return false;
 	}
 	if (!params_.estimate_biases) return step(core9_, s);
-	return params_.model_errors ? step(core20_, s) : step(core15_, s);
+	if (!params_.model_errors) return step(core15_, s);
+	return params_.imu_pitch_std > 0 ? step(core21_, s) : step(core20_, s);
 }
 
 EstimatorState SlipAwareEKF::state() const
 {
 	if (!params_.estimate_biases) return stateOf(core9_);
-	return params_.model_errors ? stateOf(core20_) : stateOf(core15_);
+	if (!params_.model_errors) return stateOf(core15_);
+	return params_.imu_pitch_std > 0 ? stateOf(core21_) : stateOf(core20_);
 }
 
 template <class Core>
@@ -285,12 +291,15 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 		else
 		{
 			const auto an = kinematics::SAnchors::of(robot_.s_model);
-			px << std::log(an.s0), std::log(an.s1), 1.0, 0.0, 0.0;
+			px.setZero();
+			px.template head<3>() << std::log(an.s0), std::log(an.s1), 1.0;
 			pP.setZero();
 			if (calibrating_s_) pP(0, 0) = pP(1, 1) = std::pow(s_anchor_std_, 2);
 			if (calibrating_wheels_) pP(2, 2) = std::pow(params_.wheel_scale_std, 2);
+			if constexpr (kMounting<Core>)
+				pP(kImuPitch - kX, kImuPitch - kX) = std::pow(params_.imu_pitch_std, 2);
 		}
-		pP.template bottomRightCorner<2, 2>().setZero();  // e_x, e_y: set below
+		pP.template block<2, 2>(kEx - kX, kEx - kX).setZero();  // e_x, e_y: set below
 	}
 	c.x.setZero();
 	c.x.template segment<3>(kTh) = th;

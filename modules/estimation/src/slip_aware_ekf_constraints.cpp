@@ -54,6 +54,7 @@ typename Core::Vec SlipAwareEKF::constraintMask(bool sliding) const
 	{
 		mask.template segment<2>(kS0).setConstant(calibrating_s_ && !sliding);
 		mask[kWheelScale] = calibrating_wheels_ && !sliding;
+		if constexpr (kMounting<Core>) mask[kImuPitch] = !sliding;
 		mask[kEx] = mask[kEy] = 1;
 	}
 	return mask;
@@ -73,8 +74,20 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	const Eigen::Vector3d lever = omega_.cross(robot_.imu_position);
 	if (m.vz)
 	{
-		innovation_.z() = c.updateBodyVelocity(2, kinematics::imuVerticalVelocity() + lever.z(),
-		                                       std::pow(params_.vz_std, 2), &K, 0, &mask);  // (5)
+		const double vz = kinematics::imuVerticalVelocity() + lever.z();  // (5)
+		const double Rz = std::pow(params_.vz_std, 2);
+		if constexpr (kMounting<Core>)
+		{
+			// An IMU pitched by β against B sees β times the forward speed on its z axis
+			// (docs/equations.md, "The IMU's mounting pitch").
+			typename Core::Row g = Core::Row::Zero();
+			const double vx = Core::bodyVelocity(c.x, 0);
+			if (std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate) g[kImuPitch] = vx;
+			innovation_.z() =
+			    c.apply(c.prepareBodyVelocity(2, vz + c.x[kImuPitch] * vx, &g), Rz, &K, 0, &mask);
+		}
+		else
+			innovation_.z() = c.updateBodyVelocity(2, vz, Rz, &K, 0, &mask);
 		keep(2);
 	}
 	if (!wheelsFresh(t))

@@ -1,7 +1,8 @@
 #pragma once
-// Internal to SlipAwareEKF: where the robot parameters and model errors sit in the 20-state
-// vector, and the explicit instantiations of its member templates, which live in three
-// source files.
+// Internal to SlipAwareEKF: where the robot parameters and model errors sit in the state
+// vector of the 20-state filter (and of the 21-state one that also learns the IMU's mounting
+// pitch, imu_pitch_std > 0), and the explicit instantiations of its member templates, which
+// live in three source files.
 
 #include <skidloc/estimation/ekf_core.h>
 
@@ -10,12 +11,19 @@ namespace skidloc::estimation
 constexpr int kS0 = kX, kS1 = kX + 1, kWheelScale = kX + 2;  ///< online calibration
 constexpr int kEx = kX + 3, kEy = kX + 4;                    ///< constraints' errors
 constexpr int kStatesRobust = kX + 5;
+constexpr int kImuPitch = kX + 5;  ///< the IMU's mounting pitch β, 21-state layout only
+constexpr int kStatesMounting = kX + 6;
 
+/** The 20- and 21-state layouts: model errors and online calibration. */
 template <class Core>
-constexpr bool kRobust = Core::kParameters == kStatesRobust - kX;
+constexpr bool kRobust = Core::kParameters >= kStatesRobust - kX;
+/** The 21-state layout: also the IMU's mounting pitch. */
+template <class Core>
+constexpr bool kMounting = Core::kParameters == kStatesMounting - kX;
 }  // namespace skidloc::estimation
 
-#define SKIDLOC_SLIP_AWARE_EKF_INSTANTIATE(F) \
-	F(estimation::EkfCore<9>)                 \
-	F(estimation::EkfCore<15>)                \
-	F(estimation::EkfCore<estimation::kStatesRobust>)
+#define SKIDLOC_SLIP_AWARE_EKF_INSTANTIATE(F)         \
+	F(estimation::EkfCore<9>)                         \
+	F(estimation::EkfCore<15>)                        \
+	F(estimation::EkfCore<estimation::kStatesRobust>) \
+	F(estimation::EkfCore<estimation::kStatesMounting>)

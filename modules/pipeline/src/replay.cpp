@@ -128,16 +128,22 @@ static json calibrationJson(const estimation::EstimatorState& st, const Pipeline
 {
 	const auto& cal = st.calibration;
 	const auto m = kinematics::SAnchors{cal.s0, cal.s1}.coefficients(c.robot.s_model.a1);
-	return {{"s0", cal.s0},
-	        {"s1", cal.s1},
-	        {"s0_std", cal.s0_std},
-	        {"s1_std", cal.s1_std},
-	        {"a1", m.a1},
-	        {"a2", m.a2},
-	        {"a3", m.a3},
-	        {"wheel_scale", cal.wheel_scale},
-	        {"wheel_scale_std", cal.wheel_scale_std},
-	        {"wheel_radius", cal.wheel_scale * c.robot.wheel_radius}};
+	json j = {{"s0", cal.s0},
+	          {"s1", cal.s1},
+	          {"s0_std", cal.s0_std},
+	          {"s1_std", cal.s1_std},
+	          {"a1", m.a1},
+	          {"a2", m.a2},
+	          {"a3", m.a3},
+	          {"wheel_scale", cal.wheel_scale},
+	          {"wheel_scale_std", cal.wheel_scale_std},
+	          {"wheel_radius", cal.wheel_scale * c.robot.wheel_radius}};
+	if (std::isfinite(cal.imu_pitch))
+	{
+		j["imu_pitch_deg"] = cal.imu_pitch * 180 / M_PI;
+		j["imu_pitch_std_deg"] = cal.imu_pitch_std * 180 / M_PI;
+	}
+	return j;
 }
 
 /** The per-run state: adapter → time order → estimator → stages. */

@@ -325,4 +325,8 @@ TEST(SlipAwareEKF, ConfigErrorsNameTheKey)
 	expectError("{imu_timestamp: middle}", "imu_timestamp");
 	expectError("{constraints_correct: [velocity, heading]}", "constraints_correct");
 	expectError("{gate_raise: 4, gate_clear: 5}", "gate_clear");
+	// The IMU's mounting pitch is a state of the 20-state filter only.
+	expectError("{estimate_biases: true, imu_pitch_std: 0.03}", "imu_pitch_std");
+	expectError("{estimate_biases: true, model_errors: true, imu_pitch_std: -1}", "imu_pitch_std");
+	EXPECT_NO_THROW(makeEkf("{estimate_biases: true, model_errors: true, imu_pitch_std: 0.03}"));
 }

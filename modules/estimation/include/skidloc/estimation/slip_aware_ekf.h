@@ -149,6 +149,12 @@ public:
 		} online_calibration = Calibration::automatic;
 		double s_anchor_std = -1, s_anchor_walk = 0.01;  ///< −1: automatic
 		double wheel_scale_std = 0.05, wheel_scale_walk = 1e-4;
+		/** Prior σ of the IMU's mounting pitch β relative to B [rad], learned from v_Bz (5)
+		 *  with model_errors (v_Mz = β v_Mx, docs/equations.md "The IMU's mounting pitch");
+		 *  0: β = 0, the IMU's axes are B's (robot.yaml has no IMU rotation). An IMU pitched
+		 *  0.5° unknown to the filter makes the height drift at 1 % of the forward speed
+		 *  (2.6× the 3-D ATE, 2° 10×; docs/results.md). */
+		double imu_pitch_std = 0.0;
 		/** ... and only from samples whose model residual is within this many σ [-], the
 		 *  wheel-radius scale only while |ψ̇| is at least this [rad/s]. */
 		double calibration_max_z = 2.0, calibration_min_yaw_rate = 0.3;
@@ -184,6 +190,7 @@ private:
 	estimation::EkfCore<9> core9_;
 	estimation::EkfCore<15> core15_;
 	estimation::EkfCore<20> core20_;
+	estimation::EkfCore<21> core21_;  ///< the 20 states and the IMU's mounting pitch
 	bool initialized_ = false;
 	std::size_t steps_ = 0;
 	double last_dt_ = 0;
