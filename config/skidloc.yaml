@@ -15,8 +15,11 @@ estimator:
     estimate_biases: true   # accelerometer and gyro biases as states (false: the paper's 9 states)
     model_errors: true      # 20 states: + the constraints' correlated errors e_x, e_y and the robot
                             # parameters of the online calibration (docs/equations.md)
-    online_calibration: auto  # learn S_hat(0), S_hat(1) of eq. (10) and the wheel-radius scale
-                            # online: true, false, or auto (the wheel scale always, S_hat when the robot file has no s_model)
+    online_calibration: true  # learn S_hat(0), S_hat(1) of eq. (10) and the wheel-radius scale
+                            # online: true (around robot.yaml's s_model, or the paper's law without
+                            # one), false, or auto (the wheel scale always, S_hat only when the robot
+                            # file has no s_model); true since 2026-12-23 (docs/results.md, "Slip
+                            # in v_Bx and the wheel-radius scale")
     # s_anchor_std:         # prior sigma of ln S_hat(0), ln S_hat(1) [-], > 0 (default 0.3, i.e.
                             # +-35 %, around a fitted s_model, 1.5 around the paper's law)
     s_anchor_walk: 0.01     # their random walk [1/sqrt(s)], >= 0
@@ -60,10 +63,11 @@ estimator:
     zupt_std: 0.01          # sigma of the zero velocity [m/s]
     imu_timestamp: end      # end: a sample is the mean over the interval ending at its stamp
                             # (MEMS parts, the simulator); start: eq. (13) as printed
-    vx_slip: true           # v_Bx of eq. (6) with the slip estimates (7): true (the paper), false,
+    vx_slip: auto           # v_Bx of eq. (6) with the slip estimates (7): true (the paper), false,
                             # or auto: not while the wheel-radius scale is learned online, which
-                            # then carries the slip common to both sides (docs/equations.md;
-                            # better on the kinematic ICR data, docs/results.md)
+                            # then carries the slip common to both sides (docs/equations.md,
+                            # "Slip and the wheel-radius scale"; the default since 2026-12-23:
+                            # ahead of ConventionalEKF on the kinematic ICR data, docs/results.md)
     slip_time_constant: 3.0 # low-pass of the slip estimates [s], >= 0 (the raw estimate swings
                             # with the filter's forward-speed error; docs/results.md)
     min_rim_speed: 0.05     # no slip estimate below this rim speed [m/s]

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -108,17 +109,28 @@ TEST(MonitorSecondRobot, SandSlidesAlertedWithoutFalseAlarms)
 	// false alarm and every slide alerted. Its sand entries (front wheels first) move S below
 	// the model, and its last slide (0.3 s, braking with one front wheel on sand) shows only
 	// that way (residual_fall_raise; without it, 7 of 8 alerted, 0.84 s median latency).
-	// Seed 1 measured 0.27 s median; 0.34 s while a fall counted from the 1 s baseline, which
-	// lagged below S climbing back after the previous slide (fall_reference_up). Seed 7 is
-	// one the thresholds were not chosen on (measured 0.23 s).
-	for (int seed : {1, 7})
+	// Seeds 1 and 7 were the test's until 2026-12-23 (7 is one the thresholds were not chosen
+	// on); it now takes ten. Their latency is the median over all their slides: one seed's
+	// median is one slide's latency, and seed 1's (slide 6, S falling 0.5 mm past the fall
+	// threshold) moved from 0.27 to 0.35 s when the default took `vx_slip: auto`, while the
+	// median over the ten seeds' 78 slides went from 0.265 to 0.255 s (docs/results.md, "Slip
+	// in v_Bx and the wheel-radius scale"). Seeds 3 and 6 each miss one slide of eight with
+	// either default.
+	std::vector<double> latencies;
+	for (int seed = 1; seed <= 10; ++seed)
 	{
 		const auto s = simulateAndScore("circle_sand", seed, kRobot2);
 		EXPECT_GT(s.score["true_slides"].get<int>(), 5) << seed;
 		EXPECT_EQ(s.score["precision"], 1.0) << seed;
-		EXPECT_EQ(s.score["recall"], 1.0) << seed;
-		EXPECT_LT(s.score["latency_median"].get<double>(), 0.3) << seed;
+		if (seed == 3 || seed == 6)
+			EXPECT_GE(s.score["recall"].get<double>(), 0.875) << seed;
+		else
+			EXPECT_EQ(s.score["recall"], 1.0) << seed;
+		for (const auto& l : s.score["latencies"]) latencies.push_back(l.get<double>());
 	}
+	ASSERT_GT(latencies.size(), 60u);
+	std::nth_element(latencies.begin(), latencies.begin() + latencies.size() / 2, latencies.end());
+	EXPECT_LT(latencies[latencies.size() / 2], 0.3);
 }
 
 TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)

@@ -261,20 +261,19 @@ TEST(HeldOutSeeds, TheDefaultIsAheadOfTheConventionalEkfOnTheTyreForceDynamics)
 	EXPECT_GE(no_worse, 0.9 * turning);
 }
 
-TEST(HeldOutSeeds, WithVxSlipAutoTheWheelScaleLearnsTheRimsNotTheTurnsSlip)
+TEST(HeldOutSeeds, TheWheelScaleLearnsTheRimsNotTheTurnsSlip)
 {
 	// The kinematic ICR model's rims roll without a slip common to both sides: the true
 	// wheel-radius scale is 1 (robot.yaml's radius). With the slips also fed back into (6)
-	// (`vx_slip: true`, the default) the online scale takes the common slip of the first turn
-	// and ended 3.2 % high on kin_figure8 (seeds 301-304, docs/equations.md "Slip and the
-	// wheel-radius scale"); with `vx_slip: auto` within 1 % (measured on 301-304: 0.04 % and
-	// 0.35 %).
+	// (`vx_slip: true`, the default until 2026-12-23) the online scale takes the common slip
+	// of the first turn and ended 3.2 % high on kin_figure8 (seeds 301-304, docs/equations.md
+	// "Slip and the wheel-radius scale"); with `vx_slip: auto`, the default, within 1 %
+	// (measured on 301-304: 0.04 % and 0.35 %).
 	for (int seed : {311, 312})
 		for (const std::string sc : {"kin_figure8", "kin_random"})
 		{
 			const SimRun r = simulate(sc, seed, false);
-			const auto out =
-			    replay(r, {"default, vx_slip auto", ""}, "vx_slip: true ", "vx_slip: auto ");
+			const auto out = replay(r, kImuSettings[0]);
 			const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
 			ASSERT_TRUE(summary.contains("calibration")) << sc << " seed " << seed;
 			EXPECT_NEAR(summary["calibration"]["wheel_scale"].get<double>(), 1.0, 0.01)
