@@ -15,11 +15,8 @@ estimator:
     estimate_biases: true   # accelerometer and gyro biases as states (false: the paper's 9 states)
     model_errors: true      # 20 states: + the constraints' correlated errors e_x, e_y and the robot
                             # parameters of the online calibration (docs/equations.md)
-    online_calibration: true  # learn S_hat(0), S_hat(1) of eq. (10) and the wheel-radius scale
-                            # online: true (around robot.yaml's s_model, or the paper's law without
-                            # one), false, or auto (the wheel scale always, S_hat only when the robot
-                            # file has no s_model); true since 2026-12-23 (docs/results.md, "Slip
-                            # in v_Bx and the wheel-radius scale")
+    online_calibration: auto  # learn S_hat(0), S_hat(1) of eq. (10) and the wheel-radius scale
+                            # online: true, false, or auto (the wheel scale always, S_hat when the robot file has no s_model)
     # s_anchor_std:         # prior sigma of ln S_hat(0), ln S_hat(1) [-], > 0 (default 0.3, i.e.
                             # +-35 %, around a fitted s_model, 1.5 around the paper's law)
     s_anchor_walk: 0.01     # their random walk [1/sqrt(s)], >= 0

@@ -28,7 +28,7 @@ for robot in ${ROBOTS:-config/robot.yaml config/robots/jackal_like.yaml}; do
       $bin replay --quiet --no-map --rawlog "$d/x.rawlog" --robot "$tmp/$tag.nofit.yaml" --out "$d/cal" 2> /dev/null
       $bin replay --quiet --no-map --rawlog "$d/x.rawlog" --robot "$robot" --out "$d/true" 2> /dev/null
       sed -e "s|^robot: robot.yaml|robot: $tmp/$tag.nofit.yaml|" \
-          -e 's/^    online_calibration: true /    online_calibration: false/' config/skidloc.yaml > "$d/off.yaml"
+          -e 's/^    online_calibration: auto /    online_calibration: false/' config/skidloc.yaml > "$d/off.yaml"
       $bin replay --quiet --no-map --rawlog "$d/x.rawlog" --config "$d/off.yaml" --out "$d/off" 2> /dev/null
       ate() { $bin eval --json --gt "$d/x.gt.tum" --est "$d/$1/trajectory.tum" | python3 -c \
         'import json,sys; print("%.3f" % json.load(sys.stdin)["estimates"][0]["ate"]["rmse"])'; }

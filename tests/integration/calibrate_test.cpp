@@ -119,7 +119,7 @@ TEST(Calibrate, LearnsTheLawOfANewRobotFromThePapersCoefficients)
 	const auto cfg = dir / "off.yaml";
 	{
 		std::string text = slurp(kSrc + "/config/skidloc.yaml");
-		const std::string key = "online_calibration: true";
+		const std::string key = "online_calibration: auto";
 		const auto at = text.find(key);
 		ASSERT_NE(at, std::string::npos);
 		text.replace(at, key.size(), "online_calibration: false");
@@ -220,7 +220,7 @@ TEST(Calibrate, OnlineCalibrationIsNeverWorseThanNoneDrivingStraight)
 	const auto robot = kSrc + "/config/robot.yaml";
 	const auto rawlog = simulate("straight", 403, robot, dir);
 	std::string text = slurp(kSrc + "/config/skidloc.yaml");
-	const std::string key = "online_calibration: true";
+	const std::string key = "online_calibration: auto";
 	const auto at = text.find(key);
 	ASSERT_NE(at, std::string::npos);
 	text.replace(at, key.size(), "online_calibration: false");

@@ -111,11 +111,11 @@ TEST(MonitorSecondRobot, SandSlidesAlertedWithoutFalseAlarms)
 	// that way (residual_fall_raise; without it, 7 of 8 alerted, 0.84 s median latency).
 	// Seeds 1 and 7 were the test's until 2026-12-23 (7 is one the thresholds were not chosen
 	// on); it now takes ten. Their latency is the median over all their slides: one seed's
-	// median is one slide's latency, and seed 1's (slide 6, S falling 0.5 mm past the fall
-	// threshold) moved from 0.27 to 0.35 s when the default took `vx_slip: auto`, while the
-	// median over the ten seeds' 78 slides went from 0.265 to 0.255 s (docs/results.md, "Slip
-	// in v_Bx and the wheel-radius scale"). Seeds 3 and 6 each miss one slide of eight with
-	// either default.
+	// median is one slide's latency, and seed 1's (slide 6, S falling within a millimetre of
+	// the fall threshold) moved from 0.27 to 0.39 s when the default took `vx_slip: auto`,
+	// while the median over the ten seeds' 78 slides went from 0.265 to 0.258 s
+	// (docs/results.md, "Slip in v_Bx and the wheel-radius scale"). Seeds 3 and 6 each miss
+	// one slide of eight with either default.
 	std::vector<double> latencies;
 	for (int seed = 1; seed <= 10; ++seed)
 	{

@@ -112,10 +112,6 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	// Otherwise its gradient is 0, so that it neither moves nor widens the v_x constraint:
 	// driving straight, the filter is the one without calibration, sample for sample.
 	const bool learning_k = std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate;
-	// Likewise Ŝ's anchors below the yaw rate at which S is measured at all (s_min_yaw_rate):
-	// S ψ̇ is then below the constraint's noise, and a robot driving straight is the filter
-	// without calibration even when it learns Ŝ around a fitted s_model.
-	const bool learning_s = std::abs(yaw_rate_) >= params_.s_min_yaw_rate;
 	struct Model
 	{
 		double value = 0, error = 0;  ///< the model's value, and the e_x or e_y part of it
@@ -143,11 +139,8 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		if constexpr (kRobust<Core>)
 		{
 			const auto an = anchors(c);  // ∂/∂ln S = S ∂/∂S
-			if (learning_s)
-			{
-				o.gradient[kS0] = -yaw_rate_ * dS0 * an.s0;
-				o.gradient[kS1] = -yaw_rate_ * dS1 * an.s1;
-			}
+			o.gradient[kS0] = -yaw_rate_ * dS0 * an.s0;
+			o.gradient[kS1] = -yaw_rate_ * dS1 * an.s1;
 			o.gradient[kEy] = 1;
 			o.value += o.error = c.x[kEy];
 		}

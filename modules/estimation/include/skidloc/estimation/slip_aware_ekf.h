@@ -99,8 +99,7 @@ public:
 		 *  the scale takes the part of the slip that ends with the turn and carries it into
 		 *  the straights (+3 % on the kinematic ICR data; auto: within 0.4 %). The slips are
 		 *  still estimated: γ (9), the monitor and states.csv use them (docs/equations.md,
-		 *  "Slip and the wheel-radius scale"). Not yet the default: with it one sand slide of
-		 *  the second robot was alerted 0.11 s later (docs/results.md). */
+		 *  "Slip and the wheel-radius scale"). config/skidloc.yaml sets auto. */
 		enum class VxSlip
 		{
 			always,
