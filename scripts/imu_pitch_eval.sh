@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The IMU-mounting-pitch option against the default, per scenario: the median ATE RMSE [m] over
-# seeds in 3-D (as `skidloc eval` gives it) and of x, y alone, for config/skidloc.yaml and for
-# it with `imu_pitch_std: 0.035` (docs/results.md, "The IMU's mounting pitch").
+# seeds in 3-D and of x, y alone, both at the ground truth's times, for config/skidloc.yaml and
+# for it with `imu_pitch_std: 0.035` (docs/results.md, "The IMU's mounting pitch").
 #
 #   bash scripts/imu_pitch_eval.sh ROBOT "SCENARIOS" "SEEDS"
 #   e.g. bash scripts/imu_pitch_eval.sh config/robot.yaml "figure8 mm_imu" "301 302 303 304"
@@ -46,6 +46,8 @@ def ate(gt, est):
         g = gt[i]
         d2 = (r[1] - g[1]) ** 2 + (r[2] - g[2]) ** 2
         s2, s3, n = s2 + d2, s3 + d2 + (r[3] - g[3]) ** 2, n + 1
+    if n == 0:
+        sys.exit("imu_pitch_eval.sh: no estimate at the ground truth's times")
     return math.sqrt(s3 / n), math.sqrt(s2 / n)
 print("scenario      default 3-D  pitch 3-D  default horizontal  pitch horizontal")
 for sc in scenarios:

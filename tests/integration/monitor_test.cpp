@@ -126,6 +126,7 @@ TEST(MonitorSecondRobot, SandSlidesAlertedWithoutFalseAlarms)
 			EXPECT_GE(s.score["recall"].get<double>(), 0.875) << seed;
 		else
 			EXPECT_EQ(s.score["recall"], 1.0) << seed;
+		EXPECT_LT(s.score["latency_median"].get<double>(), 0.6) << seed;  // worst: 0.51 s
 		for (const auto& l : s.score["latencies"]) latencies.push_back(l.get<double>());
 	}
 	ASSERT_GT(latencies.size(), 60u);

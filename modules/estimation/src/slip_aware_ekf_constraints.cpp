@@ -69,6 +69,11 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	typename Core::Vec K;
 	const auto keep = [&](int axis) { W2_.col(axis) = K.template segment<3>(kV); };
 	typename Core::Vec mask = constraintMask<Core>(was_sliding_);
+	// β is told apart from the tilt only by turning: a consider state otherwise, so that the
+	// straights move it neither directly nor through its correlations.
+	const bool turning = std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate;
+	if constexpr (kMounting<Core>)
+		if (!turning) mask[kImuPitch] = 0;
 	// The IMU point M moves with v_G + ω × r_M (docs/equations.md, "Body velocities at the
 	// IMU"): the lever-arm part of each body-velocity constraint.
 	const Eigen::Vector3d lever = omega_.cross(robot_.imu_position);
@@ -81,8 +86,8 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 			// An IMU pitched by β against B sees β times the forward speed on its z axis
 			// (docs/equations.md, "The IMU's mounting pitch").
 			typename Core::Row g = Core::Row::Zero();
-			const double vx = Core::bodyVelocity(c.x, 0);
-			if (std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate) g[kImuPitch] = vx;
+			const double vx = Core::bodyVelocity(c.x, c.trig(), 0);
+			if (turning) g[kImuPitch] = vx;
 			innovation_.z() =
 			    c.apply(c.prepareBodyVelocity(2, vz + c.x[kImuPitch] * vx, &g), Rz, &K, 0, &mask);
 		}
@@ -111,7 +116,7 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	// ψ̇ v_x measures v_x apart from the wheels (docs/equations.md, "Online calibration").
 	// Otherwise its gradient is 0, so that it neither moves nor widens the v_x constraint:
 	// driving straight, the filter is the one without calibration, sample for sample.
-	const bool learning_k = std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate;
+	const bool learning_k = turning;
 	struct Model
 	{
 		double value = 0, error = 0;  ///< the model's value, and the e_x or e_y part of it

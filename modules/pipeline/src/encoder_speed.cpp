@@ -122,6 +122,7 @@ void EncoderSpeed::chooseWindow()
 
 void EncoderSpeed::findStep()
 {
+	const double found_step = step_;
 	const bool found = coarse();
 	step_ = 1.0;
 	if (smallest_jump_ >= kMinJump && smallest_jump_ < kBins)
@@ -155,6 +156,8 @@ void EncoderSpeed::findStep()
 			step_ = ticks / steps;
 		}
 	}
+	// Nor does a stray E below the step (which becomes the smallest one seen) undo it.
+	if (found && !coarse()) step_ = found_step;
 }
 
 const EncoderSpeed::Reading* EncoderSpeed::from() const

@@ -93,13 +93,13 @@ public:
 		 *  below `gate_clear`. gate_raise 0: off. */
 		estimation::ConstraintGate::Parameters gate;
 		/** Whether v_Bx (6) uses the slip estimates (7) (schemes 2 and 3): `vx_slip` true (the
-		 *  paper's (6), the default), false, or auto: yes unless the online calibration learns
-		 *  the wheel-radius scale. While turning, the slip common to both sides and the scale
-		 *  are one observable (the ratio of the body's speed to the rims'); fed back as both,
-		 *  the scale takes the part of the slip that ends with the turn and carries it into
-		 *  the straights (+3 % on the kinematic ICR data; auto: within 0.4 %). The slips are
-		 *  still estimated: γ (9), the monitor and states.csv use them (docs/equations.md,
-		 *  "Slip and the wheel-radius scale"). config/skidloc.yaml sets auto. */
+		 *  paper's (6), the code's default; config/skidloc.yaml sets auto), false, or auto: yes
+		 * unless the online calibration learns the wheel-radius scale. While turning, the slip
+		 * common to both sides and the scale are one observable (the ratio of the body's speed to
+		 * the rims'); fed back as both, the scale takes the part of the slip that ends with the
+		 * turn and carries it into the straights (+3 % on the kinematic ICR data; auto: within 0.4
+		 * %). The slips are still estimated: γ (9), the monitor and states.csv use them
+		 * (docs/equations.md, "Slip and the wheel-radius scale"). config/skidloc.yaml sets auto. */
 		enum class VxSlip
 		{
 			always,
@@ -148,15 +148,15 @@ public:
 		} online_calibration = Calibration::automatic;
 		double s_anchor_std = -1, s_anchor_walk = 0.01;  ///< −1: automatic
 		double wheel_scale_std = 0.05, wheel_scale_walk = 1e-4;
+		/** ... and only from samples whose model residual is within this many σ [-], the
+		 *  wheel-radius scale (and β below) only while |ψ̇| is at least this [rad/s]. */
+		double calibration_max_z = 2.0, calibration_min_yaw_rate = 0.3;
 		/** Prior σ of the IMU's mounting pitch β relative to B [rad], learned from v_Bz (5)
 		 *  with model_errors (v_Mz = β v_Mx, docs/equations.md "The IMU's mounting pitch");
 		 *  0: β = 0, the IMU's axes are B's (robot.yaml has no IMU rotation). An IMU pitched
 		 *  0.5° unknown to the filter makes the height drift at 1 % of the forward speed
 		 *  (2.6× the 3-D ATE, 2° 10×; docs/results.md). */
 		double imu_pitch_std = 0.0;
-		/** ... and only from samples whose model residual is within this many σ [-], the
-		 *  wheel-radius scale only while |ψ̇| is at least this [rad/s]. */
-		double calibration_max_z = 2.0, calibration_min_yaw_rate = 0.3;
 		/** [rad]: the world frame starts at the first pose, so its yaw is known (almost)
 		 *  exactly. */
 		double init_yaw_std = 1e-4;
