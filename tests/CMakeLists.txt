@@ -30,7 +30,8 @@ skidloc_add_test(io_test
   LABELS threads)
 
 add_library(skidloc_test_utils STATIC common/test_utils.cpp)
-target_link_libraries(skidloc_test_utils PUBLIC ${SKIDLOC_MRPT_CORE} PRIVATE GTest::gtest)
+target_link_libraries(skidloc_test_utils PUBLIC ${SKIDLOC_MRPT_CORE} PRIVATE GTest::gtest
+  nlohmann_json::nlohmann_json)
 
 skidloc_add_test(plugin_test
   SOURCES unit/estimation/action_test.cpp unit/estimation/estimator_test.cpp unit/estimation/ekf_test.cpp

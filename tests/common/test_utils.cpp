@@ -5,6 +5,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -131,6 +132,15 @@ std::string quote(const std::string& s)
 	std::string q = "'";
 	for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
 	return q + "'";
+}
+
+double ateRmse(const std::string& exe, const std::string& gt, const std::filesystem::path& est)
+{
+	const auto r =
+	    run(quote(exe) + " eval --json --gt " + quote(gt) + " --est " + quote(est.string()));
+	EXPECT_EQ(r.exit_code, 0) << r.output;
+	const auto j = nlohmann::json::parse(r.output.substr(0, r.output.rfind('}') + 1));
+	return j["estimates"][0]["ate"]["rmse"].get<double>();
 }
 
 }  // namespace skidloc::test

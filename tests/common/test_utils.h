@@ -30,6 +30,10 @@ void writeRawlog(const std::string& path,
 std::string slurp(const std::filesystem::path& p);
 std::string quote(const std::string& s);
 
+/** The ATE RMSE [m] of the TUM trajectory `est` against the TUM ground truth `gt`, as
+ *  `exe eval --json` reports it (3-D, no alignment); a failed eval is a test failure. */
+double ateRmse(const std::string& exe, const std::string& gt, const std::filesystem::path& est);
+
 /** How much slower than a normal build this one runs (`SKIDLOC_TEST_TIME_SCALE`, ≥ 1; 1 when
  *  unset): scripts/sanitize.sh sets it for the ThreadSanitizer build, whose programs run
  *  5–15× slower, so that a test timing processes against each other stretches its times. */

@@ -59,12 +59,8 @@ std::string simulate(const std::string& scenario, int seed, const std::string& r
 
 double ate(const std::string& rawlog, const fs::path& out)
 {
-	const auto gt = rawlog.substr(0, rawlog.size() - 7) + ".gt.tum";
-	const auto r = run(kExe + " eval --json --gt " + quote(gt) + " --est " +
-	                   quote((out / "trajectory.tum").string()));
-	EXPECT_EQ(r.exit_code, 0) << r.output;
-	return json::parse(r.output.substr(0, r.output.rfind('}') + 1))["estimates"][0]["ate"]["rmse"]
-	    .get<double>();
+	return ateRmse(SKIDLOC_EXE, rawlog.substr(0, rawlog.size() - 7) + ".gt.tum",
+	               out / "trajectory.tum");
 }
 
 /** Ŝ(γ) of eq. (10) [m]. */

@@ -56,8 +56,7 @@ json evalJson(const std::string& gt, const fs::path& est, const std::string& ext
 
 double ateOf(const std::string& rawlog_base, const fs::path& out)
 {
-	return evalJson(rawlog_base + ".gt.tum", out / "trajectory.tum")["estimates"][0]["ate"]["rmse"]
-	    .get<double>();
+	return ateRmse(SKIDLOC_EXE, rawlog_base + ".gt.tum", out / "trajectory.tum");
 }
 }  // namespace
 

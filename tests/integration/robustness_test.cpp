@@ -286,11 +286,7 @@ namespace
 /** The ATE RMSE of out/trajectory.tum against X.gt.tum in 3-D, as `skidloc eval` gives it. */
 double ate3d(const SimRun& r, const fs::path& out)
 {
-	const auto res = run(quote(SKIDLOC_EXE) + " eval --json --gt " + quote(r.base + ".gt.tum") +
-	                     " --est " + quote((out / "trajectory.tum").string()));
-	EXPECT_EQ(res.exit_code, 0) << res.output;
-	const auto j = nlohmann::json::parse(res.output.substr(0, res.output.rfind('}') + 1));
-	return j["estimates"][0]["ate"]["rmse"].get<double>();
+	return ateRmse(SKIDLOC_EXE, r.base + ".gt.tum", out / "trajectory.tum");
 }
 
 const Setting kLearnPitch{"default, imu_pitch_std 0.035", ""};

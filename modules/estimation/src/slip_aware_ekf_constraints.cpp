@@ -79,20 +79,21 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	const Eigen::Vector3d lever = omega_.cross(robot_.imu_position);
 	if (m.vz)
 	{
-		const double vz = kinematics::imuVerticalVelocity() + lever.z();  // (5)
-		const double Rz = std::pow(params_.vz_std, 2);
+		double vz = kinematics::imuVerticalVelocity() + lever.z();  // (5)
+		typename Core::Row g;
+		const typename Core::Row* dvz = nullptr;
 		if constexpr (kMounting<Core>)
 		{
 			// An IMU pitched by β against B sees β times the forward speed on its z axis
 			// (docs/equations.md, "The IMU's mounting pitch").
-			typename Core::Row g = Core::Row::Zero();
 			const double vx = Core::bodyVelocity(c.x, c.trig(), 0);
+			vz += c.x[kImuPitch] * vx;
+			g.setZero();
 			if (turning) g[kImuPitch] = vx;
-			innovation_.z() =
-			    c.apply(c.prepareBodyVelocity(2, vz + c.x[kImuPitch] * vx, &g), Rz, &K, 0, &mask);
+			dvz = &g;
 		}
-		else
-			innovation_.z() = c.updateBodyVelocity(2, vz, Rz, &K, 0, &mask);
+		innovation_.z() =
+		    c.apply(c.prepareBodyVelocity(2, vz, dvz), std::pow(params_.vz_std, 2), &K, 0, &mask);
 		keep(2);
 	}
 	if (!wheelsFresh(t))
