@@ -273,6 +273,13 @@ EstimatorState SlipAwareEKF::state() const
 	return params_.imu_pitch_std > 0 ? stateOf(core21_) : stateOf(core20_);
 }
 
+Eigen::MatrixXd SlipAwareEKF::covariance() const
+{
+	if (!params_.estimate_biases) return core9_.P;
+	if (!params_.model_errors) return core15_.P;
+	return params_.imu_pitch_std > 0 ? Eigen::MatrixXd(core21_.P) : Eigen::MatrixXd(core20_.P);
+}
+
 template <class Core>
 void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 {
@@ -299,7 +306,12 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 			if constexpr (kMounting<Core>)
 				pP(kImuPitch - kX, kImuPitch - kX) = std::pow(params_.imu_pitch_std, 2);
 		}
-		pP.template block<2, 2>(kEx - kX, kEx - kX).setZero();  // e_x, e_y: set below
+		// e_x, e_y start afresh (the constraints' errors of the new start, set below): zero
+		// value and no correlation with the parameters, which would otherwise be left from
+		// before the restart without the variances they belonged to (a non-PSD P).
+		px.template segment<2>(kEx - kX).setZero();
+		pP.template middleRows<2>(kEx - kX).setZero();
+		pP.template middleCols<2>(kEx - kX).setZero();
 	}
 	c.x.setZero();
 	c.x.template segment<3>(kTh) = th;

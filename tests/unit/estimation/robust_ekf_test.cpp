@@ -14,6 +14,7 @@
 #include <skidloc/kinematics/s_model.h>
 #include <skidloc/mrpt/register.h>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -279,6 +280,48 @@ TEST(SlipAwareEKF, ConstraintsThatContradictAPerfectGyroDoNotTurnTheHeading)
 		const double true_yaw = w * (3000 - 250) / 125.0;
 		const double err = std::remainder(ekf->state().euler.z() - true_yaw, 2 * M_PI);
 		EXPECT_LT(std::abs(err), 0.5 * M_PI / 180) << cfg;
+	}
+}
+
+TEST(SlipAwareEKF, TheCovarianceStaysPositiveSemiDefiniteThroughTheAlignmentRestart)
+{
+	// The alignment restarts the filter with the learned parameters kept. The constraints'
+	// errors e_x, e_y start afresh: their correlations with S0, S1 and the wheel scale must go
+	// with their variances, or P is left indefinite. At rest for 2 s with a noisy IMU, then a
+	// turn. (At rest those correlations are small: the alignment restart's old form, which
+	// kept them, passes this too; it is the invariant that is tested, through the restart.)
+	for (const char* cfg : {"{scheme: 3, estimate_biases: true, model_errors: true, "
+	                        "online_calibration: true}",
+	                        "{scheme: 3, estimate_biases: true, model_errors: true, "
+	                        "online_calibration: true, imu_pitch_std: 0.035}"})
+	{
+		auto ekf = makeEkf(cfg);
+		auto* f = dynamic_cast<SlipAwareEKF*>(ekf.get());
+		ASSERT_NE(f, nullptr);
+		std::mt19937 rng(7);
+		std::normal_distribution<double> n;
+		const double t0 = 1.7e9;
+		double worst = 0;
+		bool restarted = false;
+		for (int k = 0; k < 1250; ++k)
+		{
+			const double t = t0 + k / 125.0;
+			const bool moving = k >= 250;
+			const double rate = moving ? 0.6 : 0.002 * n(rng), speed = moving ? 0.5 : 0.0;
+			if (k % 3 == 0)
+				ekf->onWheelSpeeds({t, 0.024, moving ? 4.0 : 0.0, moving ? 7.0 : 0.0});
+			ekf->onImu({t, {0.02 * n(rng), speed * rate + 0.02 * n(rng), 9.81 + 0.02 * n(rng)},
+			            {0.001 * n(rng), 0.001 * n(rng), rate}});
+			const Eigen::MatrixXd P = f->covariance();
+			const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (P + P.transpose()));
+			// Relative to the largest variance: what a double can resolve.
+			worst = std::min(worst, es.eigenvalues().minCoeff() / P.diagonal().maxCoeff());
+			EXPECT_LT((P - P.transpose()).cwiseAbs().maxCoeff(), 1e-12) << cfg << " at " << k;
+			restarted = restarted || ekf->events().count("static_alignment");
+		}
+		EXPECT_TRUE(restarted) << cfg;
+		EXPECT_GT(worst, -1e-12) << cfg;
+		EXPECT_EQ(ekf->events().count("filter_resets"), 0u) << cfg;
 	}
 }
 

@@ -175,6 +175,9 @@ public:
 	bool onImu(const estimation::ImuSample& s) override;
 	bool onWheelSpeeds(const estimation::WheelSpeedSample& s) override;
 	estimation::EstimatorState state() const override;
+	/** The full state covariance of the layout in use (9, 15, 20 or 21 states, in the order
+	 *  of ekf_core.h and src/slip_aware_ekf_layout.h), for diagnostics and tests. */
+	Eigen::MatrixXd covariance() const;
 	std::map<std::string, std::size_t> events() const override { return events_.named(); }
 
 	const Parameters& parameters() const { return params_; }
