@@ -11,7 +11,9 @@
 # median time-averaged NEES, the median run-by-run ratio of ATE to ConventionalEKF's, how many
 # runs are no worse than it, and the median final wheel-radius scale of the online
 # calibration (summary.json). Needs a build (scripts/build.sh), jq and python3.
-# ROBOT=config/robots/jackal_like.yaml for the second robot; P=2 replays two at a time.
+# ROBOT=config/robots/jackal_like.yaml for the second robot; P=2 replays two at a time;
+# KEEP=DIR keeps the rawlogs and replays there (DIR/SCENARIO/VARIANT/SEED, for `skidloc eval
+# --runs`, e.g. the slide scores) and prints each variant's pooled slide precision and recall.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ $# -ge 2 ] || { sed -n '2,14p' "$0" >&2; exit 2; }
@@ -19,8 +21,12 @@ scenarios=$1 seeds=$2
 shift 2
 bin=${SKIDLOC_BIN:-build/bin/skidloc}
 robot=$(realpath "${ROBOT:-config/robot.yaml}")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+if [ -n "${KEEP:-}" ]; then
+  mkdir -p "$KEEP" && work=$(realpath "$KEEP")
+else
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
 declare -A cfg
 with_robot() { sed -e "s#^robot:.*#robot: $robot#" "$@" config/skidloc.yaml; }
 with_robot > "$work/default.yaml"
@@ -54,11 +60,24 @@ for sc in $scenarios; do
     done
   done
 done > "$work/all.tsv"
+if [ -n "${KEEP:-}" ]; then
+  for k in "${!cfg[@]}"; do
+    runs=()
+    for sc in $scenarios; do runs+=("$work/$sc/$k"/*); done
+    "$bin" eval --json --runs "${runs[@]}" | jq -r --arg k "$k" \
+      '["slides", $k, (.summary.slides.precision // "nan"), (.summary.slides.recall // "nan"),
+        .summary.slides.true_slides, .summary.slides.alerts] | @tsv'
+  done >> "$work/all.tsv"
+fi
 python3 - "$work/all.tsv" <<'PY'
 import collections, statistics as st, sys
 runs, ws = collections.defaultdict(dict), collections.defaultdict(dict)
+slides = {}
 for line in open(sys.argv[1]):
     f = line.rstrip("\n").split("\t")
+    if f[0] == "slides":
+        slides[f[1]] = f[2:]
+        continue
     if f[0] == "ws":
         ws[(f[1], f[3])][f[2]] = float(f[4])
     else:
@@ -76,4 +95,9 @@ for sc in scenarios + ["all"]:
         print(f"  {k:12s} ATE {st.median(ate):.3f} m  NEES {st.median(nees):7.2f}  "
               f"ATE/conv {st.median(ratio):.2f}  no worse {sum(r <= 1 for r in ratio)}/{len(ratio)}"
               + (f"  wheel scale {st.median(scale):.4f}" if scale else ""))
+if slides:
+    print("slide alerts, pooled over every scenario and seed (precision / recall, true slides, alerts)")
+    for k in variants:
+        p, r, n, a = slides[k]
+        print(f"  {k:12s} {float(p):.2f} / {float(r):.2f}  {n} slides  {a} alerts")
 PY
