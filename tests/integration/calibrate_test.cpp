@@ -139,6 +139,47 @@ TEST(Calibrate, LearnsTheLawOfANewRobotFromThePapersCoefficients)
 	EXPECT_LT(a_cal, 0.3 * a_paper) << a_cal << " m against " << a_paper << " m";
 }
 
+TEST(Calibrate, OnlineFromThePapersCoefficientsFindsAConstantIcrOffset)
+{
+	// The kinematic ICR model (a constant ICR offset, no Ŝ(γ) law) and a robot.yaml without
+	// s_model: the default replay learns S online. A figure-eight covers a narrow band of |γ|,
+	// so only S in that band is observable; starting from the paper's steep law tilted it
+	// 13-29 % high on these seeds, the flat start (docs/equations.md, "Online calibration")
+	// ends within 3-13 %. Seeds 241-243 were not used to choose it (211 was).
+	const auto dir = freshDir("calibrate_kinematic");
+	const auto prior = withoutSModel(kSrc + "/config/robot.yaml", dir);
+	std::vector<double> errors;
+	for (int seed : {241, 242, 243})
+	{
+		const auto rawlog = simulate("kin_figure8", seed, kSrc + "/config/robot.yaml", dir);
+		const auto o = dir / ("out" + std::to_string(seed));
+		const auto r = run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) +
+		                   " --robot " + quote(prior.string()) + " --out " + quote(o.string()));
+		ASSERT_EQ(r.exit_code, 0) << r.output;
+		// The data's S: least squares of v_Gy = −S ψ̇ (3) over the truth's turning samples.
+		const auto truth =
+		    io::CsvTable::read(rawlog.substr(0, rawlog.size() - 7) + ".truth.csv");
+		const auto w = truth.numbers("yaw_rate"), vy = truth.numbers("v_y"),
+		           g = truth.numbers("gamma");
+		double num = 0, den = 0;
+		std::vector<double> gammas;
+		for (std::size_t i = 0; i < w.size(); ++i)
+			if (std::abs(w[i]) > 0.3)
+				num -= vy[i] * w[i], den += w[i] * w[i], gammas.push_back(std::abs(g[i]));
+		ASSERT_GT(gammas.size(), 1000u);
+		std::nth_element(gammas.begin(), gammas.begin() + gammas.size() / 2, gammas.end());
+		const double s_true = num / den, g_median = gammas[gammas.size() / 2];
+		const auto c = json::parse(slurp(o / "summary.json"))["calibration"];
+		const double s_cal =
+		    kinematics::SAnchors{c["s0"].get<double>(), c["s1"].get<double>()}(g_median);
+		errors.push_back(std::abs(s_cal / s_true - 1));
+		EXPECT_LT(errors.back(), 0.2) << "seed " << seed << ": S " << s_cal << " m, the data's "
+		                              << s_true << " m at |gamma| " << g_median;
+	}
+	std::sort(errors.begin(), errors.end());
+	EXPECT_LT(errors[1], 0.1) << "median relative S error over the seeds";
+}
+
 TEST(Calibrate, RecoversTheSecondRobotsLawAndTheFileReproducesIt)
 {
 	// The jackal-like robot: S about 1.7 cm where the paper's law says 19 cm at |γ| = 0.3.
