@@ -178,6 +178,23 @@ TEST(Calibrate, OnlineFromThePapersCoefficientsFindsAConstantIcrOffset)
 	}
 	std::sort(errors.begin(), errors.end());
 	EXPECT_LT(errors[1], 0.1) << "median relative S error over the seeds";
+
+	// `calibrate` on the last seed's drive: the comment block says "prior kept" only of a value
+	// that is the prior (S_hat(1) can be unobservable alone and still be set by the constant-S
+	// fallback).
+	const auto out = dir / "kin.calibrated.yaml";
+	const auto j = calibrate((dir / "kin_figure8.rawlog").string(), prior, out);
+	const std::string text = slurp(out);
+	for (const char* k : {"s0", "s1"})
+	{
+		const bool kept = j[k]["value"].get<double>() == j[k]["prior"].get<double>();
+		const std::string name = std::string("S_hat(") + (k[1] == '0' ? "0" : "1") + ")";
+		const auto at = text.find("#   " + name);
+		ASSERT_NE(at, std::string::npos) << name;
+		const auto line = text.substr(at, text.find('\n', at) - at);
+		EXPECT_EQ(line.find("prior kept") != std::string::npos, !j[k]["observable"].get<bool>() && kept)
+		    << line;
+	}
 }
 
 TEST(Calibrate, RecoversTheSecondRobotsLawAndTheFileReproducesIt)

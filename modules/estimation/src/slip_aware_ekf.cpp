@@ -297,15 +297,12 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 			px = c.x.template tail<np>(), pP = c.P.template bottomRightCorner<np, np>();
 		else
 		{
-			const auto an = kinematics::SAnchors::of(robot_.s_model);
 			// Learning S without a fitted law, the start is a constant S (an ICR offset, the
-			// kinematic model's view) at the paper's S(±1): (10)'s slope is another robot's
-			// (S(0)/S(±1) = 7.4 for the paper's), and a drive that covers a narrow band of |γ|
-			// leaves the slope at its prior and tilts the level it does see
-			// (docs/equations.md, "Online calibration").
-			const double s0 = calibrating_s_ && !robot_.s_model_fitted ? an.s1 : an.s0;
+			// kinematic model's view) at the paper's S(±1); held fixed, the law is robot.yaml's.
+			const auto an = kinematics::SAnchors::calibrationStart(
+			    robot_.s_model, robot_.s_model_fitted || !calibrating_s_);
 			px.setZero();
-			px.template head<3>() << std::log(s0), std::log(an.s1), 1.0;
+			px.template head<3>() << std::log(an.s0), std::log(an.s1), 1.0;
 			pP.setZero();
 			if (calibrating_s_) pP(0, 0) = pP(1, 1) = std::pow(s_anchor_std_, 2);
 			if (calibrating_wheels_) pP(2, 2) = std::pow(params_.wheel_scale_std, 2);
