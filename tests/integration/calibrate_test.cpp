@@ -157,8 +157,7 @@ TEST(Calibrate, OnlineFromThePapersCoefficientsFindsAConstantIcrOffset)
 		                   " --robot " + quote(prior.string()) + " --out " + quote(o.string()));
 		ASSERT_EQ(r.exit_code, 0) << r.output;
 		// The data's S: least squares of v_Gy = −S ψ̇ (3) over the truth's turning samples.
-		const auto truth =
-		    io::CsvTable::read(rawlog.substr(0, rawlog.size() - 7) + ".truth.csv");
+		const auto truth = io::CsvTable::read(rawlog.substr(0, rawlog.size() - 7) + ".truth.csv");
 		const auto w = truth.numbers("yaw_rate"), vy = truth.numbers("v_y"),
 		           g = truth.numbers("gamma");
 		double num = 0, den = 0;
@@ -192,7 +191,8 @@ TEST(Calibrate, OnlineFromThePapersCoefficientsFindsAConstantIcrOffset)
 		const auto at = text.find("#   " + name);
 		ASSERT_NE(at, std::string::npos) << name;
 		const auto line = text.substr(at, text.find('\n', at) - at);
-		EXPECT_EQ(line.find("prior kept") != std::string::npos, !j[k]["observable"].get<bool>() && kept)
+		EXPECT_EQ(line.find("prior kept") != std::string::npos,
+		          !j[k]["observable"].get<bool>() && kept)
 		    << line;
 	}
 }

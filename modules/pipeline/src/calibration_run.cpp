@@ -165,7 +165,7 @@ std::string calibrationHeader(const CalibrationResult& r, const std::string& raw
 		    b, sizeof b,
 		    "#   %-12s %8.4g %s  (sigma %.2g %s; prior %.4g, sigma %.2g; %zu samples)%s\n", name,
 		    p.value * unit, u, p.std * unit, u, p.prior * unit, p.prior_std * unit, p.samples,
-		    p.observable           ? ""
+		    p.observable         ? ""
 		    : p.value == p.prior ? ": NOT observable, prior kept"
 		                         : ": NOT observable alone, set by the warning below");
 		return std::string(b);

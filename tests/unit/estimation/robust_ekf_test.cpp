@@ -14,8 +14,8 @@
 #include <skidloc/kinematics/s_model.h>
 #include <skidloc/mrpt/register.h>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <random>
 
@@ -308,9 +308,9 @@ TEST(SlipAwareEKF, TheCovarianceStaysPositiveSemiDefiniteThroughTheAlignmentRest
 			const double t = t0 + k / 125.0;
 			const bool moving = k >= 250;
 			const double rate = moving ? 0.6 : 0.002 * n(rng), speed = moving ? 0.5 : 0.0;
-			if (k % 3 == 0)
-				ekf->onWheelSpeeds({t, 0.024, moving ? 4.0 : 0.0, moving ? 7.0 : 0.0});
-			ekf->onImu({t, {0.02 * n(rng), speed * rate + 0.02 * n(rng), 9.81 + 0.02 * n(rng)},
+			if (k % 3 == 0) ekf->onWheelSpeeds({t, 0.024, moving ? 4.0 : 0.0, moving ? 7.0 : 0.0});
+			ekf->onImu({t,
+			            {0.02 * n(rng), speed * rate + 0.02 * n(rng), 9.81 + 0.02 * n(rng)},
 			            {0.001 * n(rng), 0.001 * n(rng), rate}});
 			const Eigen::MatrixXd P = f->covariance();
 			const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (P + P.transpose()));
