@@ -18,7 +18,8 @@ estimator:
     online_calibration: auto  # learn S_hat(0), S_hat(1) of eq. (10) and the wheel-radius scale
                             # online: true, false, or auto (the wheel scale always, S_hat when the robot file has no s_model)
     # s_anchor_std:         # prior sigma of ln S_hat(0), ln S_hat(1) [-], > 0 (default 0.3, i.e.
-                            # +-35 %, around a fitted s_model, 1.5 around the paper's law)
+                            # +-35 %, around a fitted s_model; 1.5 without one, around a constant
+                            # S at the paper's S_hat(1) = 7.46 cm: docs/equations.md)
     s_anchor_walk: 0.01     # their random walk [1/sqrt(s)], >= 0
     wheel_scale_std: 0.05   # prior sigma of the wheel-radius scale [-], > 0
     wheel_scale_walk: 1.0e-4  # its random walk [1/sqrt(s)], >= 0

@@ -15,14 +15,21 @@
 # KEEP=DIR keeps the rawlogs and replays there (DIR/SCENARIO/VARIANT/SEED, for `skidloc eval
 # --runs`, e.g. the slide scores) and prints each variant's pooled slide precision and recall.
 set -euo pipefail
+# KEEP is resolved before the cd below, so a relative DIR is the caller's.
+keep=${KEEP:+$(realpath -m "$KEEP")}
 cd "$(dirname "$0")/.."
-[ $# -ge 2 ] || { sed -n '2,14p' "$0" >&2; exit 2; }
+[ $# -ge 2 ] || { sed -n '2,16p' "$0" >&2; exit 2; }
 scenarios=$1 seeds=$2
 shift 2
 bin=${SKIDLOC_BIN:-build/bin/skidloc}
 robot=$(realpath "${ROBOT:-config/robot.yaml}")
-if [ -n "${KEEP:-}" ]; then
-  mkdir -p "$KEEP" && work=$(realpath "$KEEP")
+if [ -n "$keep" ]; then
+  # A used DIR would mix its old seeds into the medians and the slide scores.
+  if [ -e "$keep" ] && [ -n "$(ls -A "$keep")" ]; then
+    echo "compare_variants.sh: KEEP=$KEEP is not empty" >&2
+    exit 2
+  fi
+  mkdir -p "$keep" && work=$keep
 else
   work=$(mktemp -d)
   trap 'rm -rf "$work"' EXIT
@@ -60,13 +67,13 @@ for sc in $scenarios; do
     done
   done
 done > "$work/all.tsv"
-if [ -n "${KEEP:-}" ]; then
+if [ -n "$keep" ]; then
   for k in "${!cfg[@]}"; do
     runs=()
     for sc in $scenarios; do runs+=("$work/$sc/$k"/*); done
     "$bin" eval --json --runs "${runs[@]}" | jq -r --arg k "$k" \
       '["slides", $k, (.summary.slides.precision // "nan"), (.summary.slides.recall // "nan"),
-        .summary.slides.true_slides, .summary.slides.alerts] | @tsv'
+        (.summary.slides.true_slides // 0), (.summary.slides.alerts // 0)] | @tsv'
   done >> "$work/all.tsv"
 fi
 python3 - "$work/all.tsv" <<'PY'
@@ -99,5 +106,8 @@ if slides:
     print("slide alerts, pooled over every scenario and seed (precision / recall, true slides, alerts)")
     for k in variants:
         p, r, n, a = slides[k]
-        print(f"  {k:12s} {float(p):.2f} / {float(r):.2f}  {n} slides  {a} alerts")
+        if int(n) == 0 and int(a) == 0:
+            print(f"  {k:12s} no slides, no alerts")
+        else:
+            print(f"  {k:12s} {float(p):.2f} / {float(r):.2f}  {n} slides  {a} alerts")
 PY

@@ -178,23 +178,25 @@ TEST(Calibrate, OnlineFromThePapersCoefficientsFindsAConstantIcrOffset)
 	std::sort(errors.begin(), errors.end());
 	EXPECT_LT(errors[1], 0.1) << "median relative S error over the seeds";
 
-	// `calibrate` on the last seed's drive: the comment block says "prior kept" only of a value
-	// that is the prior (S_hat(1) can be unobservable alone and still be set by the constant-S
-	// fallback).
+	// `calibrate` on the last seed's drive: the priors are where the filter starts (flat at the
+	// paper's S(±1)), and the comment block says of each anchor why it has its value. One
+	// sharpness of turn: S1 alone is not observable, S1 > S0 takes the constant-S fallback.
 	const auto out = dir / "kin.calibrated.yaml";
-	const auto j = calibrate((dir / "kin_figure8.rawlog").string(), prior, out);
+	std::string err;
+	const auto j = calibrate((dir / "kin_figure8.rawlog").string(), prior, out, &err);
+	const double start = io::RobotConfig::load(prior.string()).s_model(1.0);
+	EXPECT_NEAR(start, 0.0746, 1e-4);
+	EXPECT_DOUBLE_EQ(j["s0"]["prior"].get<double>(), start);
+	EXPECT_DOUBLE_EQ(j["s1"]["prior"].get<double>(), start);
+	EXPECT_TRUE(j["s0"]["observable"].get<bool>());
+	EXPECT_FALSE(j["s1"]["observable"].get<bool>());
+	ASSERT_NE(err.find("came out above"), std::string::npos) << err;
 	const std::string text = slurp(out);
-	for (const char* k : {"s0", "s1"})
-	{
-		const bool kept = j[k]["value"].get<double>() == j[k]["prior"].get<double>();
-		const std::string name = std::string("S_hat(") + (k[1] == '0' ? "0" : "1") + ")";
-		const auto at = text.find("#   " + name);
-		ASSERT_NE(at, std::string::npos) << name;
-		const auto line = text.substr(at, text.find('\n', at) - at);
-		EXPECT_EQ(line.find("prior kept") != std::string::npos,
-		          !j[k]["observable"].get<bool>() && kept)
-		    << line;
-	}
+	const auto at = text.find("#   S_hat(1)");
+	ASSERT_NE(at, std::string::npos);
+	const auto line = text.substr(at, text.find('\n', at) - at);
+	EXPECT_NE(line.find("set by the warning below"), std::string::npos) << line;
+	EXPECT_EQ(line.find("prior kept"), std::string::npos) << line;
 }
 
 TEST(Calibrate, RecoversTheSecondRobotsLawAndTheFileReproducesIt)

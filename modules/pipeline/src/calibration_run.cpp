@@ -90,7 +90,8 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 
 	CalibrationResult r;
 	const auto& prior = o.config.robot;
-	const auto an = kinematics::SAnchors::of(prior.s_model);
+	// Where the filter started (calibrate learns S always): the prior of S0, S1.
+	const auto an = kinematics::SAnchors::calibrationStart(prior.s_model, prior.s_model_fitted);
 	const double sd_log = o.config.estimator_params.has("s_anchor_std")
 	                          ? o.config.estimator_params["s_anchor_std"].as<double>()
 	                          : (prior.s_model_fitted ? 0.3 : 1.5);
@@ -121,6 +122,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 			const double s_med = an_cal(r.gamma_median);
 			an_cal = {s_med, s_med};
 			r.s0.value = r.s1.value = s_med;
+			r.s0.constant_fallback = r.s1.constant_fallback = true;
 			char b[200];
 			std::snprintf(
 			    b, sizeof b,
@@ -165,9 +167,10 @@ std::string calibrationHeader(const CalibrationResult& r, const std::string& raw
 		    b, sizeof b,
 		    "#   %-12s %8.4g %s  (sigma %.2g %s; prior %.4g, sigma %.2g; %zu samples)%s\n", name,
 		    p.value * unit, u, p.std * unit, u, p.prior * unit, p.prior_std * unit, p.samples,
-		    p.observable         ? ""
-		    : p.value == p.prior ? ": NOT observable, prior kept"
-		                         : ": NOT observable alone, set by the warning below");
+		    p.observable          ? ""
+		    : p.constant_fallback ? ": NOT observable alone, set by the warning below"
+		    : p.value == p.prior  ? ": NOT observable, prior kept"
+		                          : ": NOT observable alone, moved with the other anchor");
 		return std::string(b);
 	};
 	char b[512];
@@ -217,7 +220,7 @@ void plotCalibration(const CalibrationResult& r, const std::string& png)
 	                     "'+' using 1:(lo($1)):(hi($1)) with filledcurves fc rgb '#f0c0c0' "
 	                     "title '+-1 sigma', cal(x) with lines lw 2 lc rgb '#c00000' title "
 	                     "'calibrated (10)', prior(x) with lines lw 2 dt 2 lc rgb '#0060c0' "
-	                     "title 'prior (robot.yaml)'\n";
+	                     "title 'prior (where the online calibration starts)'\n";
 	io::runGnuplot(script, data.string());
 }
 

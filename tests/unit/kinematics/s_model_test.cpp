@@ -74,6 +74,25 @@ TEST(SModel, PaperCoefficients)
 	EXPECT_NEAR(d, (s(-0.5 + 1e-6) - s(-0.5 - 1e-6)) / 2e-6, 1e-6);
 }
 
+TEST(SAnchors, TheCalibrationStartsFlatOnlyFromTheLawNobodyFitted)
+{
+	const SModel paper;  // S(0) = 55 cm, S(±1) = 7.46 cm
+	const SModel fitted{0.02148, 0.036537, 0.276097};
+	// A law to keep (fitted, or S not learned): its own anchors.
+	for (const SModel& m : {paper, fitted})
+	{
+		const auto an = SAnchors::calibrationStart(m, true);
+		EXPECT_DOUBLE_EQ(an.s0, m(0.0));
+		EXPECT_DOUBLE_EQ(an.s1, m(1.0));
+	}
+	// The paper's law, learned: a constant S at its S(±1), flat at every γ.
+	const auto flat = SAnchors::calibrationStart(paper, false);
+	EXPECT_DOUBLE_EQ(flat.s0, paper(1.0));
+	EXPECT_DOUBLE_EQ(flat.s1, paper(1.0));
+	EXPECT_NEAR(flat(0.3), 0.0746, 1e-4);
+	EXPECT_NEAR(flat(0.0), flat(0.8), 1e-15);
+}
+
 TEST(SModelFit, RecoversKnownCoefficientsFromNoisySamples)
 {
 	const SModel truth{0.02148, 0.249, 0.039};

@@ -32,13 +32,13 @@ struct SAnchors
 	double s0 = 0, s1 = 0;  ///< [m], > 0
 
 	static SAnchors of(const SModel& m) { return {m(0.0), m(1.0)}; }
-	/** Where an online calibration of (10) starts: a fitted law's anchors, or without one
-	 *  (`fitted` false: the paper's law) a constant S at its S(±1). The paper's slope is its
-	 *  robot's, and a drive over a narrow band of |γ| cannot correct a slope, only the level
-	 *  there (docs/equations.md, "Online calibration"). */
-	static SAnchors calibrationStart(const SModel& m, bool fitted)
+	/** Where an online calibration of (10) starts: with `keep_law` (a fitted law, or S not
+	 *  learned) the law's anchors; otherwise (the paper's law, learned) a constant S at its
+	 *  S(±1). The paper's slope is its robot's, and a drive over a narrow band of |γ| cannot
+	 *  correct a slope, only the level there (docs/equations.md, "Online calibration"). */
+	static SAnchors calibrationStart(const SModel& m, bool keep_law)
 	{
-		return fitted ? of(m) : SAnchors{m(1.0), m(1.0)};
+		return keep_law ? of(m) : SAnchors{m(1.0), m(1.0)};
 	}
 	/** The equivalent coefficients with a1 kept at `a1` [m]. */
 	SModel coefficients(double a1 = 0.02148) const;
