@@ -201,8 +201,7 @@ void SlipAwareEKF::initialize(const io::RobotConfig& robot, io::YamlSection& par
 	calibrating_s_ = params_.model_errors &&
 	                 (mode == Cal::on || (mode == Cal::automatic && !robot.s_model_fitted));
 	calibrating_wheels_ = params_.model_errors && mode != Cal::off;
-	s_anchor_std_ =
-	    params_.s_anchor_std > 0 ? params_.s_anchor_std : (robot.s_model_fitted ? 0.3 : 1.5);
+	s_anchor_std_ = params_.sAnchorStd(robot.s_model_fitted);
 	StandstillDetector::Parameters sp;
 	sp.settle_time = params_.standstill_settle;
 	sp.wheel_timeout = params_.wheel_timeout;

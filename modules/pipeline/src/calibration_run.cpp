@@ -1,5 +1,7 @@
+#include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/io/csv_table.h>
 #include <skidloc/io/gnuplot.h>
+#include <skidloc/io/yaml_section.h>
 #include <skidloc/kinematics/s_model.h>
 #include <skidloc/pipeline/calibration_run.h>
 #include <skidloc/pipeline/replay.h>
@@ -92,12 +94,11 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	const auto& prior = o.config.robot;
 	// Where the filter started (calibrate learns S always): the prior of S0, S1.
 	const auto an = kinematics::SAnchors::calibrationStart(prior.s_model, prior.s_model_fitted);
-	const double sd_log = o.config.estimator_params.has("s_anchor_std")
-	                          ? o.config.estimator_params["s_anchor_std"].as<double>()
-	                          : (prior.s_model_fitted ? 0.3 : 1.5);
-	const double sd_k = o.config.estimator_params.has("wheel_scale_std")
-	                        ? o.config.estimator_params["wheel_scale_std"].as<double>()
-	                        : 0.05;
+	// Their σ as the filter took them (the replay above has validated these parameters).
+	SlipAwareEKF::Parameters ep;
+	io::YamlSection params(o.config.estimator_params, o.config.file, "estimator.params");
+	ep.loadFrom(params);
+	const double sd_log = ep.sAnchorStd(prior.s_model_fitted), sd_k = ep.wheel_scale_std;
 	const auto cal = sum.value("calibration", nlohmann::json::object());
 	const auto ev = sum.value("estimator_events", nlohmann::json::object());
 	r.s0 = parameter(cal, ev, "s0", "calibration_s_samples", an.s0, an.s0 * sd_log);

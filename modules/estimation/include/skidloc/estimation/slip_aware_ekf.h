@@ -147,6 +147,12 @@ public:
 			automatic
 		} online_calibration = Calibration::automatic;
 		double s_anchor_std = -1, s_anchor_walk = 0.01;  ///< −1: automatic
+		/** `s_anchor_std` in effect: as given, or automatic (0.3 around a fitted law, 1.5
+		 *  without one). */
+		double sAnchorStd(bool fitted) const
+		{
+			return s_anchor_std > 0 ? s_anchor_std : (fitted ? 0.3 : 1.5);
+		}
 		double wheel_scale_std = 0.05, wheel_scale_walk = 1e-4;
 		/** ... and only from samples whose model residual is within this many σ [-], the
 		 *  wheel-radius scale (and β below) only while |ψ̇| is at least this [rad/s]. */
