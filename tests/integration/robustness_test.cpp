@@ -283,6 +283,69 @@ TEST(HeldOutSeeds, TheWheelScaleLearnsTheRimsNotTheTurnsSlip)
 
 namespace
 {
+/** Time average of the (x, y) NEES of states.csv's covariance against the truth. */
+double horizontalNees(const SimRun& r, const fs::path& out)
+{
+	const auto truth = io::CsvTable::read(r.base + ".truth.csv");
+	const auto est = io::CsvTable::read((out / "states.csv").string());
+	const auto tt = truth.numbers("t"), tx = truth.numbers("x"), ty = truth.numbers("y");
+	const auto et = est.numbers("t"), ex = est.numbers("x"), ey = est.numbers("y"),
+	           vx = est.numbers("var_x"), vy = est.numbers("var_y"), cxy = est.numbers("cov_xy");
+	double sum = 0;
+	int n = 0;
+	for (std::size_t i = 0; i < et.size(); ++i)
+	{
+		const auto it = std::lower_bound(tt.begin(), tt.end(), et[i] - 1e-3);
+		if (it == tt.end() || std::abs(*it - et[i]) > 1e-3) continue;
+		const std::size_t k = it - tt.begin();
+		const double dx = ex[i] - (tx[k] - tx[0]), dy = ey[i] - (ty[k] - ty[0]);
+		const double det = vx[i] * vy[i] - cxy[i] * cxy[i];
+		if (!(det > 0)) continue;
+		sum += (vy[i] * dx * dx - 2 * cxy[i] * dx * dy + vx[i] * dy * dy) / det;
+		++n;
+	}
+	EXPECT_GT(n, 100);
+	return sum / std::max(n, 1);
+}
+}  // namespace
+
+TEST(HeldOutSeeds, ASlideTheDefaultKeepsItsConstraintsThroughWidensOnlyItsPositionCovariance)
+{
+	// On kin_strip the robot drifts sideways at 0.25 m/s over the strip while its wheels roll.
+	// The 20-state filter keeps its constraints through the slide (loosening them costs more:
+	// docs/results.md, "The 20-state filter's slide gate"), so the gate's only effect is the
+	// position's covariance: the estimate is the one without the gate to the last digit, and the
+	// covariance admits the drift. Measured on the tuning seeds 301-304: time-averaged NEES of
+	// (x, y, yaw) 142 without the widening, 1.4 with it. Seeds 313, 314 were not looked at.
+	const Setting no_gate{"default, gate_raise 0", ""};
+	for (int seed : {313, 314})
+	{
+		const SimRun r = simulate("kin_strip", seed, false);
+		const auto with_gate = replay(r, kImuSettings[0]);
+		const auto without = replay(r, no_gate, "gate_raise: 9.0 ", "gate_raise: 0.0 ");
+		const auto a = io::CsvTable::read((with_gate / "states.csv").string()),
+		           b = io::CsvTable::read((without / "states.csv").string());
+		for (const char* col : {"x", "y", "yaw", "v_x", "v_y"})
+		{
+			const auto u = a.numbers(col), w = b.numbers(col);
+			ASSERT_EQ(u.size(), w.size()) << col << ", seed " << seed;
+			const auto diff = std::mismatch(u.begin(), u.end(), w.begin());
+			EXPECT_TRUE(diff.first == u.end())
+			    << col << ", seed " << seed << ": from sample " << (diff.first - u.begin())
+			    << " on, " << *diff.first << " against " << *diff.second;
+		}
+		const auto summary = nlohmann::json::parse(slurp(with_gate / "summary.json"));
+		EXPECT_GE(summary["estimator_events"].value("gate_slides", 0), 2) << "seed " << seed;
+		const double nees = horizontalNees(r, with_gate), nees_without = horizontalNees(r, without);
+		// Consistent: about 2 for the two components; the 99 % point of chi2(2) is 9.2.
+		EXPECT_LT(nees, 9.2) << "seed " << seed;
+		EXPECT_GT(nees_without, 5 * nees) << "seed " << seed;
+		EXPECT_GT(a.numbers("var_y").back(), 4 * b.numbers("var_y").back()) << "seed " << seed;
+	}
+}
+
+namespace
+{
 /** The ATE RMSE of out/trajectory.tum against X.gt.tum in 3-D, as `skidloc eval` gives it. */
 double ate3d(const SimRun& r, const fs::path& out)
 {

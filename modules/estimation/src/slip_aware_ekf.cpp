@@ -74,10 +74,20 @@ const std::vector<std::string>& SlipAwareEKF::Parameters::inapplicableKeys(Const
 	// no_slip: no scheme, no slide gate (so no slide σ), no S_hat(gamma) in v_By, no standstill
 	// updates. none: nor any constraint's σ, what the constraints may correct or the online
 	// calibration, which learns from them.
-	static const std::vector<std::string> none_of_slip_aware = {
-	    "scheme",        "gate_raise",         "gate_clear",      "gate_time",
-	    "gate_max_time", "gate_holdoff",       "slide_error_std", "vy_huber",
-	    "s_std",         "standstill_updates", "zupt_std",        "vx_slip"};
+	static const std::vector<std::string> none_of_slip_aware = {"scheme",
+	                                                            "gate_raise",
+	                                                            "gate_clear",
+	                                                            "gate_time",
+	                                                            "gate_max_time",
+	                                                            "gate_holdoff",
+	                                                            "slide_error_std",
+	                                                            "gate_model_errors",
+	                                                            "slide_widens_position",
+	                                                            "vy_huber",
+	                                                            "s_std",
+	                                                            "standstill_updates",
+	                                                            "zupt_std",
+	                                                            "vx_slip"};
 	static const std::vector<std::string> imu_only = []
 	{
 		auto k = none_of_slip_aware;
@@ -132,6 +142,8 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	model_error_time = p.number("model_error_time", model_error_time, pos);
 	constraint_white_std = p.number("constraint_white_std", constraint_white_std, pos);
 	slide_error_std = p.number("slide_error_std", slide_error_std, pos);
+	gate_model_errors = p.boolean("gate_model_errors", gate_model_errors);
+	slide_widens_position = p.boolean("slide_widens_position", slide_widens_position);
 	imu.accel_noise_density = p.number("accel_noise_density", imu.accel_noise_density, pos);
 	imu.gyro_noise_density = p.number("gyro_noise_density", imu.gyro_noise_density, pos);
 	imu.accel_bias_walk = p.number("accel_bias_walk", imu.accel_bias_walk, nonneg);
@@ -180,6 +192,10 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	imu_pitch_std = p.number("imu_pitch_std", imu_pitch_std, nonneg);
 	if (imu_pitch_std > 0 && !model_errors)
 		p.fail("imu_pitch_std", "needs model_errors: true (a state of the 20-state filter)");
+	for (const auto& [key, on] : {std::pair{"gate_model_errors", gate_model_errors},
+	                              std::pair{"slide_widens_position", slide_widens_position}})
+		if (on && !model_errors)
+			p.fail(key, "needs model_errors: true (the 20-state filter's e_x, e_y)");
 	calibration_max_z = p.number("calibration_max_z", calibration_max_z, pos);
 	calibration_min_yaw_rate =
 	    p.number("calibration_min_yaw_rate", calibration_min_yaw_rate, nonneg);
@@ -378,8 +394,10 @@ void SlipAwareEKF::driveParameters(Core& c, double dt) const
 		// The constraints' errors: first-order Markov, e ← φe + w, stationary σ of this
 		// step's conditions (slide_error_std while the gate reports a slide).
 		const double phi = std::exp(-dt / params_.model_error_time);
-		const double sx = was_sliding_ ? params_.slide_error_std : sd_x_;
-		const double sy = was_sliding_ ? params_.slide_error_std : sd_y_;
+		const bool widen = was_sliding_ && !params_.slide_widens_position;
+		const double sx = widen ? params_.slide_error_std : sd_x_;
+		const double sy = widen ? params_.slide_error_std : sd_y_;
+
 		for (const auto& [k, sd] : {std::pair{kEx, sx}, std::pair{kEy, sy}})
 		{
 			c.x[k] *= phi;
@@ -421,6 +439,20 @@ bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 		c.predict(end ? s.accel_body : last_acc_, (end ? s.gyro_body : last_gyro_) - gyro_offset_,
 		          dt, params_.imu, end);
 		driveParameters(c, dt);
+		// A slide the 20-state filter keeps its constraints through (slide_widens_position)
+		// moves the body at up to slide_error_std beyond them, one way for the slide's
+		// length: its position error grows as slide_error_std times the slide's age. Nothing
+		// measures the position, so its variance is all this changes (docs/equations.md,
+		// "The slide gate").
+		if constexpr (kRobust<Core>)
+			if (was_sliding_ && params_.slide_widens_position)
+			{
+				const double s2 = std::pow(params_.slide_error_std, 2),
+				             q = s2 * (std::pow(slide_age_ + dt, 2) - std::pow(slide_age_, 2));
+				c.P(kP, kP) += q;
+				c.P(kP + 1, kP + 1) += q;
+			}
+		slide_age_ = was_sliding_ ? slide_age_ + dt : 0.0;
 	}
 	last_acc_ = s.accel_body;
 	last_gyro_ = s.gyro_body;

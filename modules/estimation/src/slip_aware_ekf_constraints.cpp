@@ -68,7 +68,9 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	W2_.setZero();
 	typename Core::Vec K;
 	const auto keep = [&](int axis) { W2_.col(axis) = K.template segment<3>(kV); };
-	typename Core::Vec mask = constraintMask<Core>(was_sliding_);
+	// A slide that widens only the position changes nothing the constraints correct.
+	typename Core::Vec mask =
+	    constraintMask<Core>(was_sliding_ && !(kRobust<Core> && params_.slide_widens_position));
 	// β is told apart from the tilt only by turning: a consider state otherwise, so that the
 	// straights move it neither directly nor through its correlations.
 	const bool turning = std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate;
@@ -176,8 +178,13 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	{
 		// One gate for the pair: a slide moves the body velocity in a direction that turns
 		// with the robot, so it shows in one axis or the other.
-		const double nis = (m.vx ? std::pow(px.normalised(Rx), 2) : 0.0) +
-		                   (vy ? std::pow(py.normalised(Ry), 2) : 0.0);
+		double nis = (m.vx ? std::pow(px.normalised(Rx), 2) : 0.0) +
+		             (vy ? std::pow(py.normalised(Ry), 2) : 0.0);
+		// With e_x, e_y as states each update moves most of a slide into them before the
+		// next: their own normalised squares keep the slide in the NIS.
+		if constexpr (kRobust<Core>)
+			if (params_.gate_model_errors)
+				nis += std::pow(c.x[kEx] / sd_x_, 2) + (vy ? std::pow(c.x[kEy] / sd_y_, 2) : 0.0);
 		const bool sliding = gate_.sliding(nis, last_dt_);
 		if (sliding && !was_sliding_) ++events_.gate_slides;
 		if (sliding) ++events_.gate_sliding_samples;

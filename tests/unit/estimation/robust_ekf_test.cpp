@@ -372,4 +372,9 @@ TEST(SlipAwareEKF, ConfigErrorsNameTheKey)
 	expectError("{estimate_biases: true, imu_pitch_std: 0.03}", "imu_pitch_std");
 	expectError("{estimate_biases: true, model_errors: true, imu_pitch_std: -1}", "imu_pitch_std");
 	EXPECT_NO_THROW(makeEkf("{estimate_biases: true, model_errors: true, imu_pitch_std: 0.03}"));
+	// So are e_x, e_y, which the gate's model-error NIS and the position widening act on.
+	expectError("{estimate_biases: true, gate_model_errors: true}", "gate_model_errors");
+	expectError("{slide_widens_position: true}", "slide_widens_position");
+	EXPECT_NO_THROW(makeEkf("{estimate_biases: true, model_errors: true, gate_model_errors: true, "
+	                        "slide_widens_position: true}"));
 }

@@ -71,6 +71,17 @@ public:
 		double constraint_white_std = 0.005;
 		/** σ of the constraints' error while the gate reports a slide [m/s]. */
 		double slide_error_std = 0.3;
+		/** With model_errors: the gate also counts the estimated errors' own normalised
+		 *  squares ê_x²/σ_x² + ê_y²/σ_y², so that a slide the states e_x, e_y have absorbed
+		 *  still counts (the innovation alone stays within 3σ: docs/equations.md, "The slide
+		 *  gate"). */
+		bool gate_model_errors = false;
+		/** With model_errors, what a slide the gate reports changes: false, the constraints
+		 *  (e_x, e_y take σ slide_error_std, and they teach no bias, tilt or robot
+		 *  parameter); true, only the covariance of the horizontal position, whose variance
+		 *  grows by (slide_error_std t)², t the slide's age: the estimate is that of a
+		 *  filter without the gate, its covariance admits the slide. */
+		bool slide_widens_position = false;
 		estimation::ImuNoise imu;
 		/** σ of the constraints' errors: σ(v_Bx) = vx_std + vx_rel |v| [m/s], σ(v_By) =
 		 *  vy_std + s_std |ψ̇| [m/s], s_std [m] being the spread of S around Ŝ(γ). With
@@ -209,6 +220,7 @@ private:
 	estimation::StaticAlignment alignment_{1.0, 10};
 	estimation::ConstraintGate gate_;
 	bool was_still_ = false, was_sliding_ = false;
+	double slide_age_ = 0;                                   ///< since the gate's slide started [s]
 	Eigen::Vector3d gyro_offset_ = Eigen::Vector3d::Zero();  ///< from the alignment (9 states)
 	Eigen::Vector3d last_acc_ = Eigen::Vector3d::Zero(), last_gyro_ = Eigen::Vector3d::Zero();
 	Eigen::Vector3d omega_ = Eigen::Vector3d::Zero();  ///< bias-corrected body rate [rad/s]
