@@ -12,6 +12,9 @@ yaw_inertia: 0.50           # I_G [kg m^2] about G; solid box m(l^2 + w^2)/12 wi
 mass_centre_x: 0.03         # x of the mass centre ahead of G [m] (battery and electronics forward); in [-L/2, L/2], default 0
 max_wheel_speed: 15.0       # motor limit [rad/s] (about 143 rpm); in [0.1, 500], default 15
 encoder_ticks_per_rev: 19150  # encoder ticks per WHEEL revolution; integer in [1, 1e8] (Pioneer-class drive, approximately: 500-tick motor encoders behind a 38.3:1 gearbox)
+# effective_track_width: 0.43  # optional: W_e [m], the width for which r (w_R - w_L)/W_e is the
+                            # yaw rate of wheel odometry (WheelOdometry); a skid-steered robot's is
+                            # 1 to about 2.5 W. `skidloc calibrate` writes it; in [W/2, 5 W]
 
 imu:                        # IMU location (x_M, y_M, z_M) in B [m], each in [-10, 10]
   x: 0.0

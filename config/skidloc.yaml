@@ -23,6 +23,13 @@ estimator:
     s_anchor_walk: 0.01     # their random walk [1/sqrt(s)], >= 0
     wheel_scale_std: 0.05   # prior sigma of the wheel-radius scale [-], > 0
     wheel_scale_walk: 1.0e-4  # its random walk [1/sqrt(s)], >= 0
+    # track_width_std:      # prior sigma of the effective track width W_e, relative [-], > 0
+                            # (default 0.1 around robot.yaml's effective_track_width, 0.5 around
+                            # track_width without one); learned with the wheel scale, from steady
+                            # turns, for wheel odometry (the EKF's yaw is the gyro's)
+    track_width_walk: 1.0e-3  # its random walk, relative [1/sqrt(s)], >= 0
+    track_width_spread: 0.1   # sigma of one turning sample's W_e, relative [-], > 0 (correlated
+                            # over model_error_time: docs/equations.md "The effective track width")
     imu_pitch_std: 0.0      # prior sigma of the IMU's mounting pitch against the body [rad], learned
                             # from v_Bz (with model_errors; summary.json's calibration.imu_pitch_deg);
                             # while turning; 0: the IMU's axes are the body's. Set 0.035 (2 deg) when

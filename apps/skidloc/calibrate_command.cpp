@@ -64,6 +64,7 @@ int runCalibrate(const CalibrateArgs& a)
 		j["s0"] = toJson(r.s0);
 		j["s1"] = toJson(r.s1);
 		j["wheel_scale"] = toJson(r.wheel_scale);
+		j["effective_track_width"] = toJson(r.track_width);
 		j["s_model"] = {
 		    {"a1", r.robot.s_model.a1}, {"a2", r.robot.s_model.a2}, {"a3", r.robot.s_model.a3}};
 		j["wheel_radius"] = r.robot.wheel_radius;
@@ -86,7 +87,8 @@ void addCalibrateCommand(CLI::App& app)
 	auto* cmd = app.add_subcommand(
 	    "calibrate",
 	    "Learn this robot's S_hat(gamma) (eq. 10, through its values at gamma = 0 and |gamma| = "
-	    "1) and its effective wheel radius from a rawlog with an IMU and wheel encoders, without "
+	    "1), its effective wheel radius and its effective track width (the one wheel odometry's "
+	    "yaw rate needs) from a rawlog with an IMU and wheel encoders, without "
 	    "ground truth (the online calibration of SlipAwareEKF run over the log), and write a "
 	    "robot.yaml that replay and live load as they are. What the data cannot tell (no "
 	    "turning, no turning at several turn ratios) keeps the prior, and says so.");

@@ -71,7 +71,9 @@ json toJson(const skidloc_msgs::msg::dds_::Calibration_& m)
 	        {"wheel_scale", m.wheel_scale()},
 	        {"s0_std", m.s0_std()},
 	        {"s1_std", m.s1_std()},
-	        {"wheel_scale_std", m.wheel_scale_std()}};
+	        {"wheel_scale_std", m.wheel_scale_std()},
+	        {"track_width", m.track_width()},
+	        {"track_width_std", m.track_width_std()}};
 }
 
 template <class Msg>

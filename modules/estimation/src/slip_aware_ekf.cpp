@@ -25,6 +25,7 @@ std::map<std::string, std::size_t> SlipAwareEKF::Events::named() const
 		if (n) m[name] = n;
 	};
 	add("calibration_s_samples", calibration_s_samples);
+	add("calibration_track_samples", calibration_track_samples);
 	add("calibration_wheel_samples", calibration_wheel_samples);
 	add("filter_resets", filter_resets);
 	add("gate_slides", gate_slides);
@@ -94,8 +95,9 @@ const std::vector<std::string>& SlipAwareEKF::Parameters::inapplicableKeys(Const
 		for (const char* x :
 		     {"vx_std", "vx_rel", "vy_std", "vz_std", "response_time", "constraint_white_std",
 		      "constraints_correct", "online_calibration", "s_anchor_std", "s_anchor_walk",
-		      "wheel_scale_std", "wheel_scale_walk", "calibration_max_z",
-		      "calibration_min_yaw_rate", "imu_pitch_std"})
+		      "wheel_scale_std", "wheel_scale_walk", "track_width_std", "track_width_walk",
+		      "track_width_spread", "calibration_max_z", "calibration_min_yaw_rate",
+		      "imu_pitch_std"})
 			k.push_back(x);
 		return k;
 	}();
@@ -189,6 +191,9 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	s_anchor_walk = p.number("s_anchor_walk", s_anchor_walk, nonneg);
 	wheel_scale_std = p.number("wheel_scale_std", wheel_scale_std, pos);
 	wheel_scale_walk = p.number("wheel_scale_walk", wheel_scale_walk, nonneg);
+	if (p.has("track_width_std")) track_width_std = p.number("track_width_std", pos);
+	track_width_walk = p.number("track_width_walk", track_width_walk, nonneg);
+	track_width_spread = p.number("track_width_spread", track_width_spread, pos);
 	imu_pitch_std = p.number("imu_pitch_std", imu_pitch_std, nonneg);
 	if (imu_pitch_std > 0 && !model_errors)
 		p.fail("imu_pitch_std", "needs model_errors: true (a state of the 20-state filter)");
@@ -224,6 +229,13 @@ void SlipAwareEKF::initialize(const io::RobotConfig& robot, io::YamlSection& par
 	standstill_ = StandstillDetector(sp);
 	alignment_ = StaticAlignment(params_.alignment_time, 10);
 	gate_ = ConstraintGate(params_.gate);
+	TrackWidthEstimate::Parameters tp;
+	const bool calibrated = robot.effective_track_width > 0;
+	tp.prior_std = params_.trackWidthStd(calibrated);
+	tp.walk = params_.track_width_walk;
+	tp.spread = params_.track_width_spread;
+	tp.correlation_time = params_.model_error_time;
+	track_width_ = TrackWidthEstimate(robot.yawTrackWidth(), tp);
 }
 
 bool SlipAwareEKF::onWheelSpeeds(const WheelSpeedSample& s)
@@ -453,6 +465,7 @@ bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 				c.P(kP + 1, kP + 1) += q;
 			}
 		slide_age_ = was_sliding_ ? slide_age_ + dt : 0.0;
+		if (calibrating_wheels_) track_width_.predict(dt);
 	}
 	last_acc_ = s.accel_body;
 	last_gyro_ = s.gyro_body;

@@ -200,9 +200,9 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		const auto z = [](double nu, double hph, double sd)
 		{ return std::abs(nu) / std::sqrt(hph + sd * sd); };
 		const double zmax = params_.calibration_max_z;
-		if ((m.vx && z(innovation_.x(), px.HPH, sd_x_) > zmax) ||
-		    (vy && z(innovation_.y(), py.HPH, sd_y_) > zmax))
-			mask.template segment<3>(kS0).setZero();
+		const bool explained = !((m.vx && z(innovation_.x(), px.HPH, sd_x_) > zmax) ||
+		                         (vy && z(innovation_.y(), py.HPH, sd_y_) > zmax));
+		if (!explained) mask.template segment<3>(kS0).setZero();
 		if (!learning_k) mask[kWheelScale] = 0;
 		// What the calibration has learned from, for `skidloc calibrate` and summary.json.
 		if (calibrating_s_ && mask[kS0] != 0 && m.vy &&
@@ -210,6 +210,17 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 			++events_.calibration_s_samples;
 		if (calibrating_wheels_ && mask[kWheelScale] != 0 && m.vx)
 			++events_.calibration_wheel_samples;
+		// The effective track width from the same steady, non-sliding turns, where the
+		// wheels' yaw rate k r (ω_R − ω_L)/W_e and the gyro's agree: not while the wheels'
+		// yaw rate changes faster than its spread within response_time (the body lags them).
+		const double spread = params_.track_width_spread * std::abs(yaw_rate_);
+		if (calibrating_wheels_ && turning && explained && !was_sliding_ &&
+		    T * accel_envelope_.y() <= spread && last_dt_ > 0)
+		{
+			track_width_.update(wheelScale(c) * robot_.wheel_radius * (wh.omega_r - wh.omega_l),
+			                    yaw_rate_, last_dt_);
+			++events_.calibration_track_samples;
+		}
 	}
 	if (m.vx) c.apply(px, Rx, &K, 0, &mask), keep(0);
 	if (vy)

@@ -21,6 +21,9 @@ void WheelOdometry::initialize(const io::RobotConfig& robot, io::YamlSection& pa
 {
 	params_.loadFrom(params);
 	geometry_ = robot.geometry();
+	// Without slips the yaw rate is r (ω_R − ω_L)/W_e: robot.yaml's effective track width
+	// when calibrated (`skidloc calibrate`), the wheel spacing otherwise.
+	geometry_.track_width = robot.yawTrackWidth();
 	if (!params_.lateral_from_s_model) geometry_.s_model = kinematics::SModel{0.0, 0.0, 1.0};
 }
 

@@ -41,6 +41,10 @@ RobotConfig RobotConfig::fromYaml(YamlSection& y)
 	c.mass_centre_x =
 	    y.number("mass_centre_x", 0.0, S::between(-0.5 * c.wheelbase, 0.5 * c.wheelbase));
 	c.max_wheel_speed = y.number("max_wheel_speed", c.max_wheel_speed, sensible(0.1, 500));
+	// A skid-steered robot's wheels slip sideways in a turn: W_e is W to about 2.5 W.
+	if (y.has("effective_track_width"))
+		c.effective_track_width =
+		    y.number("effective_track_width", sensible(0.5 * c.track_width, 5 * c.track_width));
 
 	y.rejectUnknownKeys();
 	return c;
@@ -72,6 +76,14 @@ std::string RobotConfig::toYaml(const std::string& header) const
 	    max_wheel_speed, encoder_ticks_per_rev, imu_position.x(), imu_position.y(),
 	    imu_position.z());
 	std::string out = b;
+	if (effective_track_width > 0)
+	{
+		std::snprintf(b, sizeof b,
+		              "effective_track_width: %.9g # W_e [m]: r (w_R - w_L)/W_e is the yaw rate "
+		              "(wheel odometry); in [W/2, 5 W]\n",
+		              effective_track_width);
+		out += b;
+	}
 	if (s_model_fitted)
 	{
 		std::snprintf(

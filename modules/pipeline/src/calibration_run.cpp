@@ -104,6 +104,9 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	r.s0 = parameter(cal, ev, "s0", "calibration_s_samples", an.s0, an.s0 * sd_log);
 	r.s1 = parameter(cal, ev, "s1", "calibration_s_samples", an.s1, an.s1 * sd_log);
 	r.wheel_scale = parameter(cal, ev, "wheel_scale", "calibration_wheel_samples", 1.0, sd_k);
+	const double w0 = prior.yawTrackWidth();
+	r.track_width = parameter(cal, ev, "track_width", "calibration_track_samples", w0,
+	                          w0 * ep.trackWidthStd(prior.effective_track_width > 0));
 	r.duration = sum.value("duration", 0.0);
 	r.states_csv = o.work_dir + "/states.csv";
 	residual(r.states_csv, r);
@@ -141,7 +144,12 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 		r.robot.wheel_radius = prior.wheel_radius * r.wheel_scale.value;
 	else
 		r.wheel_scale.value = 1.0;
-	if (!r.s0.observable && !r.s1.observable && !r.wheel_scale.observable)
+	if (r.track_width.observable)
+		r.robot.effective_track_width = r.track_width.value;
+	else
+		r.track_width.value = r.track_width.prior;
+	if (!r.s0.observable && !r.s1.observable && !r.wheel_scale.observable &&
+	    !r.track_width.observable)
 		r.warnings.push_back(
 		    "nothing observable in this data (it needs turning at several "
 		    "turn ratios while moving): the prior is kept");
@@ -152,6 +160,17 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 		              "the wheels' effective radius is %.1f %% off robot.yaml's: check "
 		              "wheel_radius and encoder_ticks_per_rev",
 		              100 * (r.wheel_scale.value - 1));
+		r.warnings.push_back(b);
+	}
+	if (const double m = r.track_width.value / prior.track_width;
+	    r.track_width.observable && (m < 0.9 || m > 2.5))
+	{
+		char b[240];
+		std::snprintf(b, sizeof b,
+		              "the effective track width is %.2f times robot.yaml's track_width (a "
+		              "skid-steered robot gives 1 to about 2.5): check track_width, "
+		              "wheel_radius and encoder_ticks_per_rev",
+		              m);
 		r.warnings.push_back(b);
 	}
 	if (sum.contains("warnings"))
@@ -185,6 +204,7 @@ std::string calibrationHeader(const CalibrationResult& r, const std::string& raw
 	h += line("S_hat(0)", r.s0, 100, "cm");
 	h += line("S_hat(1)", r.s1, 100, "cm");
 	h += line("wheel scale", r.wheel_scale, 1, "");
+	h += line("track width", r.track_width, 100, "cm");
 	for (const auto& w : r.warnings) h += "# warning: " + w + "\n";
 	return h + "\n";
 }

@@ -138,6 +138,12 @@ static json calibrationJson(const estimation::EstimatorState& st, const Pipeline
 	          {"wheel_scale", cal.wheel_scale},
 	          {"wheel_scale_std", cal.wheel_scale_std},
 	          {"wheel_radius", cal.wheel_scale * c.robot.wheel_radius}};
+	if (std::isfinite(cal.track_width))
+	{
+		j["track_width"] = cal.track_width;
+		j["track_width_std"] = cal.track_width_std;
+		j["track_multiplier"] = cal.track_width / c.robot.track_width;
+	}
 	if (std::isfinite(cal.imu_pitch))
 	{
 		j["imu_pitch_deg"] = cal.imu_pitch * 180 / M_PI;

@@ -23,13 +23,14 @@ io::RobotConfig robot()
 	return r;
 }
 
-std::shared_ptr<Estimator> makeOdometry(const std::string& params_yaml = "{}")
+std::shared_ptr<Estimator> makeOdometry(const std::string& params_yaml = "{}",
+                                        const io::RobotConfig& r = robot())
 {
 	registerAllClasses_skidloc_mrpt();
 	auto est = estimation::createEstimator("skidloc::WheelOdometry");
 	io::YamlSection p(mrpt::containers::yaml::FromText(params_yaml), "test.yaml",
 	                  "estimator.params");
-	est->initialize(robot(), p);
+	est->initialize(r, p);
 	return est;
 }
 }  // namespace
@@ -109,6 +110,19 @@ TEST(WheelOdometry, FullCircleReturnsToStartWithGrowingUncertainty)
 	EXPECT_NEAR(st.position.y(), 0.0, 1e-6);
 	EXPECT_NEAR(st.yaw_rate, -1.0, 1e-12);
 	EXPECT_NEAR(st.velocity_body.y(), st.s_hat, 1e-12);  // v_y = −Ŝψ̇, ψ̇ = −1
+}
+
+TEST(WheelOdometry, TurnsAtTheRateOfTheEffectiveTrackWidth)
+{
+	// r (ω_R − ω_L)/W: 0.1 · 4 / 0.4 = 1 rad/s with the wheel spacing, 1/1.5 rad/s with a
+	// calibrated W_e of 1.5 W (robot.yaml's effective_track_width).
+	auto plain = makeOdometry();
+	auto r = robot();
+	r.effective_track_width = 0.6;
+	auto calibrated = makeOdometry("{}", r);
+	for (auto* e : {plain.get(), calibrated.get()}) e->onWheelSpeeds({0.01, 0.01, 4.0, 8.0});
+	EXPECT_NEAR(plain->state().yaw_rate, 1.0, 1e-12);
+	EXPECT_NEAR(calibrated->state().yaw_rate, 1.0 / 1.5, 1e-12);
 }
 
 TEST(WheelOdometry, OdometryIncrementsCompose)

@@ -12,6 +12,7 @@
 #include <skidloc/estimation/ekf_core.h>
 #include <skidloc/estimation/estimator.h>
 #include <skidloc/estimation/standstill.h>
+#include <skidloc/estimation/track_width.h>
 #include <skidloc/kinematics/s_model.h>
 #include <skidloc/kinematics/skid_steer_motion.h>
 
@@ -165,6 +166,16 @@ public:
 			return s_anchor_std > 0 ? s_anchor_std : (fitted ? 0.3 : 1.5);
 		}
 		double wheel_scale_std = 0.05, wheel_scale_walk = 1e-4;
+		/** The effective track width W_e (TrackWidthEstimate), learned with the wheel-radius
+		 *  scale from steady turns: prior σ relative to robot.yaml's `effective_track_width`
+		 *  (−1: automatic, 0.1 around a calibrated one, 0.5 around track_width without), its
+		 *  random walk [1/√s] and a sample's relative spread [-]. It does not feed back
+		 *  into the filter (the yaw is the gyro's): wheel odometry uses it. */
+		double track_width_std = -1, track_width_walk = 1e-3, track_width_spread = 0.1;
+		double trackWidthStd(bool calibrated) const
+		{
+			return track_width_std > 0 ? track_width_std : (calibrated ? 0.1 : 0.5);
+		}
 		/** ... and only from samples whose model residual is within this many σ [-], the
 		 *  wheel-radius scale (and β below) only while |ψ̇| is at least this [rad/s]. */
 		double calibration_max_z = 2.0, calibration_min_yaw_rate = 0.3;
@@ -219,6 +230,7 @@ private:
 	estimation::StandstillDetector standstill_;
 	estimation::StaticAlignment alignment_{1.0, 10};
 	estimation::ConstraintGate gate_;
+	estimation::TrackWidthEstimate track_width_;
 	bool was_still_ = false, was_sliding_ = false;
 	double slide_age_ = 0;                                   ///< since the gate's slide started [s]
 	Eigen::Vector3d gyro_offset_ = Eigen::Vector3d::Zero();  ///< from the alignment (9 states)
@@ -241,7 +253,7 @@ private:
 		            imu_out_of_order = 0, imu_gaps = 0, static_alignment = 0, filter_resets = 0,
 		            gate_slides = 0, gate_sliding_samples = 0, standstill_periods = 0,
 		            standstill_rate_rejected = 0, calibration_s_samples = 0,
-		            calibration_wheel_samples = 0;
+		            calibration_wheel_samples = 0, calibration_track_samples = 0;
 		/** The non-zero counters by name (summary.json's estimator_events). */
 		std::map<std::string, std::size_t> named() const;
 	} events_;

@@ -23,6 +23,15 @@ struct RobotConfig
 	bool s_model_fitted = false;    ///< robot.yaml gives s_model (else the paper's law applies)
 	double mass_centre_x = 0;       ///< x of the mass centre in B [m] (optional, default 0)
 	double max_wheel_speed = 15.0;  ///< motor limit |ω| [rad/s] (optional)
+	/** W_e [m]: the width for which r (ω_R − ω_L)/W_e is the yaw rate (optional, from
+	 *  `skidloc calibrate`; 0: not given). Wheel odometry's; the EKF's yaw is the gyro's. */
+	double effective_track_width = 0;
+
+	/** The track width of wheel odometry's yaw rate: effective_track_width, or W. */
+	double yawTrackWidth() const
+	{
+		return effective_track_width > 0 ? effective_track_width : track_width;
+	}
 
 	kinematics::SkidSteerGeometry geometry() const { return {wheel_radius, track_width, s_model}; }
 	/** The parameters of the planar dynamics (modules/dynamics) for this robot. */

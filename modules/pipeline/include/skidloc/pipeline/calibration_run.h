@@ -33,6 +33,7 @@ struct CalibratedParameter
 struct CalibrationResult
 {
 	CalibratedParameter s0, s1, wheel_scale;  ///< Ŝ(0), Ŝ(±1) [m], wheel-radius scale [-]
+	CalibratedParameter track_width;          ///< effective track width W_e [m]
 	io::RobotConfig robot;                    ///< the prior with what was observable
 	double residual_rms = 0;  ///< of S − Ŝ(γ) over turning, non-sliding samples [m]
 	std::size_t residual_n = 0;
