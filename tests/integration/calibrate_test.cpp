@@ -313,6 +313,27 @@ TEST(Calibrate, AWheelRadiusFarFromTheDataIsMeasuredAndWarned)
 	EXPECT_NEAR(j["wheel_scale"]["value"].get<double>(), 0.8, 0.05);
 }
 
+TEST(Calibrate, ATrackWidthFarFromTheDataIsMeasuredAndWarned)
+{
+	// robot.yaml says the wheels are twice as far apart as on the robot that drove: the
+	// learned W_e is the data's (1.06 × 0.40 m), 0.53 of the file's track width, and said so.
+	const auto dir = freshDir("calibrate_far_track");
+	const auto robot = kSrc + "/config/robot.yaml";
+	const auto rawlog = simulate("figure8", 408, robot, dir);
+	std::string text = slurp(robot);
+	const std::string key = "track_width: 0.40";
+	const auto at = text.find(key);
+	ASSERT_NE(at, std::string::npos);
+	text.replace(at, key.size(), "track_width: 0.80");
+	const auto wrong = dir / "wrong.yaml";
+	std::ofstream(wrong) << text;
+	std::string err;
+	const auto j = calibrate(rawlog, wrong, dir / "out.yaml", &err);
+	EXPECT_NE(err.find("effective track width is 0.5"), std::string::npos) << err;
+	ASSERT_TRUE(j["effective_track_width"]["observable"].get<bool>());
+	EXPECT_NEAR(j["effective_track_width"]["value"].get<double>(), 1.06 * 0.40, 0.02);
+}
+
 TEST(Calibrate, StraightDrivingKeepsThePriorAndSaysSo)
 {
 	const auto dir = freshDir("calibrate_straight");
