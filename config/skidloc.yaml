@@ -61,14 +61,16 @@ estimator:
     gate_max_time: 3.0      # a slide ends after this long at the latest [s]
     gate_holdoff: 1.0       # and no new one starts for this long after one ended [s]
     slide_error_std: 0.3    # sigma of the constraints' error while sliding [m/s]; with the two
-                            # keys below (20 states) the rate at which the position's sigma grows
-                            # through a slide instead: sigma += slide_error_std * its length
+                            # keys below (20 states) the speed a slide may add instead: over a
+                            # slide of length t the position's variance grows by
+                            # (slide_error_std t)^2
     gate_model_errors: true # the gate also counts e_x, e_y against their sigma (they absorb a slide
                             # a sample at a time, so the innovation alone never opens it; 20 states)
     slide_widens_position: true  # a slide widens only the position's covariance: the constraints
                             # stay (loosening them cost more than the slide, docs/equations.md
                             # "The slide gate"), the estimate is the one without the gate, and the
-                            # covariance admits the slide (kin_strip's NEES 142 -> 1.4)
+                            # covariance admits the slide (kin_strip's 10-run NEES on seeds
+                            # 201-210: 145 -> 1.44, docs/results.md)
     constraints_correct: [position, velocity, tilt, accel_bias]  # what the constraints may correct
                             # (also: yaw, gyro_bias); the others are corrected only at standstill
     standstill_updates: true  # zero-velocity and zero-rate updates while the wheels stand still

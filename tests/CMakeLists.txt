@@ -36,6 +36,7 @@ target_link_libraries(skidloc_test_utils PUBLIC ${SKIDLOC_MRPT_CORE} PRIVATE GTe
 skidloc_add_test(plugin_test
   SOURCES unit/estimation/action_test.cpp unit/estimation/estimator_test.cpp unit/estimation/ekf_test.cpp
     unit/estimation/state_observation_test.cpp unit/estimation/robust_ekf_test.cpp
+    unit/estimation/track_width_estimate_test.cpp
   DEPS skidloc::skidloc_mrpt skidloc::pipeline skidloc_test_utils)
 target_compile_definitions(plugin_test PRIVATE
   SKIDLOC_PLUGIN_PATH="$<TARGET_FILE:skidloc_mrpt>"

@@ -231,16 +231,16 @@ TEST(Calibrate, RecoversTheSecondRobotsLawAndTheFileReproducesIt)
 
 namespace
 {
-/** The data's effective track width: least squares of r (ω_R − ω_L) = W_e ψ̇ over the
- *  truth's turning samples (|ψ̇| > 0.3 rad/s), with the robot's true wheel radius. */
-double trueTrackWidth(const std::string& rawlog, double wheel_radius)
+/** What wheel odometry's yaw rate needs, W_e/r: least squares of ω_R − ω_L = (W_e/r) ψ̇ over
+ *  the truth's turning samples (|ψ̇| > 0.3 rad/s). */
+double trueTrackGain(const std::string& rawlog)
 {
 	const auto truth = io::CsvTable::read(rawlog.substr(0, rawlog.size() - 7) + ".truth.csv");
 	const auto w = truth.numbers("yaw_rate"), l = truth.numbers("omega_l"),
 	           r = truth.numbers("omega_r");
 	double num = 0, den = 0;
 	for (std::size_t i = 0; i < w.size(); ++i)
-		if (std::abs(w[i]) > 0.3) num += wheel_radius * (r[i] - l[i]) * w[i], den += w[i] * w[i];
+		if (std::abs(w[i]) > 0.3) num += (r[i] - l[i]) * w[i], den += w[i] * w[i];
 	return num / den;
 }
 }  // namespace
@@ -255,15 +255,16 @@ TEST(Calibrate, LearnsTheEffectiveTrackWidthThatWheelOdometryNeeds)
 	// 3.38 → 0.28 m). Seeds 244 and 245 were not looked at before this test.
 	const auto dir = freshDir("calibrate_track");
 	const auto robot = kSrc + "/config/robot.yaml";
-	const double W = io::RobotConfig::load(robot).track_width;
+	const auto yaml = io::RobotConfig::load(robot);
 	for (const auto& [scenario, seed, ratio] :
 	     {std::tuple{"figure8", 244, 1.06}, std::tuple{"kin_figure8", 245, 1.35}})
 	{
 		const auto sub = dir / scenario;
 		fs::create_directories(sub);
 		const auto rawlog = simulate(scenario, seed, robot, sub);
-		const double truth = trueTrackWidth(rawlog, io::RobotConfig::load(robot).wheel_radius);
-		EXPECT_NEAR(truth / W, ratio, 0.1) << scenario;
+		// The simulated wheels are robot.yaml's: W_e = r × the gain.
+		const double gain = trueTrackGain(rawlog), truth = gain * yaml.wheel_radius;
+		EXPECT_NEAR(truth / yaml.track_width, ratio, 0.1) << scenario;
 		const auto out = sub / "calibrated.yaml";
 		const auto j = calibrate(rawlog, robot, out);
 		const auto& t = j["effective_track_width"];
@@ -273,8 +274,10 @@ TEST(Calibrate, LearnsTheEffectiveTrackWidthThatWheelOdometryNeeds)
 		// Its σ says how far it may be.
 		EXPECT_LT(std::abs(t["value"].get<double>() - truth), 3 * t["std"].get<double>())
 		    << scenario;
+		// What the written file gives wheel odometry: its W_e over its (scaled) radius.
 		const auto cal = io::RobotConfig::load(out.string());
 		EXPECT_NEAR(cal.effective_track_width, t["value"].get<double>(), 1e-6) << scenario;
+		EXPECT_NEAR(cal.effective_track_width / cal.wheel_radius, gain, 0.03 * gain) << scenario;
 		// Wheel odometry's heading with the calibrated file against robot.yaml's.
 		const auto odometry = [&](const fs::path& robot_file, const std::string& name)
 		{
@@ -332,6 +335,16 @@ TEST(Calibrate, ATrackWidthFarFromTheDataIsMeasuredAndWarned)
 	EXPECT_NE(err.find("effective track width is 0.5"), std::string::npos) << err;
 	ASSERT_TRUE(j["effective_track_width"]["observable"].get<bool>());
 	EXPECT_NEAR(j["effective_track_width"]["value"].get<double>(), 1.06 * 0.40, 0.02);
+	EXPECT_NEAR(io::RobotConfig::load((dir / "out.yaml").string()).effective_track_width,
+	            j["effective_track_width"]["value"].get<double>(), 1e-6);
+	// Two and a half times: 0.42 of the file's W is less than effective_track_width may be
+	// (W/2). Not written, said so, and the file still loads.
+	text.replace(text.find("track_width: 0.80"), 17, "track_width: 1.00");
+	std::ofstream(wrong) << text;
+	const auto j2 = calibrate(rawlog, wrong, dir / "out2.yaml", &err);
+	EXPECT_NE(err.find("not written"), std::string::npos) << err;
+	EXPECT_FALSE(j2["effective_track_width"]["observable"].get<bool>());
+	EXPECT_EQ(io::RobotConfig::load((dir / "out2.yaml").string()).effective_track_width, 0.0);
 }
 
 TEST(Calibrate, StraightDrivingKeepsThePriorAndSaysSo)
@@ -392,7 +405,7 @@ TEST(Calibrate, StatesCsvAndSummaryCarryTheEstimates)
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	const auto t = io::CsvTable::read((dir / "states.csv").string());
 	const auto s = json::parse(slurp(dir / "summary.json"));
-	for (const char* k : {"s0", "s1", "wheel_scale", "track_width"})
+	for (const char* k : {"s0", "s1", "wheel_scale", "effective_track_width"})
 	{
 		const auto col = t.numbers(k), sd = t.numbers(std::string(k) + "_std");
 		ASSERT_FALSE(col.empty()) << k;

@@ -146,6 +146,11 @@ TEST(DdsEndToEnd, CalibrationIsPublishedWithTheState)
 	            0.005);
 	EXPECT_LT(c["wheel_scale_std"].get<double>(), 0.05);
 	EXPECT_GT(c["s0"].get<double>(), 0.0);
+	// The effective track width too (1.06 W on this robot's simulated tyres, W = 0.40 m).
+	EXPECT_NEAR(c["effective_track_width"].get<double>(),
+	            s["calibration"]["effective_track_width"].get<double>(), 0.005);
+	EXPECT_NEAR(c["effective_track_width"].get<double>(), 0.425, 0.02);
+	EXPECT_LT(c["effective_track_width_std"].get<double>(), 0.05 * 0.425);
 }
 
 TEST(DdsEndToEnd, LiveSurvivesAPublisherThatDiesAndComesBack)

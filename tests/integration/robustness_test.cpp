@@ -288,7 +288,10 @@ double horizontalNees(const SimRun& r, const fs::path& out)
 {
 	const auto truth = io::CsvTable::read(r.base + ".truth.csv");
 	const auto est = io::CsvTable::read((out / "states.csv").string());
-	const auto tt = truth.numbers("t"), tx = truth.numbers("x"), ty = truth.numbers("y");
+	const auto tt = truth.numbers("t"), tx = truth.numbers("x"), ty = truth.numbers("y"),
+	           tyaw = truth.numbers("yaw");
+	// The estimate's world frame starts at the first pose (as errorsOf).
+	const double c = std::cos(-tyaw[0]), s = std::sin(-tyaw[0]);
 	const auto et = est.numbers("t"), ex = est.numbers("x"), ey = est.numbers("y"),
 	           vx = est.numbers("var_x"), vy = est.numbers("var_y"), cxy = est.numbers("cov_xy");
 	double sum = 0;
@@ -298,7 +301,8 @@ double horizontalNees(const SimRun& r, const fs::path& out)
 		const auto it = std::lower_bound(tt.begin(), tt.end(), et[i] - 1e-3);
 		if (it == tt.end() || std::abs(*it - et[i]) > 1e-3) continue;
 		const std::size_t k = it - tt.begin();
-		const double dx = ex[i] - (tx[k] - tx[0]), dy = ey[i] - (ty[k] - ty[0]);
+		const double px = tx[k] - tx[0], py = ty[k] - ty[0];
+		const double dx = ex[i] - (c * px - s * py), dy = ey[i] - (s * px + c * py);
 		const double det = vx[i] * vy[i] - cxy[i] * cxy[i];
 		if (!(det > 0)) continue;
 		sum += (vy[i] * dx * dx - 2 * cxy[i] * dx * dy + vx[i] * dy * dy) / det;
@@ -315,8 +319,9 @@ TEST(HeldOutSeeds, ASlideTheDefaultKeepsItsConstraintsThroughWidensOnlyItsPositi
 	// The 20-state filter keeps its constraints through the slide (loosening them costs more:
 	// docs/results.md, "The 20-state filter's slide gate"), so the gate's only effect is the
 	// position's covariance: the estimate is the one without the gate to the last digit, and the
-	// covariance admits the drift. Measured on the tuning seeds 301-304: time-averaged NEES of
-	// (x, y, yaw) 142 without the widening, 1.4 with it. Seeds 313, 314 were not looked at.
+	// covariance admits the drift. Measured on the tuning seeds 301-304 (skidloc eval): the
+	// time-averaged NEES of (x, y, yaw) 142 without the widening, 1.4 with it; this test checks
+	// that of (x, y). Seeds 313, 314 were not looked at.
 	const Setting no_gate{"default, gate_raise 0", ""};
 	for (int seed : {313, 314})
 	{
@@ -325,7 +330,10 @@ TEST(HeldOutSeeds, ASlideTheDefaultKeepsItsConstraintsThroughWidensOnlyItsPositi
 		const auto without = replay(r, no_gate, "gate_raise: 9.0 ", "gate_raise: 0.0 ");
 		const auto a = io::CsvTable::read((with_gate / "states.csv").string()),
 		           b = io::CsvTable::read((without / "states.csv").string());
-		for (const char* col : {"x", "y", "yaw", "v_x", "v_y"})
+		// Every state but the position's own variances: pose, velocity, the yaw's (co)variances,
+		// biases and the calibration.
+		for (const char* col : {"x", "y", "z", "yaw", "v_x", "v_y", "var_yaw", "cov_x_yaw",
+		                        "cov_y_yaw", "b_ax", "b_gz", "s0", "wheel_scale"})
 		{
 			const auto u = a.numbers(col), w = b.numbers(col);
 			ASSERT_EQ(u.size(), w.size()) << col << ", seed " << seed;
@@ -336,6 +344,11 @@ TEST(HeldOutSeeds, ASlideTheDefaultKeepsItsConstraintsThroughWidensOnlyItsPositi
 		}
 		const auto summary = nlohmann::json::parse(slurp(with_gate / "summary.json"));
 		EXPECT_GE(summary["estimator_events"].value("gate_slides", 0), 2) << "seed " << seed;
+		// The health check reads all of P: no reset may tell the two runs apart.
+		const auto other = nlohmann::json::parse(slurp(without / "summary.json"));
+		EXPECT_EQ(summary["estimator_events"].value("filter_resets", 0),
+		          other["estimator_events"].value("filter_resets", 0))
+		    << "seed " << seed;
 		const double nees = horizontalNees(r, with_gate), nees_without = horizontalNees(r, without);
 		// Consistent: about 2 for the two components; the 99 % point of chi2(2) is 9.2.
 		EXPECT_LT(nees, 9.2) << "seed " << seed;

@@ -84,8 +84,8 @@ public:
 		calibration_msg_.s0_std(c.s0_std);
 		calibration_msg_.s1_std(c.s1_std);
 		calibration_msg_.wheel_scale_std(c.wheel_scale_std);
-		calibration_msg_.track_width(c.track_width);
-		calibration_msg_.track_width_std(c.track_width_std);
+		calibration_msg_.effective_track_width(c.effective_track_width);
+		calibration_msg_.effective_track_width_std(c.effective_track_width_std);
 		calibration_->write(&calibration_msg_);
 	}
 

@@ -72,8 +72,8 @@ json toJson(const skidloc_msgs::msg::dds_::Calibration_& m)
 	        {"s0_std", m.s0_std()},
 	        {"s1_std", m.s1_std()},
 	        {"wheel_scale_std", m.wheel_scale_std()},
-	        {"track_width", m.track_width()},
-	        {"track_width_std", m.track_width_std()}};
+	        {"effective_track_width", m.effective_track_width()},
+	        {"effective_track_width_std", m.effective_track_width_std()}};
 }
 
 template <class Msg>

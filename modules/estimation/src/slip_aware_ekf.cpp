@@ -197,6 +197,10 @@ void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
 	imu_pitch_std = p.number("imu_pitch_std", imu_pitch_std, nonneg);
 	if (imu_pitch_std > 0 && !model_errors)
 		p.fail("imu_pitch_std", "needs model_errors: true (a state of the 20-state filter)");
+	for (const char* key : {"track_width_std", "track_width_walk", "track_width_spread"})
+		if (p.has(key) && !model_errors)
+			p.fail(key,
+			       "needs model_errors: true (learned with the 20-state filter's wheel scale)");
 	for (const auto& [key, on] : {std::pair{"gate_model_errors", gate_model_errors},
 	                              std::pair{"slide_widens_position", slide_widens_position}})
 		if (on && !model_errors)

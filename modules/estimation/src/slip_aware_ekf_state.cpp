@@ -102,8 +102,11 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 		cal.s0_std = an.s0 * std::sqrt(c.P(kS0, kS0));
 		cal.s1_std = an.s1 * std::sqrt(c.P(kS1, kS1));
 		cal.wheel_scale_std = std::sqrt(c.P(kWheelScale, kWheelScale));
-		cal.track_width = track_width_.value();
-		cal.track_width_std = track_width_.stddev();
+		if (calibrating_wheels_)  // NaN when not estimated, like every parameter held
+		{
+			cal.effective_track_width = track_width_.value();
+			cal.effective_track_width_std = track_width_.stddev();
+		}
 		if constexpr (kMounting<Core>)
 		{
 			cal.imu_pitch = c.x[kImuPitch];

@@ -43,8 +43,9 @@ RobotConfig RobotConfig::fromYaml(YamlSection& y)
 	c.max_wheel_speed = y.number("max_wheel_speed", c.max_wheel_speed, sensible(0.1, 500));
 	// A skid-steered robot's wheels slip sideways in a turn: W_e is W to about 2.5 W.
 	if (y.has("effective_track_width"))
-		c.effective_track_width =
-		    y.number("effective_track_width", sensible(0.5 * c.track_width, 5 * c.track_width));
+		c.effective_track_width = y.number(
+		    "effective_track_width",
+		    sensible(kTrackMultiplierMin * c.track_width, kTrackMultiplierMax * c.track_width));
 
 	y.rejectUnknownKeys();
 	return c;

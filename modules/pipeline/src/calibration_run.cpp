@@ -105,7 +105,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	r.s1 = parameter(cal, ev, "s1", "calibration_s_samples", an.s1, an.s1 * sd_log);
 	r.wheel_scale = parameter(cal, ev, "wheel_scale", "calibration_wheel_samples", 1.0, sd_k);
 	const double w0 = prior.yawTrackWidth();
-	r.track_width = parameter(cal, ev, "track_width", "calibration_track_samples", w0,
+	r.track_width = parameter(cal, ev, "effective_track_width", "calibration_track_samples", w0,
 	                          w0 * ep.trackWidthStd(prior.effective_track_width > 0));
 	r.duration = sum.value("duration", 0.0);
 	r.states_csv = o.work_dir + "/states.csv";
@@ -144,6 +144,34 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 		r.robot.wheel_radius = prior.wheel_radius * r.wheel_scale.value;
 	else
 		r.wheel_scale.value = 1.0;
+	// Each sample measured k r (ω_R − ω_L) = W_e ψ̇ with the online scale k: wheel odometry
+	// needs W_e/r = (ω_R − ω_L)/ψ̇, so with r written unscaled W_e is written over k.
+	if (r.track_width.observable && !r.wheel_scale.observable)
+		r.track_width.value /= cal.value("wheel_scale", 1.0);
+	const double multiplier = r.track_width.value / prior.track_width;
+	if (r.track_width.observable &&
+	    (multiplier < io::kTrackMultiplierMin || multiplier > io::kTrackMultiplierMax))
+	{
+		char b[260];
+		std::snprintf(b, sizeof b,
+		              "the effective track width came out %.2f times robot.yaml's track_width, "
+		              "outside what effective_track_width may be (%.1f to %.1f): not written, "
+		              "check track_width, wheel_radius and encoder_ticks_per_rev",
+		              multiplier, io::kTrackMultiplierMin, io::kTrackMultiplierMax);
+		r.warnings.push_back(b);
+		r.track_width.observable = false;
+	}
+	else if (r.track_width.observable && (multiplier < io::kPlausibleTrackMultiplierMin ||
+	                                      multiplier > io::kPlausibleTrackMultiplierMax))
+	{
+		char b[240];
+		std::snprintf(b, sizeof b,
+		              "the effective track width is %.2f times robot.yaml's track_width (a "
+		              "skid-steered robot gives 1 to about 2.5): check track_width, "
+		              "wheel_radius and encoder_ticks_per_rev",
+		              multiplier);
+		r.warnings.push_back(b);
+	}
 	if (r.track_width.observable)
 		r.robot.effective_track_width = r.track_width.value;
 	else
@@ -160,17 +188,6 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 		              "the wheels' effective radius is %.1f %% off robot.yaml's: check "
 		              "wheel_radius and encoder_ticks_per_rev",
 		              100 * (r.wheel_scale.value - 1));
-		r.warnings.push_back(b);
-	}
-	if (const double m = r.track_width.value / prior.track_width;
-	    r.track_width.observable && (m < 0.9 || m > 2.5))
-	{
-		char b[240];
-		std::snprintf(b, sizeof b,
-		              "the effective track width is %.2f times robot.yaml's track_width (a "
-		              "skid-steered robot gives 1 to about 2.5): check track_width, "
-		              "wheel_radius and encoder_ticks_per_rev",
-		              m);
 		r.warnings.push_back(b);
 	}
 	if (sum.contains("warnings"))

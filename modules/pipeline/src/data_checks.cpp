@@ -70,7 +70,8 @@ std::vector<std::string> DataChecks::warnings() const
 {
 	std::vector<std::string> w;
 	if (!mounting_warning_.empty()) w.push_back(mounting_warning_);
-	if (const auto q = yawRateRatio(); q && (*q < 0.8 || *q > 4.0))
+	if (const auto q = yawRateRatio();
+	    q && (*q < io::kPlausibleTrackMultiplierMin || *q > io::kPlausibleTrackMultiplierMax))
 	{
 		char buf[320];
 		std::snprintf(buf, sizeof buf,

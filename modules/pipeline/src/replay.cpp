@@ -138,11 +138,11 @@ static json calibrationJson(const estimation::EstimatorState& st, const Pipeline
 	          {"wheel_scale", cal.wheel_scale},
 	          {"wheel_scale_std", cal.wheel_scale_std},
 	          {"wheel_radius", cal.wheel_scale * c.robot.wheel_radius}};
-	if (std::isfinite(cal.track_width))
+	if (std::isfinite(cal.effective_track_width))
 	{
-		j["track_width"] = cal.track_width;
-		j["track_width_std"] = cal.track_width_std;
-		j["track_multiplier"] = cal.track_width / c.robot.track_width;
+		j["effective_track_width"] = cal.effective_track_width;
+		j["effective_track_width_std"] = cal.effective_track_width_std;
+		j["track_multiplier"] = cal.effective_track_width / c.robot.track_width;
 	}
 	if (std::isfinite(cal.imu_pitch))
 	{

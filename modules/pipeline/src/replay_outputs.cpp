@@ -17,7 +17,8 @@ constexpr char kStatesCsvHeader[] =
     "t,x,y,z,roll,pitch,yaw,v_x,v_y,v_z,yaw_rate,var_x,var_y,var_yaw,slip_l,slip_r,gamma,"
     "s_hat,s_measured,innovation_x,innovation_y,innovation_z,slide,g_00,g_01,g_02,g_10,g_11,"
     "g_12,g_20,g_21,g_22,a_x,a_y,dt,cov_xy,cov_x_yaw,cov_y_yaw,b_ax,b_ay,b_az,b_gx,b_gy,b_gz,"
-    "s0,s1,wheel_scale,s0_std,s1_std,wheel_scale_std,track_width,track_width_std\n";
+    "s0,s1,wheel_scale,s0_std,s1_std,wheel_scale_std,effective_track_width,"
+    "effective_track_width_std\n";
 
 constexpr std::size_t columnsOf(const char* header)
 {
@@ -182,8 +183,8 @@ void ReplayOutputs::writeEstimate(const estimation::EstimatorState& st, bool sli
 	const auto& cal = st.calibration;
 	for (double x : {cal.s0, cal.s1, cal.wheel_scale}) fixed(x, 5);
 	for (double x : {cal.s0_std, cal.s1_std, cal.wheel_scale_std}) sci(x, 3);
-	fixed(cal.track_width, 5);
-	sci(cal.track_width_std, 3);
+	fixed(cal.effective_track_width, 5);
+	sci(cal.effective_track_width_std, 3);
 	p[-1] = '\n';
 	csv_.stream().write(line_.data(), p - line_.data());
 	if (archive_)

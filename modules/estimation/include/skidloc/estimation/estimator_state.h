@@ -43,7 +43,7 @@ struct EstimatorState
 		double s0 = kNaN, s1 = kNaN, wheel_scale = kNaN;
 		double s0_std = kNaN, s1_std = kNaN, wheel_scale_std = kNaN;
 		/** The effective track width W_e [m]: k r (ω_R − ω_L) = W_e ψ̇ (TrackWidthEstimate). */
-		double track_width = kNaN, track_width_std = kNaN;
+		double effective_track_width = kNaN, effective_track_width_std = kNaN;
 		/** The IMU's mounting pitch relative to B [rad] (v_Mz = β v_Mx), when learned. */
 		double imu_pitch = kNaN, imu_pitch_std = kNaN;
 	} calibration;

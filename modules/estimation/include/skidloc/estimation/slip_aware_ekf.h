@@ -12,7 +12,7 @@
 #include <skidloc/estimation/ekf_core.h>
 #include <skidloc/estimation/estimator.h>
 #include <skidloc/estimation/standstill.h>
-#include <skidloc/estimation/track_width.h>
+#include <skidloc/estimation/track_width_estimate.h>
 #include <skidloc/kinematics/s_model.h>
 #include <skidloc/kinematics/skid_steer_motion.h>
 
@@ -70,7 +70,9 @@ public:
 		double model_error_time = 1.0;
 		/** With model_errors, the white part of the v_Bx, v_By constraints [m/s]. */
 		double constraint_white_std = 0.005;
-		/** σ of the constraints' error while the gate reports a slide [m/s]. */
+		/** σ of the constraints' error while the gate reports a slide [m/s]; with
+		 *  slide_widens_position the speed at which the slide may move the body beyond them,
+		 *  which the position's σ takes on instead. */
 		double slide_error_std = 0.3;
 		/** With model_errors: the gate also counts the estimated errors' own normalised
 		 *  squares ê_x²/σ_x² + ê_y²/σ_y², so that a slide the states e_x, e_y have absorbed
@@ -101,8 +103,10 @@ public:
 		double vz_std = 0.02;  ///< σ(v_Bz) [m/s]
 		/** The slide gate: the constraints' joint normalised innovation squared, low-passed
 		 *  over `gate_time` [s]; above `gate_raise` the robot slides (their error σ becomes
-		 *  slide_error_std, and they teach no bias, tilt or robot parameter) until it falls
-		 *  below `gate_clear`. gate_raise 0: off. */
+		 *  slide_error_std, and they teach no bias, tilt or robot parameter; with
+		 *  slide_widens_position only the position's covariance grows) until it falls below
+		 *  `gate_clear`. gate_raise 0: off (and gate_model_errors, slide_widens_position with
+		 *  it). */
 		estimation::ConstraintGate::Parameters gate;
 		/** Whether v_Bx (6) uses the slip estimates (7) (schemes 2 and 3): `vx_slip` true (the
 		 *  paper's (6), the code's default; config/skidloc.yaml sets auto), false, or auto: yes

@@ -10,6 +10,12 @@
 
 namespace skidloc::io
 {
+/** The track multiplier W_e/W: what robot.yaml's effective_track_width may be, and the band
+ *  outside which data that implies it (DataChecks, `calibrate`) is warned about: a
+ *  skid-steered robot gives 1 to about 2.5. */
+inline constexpr double kTrackMultiplierMin = 0.5, kTrackMultiplierMax = 5.0;
+inline constexpr double kPlausibleTrackMultiplierMin = 0.8, kPlausibleTrackMultiplierMax = 4.0;
+
 struct RobotConfig
 {
 	double wheel_radius = 0;  ///< r [m]

@@ -6,13 +6,13 @@
 //
 // the "track multiplier" W_e/W that differential-drive users tune by hand. A skid-steered
 // robot's wheels slip sideways in a turn, so W_e exceeds the wheel spacing W (1.06 W for
-// config/robot.yaml's simulated tyres, 1.3–1.5 W on the kinematic ICR data, about 1.5 W for a
+// config/robot.yaml's simulated tyres, 1.3–1.4 W on the kinematic ICR data, about 1.5 W for a
 // Pioneer 3-AT after Mandow et al.). The EKF takes its yaw from the gyro and needs no W_e;
 // wheel odometry does (docs/equations.md, "The effective track width").
 //
 // A scalar Kalman filter: each turning sample measures W_e as d/ω_z with a relative spread
-// `spread` (W_e changes with the turn and the ground) correlated over `correlation_time`, and
-// W_e drifts as a random walk.
+// `spread` (W_e changes with the turn and the ground) correlated over `correlation_time`, plus
+// a white floor `noise` on d, and W_e drifts as a random walk.
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +29,9 @@ public:
 		double walk = 1e-3;             ///< random walk, relative [1/√s]
 		double spread = 0.1;            ///< σ of one sample's W_e, relative [-]
 		double correlation_time = 1.0;  ///< of a sample's deviation [s]
+		/** White noise of d [m/s] (encoder steps, gyro noise): a floor that keeps samples at
+		 *  small yaw rates, where d is mostly noise, from counting. */
+		double noise = 0.005;
 	};
 
 	TrackWidthEstimate() = default;
@@ -49,7 +52,8 @@ public:
 		// density is 2τσ² (an exponential autocorrelation's at zero frequency), so a sample
 		// of dt is worth dt/(2τ) of an independent one.
 		const double sd = p_.spread * value_ * std::abs(yaw_rate);
-		const double R = sd * sd * std::max(1.0, 2 * p_.correlation_time / dt);
+		const double R =
+		    sd * sd * std::max(1.0, 2 * p_.correlation_time / dt) + p_.noise * p_.noise;
 		const double S = yaw_rate * yaw_rate * var_ + R;
 		const double K = var_ * yaw_rate / S;
 		value_ += K * (d - value_ * yaw_rate);
