@@ -70,6 +70,18 @@ double sAt(const kinematics::SModel& m, double g)
 	return m(g);
 }
 
+/** `robot` with the line starting `from` replaced by `to`, written to `out`. */
+fs::path withLine(const fs::path& robot, const std::string& from, const std::string& to,
+                  const fs::path& out)
+{
+	std::string text = slurp(robot);
+	const auto at = text.find(from);
+	EXPECT_NE(at, std::string::npos) << from;
+	if (at != std::string::npos) text.replace(at, from.size(), to);
+	std::ofstream(out) << text;
+	return out;
+}
+
 /** `skidloc calibrate --json` (and `extra` options), expecting exit 0: the parsed JSON. */
 json calibrate(const std::string& rawlog, const fs::path& robot, const fs::path& out,
                std::string* err = nullptr, const std::string& extra = "")
@@ -301,13 +313,8 @@ TEST(Calibrate, AWheelRadiusFarFromTheDataIsMeasuredAndWarned)
 	const auto robot = kSrc + "/config/robot.yaml";
 	const auto rawlog = simulate("figure8", 407, robot, dir);
 	// robot.yaml says 25 % larger wheels than the ones that drove.
-	std::string text = slurp(withoutSModel(robot, dir));
-	const std::string key = "wheel_radius: 0.1075";
-	const auto at = text.find(key);
-	ASSERT_NE(at, std::string::npos);
-	text.replace(at, key.size(), "wheel_radius: 0.1344");
-	const auto wrong = dir / "wrong.yaml";
-	std::ofstream(wrong) << text;
+	const auto wrong = withLine(withoutSModel(robot, dir), "wheel_radius: 0.1075",
+	                            "wheel_radius: 0.1344", dir / "wrong.yaml");
 	std::string err;
 	const auto j = calibrate(rawlog, wrong, dir / "out.yaml", &err);
 	EXPECT_NE(err.find("effective radius is"), std::string::npos) << err;
@@ -323,13 +330,8 @@ TEST(Calibrate, ATrackWidthFarFromTheDataIsMeasuredAndWarned)
 	const auto dir = freshDir("calibrate_far_track");
 	const auto robot = kSrc + "/config/robot.yaml";
 	const auto rawlog = simulate("figure8", 408, robot, dir);
-	std::string text = slurp(robot);
-	const std::string key = "track_width: 0.40";
-	const auto at = text.find(key);
-	ASSERT_NE(at, std::string::npos);
-	text.replace(at, key.size(), "track_width: 0.80");
-	const auto wrong = dir / "wrong.yaml";
-	std::ofstream(wrong) << text;
+	const auto wrong =
+	    withLine(robot, "track_width: 0.40", "track_width: 0.80", dir / "wrong.yaml");
 	std::string err;
 	const auto j = calibrate(rawlog, wrong, dir / "out.yaml", &err);
 	EXPECT_NE(err.find("effective track width is 0.5"), std::string::npos) << err;
@@ -339,9 +341,9 @@ TEST(Calibrate, ATrackWidthFarFromTheDataIsMeasuredAndWarned)
 	            j["effective_track_width"]["value"].get<double>(), 1e-6);
 	// Two and a half times: 0.42 of the file's W is less than effective_track_width may be
 	// (W/2). Not written, said so, and the file still loads.
-	text.replace(text.find("track_width: 0.80"), 17, "track_width: 1.00");
-	std::ofstream(wrong) << text;
-	const auto j2 = calibrate(rawlog, wrong, dir / "out2.yaml", &err);
+	const auto wider =
+	    withLine(robot, "track_width: 0.40", "track_width: 1.00", dir / "wider.yaml");
+	const auto j2 = calibrate(rawlog, wider, dir / "out2.yaml", &err);
 	EXPECT_NE(err.find("not written"), std::string::npos) << err;
 	EXPECT_FALSE(j2["effective_track_width"]["observable"].get<bool>());
 	EXPECT_EQ(io::RobotConfig::load((dir / "out2.yaml").string()).effective_track_width, 0.0);
