@@ -25,7 +25,6 @@ std::map<std::string, std::size_t> SlipAwareEKF::Events::named() const
 		if (n) m[name] = n;
 	};
 	add("calibration_s_samples", calibration_s_samples);
-	add("calibration_track_samples", calibration_track_samples);
 	add("calibration_wheel_samples", calibration_wheel_samples);
 	add("filter_resets", filter_resets);
 	add("gate_slides", gate_slides);
@@ -38,6 +37,14 @@ std::map<std::string, std::size_t> SlipAwareEKF::Events::named() const
 	add("static_alignment", static_alignment);
 	add("wheel_data_stale", wheel_data_stale);
 	add("wheel_out_of_order", wheel_out_of_order);
+	return m;
+}
+
+std::map<std::string, std::size_t> SlipAwareEKF::events() const
+{
+	auto m = events_.named();
+	// The turning samples the effective track width learned from: its own count.
+	if (const auto n = track_width_.samples()) m["calibration_track_samples"] = n;
 	return m;
 }
 
@@ -413,7 +420,6 @@ void SlipAwareEKF::driveParameters(Core& c, double dt) const
 		const bool widen = was_sliding_ && !params_.slide_widens_position;
 		const double sx = widen ? params_.slide_error_std : sd_x_;
 		const double sy = widen ? params_.slide_error_std : sd_y_;
-
 		for (const auto& [k, sd] : {std::pair{kEx, sx}, std::pair{kEy, sy}})
 		{
 			c.x[k] *= phi;

@@ -216,11 +216,8 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		const double spread = params_.track_width_spread * std::abs(yaw_rate_);
 		if (calibrating_wheels_ && turning && explained && !was_sliding_ &&
 		    T * accel_envelope_.y() <= spread && last_dt_ > 0)
-		{
 			track_width_.update(wheelScale(c) * robot_.wheel_radius * (wh.omega_r - wh.omega_l),
 			                    yaw_rate_, last_dt_);
-			++events_.calibration_track_samples;
-		}
 	}
 	if (m.vx) c.apply(px, Rx, &K, 0, &mask), keep(0);
 	if (vy)

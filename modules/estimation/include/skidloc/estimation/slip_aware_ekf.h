@@ -210,7 +210,7 @@ public:
 	/** The full state covariance of the layout in use (9, 15, 20 or 21 states, in the order
 	 *  of ekf_core.h and src/slip_aware_ekf_layout.h), for diagnostics and tests. */
 	Eigen::MatrixXd covariance() const;
-	std::map<std::string, std::size_t> events() const override { return events_.named(); }
+	std::map<std::string, std::size_t> events() const override;
 
 	const Parameters& parameters() const { return params_; }
 
@@ -257,7 +257,7 @@ private:
 		            imu_out_of_order = 0, imu_gaps = 0, static_alignment = 0, filter_resets = 0,
 		            gate_slides = 0, gate_sliding_samples = 0, standstill_periods = 0,
 		            standstill_rate_rejected = 0, calibration_s_samples = 0,
-		            calibration_wheel_samples = 0, calibration_track_samples = 0;
+		            calibration_wheel_samples = 0;
 		/** The non-zero counters by name (summary.json's estimator_events). */
 		std::map<std::string, std::size_t> named() const;
 	} events_;

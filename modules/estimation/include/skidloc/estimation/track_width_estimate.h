@@ -64,7 +64,6 @@ public:
 	double value() const { return value_; }            ///< W_e [m]
 	double stddev() const { return std::sqrt(var_); }  ///< [m]
 	std::size_t samples() const { return samples_; }   ///< turning samples used
-	const Parameters& parameters() const { return p_; }
 
 private:
 	Parameters p_;
