@@ -357,6 +357,48 @@ TEST(HeldOutSeeds, ASlideTheDefaultKeepsItsConstraintsThroughWidensOnlyItsPositi
 	}
 }
 
+TEST(Consistency, OverTwentySeedsTheDefaultsCovarianceIsInsideItsBandOrCautious)
+{
+#ifdef SKIDLOC_SANITIZED
+	GTEST_SKIP() << "a statistic over 100 runs: the normal build's; the sanitizers run the same "
+	                "sim, replay and eval code in the other tests";
+#else
+	// Bar-Shalom's N-run test of the (x, y, yaw) covariance in states.csv (`skidloc eval
+	// --runs`): the mean over time of the 20 runs' mean NEES against [chi2_60(0.025)/20,
+	// chi2_60(0.975)/20] = [2.02, 4.16]. Inside it on a slide (kin_strip), coarse encoders and a
+	// wrong wheel radius; never above it (overconfident) on the sliding dynamics and the
+	// kinematic ICR model, where the default is cautious (1.8 and 1.9: docs/results.md, "The
+	// covariance over 20 seeds", which also has the scenarios left out here). Seeds 321-340
+	// were not used to choose any parameter.
+	const std::map<std::string, bool> two_sided = {{"kin_strip", true},   {"mm_encoders", true},
+	                                               {"mm_geometry", true}, {"random_mixed", false},
+	                                               {"kin_random", false}};
+	for (const auto& [sc, inside] : two_sided)
+	{
+		std::string outs;
+		for (int seed = 321; seed <= 340; ++seed)
+		{
+			const SimRun r = simulate(sc, seed, false);
+			outs += " " + quote(replay(r, kImuSettings[0]).string());
+			fs::remove(r.base + ".rawlog");  // eval reads X.gt.tum and X.truth.csv beside it
+		}
+		const auto res = run(quote(SKIDLOC_EXE) + " eval --json --runs" + outs);
+		ASSERT_EQ(res.exit_code, 0) << res.output;
+		const auto j = nlohmann::json::parse(res.output.substr(0, res.output.rfind('}') + 1));
+		const auto& t = j["summary"]["nees_test"];
+		ASSERT_TRUE(t.is_object()) << sc << ": " << j["summary"].dump();
+		ASSERT_EQ(t["runs"], 20) << sc;
+		const double nees = t["mean"], low = t["band"][0], high = t["band"][1];
+		EXPECT_NEAR(low, 2.024, 1e-3);
+		EXPECT_LE(nees, high) << sc << ": overconfident";
+		if (inside)
+		{
+			EXPECT_GE(nees, low) << sc << ": too cautious";
+		}
+	}
+#endif
+}
+
 namespace
 {
 /** The ATE RMSE of out/trajectory.tum against X.gt.tum in 3-D, as `skidloc eval` gives it. */
