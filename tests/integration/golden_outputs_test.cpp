@@ -56,6 +56,15 @@ const std::vector<Case>& cases()
 		v.push_back({"circle_sand_map_poses",
 		             "replay --rawlog rawlogs/circle_sand.rawlog --out OUT "
 		             "--map-poses rawlogs/circle_sand.gt.tum"});
+		// The other layouts of SlipAwareEKF (9, 15 and 21 states), for refactors of the filter.
+		const std::string ks = "replay --rawlog rawlogs/kin_strip.rawlog --out OUT --no-map ";
+		v.push_back({"kin_strip_9states", ks + "--config tests/golden/nine_states.yaml"});
+		v.push_back({"kin_strip_9states_scheme2",
+		             ks + "--config tests/golden/nine_states.yaml --scheme 2"});
+		v.push_back({"kin_strip_15states", ks + "--config tests/golden/fifteen_states.yaml"});
+		v.push_back({"kin_figure8_imu_pitch",
+		             "replay --rawlog rawlogs/kin_figure8.rawlog --out OUT --no-map "
+		             "--config tests/golden/imu_pitch.yaml"});
 		v.push_back({"figure8_calibrate",
 		             "calibrate --rawlog rawlogs/figure8.rawlog --out OUT/robot.yaml"});
 		return v;
