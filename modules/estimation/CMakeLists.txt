@@ -4,6 +4,7 @@ skidloc_add_module(estimation
     src/wheel_odometry.cpp
     src/slip_aware_ekf.cpp
     src/slip_aware_ekf_constraints.cpp
+    src/slip_aware_ekf_parameters.cpp
     src/slip_aware_ekf_state.cpp
     src/standstill.cpp
     src/baselines.cpp

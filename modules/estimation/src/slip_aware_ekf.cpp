@@ -1,6 +1,6 @@
-// SlipAwareEKF: parameters, the step (prediction (13)–(15), standstill updates) and the start
-// (static alignment). The constraints are in slip_aware_ekf_constraints.cpp, the published
-// state in slip_aware_ekf_state.cpp.
+// SlipAwareEKF: the step (prediction (13)–(15), standstill updates, the health check) and the
+// start (static alignment). Its parameters are in slip_aware_ekf_parameters.cpp, the
+// constraints in slip_aware_ekf_constraints.cpp, the published state in slip_aware_ekf_state.cpp.
 
 #include "slip_aware_ekf_layout.h"
 
@@ -16,211 +16,6 @@ namespace skidloc
 {
 using namespace skidloc::estimation;
 using kinematics::Euler;
-
-std::map<std::string, std::size_t> SlipAwareEKF::Events::named() const
-{
-	std::map<std::string, std::size_t> m;
-	const auto add = [&](const char* name, std::size_t n)
-	{
-		if (n) m[name] = n;
-	};
-	add("calibration_s_samples", calibration_s_samples);
-	add("calibration_wheel_samples", calibration_wheel_samples);
-	add("filter_resets", filter_resets);
-	add("gate_slides", gate_slides);
-	add("gate_sliding_samples", gate_sliding_samples);
-	add("imu_gaps", imu_gaps);
-	add("imu_non_finite", imu_non_finite);
-	add("imu_out_of_order", imu_out_of_order);
-	add("standstill_periods", standstill_periods);
-	add("standstill_rate_rejected", standstill_rate_rejected);
-	add("static_alignment", static_alignment);
-	add("wheel_data_stale", wheel_data_stale);
-	add("wheel_out_of_order", wheel_out_of_order);
-	return m;
-}
-
-std::map<std::string, std::size_t> SlipAwareEKF::events() const
-{
-	auto m = events_.named();
-	// The turning samples the effective track width learned from: its own count.
-	if (const auto n = track_width_.samples()) m["calibration_track_samples"] = n;
-	return m;
-}
-
-MeasurementSet MeasurementSet::scheme(int n)
-{
-	MeasurementSet m;
-	m.vz = m.vx = true;  // all three schemes: (5) and v_Bx
-	m.vx_slip = n >= 2;  // 2, 3: with slip feedback (6)–(7)
-	m.vy = n >= 3;       // 3: v_By from Ŝ(γ), (8)–(10)
-	return m;
-}
-
-MeasurementSet SlipAwareEKF::measurementSet() const
-{
-	MeasurementSet m;
-	switch (params_.constraints)
-	{
-		case Parameters::Constraints::slip_aware:
-			m = MeasurementSet::scheme(params_.scheme);
-			m.standstill = params_.standstill_updates;
-			m.gated = true;
-			break;
-		case Parameters::Constraints::no_slip:
-			m.vz = m.vx = true;  // no-slip wheel speed
-			m.vy_zero = true;    // the nonholonomic "no lateral velocity" constraint
-			break;
-		case Parameters::Constraints::none:
-			break;
-	}
-	return m;
-}
-
-const std::vector<std::string>& SlipAwareEKF::Parameters::inapplicableKeys(Constraints c)
-{
-	// no_slip: no scheme, no slide gate (so no slide σ), no S_hat(gamma) in v_By, no standstill
-	// updates. none: nor any constraint's σ, what the constraints may correct or the online
-	// calibration, which learns from them.
-	static const std::vector<std::string> none_of_slip_aware = {"scheme",
-	                                                            "gate_raise",
-	                                                            "gate_clear",
-	                                                            "gate_time",
-	                                                            "gate_max_time",
-	                                                            "gate_holdoff",
-	                                                            "slide_error_std",
-	                                                            "gate_model_errors",
-	                                                            "slide_widens_position",
-	                                                            "vy_huber",
-	                                                            "s_std",
-	                                                            "standstill_updates",
-	                                                            "zupt_std",
-	                                                            "vx_slip"};
-	static const std::vector<std::string> imu_only = []
-	{
-		auto k = none_of_slip_aware;
-		for (const char* x :
-		     {"vx_std", "vx_rel", "vy_std", "vz_std", "response_time", "constraint_white_std",
-		      "constraints_correct", "online_calibration", "s_anchor_std", "s_anchor_walk",
-		      "wheel_scale_std", "wheel_scale_walk", "track_width_std", "track_width_walk",
-		      "track_width_spread", "calibration_max_z", "calibration_min_yaw_rate",
-		      "imu_pitch_std"})
-			k.push_back(x);
-		return k;
-	}();
-	static const std::vector<std::string> all;
-	return c == Constraints::none ? imu_only : c == Constraints::no_slip ? none_of_slip_aware : all;
-}
-
-namespace
-{
-void loadConstraintStates(io::YamlSection& p, SlipAwareEKF::Parameters& o)
-{
-	if (!p.has("constraints_correct")) return;
-	const auto names = p.strings(
-	    "constraints_correct", {"position", "velocity", "tilt", "yaw", "accel_bias", "gyro_bias"});
-	const auto has = [&](const char* n)
-	{ return std::find(names.begin(), names.end(), n) != names.end(); };
-	o.correct_position = has("position");
-	o.correct_velocity = has("velocity");
-	o.correct_tilt = has("tilt");
-	o.correct_yaw = has("yaw");
-	o.correct_accel_bias = has("accel_bias");
-	o.correct_gyro_bias = has("gyro_bias");
-}
-}  // namespace
-
-void SlipAwareEKF::Parameters::loadFrom(io::YamlSection& p)
-{
-	using io::YamlSection;
-	const auto pos = YamlSection::positive(), nonneg = YamlSection::nonNegative();
-	const std::vector<std::pair<std::string, Constraints>> constraint_names = {
-	    {"slip_aware", Constraints::slip_aware},
-	    {"no_slip", Constraints::no_slip},
-	    {"none", Constraints::none}};
-	constraints = p.choice("constraints", constraints, constraint_names);
-	for (const auto& k : inapplicableKeys(constraints))
-		if (p.has(k))
-			for (const auto& [name, c] : constraint_names)
-				if (c == constraints) p.fail(k, "has no effect with constraints: " + name);
-	scheme = static_cast<int>(p.integer("scheme", scheme, YamlSection::between(1, 3)));
-	estimate_biases = p.boolean("estimate_biases", estimate_biases);
-	model_errors = p.boolean("model_errors", model_errors);
-	if (model_errors && !estimate_biases)
-		p.fail("model_errors", "needs estimate_biases: true (the 20-state filter)");
-	model_error_time = p.number("model_error_time", model_error_time, pos);
-	constraint_white_std = p.number("constraint_white_std", constraint_white_std, pos);
-	slide_error_std = p.number("slide_error_std", slide_error_std, pos);
-	gate_model_errors = p.boolean("gate_model_errors", gate_model_errors);
-	slide_widens_position = p.boolean("slide_widens_position", slide_widens_position);
-	imu.accel_noise_density = p.number("accel_noise_density", imu.accel_noise_density, pos);
-	imu.gyro_noise_density = p.number("gyro_noise_density", imu.gyro_noise_density, pos);
-	imu.accel_bias_walk = p.number("accel_bias_walk", imu.accel_bias_walk, nonneg);
-	imu.gyro_bias_walk = p.number("gyro_bias_walk", imu.gyro_bias_walk, nonneg);
-	vx_std = p.number("vx_std", vx_std, pos);
-	vx_rel = p.number("vx_rel", vx_rel, nonneg);
-	vy_std = p.number("vy_std", vy_std, pos);
-	s_std = p.number("s_std", s_std, nonneg);
-	vy_huber = p.number("vy_huber", vy_huber, nonneg);
-	response_time = p.number("response_time", response_time, nonneg);
-	vz_std = p.number("vz_std", vz_std, pos);
-	gate.raise = p.number("gate_raise", gate.raise, nonneg);
-	gate.clear = p.number("gate_clear", gate.clear, nonneg);
-	gate.time_constant = p.number("gate_time", gate.time_constant, nonneg);
-	gate.max_duration = p.number("gate_max_time", gate.max_duration, pos);
-	gate.holdoff = p.number("gate_holdoff", gate.holdoff, nonneg);
-	if (gate.raise > 0 && gate.clear > gate.raise)
-		p.fail("gate_clear", "must not exceed gate_raise");
-	vx_slip =
-	    p.choice("vx_slip", vx_slip,
-	             {{"true", VxSlip::always}, {"false", VxSlip::never}, {"auto", VxSlip::automatic}});
-	slip_time_constant = p.number("slip_time_constant", slip_time_constant, nonneg);
-	min_rim_speed = p.number("min_rim_speed", min_rim_speed, pos);
-	s_min_yaw_rate = p.number("s_min_yaw_rate", s_min_yaw_rate, pos);
-	wheel_timeout = p.number("wheel_timeout", wheel_timeout, pos);
-	max_gap = p.number("max_gap", max_gap, pos);
-	alignment_time = p.number("alignment_time", alignment_time, nonneg);
-	const std::string stamp = p.string("imu_timestamp", imu_timestamp_end ? "end" : "start");
-	if (stamp != "end" && stamp != "start")
-		p.fail("imu_timestamp", "must be 'end' or 'start', got '" + stamp + "'");
-	imu_timestamp_end = stamp == "end";
-	standstill_updates = p.boolean("standstill_updates", standstill_updates);
-	standstill_settle = p.number("standstill_settle", standstill_settle, nonneg);
-	zupt_std = p.number("zupt_std", zupt_std, pos);
-	loadConstraintStates(p, *this);
-	online_calibration = p.choice("online_calibration", online_calibration,
-	                              {{"true", Calibration::on},
-	                               {"on", Calibration::on},
-	                               {"false", Calibration::off},
-	                               {"off", Calibration::off},
-	                               {"auto", Calibration::automatic}});
-	if (p.has("s_anchor_std")) s_anchor_std = p.number("s_anchor_std", pos);
-	s_anchor_walk = p.number("s_anchor_walk", s_anchor_walk, nonneg);
-	wheel_scale_std = p.number("wheel_scale_std", wheel_scale_std, pos);
-	wheel_scale_walk = p.number("wheel_scale_walk", wheel_scale_walk, nonneg);
-	if (p.has("track_width_std")) track_width_std = p.number("track_width_std", pos);
-	track_width_walk = p.number("track_width_walk", track_width_walk, nonneg);
-	track_width_spread = p.number("track_width_spread", track_width_spread, pos);
-	imu_pitch_std = p.number("imu_pitch_std", imu_pitch_std, nonneg);
-	if (imu_pitch_std > 0 && !model_errors)
-		p.fail("imu_pitch_std", "needs model_errors: true (a state of the 20-state filter)");
-	for (const char* key : {"track_width_std", "track_width_walk", "track_width_spread"})
-		if (p.has(key) && !model_errors)
-			p.fail(key,
-			       "needs model_errors: true (learned with the 20-state filter's wheel scale)");
-	for (const auto& [key, on] : {std::pair{"gate_model_errors", gate_model_errors},
-	                              std::pair{"slide_widens_position", slide_widens_position}})
-		if (on && !model_errors)
-			p.fail(key, "needs model_errors: true (the 20-state filter's e_x, e_y)");
-	calibration_max_z = p.number("calibration_max_z", calibration_max_z, pos);
-	calibration_min_yaw_rate =
-	    p.number("calibration_min_yaw_rate", calibration_min_yaw_rate, nonneg);
-	init_yaw_std = p.number("init_yaw_std", init_yaw_std, pos);
-	init_velocity_std = p.number("init_velocity_std", init_velocity_std, pos);
-	init_accel_bias_std = p.number("init_accel_bias_std", init_accel_bias_std, pos);
-	init_gyro_bias_std = p.number("init_gyro_bias_std", init_gyro_bias_std, pos);
-	p.rejectUnknownKeys();
-}
 
 void SlipAwareEKF::initialize(const io::RobotConfig& robot, io::YamlSection& params)
 {
@@ -319,16 +114,14 @@ Eigen::MatrixXd SlipAwareEKF::covariance() const
 }
 
 template <class Core>
-void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
+std::pair<typename Core::ParameterVec, typename Core::ParameterMat> SlipAwareEKF::parameterStart(
+    const Core& c) const
 {
-	// Level from gravity, yaw 0, G at the origin (the world frame starts at the first pose).
-	const Eigen::Vector3d a = aligned ? alignment_.meanAccel() : s.accel_body;
-	const Euler th(std::atan2(a.y(), a.z()), std::atan2(-a.x(), std::hypot(a.y(), a.z())), 0.0);
 	// Learned robot parameters survive a restart (the alignment, a reset); the first start
 	// takes robot.yaml's values.
 	constexpr int np = Core::kParameters;
-	Eigen::Matrix<double, np, 1> px;
-	Eigen::Matrix<double, np, np> pP;
+	typename Core::ParameterVec px;
+	typename Core::ParameterMat pP;
 	if constexpr (kRobust<Core>)
 	{
 		if (initialized_)
@@ -354,6 +147,16 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 		pP.template middleRows<2>(kEx - kX).setZero();
 		pP.template middleCols<2>(kEx - kX).setZero();
 	}
+	return {px, pP};
+}
+
+template <class Core>
+void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
+{
+	// Level from gravity, yaw 0, G at the origin (the world frame starts at the first pose).
+	const Eigen::Vector3d a = aligned ? alignment_.meanAccel() : s.accel_body;
+	const Euler th(std::atan2(a.y(), a.z()), std::atan2(-a.x(), std::hypot(a.y(), a.z())), 0.0);
+	const auto [px, pP] = parameterStart(c);
 	c.x.setZero();
 	c.x.template segment<3>(kTh) = th;
 	c.x.template segment<3>(kP) = kinematics::rotationBodyToInertial(th) * robot_.imu_position;
@@ -393,6 +196,7 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 		gyro_offset_ = alignment_.meanGyro();
 	if constexpr (kRobust<Core>)
 	{
+		constexpr int np = Core::kParameters;
 		c.x.template tail<np>() = px;
 		c.P.template bottomRightCorner<np, np>() = pP;
 		c.P(kEx, kEx) = std::pow(params_.vx_std, 2);
@@ -431,6 +235,34 @@ void SlipAwareEKF::driveParameters(Core& c, double dt) const
 }
 
 template <class Core>
+void SlipAwareEKF::propagate(Core& c, const ImuSample& s, double dt)
+{
+	// (13): X(k) = X(k−1) + ΔT f(X(k−1), u(k−1)). The sample that describes
+	// (t_{k−1}, t_k]: with `imu_timestamp: end` (a MEMS part's mean over the interval
+	// ending at its stamp, as the simulator writes) the new one, with the attitude at
+	// the middle of the interval; with `start` the previous one, as printed in (13).
+	const bool end = params_.imu_timestamp_end;
+	c.predict(end ? s.accel_body : last_acc_, (end ? s.gyro_body : last_gyro_) - gyro_offset_, dt,
+	          params_.imu, end);
+	driveParameters(c, dt);
+	// A slide the 20-state filter keeps its constraints through (slide_widens_position)
+	// moves the body at up to slide_error_std beyond them, one way for the slide's
+	// length: its position error grows as slide_error_std times the slide's age. Nothing
+	// measures the position, so its variance is all this changes (docs/equations.md,
+	// "The slide gate").
+	if constexpr (kRobust<Core>)
+		if (was_sliding_ && params_.slide_widens_position)
+		{
+			const double s2 = std::pow(params_.slide_error_std, 2),
+			             q = s2 * (std::pow(slide_age_ + dt, 2) - std::pow(slide_age_, 2));
+			c.P(kP, kP) += q;
+			c.P(kP + 1, kP + 1) += q;
+		}
+	slide_age_ = was_sliding_ ? slide_age_ + dt : 0.0;
+	if (calibrating_wheels_) track_width_.predict(dt);
+}
+
+template <class Core>
 bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 {
 	if (!initialized_) start(c, s, false), initialized_ = true;
@@ -452,31 +284,7 @@ bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 		c.P.template block<3, 3>(kTh, kTh).diagonal().array() += 1e-3 * dt;
 	}
 	else if (t_ > 0)
-	{
-		// (13): X(k) = X(k−1) + ΔT f(X(k−1), u(k−1)). The sample that describes
-		// (t_{k−1}, t_k]: with `imu_timestamp: end` (a MEMS part's mean over the interval
-		// ending at its stamp, as the simulator writes) the new one, with the attitude at
-		// the middle of the interval; with `start` the previous one, as printed in (13).
-		const bool end = params_.imu_timestamp_end;
-		c.predict(end ? s.accel_body : last_acc_, (end ? s.gyro_body : last_gyro_) - gyro_offset_,
-		          dt, params_.imu, end);
-		driveParameters(c, dt);
-		// A slide the 20-state filter keeps its constraints through (slide_widens_position)
-		// moves the body at up to slide_error_std beyond them, one way for the slide's
-		// length: its position error grows as slide_error_std times the slide's age. Nothing
-		// measures the position, so its variance is all this changes (docs/equations.md,
-		// "The slide gate").
-		if constexpr (kRobust<Core>)
-			if (was_sliding_ && params_.slide_widens_position)
-			{
-				const double s2 = std::pow(params_.slide_error_std, 2),
-				             q = s2 * (std::pow(slide_age_ + dt, 2) - std::pow(slide_age_, 2));
-				c.P(kP, kP) += q;
-				c.P(kP + 1, kP + 1) += q;
-			}
-		slide_age_ = was_sliding_ ? slide_age_ + dt : 0.0;
-		if (calibrating_wheels_) track_width_.predict(dt);
-	}
+		propagate(c, s, dt);
 	last_acc_ = s.accel_body;
 	last_gyro_ = s.gyro_body;
 	// The body's rate about its own axes. (3), (6) and (8) are rigid-body relations in the

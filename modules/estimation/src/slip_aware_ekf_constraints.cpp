@@ -60,6 +60,151 @@ typename Core::Vec SlipAwareEKF::constraintMask(bool sliding) const
 	return mask;
 }
 
+/** One horizontal constraint's model: its value, the e_x or e_y part of it, and the value's
+ *  gradient by the state (the robot parameters and errors of the 20-state filter). */
+template <class Core>
+struct SlipAwareEKF::ConstraintModel
+{
+	double value = 0, error = 0;
+	typename Core::Row gradient = Core::Row::Zero();
+};
+
+/** What the horizontal constraints of one step are computed from: the wheels' forward speed
+ *  for (6) (with the slips (7) or without), γ (9), the lever-arm velocity, whether the
+ *  wheel-radius scale learns. */
+struct SlipAwareEKF::WheelStep
+{
+	double v_wheels = 0, gamma = 0;
+	Eigen::Vector3d lever = Eigen::Vector3d::Zero();
+	bool learning_k = false;
+};
+
+template <class Core>
+void SlipAwareEKF::applyVerticalConstraint(Core& c, const Eigen::Vector3d& lever, bool turning,
+                                           const typename Core::Vec& mask, typename Core::Vec& K)
+{
+	double vz = kinematics::imuVerticalVelocity() + lever.z();  // (5)
+	typename Core::Row g;
+	const typename Core::Row* dvz = nullptr;
+	if constexpr (kMounting<Core>)
+	{
+		// An IMU pitched by β against B sees β times the forward speed on its z axis
+		// (docs/equations.md, "The IMU's mounting pitch").
+		const double vx = Core::bodyVelocity(c.x, c.trig(), 0);
+		vz += c.x[kImuPitch] * vx;
+		g.setZero();
+		if (turning) g[kImuPitch] = vx;
+		dvz = &g;
+	}
+	innovation_.z() =
+	    c.apply(c.prepareBodyVelocity(2, vz, dvz), std::pow(params_.vz_std, 2), &K, 0, &mask);
+	W2_.col(2) = K.template segment<3>(kV);
+}
+
+template <class Core>
+SlipAwareEKF::ConstraintModel<Core> SlipAwareEKF::forwardModel(const Core& c,
+                                                               const WheelStep& w) const
+{
+	ConstraintModel<Core> o;
+	const double v_Gx = wheelScale(c) * w.v_wheels;  // (6), (7)
+	o.value = v_Gx + w.lever.x();                    // (6) derived
+	if constexpr (kRobust<Core>)
+	{
+		if (w.learning_k) o.gradient[kWheelScale] = w.v_wheels;
+		o.gradient[kEx] = 1;
+		o.value += o.error = c.x[kEx];
+	}
+	return o;
+}
+
+template <class Core>
+SlipAwareEKF::ConstraintModel<Core> SlipAwareEKF::lateralModel(const Core& c, const WheelStep& w,
+                                                               bool s_law) const
+{
+	ConstraintModel<Core> o;
+	double dS0 = 0, dS1 = 0;
+	const double S = s_law ? anchors(c)(w.gamma, &dS0, &dS1) : 0.0;  // (10); 0 for vy_zero
+	o.value = -S * yaw_rate_ + w.lever.y();                          // (8) derived, with (3)
+	if constexpr (kRobust<Core>)
+	{
+		const auto an = anchors(c);  // ∂/∂ln S = S ∂/∂S
+		o.gradient[kS0] = -yaw_rate_ * dS0 * an.s0;
+		o.gradient[kS1] = -yaw_rate_ * dS1 * an.s1;
+		o.gradient[kEy] = 1;
+		o.value += o.error = c.x[kEy];
+	}
+	return o;
+}
+
+template <class Core>
+Eigen::Vector2d SlipAwareEKF::constraintVariances(const Core& c, const WheelStep& w, bool s_law)
+{
+	// The errors' σ, and their transient part while the wheels speed up or turn harder: the
+	// body lags them by about response_time (a white error: it lasts that long).
+	const double T = params_.response_time;
+	sd_x_ = params_.vx_std + params_.vx_rel * std::abs(wheelScale(c) * w.v_wheels);
+	sd_y_ = s_law ? params_.vy_std + params_.s_std * std::abs(yaw_rate_) : params_.vy_std;
+	const double tx = T * accel_envelope_.x(),
+	             ty = s_law ? T * anchors(c)(w.gamma) * accel_envelope_.y() : 0.0;
+	// The variances the gate compares with (the errors' own σ, or with e_x, e_y as states
+	// their white part, since HPHᵀ then holds the rest), and the ones the update uses.
+	double Rx = sd_x_ * sd_x_, Ry = sd_y_ * sd_y_;
+	if constexpr (kRobust<Core>) Rx = Ry = std::pow(params_.constraint_white_std, 2);
+	return {Rx + tx * tx, Ry + ty * ty};
+}
+
+template <class Core>
+void SlipAwareEKF::updateGate(const Core& c, const MeasurementSet& m, bool vy,
+                              const typename Core::Pending& px, const typename Core::Pending& py,
+                              const Eigen::Vector2d& R)
+{
+	// One gate for the pair: a slide moves the body velocity in a direction that turns with
+	// the robot, so it shows in one axis or the other.
+	double nis = (m.vx ? std::pow(px.normalised(R.x()), 2) : 0.0) +
+	             (vy ? std::pow(py.normalised(R.y()), 2) : 0.0);
+	// With e_x, e_y as states each update moves most of a slide into them before the next:
+	// their own normalised squares keep the slide in the NIS.
+	if constexpr (kRobust<Core>)
+		if (params_.gate_model_errors)
+			nis += std::pow(c.x[kEx] / sd_x_, 2) + (vy ? std::pow(c.x[kEy] / sd_y_, 2) : 0.0);
+	const bool sliding = gate_.sliding(nis, last_dt_);
+	if (sliding && !was_sliding_) ++events_.gate_slides;
+	if (sliding) ++events_.gate_sliding_samples;
+	was_sliding_ = sliding;
+}
+
+template <class Core>
+void SlipAwareEKF::selectCalibrationSamples(const Core& c, const MeasurementSet& m, bool vy,
+                                            bool turning, const WheelStep& w,
+                                            const typename Core::Pending& px,
+                                            const typename Core::Pending& py,
+                                            typename Core::Vec& mask)
+{
+	// The robot parameters learn only from samples the model explains: a residual beyond
+	// calibration_max_z of what the covariance and the errors' σ allow is a slide starting, a
+	// bump, a turn entry, not this robot's S or wheel radius.
+	const auto z = [](double nu, double hph, double sd)
+	{ return std::abs(nu) / std::sqrt(hph + sd * sd); };
+	const double zmax = params_.calibration_max_z;
+	const bool explained = !((m.vx && z(innovation_.x(), px.HPH, sd_x_) > zmax) ||
+	                         (vy && z(innovation_.y(), py.HPH, sd_y_) > zmax));
+	if (!explained) mask.template segment<3>(kS0).setZero();
+	if (!w.learning_k) mask[kWheelScale] = 0;
+	// What the calibration has learned from, for `skidloc calibrate` and summary.json.
+	if (calibrating_s_ && mask[kS0] != 0 && m.vy && std::abs(yaw_rate_) >= params_.s_min_yaw_rate)
+		++events_.calibration_s_samples;
+	if (calibrating_wheels_ && mask[kWheelScale] != 0 && m.vx) ++events_.calibration_wheel_samples;
+	// The effective track width from the same steady, non-sliding turns, where the wheels'
+	// yaw rate k r (ω_R − ω_L)/W_e and the gyro's agree: not while the wheels' yaw rate
+	// changes faster than its spread within response_time (the body lags them).
+	const auto& wh = *wheels_;
+	const double spread = params_.track_width_spread * std::abs(yaw_rate_);
+	if (calibrating_wheels_ && turning && explained && !was_sliding_ &&
+	    params_.response_time * accel_envelope_.y() <= spread && last_dt_ > 0)
+		track_width_.update(wheelScale(c) * robot_.wheel_radius * (wh.omega_r - wh.omega_l),
+		                    yaw_rate_, last_dt_);
+}
+
 template <class Core>
 void SlipAwareEKF::applyMeasurements(Core& c, double t)
 {
@@ -67,7 +212,6 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	innovation_.setConstant(EstimatorState::kNaN);
 	W2_.setZero();
 	typename Core::Vec K;
-	const auto keep = [&](int axis) { W2_.col(axis) = K.template segment<3>(kV); };
 	// A slide that widens only the position changes nothing the constraints correct.
 	typename Core::Vec mask =
 	    constraintMask<Core>(was_sliding_ && !(kRobust<Core> && params_.slide_widens_position));
@@ -76,28 +220,11 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	const bool turning = std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate;
 	if constexpr (kMounting<Core>)
 		if (!turning) mask[kImuPitch] = 0;
+	WheelStep w;
 	// The IMU point M moves with v_G + ω × r_M (docs/equations.md, "Body velocities at the
 	// IMU"): the lever-arm part of each body-velocity constraint.
-	const Eigen::Vector3d lever = omega_.cross(robot_.imu_position);
-	if (m.vz)
-	{
-		double vz = kinematics::imuVerticalVelocity() + lever.z();  // (5)
-		typename Core::Row g;
-		const typename Core::Row* dvz = nullptr;
-		if constexpr (kMounting<Core>)
-		{
-			// An IMU pitched by β against B sees β times the forward speed on its z axis
-			// (docs/equations.md, "The IMU's mounting pitch").
-			const double vx = Core::bodyVelocity(c.x, c.trig(), 0);
-			vz += c.x[kImuPitch] * vx;
-			g.setZero();
-			if (turning) g[kImuPitch] = vx;
-			dvz = &g;
-		}
-		innovation_.z() =
-		    c.apply(c.prepareBodyVelocity(2, vz, dvz), std::pow(params_.vz_std, 2), &K, 0, &mask);
-		keep(2);
-	}
+	w.lever = omega_.cross(robot_.imu_position);
+	if (m.vz) applyVerticalConstraint(c, w.lever, turning, mask, K);
 	if (!wheelsFresh(t))
 	{
 		if (wheels_) ++events_.wheel_data_stale;
@@ -110,123 +237,40 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	// both sides (vx_slip, docs/equations.md "Slip and the wheel-radius scale").
 	const bool use_slip = m.vx_slip && slipInVx();
 	const double ll = use_slip ? slip_l_ : 0.0, lr = use_slip ? slip_r_ : 0.0;
-	const double v_wheels =
+	w.v_wheels =
 	    kinematics::forwardSpeedFromWheels(robot_.wheel_radius, {wh.omega_l, wh.omega_r, ll, lr});
-	const double gamma =
-	    kinematics::gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
+	w.gamma = kinematics::gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
 	const bool vy = m.vy || m.vy_zero;
 	// The wheel-radius scale is a state only while turning, when the centripetal acceleration
 	// ψ̇ v_x measures v_x apart from the wheels (docs/equations.md, "Online calibration").
 	// Otherwise its gradient is 0, so that it neither moves nor widens the v_x constraint:
 	// driving straight, the filter is the one without calibration, sample for sample.
-	const bool learning_k = turning;
-	struct Model
-	{
-		double value = 0, error = 0;  ///< the model's value, and the e_x or e_y part of it
-		typename Core::Row gradient = Core::Row::Zero();
-	};
-	const auto modelX = [&]
-	{
-		Model o;
-		const double v_Gx = wheelScale(c) * v_wheels;  // (6), (7)
-		o.value = v_Gx + lever.x();                    // (6) derived
-		if constexpr (kRobust<Core>)
-		{
-			if (learning_k) o.gradient[kWheelScale] = v_wheels;
-			o.gradient[kEx] = 1;
-			o.value += o.error = c.x[kEx];
-		}
-		return o;
-	};
-	const auto modelY = [&]
-	{
-		Model o;
-		double dS0 = 0, dS1 = 0;
-		const double S = m.vy ? anchors(c)(gamma, &dS0, &dS1) : 0.0;  // (10); 0 for vy_zero
-		o.value = -S * yaw_rate_ + lever.y();                         // (8) derived, with (3)
-		if constexpr (kRobust<Core>)
-		{
-			const auto an = anchors(c);  // ∂/∂ln S = S ∂/∂S
-			o.gradient[kS0] = -yaw_rate_ * dS0 * an.s0;
-			o.gradient[kS1] = -yaw_rate_ * dS1 * an.s1;
-			o.gradient[kEy] = 1;
-			o.value += o.error = c.x[kEy];
-		}
-		return o;
-	};
-	// The errors' σ, and their transient part while the wheels speed up or turn harder: the
-	// body lags them by about response_time (a white error: it lasts that long).
-	const double T = params_.response_time;
-	sd_x_ = params_.vx_std + params_.vx_rel * std::abs(wheelScale(c) * v_wheels);
-	sd_y_ = m.vy ? params_.vy_std + params_.s_std * std::abs(yaw_rate_) : params_.vy_std;
-	const double tx = T * accel_envelope_.x(),
-	             ty = m.vy ? T * anchors(c)(gamma) * accel_envelope_.y() : 0.0;
-	// The variances the gate compares with (the errors' own σ, or with e_x, e_y as states
-	// their white part, since HPHᵀ then holds the rest), and the ones the update uses.
-	double Rx = sd_x_ * sd_x_, Ry = sd_y_ * sd_y_;
-	if constexpr (kRobust<Core>) Rx = Ry = std::pow(params_.constraint_white_std, 2);
-	Rx += tx * tx;
-	Ry += ty * ty;
-	const Model mx = modelX(), my = modelY();
+	w.learning_k = turning;
+	Eigen::Vector2d R = constraintVariances(c, w, m.vy);
+	const auto mx = forwardModel(c, w);
+	const auto my = lateralModel(c, w, m.vy);
 	const auto px = c.prepareBodyVelocity(0, mx.value, &mx.gradient);
 	const auto py = c.prepareBodyVelocity(1, my.value, &my.gradient);
 	// Published: the residual of the model itself (without e_x, e_y), which the slide
 	// monitor watches.
 	if (m.vx) innovation_.x() = px.innovation - mx.error;
 	if (vy) innovation_.y() = py.innovation - my.error;
-	if (m.gated)
-	{
-		// One gate for the pair: a slide moves the body velocity in a direction that turns
-		// with the robot, so it shows in one axis or the other.
-		double nis = (m.vx ? std::pow(px.normalised(Rx), 2) : 0.0) +
-		             (vy ? std::pow(py.normalised(Ry), 2) : 0.0);
-		// With e_x, e_y as states each update moves most of a slide into them before the
-		// next: their own normalised squares keep the slide in the NIS.
-		if constexpr (kRobust<Core>)
-			if (params_.gate_model_errors)
-				nis += std::pow(c.x[kEx] / sd_x_, 2) + (vy ? std::pow(c.x[kEy] / sd_y_, 2) : 0.0);
-		const bool sliding = gate_.sliding(nis, last_dt_);
-		if (sliding && !was_sliding_) ++events_.gate_slides;
-		if (sliding) ++events_.gate_sliding_samples;
-		was_sliding_ = sliding;
-	}
+	if (m.gated) updateGate(c, m, vy, px, py, R);
 	// Without e_x, e_y a slide widens the constraints themselves.
-	if (!kRobust<Core> && was_sliding_) Rx = Ry = std::pow(params_.slide_error_std, 2);
-	if constexpr (kRobust<Core>)
+	if (!kRobust<Core> && was_sliding_) R.setConstant(std::pow(params_.slide_error_std, 2));
+	if constexpr (kRobust<Core>) selectCalibrationSamples(c, m, vy, turning, w, px, py, mask);
+	if (m.vx)
 	{
-		// The robot parameters learn only from samples the model explains: a residual beyond
-		// calibration_max_z of what the covariance and the errors' σ allow is a slide
-		// starting, a bump, a turn entry, not this robot's S or wheel radius.
-		const auto z = [](double nu, double hph, double sd)
-		{ return std::abs(nu) / std::sqrt(hph + sd * sd); };
-		const double zmax = params_.calibration_max_z;
-		const bool explained = !((m.vx && z(innovation_.x(), px.HPH, sd_x_) > zmax) ||
-		                         (vy && z(innovation_.y(), py.HPH, sd_y_) > zmax));
-		if (!explained) mask.template segment<3>(kS0).setZero();
-		if (!learning_k) mask[kWheelScale] = 0;
-		// What the calibration has learned from, for `skidloc calibrate` and summary.json.
-		if (calibrating_s_ && mask[kS0] != 0 && m.vy &&
-		    std::abs(yaw_rate_) >= params_.s_min_yaw_rate)
-			++events_.calibration_s_samples;
-		if (calibrating_wheels_ && mask[kWheelScale] != 0 && m.vx)
-			++events_.calibration_wheel_samples;
-		// The effective track width from the same steady, non-sliding turns, where the
-		// wheels' yaw rate k r (ω_R − ω_L)/W_e and the gyro's agree: not while the wheels'
-		// yaw rate changes faster than its spread within response_time (the body lags them).
-		const double spread = params_.track_width_spread * std::abs(yaw_rate_);
-		if (calibrating_wheels_ && turning && explained && !was_sliding_ &&
-		    T * accel_envelope_.y() <= spread && last_dt_ > 0)
-			track_width_.update(wheelScale(c) * robot_.wheel_radius * (wh.omega_r - wh.omega_l),
-			                    yaw_rate_, last_dt_);
+		c.apply(px, R.x(), &K, 0, &mask);
+		W2_.col(0) = K.template segment<3>(kV);
 	}
-	if (m.vx) c.apply(px, Rx, &K, 0, &mask), keep(0);
 	if (vy)
 	{
 		// Re-prepared: the v_Bx update has moved the state.
-		const Model my2 = modelY();
-		c.apply(c.prepareBodyVelocity(1, my2.value, &my2.gradient), Ry, &K,
+		const auto my2 = lateralModel(c, w, m.vy);
+		c.apply(c.prepareBodyVelocity(1, my2.value, &my2.gradient), R.y(), &K,
 		        m.vy ? params_.vy_huber : 0.0, &mask);
-		keep(1);
+		W2_.col(1) = K.template segment<3>(kV);
 	}
 }
 

@@ -1,4 +1,4 @@
-// SlipAwareEKF: the slip estimates (2) and the published state of G.
+// SlipAwareEKF: the slip estimates (2), the published state of G and what happened (events).
 
 #include "slip_aware_ekf_layout.h"
 
@@ -114,6 +114,37 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 		}
 	}
 	return st;
+}
+
+std::map<std::string, std::size_t> SlipAwareEKF::Events::named() const
+{
+	std::map<std::string, std::size_t> m;
+	const auto add = [&](const char* name, std::size_t n)
+	{
+		if (n) m[name] = n;
+	};
+	add("calibration_s_samples", calibration_s_samples);
+	add("calibration_wheel_samples", calibration_wheel_samples);
+	add("filter_resets", filter_resets);
+	add("gate_slides", gate_slides);
+	add("gate_sliding_samples", gate_sliding_samples);
+	add("imu_gaps", imu_gaps);
+	add("imu_non_finite", imu_non_finite);
+	add("imu_out_of_order", imu_out_of_order);
+	add("standstill_periods", standstill_periods);
+	add("standstill_rate_rejected", standstill_rate_rejected);
+	add("static_alignment", static_alignment);
+	add("wheel_data_stale", wheel_data_stale);
+	add("wheel_out_of_order", wheel_out_of_order);
+	return m;
+}
+
+std::map<std::string, std::size_t> SlipAwareEKF::events() const
+{
+	auto m = events_.named();
+	// The turning samples the effective track width learned from: its own count.
+	if (const auto n = track_width_.samples()) m["calibration_track_samples"] = n;
+	return m;
 }
 
 #define SKIDLOC_INSTANTIATE(CORE)                                       \

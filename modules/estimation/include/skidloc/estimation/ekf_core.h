@@ -38,6 +38,9 @@ public:
 	using Row = Eigen::Matrix<double, 1, N>;
 	static constexpr bool kBiases = N >= 15;
 	static constexpr int kParameters = N >= 15 ? N - 15 : 0;
+	/** The robot parameters' and model errors' part of the state, and of its covariance. */
+	using ParameterVec = Eigen::Matrix<double, kParameters, 1>;
+	using ParameterMat = Eigen::Matrix<double, kParameters, kParameters>;
 
 	Vec x = Vec::Zero();
 	Mat P = Mat::Identity();

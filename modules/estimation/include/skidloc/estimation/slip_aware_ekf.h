@@ -266,10 +266,39 @@ private:
 	bool step(Core& c, const estimation::ImuSample& s);
 	template <class Core>
 	void start(Core& c, const estimation::ImuSample& s, bool aligned);
+	/** The robot parameters and model errors a (re)start begins with: the learned ones after
+	 *  a restart, robot.yaml's on the first. */
+	template <class Core>
+	std::pair<typename Core::ParameterVec, typename Core::ParameterMat> parameterStart(
+	    const Core& c) const;
+	/** (13)–(15) over dt, the parameters' random walks and a slide's position widening. */
+	template <class Core>
+	void propagate(Core& c, const estimation::ImuSample& s, double dt);
 	template <class Core>
 	void driveParameters(Core& c, double dt) const;
 	template <class Core>
 	void applyMeasurements(Core& c, double t);
+	// The pieces of applyMeasurements (src/slip_aware_ekf_constraints.cpp).
+	template <class Core>
+	struct ConstraintModel;
+	struct WheelStep;
+	template <class Core>
+	void applyVerticalConstraint(Core& c, const Eigen::Vector3d& lever, bool turning,
+	                             const typename Core::Vec& mask, typename Core::Vec& K);
+	template <class Core>
+	ConstraintModel<Core> forwardModel(const Core& c, const WheelStep& w) const;
+	template <class Core>
+	ConstraintModel<Core> lateralModel(const Core& c, const WheelStep& w, bool s_law) const;
+	template <class Core>
+	Eigen::Vector2d constraintVariances(const Core& c, const WheelStep& w, bool s_law);
+	template <class Core>
+	void updateGate(const Core& c, const MeasurementSet& m, bool vy,
+	                const typename Core::Pending& px, const typename Core::Pending& py,
+	                const Eigen::Vector2d& R);
+	template <class Core>
+	void selectCalibrationSamples(const Core& c, const MeasurementSet& m, bool vy, bool turning,
+	                              const WheelStep& w, const typename Core::Pending& px,
+	                              const typename Core::Pending& py, typename Core::Vec& mask);
 	template <class Core>
 	void applyStandstill(Core& c, double t, const estimation::ImuSample& s, double dt);
 	template <class Core>
