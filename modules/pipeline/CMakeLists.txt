@@ -9,6 +9,8 @@ skidloc_add_module(pipeline
     src/rawlog_source.cpp
     src/replay.cpp
     src/replay_outputs.cpp
+    src/output_folder.cpp
+    src/run_summary.cpp
     src/time_orderer.cpp
     src/time_jump_filter.cpp
     src/estimator_gate.cpp

@@ -5,17 +5,18 @@
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/class_cast.h>
 #include <skidloc/io/rawlog_reader.h>
-#include <skidloc/kinematics/s_model.h>
 #include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/data_checks.h>
 #include <skidloc/pipeline/estimator_gate.h>
 #include <skidloc/pipeline/observation_adapter.h>
+#include <skidloc/pipeline/output_folder.h>
 #include <skidloc/pipeline/rawlog_source.h>
 #include <skidloc/pipeline/read_ahead.h>
 #include <skidloc/pipeline/replay.h>
 #include <skidloc/pipeline/replay_outputs.h>
+#include <skidloc/pipeline/run_summary.h>
 #include <skidloc/pipeline/time_jump_filter.h>
 #include <skidloc/pipeline/time_orderer.h>
 
@@ -27,20 +28,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <memory>
-#include <optional>
 #include <thread>
 #include <utility>
 #include <vector>
-
-#include <sys/stat.h>
 
 namespace skidloc::pipeline
 {
 namespace
 {
-namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::string& cls,
@@ -71,86 +67,7 @@ void rejectDuplicateBuiltins(const PipelineConfig& c, const std::vector<StageCon
 				                      ": a built-in stage runs once");
 }
 
-/** The built-in stages' output files. */
-constexpr const char* kOutputFiles[] = {"trajectory.tum", "states.csv", "estimates.rawlog",
-                                        "alerts.jsonl",   "map.ot",     "map.bt",
-                                        "occupancy.csv"};
-
-/** The file behind a path (device, inode), or nothing. */
-std::optional<std::pair<dev_t, ino_t>> fileIdentity(const fs::path& p)
-{
-	struct stat st;
-	if (::stat(p.c_str(), &st) != 0) return std::nullopt;
-	return std::pair{st.st_dev, st.st_ino};
-}
-
-/** Which of kOutputFiles `dir` holds before the run, by file identity: every output a run
- *  commits is a new file renamed onto the name, so one that is still the same file afterwards
- *  is an earlier run's. */
-std::vector<std::optional<std::pair<dev_t, ino_t>>> outputIdentities(const std::string& dir)
-{
-	std::vector<std::optional<std::pair<dev_t, ino_t>>> ids;
-	for (const char* f : kOutputFiles) ids.push_back(fileIdentity(fs::path(dir) / f));
-	return ids;
-}
-
-/** The built-in stages' output files in `dir` that this run did not write (`before`, of
- *  outputIdentities() when it started): an earlier run's, left there because this run's
- *  pipeline has no stage for them (or --no-map). Said, not deleted: they are not this run's to
- *  remove. */
-std::vector<std::string> earlierRunsFiles(
-    const std::string& dir, const std::vector<std::optional<std::pair<dev_t, ino_t>>>& before)
-{
-	std::vector<std::string> w;
-	const auto after = outputIdentities(dir);
-	for (std::size_t i = 0; i < after.size(); ++i)
-		if (after[i] && after[i] == before[i])
-			w.push_back((fs::path(dir) / kOutputFiles[i]).string() +
-			            " is an earlier run's: this run did not write it (its pipeline has no "
-			            "stage for it, or --no-map)");
-	return w;
-}
-
-std::string prepareOut(const std::string& dir)
-{
-	std::error_code ec;
-	fs::create_directories(dir, ec);
-	if (!fs::is_directory(dir))
-		throw std::runtime_error("cannot create output folder '" + dir + "'");
-	return dir;
-}
-
 }  // namespace
-
-/** The online calibration at the end of the run, with (10)'s coefficients for a1 kept at
- *  robot.yaml's and the effective wheel radius. */
-static json calibrationJson(const estimation::EstimatorState& st, const PipelineConfig& c)
-{
-	const auto& cal = st.calibration;
-	const auto m = kinematics::SAnchors{cal.s0, cal.s1}.coefficients(c.robot.s_model.a1);
-	json j = {{"s0", cal.s0},
-	          {"s1", cal.s1},
-	          {"s0_std", cal.s0_std},
-	          {"s1_std", cal.s1_std},
-	          {"a1", m.a1},
-	          {"a2", m.a2},
-	          {"a3", m.a3},
-	          {"wheel_scale", cal.wheel_scale},
-	          {"wheel_scale_std", cal.wheel_scale_std},
-	          {"wheel_radius", cal.wheel_scale * c.robot.wheel_radius}};
-	if (std::isfinite(cal.effective_track_width))
-	{
-		j["effective_track_width"] = cal.effective_track_width;
-		j["effective_track_width_std"] = cal.effective_track_width_std;
-		j["track_multiplier"] = cal.effective_track_width / c.robot.track_width;
-	}
-	if (std::isfinite(cal.imu_pitch))
-	{
-		j["imu_pitch_deg"] = cal.imu_pitch * 180 / M_PI;
-		j["imu_pitch_std_deg"] = cal.imu_pitch_std * 180 / M_PI;
-	}
-	return j;
-}
 
 /** The per-run state: adapter → time order → estimator → stages. */
 class PipelineRun::Impl
@@ -163,7 +80,7 @@ public:
 	      source_name_(src.name()),
 	      adapter_(o.config.robot, o.config.wheel_speeds),
 	      checks_(o.config.robot),
-	      out_dir_(prepareOut(o.out_dir)),
+	      out_dir_(prepareOutputFolder(o.out_dir)),
 	      orderer_(live_ ? o.config.live_reorder_window : o.config.reorder_window, live_,
 	               live_ ? std::max(1.0, o.config.reorder_window) : -1.0),
 	      jumps_(o.config.max_time_jump),
@@ -266,7 +183,8 @@ public:
 		                   {"y", st.position.y()},
 		                   {"z", st.position.z()},
 		                   {"yaw", st.euler.z()}};
-		if (std::isfinite(st.calibration.s0)) s["calibration"] = calibrationJson(st, opt_.config);
+		if (std::isfinite(st.calibration.s0))
+			s["calibration"] = calibrationSummary(st, opt_.config);
 		s["status"] = status;
 		if (!error.empty()) s["error"] = error;
 		json warnings = json::array();
@@ -474,7 +392,7 @@ ReplayResult runPipeline(Source& source, const PipelineOptions& options,
                          const std::atomic<bool>& stop)
 {
 	const auto t0 = std::chrono::steady_clock::now();
-	const auto earlier = outputIdentities(options.out_dir);
+	const EarlierOutputs earlier(options.out_dir);
 	PipelineOptions opt = options;
 	opt.stop = &stop;  // also ends the mapper's backlog
 	PipelineRun run(opt, source);
@@ -517,8 +435,7 @@ ReplayResult runPipeline(Source& source, const PipelineOptions& options,
 		res.summary["warnings"].push_back(end.truncated +
 		                                  " (--allow-truncated: the data before is used)");
 	run.commitOutputs();
-	for (const auto& w : earlierRunsFiles(opt.out_dir, earlier))
-		res.summary["warnings"].push_back(w);
+	for (const auto& w : earlier.notRewritten()) res.summary["warnings"].push_back(w);
 	io::writeFileAtomically(
 	    opt.out_dir + "/summary.json",
 	    res.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
