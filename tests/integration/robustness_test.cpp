@@ -357,7 +357,7 @@ TEST(HeldOutSeeds, ASlideTheDefaultKeepsItsConstraintsThroughWidensOnlyItsPositi
 	}
 }
 
-TEST(Consistency, OverTwentySeedsTheDefaultsCovarianceIsInsideItsBandOrCautious)
+TEST(Consistency, OverTwentySeedsTheDefaultIsNeverOverconfidentAndInsideTheBandWithCoarseEncoders)
 {
 #ifdef SKIDLOC_SANITIZED
 	GTEST_SKIP() << "a statistic over 100 runs: the normal build's; the sanitizers run the same "
@@ -365,22 +365,28 @@ TEST(Consistency, OverTwentySeedsTheDefaultsCovarianceIsInsideItsBandOrCautious)
 #else
 	// Bar-Shalom's N-run test of the (x, y, yaw) covariance in states.csv (`skidloc eval
 	// --runs`): the mean over time of the 20 runs' mean NEES against [chi2_60(0.025)/20,
-	// chi2_60(0.975)/20] = [2.02, 4.16]. Inside it on a slide (kin_strip), coarse encoders and a
-	// wrong wheel radius; never above it (overconfident) on the sliding dynamics and the
-	// kinematic ICR model, where the default is cautious (1.8 and 1.9: docs/results.md, "The
-	// covariance over 20 seeds", which also has the scenarios left out here). Seeds 321-340
-	// were not used to choose any parameter.
-	const std::map<std::string, bool> two_sided = {{"kin_strip", true},   {"mm_encoders", true},
-	                                               {"mm_geometry", true}, {"random_mixed", false},
-	                                               {"kin_random", false}};
-	for (const auto& [sc, inside] : two_sided)
+	// chi2_60(0.975)/20] = [2.02, 4.16]. Never above it (overconfident) on a slide (kin_strip),
+	// the sliding dynamics, the kinematic ICR model and a wrong wheel radius; inside it with
+	// coarse encoders, the one scenario inside on both seed sets measured (201-210 and these;
+	// kin_strip and mm_geometry are inside here, below on 201-210: docs/results.md, "The
+	// covariance over 20 seeds"). Seeds 321-340 were not used to choose any parameter.
+	const std::map<std::string, bool> needs_lower_bound = {{"kin_strip", false},
+	                                                       {"mm_encoders", true},
+	                                                       {"mm_geometry", false},
+	                                                       {"random_mixed", false},
+	                                                       {"kin_random", false}};
+	for (const auto& [sc, inside] : needs_lower_bound)
 	{
 		std::string outs;
 		for (int seed = 321; seed <= 340; ++seed)
 		{
+			// simulate() caches the run: no other test may use these seeds' rawlogs, which go
+			// here (eval reads X.gt.tum and X.truth.csv beside them, and not estimates.rawlog).
 			const SimRun r = simulate(sc, seed, false);
-			outs += " " + quote(replay(r, kImuSettings[0]).string());
-			fs::remove(r.base + ".rawlog");  // eval reads X.gt.tum and X.truth.csv beside it
+			const auto out = replay(r, kImuSettings[0]);
+			outs += " " + quote(out.string());
+			fs::remove(r.base + ".rawlog");
+			fs::remove(out / "estimates.rawlog");
 		}
 		const auto res = run(quote(SKIDLOC_EXE) + " eval --json --runs" + outs);
 		ASSERT_EQ(res.exit_code, 0) << res.output;
@@ -390,6 +396,7 @@ TEST(Consistency, OverTwentySeedsTheDefaultsCovarianceIsInsideItsBandOrCautious)
 		ASSERT_EQ(t["runs"], 20) << sc;
 		const double nees = t["mean"], low = t["band"][0], high = t["band"][1];
 		EXPECT_NEAR(low, 2.024, 1e-3);
+		EXPECT_NEAR(high, 4.165, 1e-3);
 		EXPECT_LE(nees, high) << sc << ": overconfident";
 		if (inside)
 		{

@@ -61,11 +61,10 @@ void loadConstraintStates(io::YamlSection& p, SlipAwareEKF::Parameters& o)
 }
 
 using Params = SlipAwareEKF::Parameters;
-const auto kPositive = io::YamlSection::positive(), kNonNegative = io::YamlSection::nonNegative();
-
 /** What the filter is: its constraints, scheme, states and how slides enter it. */
 void loadModel(io::YamlSection& p, Params& o)
 {
+	const auto pos = io::YamlSection::positive();
 	const std::vector<std::pair<std::string, Params::Constraints>> constraint_names = {
 	    {"slip_aware", Params::Constraints::slip_aware},
 	    {"no_slip", Params::Constraints::no_slip},
@@ -80,9 +79,9 @@ void loadModel(io::YamlSection& p, Params& o)
 	o.model_errors = p.boolean("model_errors", o.model_errors);
 	if (o.model_errors && !o.estimate_biases)
 		p.fail("model_errors", "needs estimate_biases: true (the 20-state filter)");
-	o.model_error_time = p.number("model_error_time", o.model_error_time, kPositive);
-	o.constraint_white_std = p.number("constraint_white_std", o.constraint_white_std, kPositive);
-	o.slide_error_std = p.number("slide_error_std", o.slide_error_std, kPositive);
+	o.model_error_time = p.number("model_error_time", o.model_error_time, pos);
+	o.constraint_white_std = p.number("constraint_white_std", o.constraint_white_std, pos);
+	o.slide_error_std = p.number("slide_error_std", o.slide_error_std, pos);
 	o.gate_model_errors = p.boolean("gate_model_errors", o.gate_model_errors);
 	o.slide_widens_position = p.boolean("slide_widens_position", o.slide_widens_position);
 }
@@ -90,28 +89,29 @@ void loadModel(io::YamlSection& p, Params& o)
 /** The IMU's noise and the constraints' error σ. */
 void loadNoise(io::YamlSection& p, Params& o)
 {
-	o.imu.accel_noise_density =
-	    p.number("accel_noise_density", o.imu.accel_noise_density, kPositive);
-	o.imu.gyro_noise_density = p.number("gyro_noise_density", o.imu.gyro_noise_density, kPositive);
-	o.imu.accel_bias_walk = p.number("accel_bias_walk", o.imu.accel_bias_walk, kNonNegative);
-	o.imu.gyro_bias_walk = p.number("gyro_bias_walk", o.imu.gyro_bias_walk, kNonNegative);
-	o.vx_std = p.number("vx_std", o.vx_std, kPositive);
-	o.vx_rel = p.number("vx_rel", o.vx_rel, kNonNegative);
-	o.vy_std = p.number("vy_std", o.vy_std, kPositive);
-	o.s_std = p.number("s_std", o.s_std, kNonNegative);
-	o.vy_huber = p.number("vy_huber", o.vy_huber, kNonNegative);
-	o.response_time = p.number("response_time", o.response_time, kNonNegative);
-	o.vz_std = p.number("vz_std", o.vz_std, kPositive);
+	const auto pos = io::YamlSection::positive(), nonneg = io::YamlSection::nonNegative();
+	o.imu.accel_noise_density = p.number("accel_noise_density", o.imu.accel_noise_density, pos);
+	o.imu.gyro_noise_density = p.number("gyro_noise_density", o.imu.gyro_noise_density, pos);
+	o.imu.accel_bias_walk = p.number("accel_bias_walk", o.imu.accel_bias_walk, nonneg);
+	o.imu.gyro_bias_walk = p.number("gyro_bias_walk", o.imu.gyro_bias_walk, nonneg);
+	o.vx_std = p.number("vx_std", o.vx_std, pos);
+	o.vx_rel = p.number("vx_rel", o.vx_rel, nonneg);
+	o.vy_std = p.number("vy_std", o.vy_std, pos);
+	o.s_std = p.number("s_std", o.s_std, nonneg);
+	o.vy_huber = p.number("vy_huber", o.vy_huber, nonneg);
+	o.response_time = p.number("response_time", o.response_time, nonneg);
+	o.vz_std = p.number("vz_std", o.vz_std, pos);
 }
 
 /** The slide gate (ConstraintGate). */
 void loadGate(io::YamlSection& p, Params& o)
 {
-	o.gate.raise = p.number("gate_raise", o.gate.raise, kNonNegative);
-	o.gate.clear = p.number("gate_clear", o.gate.clear, kNonNegative);
-	o.gate.time_constant = p.number("gate_time", o.gate.time_constant, kNonNegative);
-	o.gate.max_duration = p.number("gate_max_time", o.gate.max_duration, kPositive);
-	o.gate.holdoff = p.number("gate_holdoff", o.gate.holdoff, kNonNegative);
+	const auto pos = io::YamlSection::positive(), nonneg = io::YamlSection::nonNegative();
+	o.gate.raise = p.number("gate_raise", o.gate.raise, nonneg);
+	o.gate.clear = p.number("gate_clear", o.gate.clear, nonneg);
+	o.gate.time_constant = p.number("gate_time", o.gate.time_constant, nonneg);
+	o.gate.max_duration = p.number("gate_max_time", o.gate.max_duration, pos);
+	o.gate.holdoff = p.number("gate_holdoff", o.gate.holdoff, nonneg);
 	if (o.gate.raise > 0 && o.gate.clear > o.gate.raise)
 		p.fail("gate_clear", "must not exceed gate_raise");
 }
@@ -119,43 +119,45 @@ void loadGate(io::YamlSection& p, Params& o)
 /** Slips, timing, standstill updates and what the constraints may correct. */
 void loadTimingAndStandstill(io::YamlSection& p, Params& o)
 {
+	const auto pos = io::YamlSection::positive(), nonneg = io::YamlSection::nonNegative();
 	o.vx_slip = p.choice("vx_slip", o.vx_slip,
 	                     {{"true", Params::VxSlip::always},
 	                      {"false", Params::VxSlip::never},
 	                      {"auto", Params::VxSlip::automatic}});
-	o.slip_time_constant = p.number("slip_time_constant", o.slip_time_constant, kNonNegative);
-	o.min_rim_speed = p.number("min_rim_speed", o.min_rim_speed, kPositive);
-	o.s_min_yaw_rate = p.number("s_min_yaw_rate", o.s_min_yaw_rate, kPositive);
-	o.wheel_timeout = p.number("wheel_timeout", o.wheel_timeout, kPositive);
-	o.max_gap = p.number("max_gap", o.max_gap, kPositive);
-	o.alignment_time = p.number("alignment_time", o.alignment_time, kNonNegative);
+	o.slip_time_constant = p.number("slip_time_constant", o.slip_time_constant, nonneg);
+	o.min_rim_speed = p.number("min_rim_speed", o.min_rim_speed, pos);
+	o.s_min_yaw_rate = p.number("s_min_yaw_rate", o.s_min_yaw_rate, pos);
+	o.wheel_timeout = p.number("wheel_timeout", o.wheel_timeout, pos);
+	o.max_gap = p.number("max_gap", o.max_gap, pos);
+	o.alignment_time = p.number("alignment_time", o.alignment_time, nonneg);
 	const std::string stamp = p.string("imu_timestamp", o.imu_timestamp_end ? "end" : "start");
 	if (stamp != "end" && stamp != "start")
 		p.fail("imu_timestamp", "must be 'end' or 'start', got '" + stamp + "'");
 	o.imu_timestamp_end = stamp == "end";
 	o.standstill_updates = p.boolean("standstill_updates", o.standstill_updates);
-	o.standstill_settle = p.number("standstill_settle", o.standstill_settle, kNonNegative);
-	o.zupt_std = p.number("zupt_std", o.zupt_std, kPositive);
+	o.standstill_settle = p.number("standstill_settle", o.standstill_settle, nonneg);
+	o.zupt_std = p.number("zupt_std", o.zupt_std, pos);
 	loadConstraintStates(p, o);
 }
 
 /** The online calibration and the IMU's mounting pitch. */
 void loadCalibration(io::YamlSection& p, Params& o)
 {
+	const auto pos = io::YamlSection::positive(), nonneg = io::YamlSection::nonNegative();
 	o.online_calibration = p.choice("online_calibration", o.online_calibration,
 	                                {{"true", Params::Calibration::on},
 	                                 {"on", Params::Calibration::on},
 	                                 {"false", Params::Calibration::off},
 	                                 {"off", Params::Calibration::off},
 	                                 {"auto", Params::Calibration::automatic}});
-	if (p.has("s_anchor_std")) o.s_anchor_std = p.number("s_anchor_std", kPositive);
-	o.s_anchor_walk = p.number("s_anchor_walk", o.s_anchor_walk, kNonNegative);
-	o.wheel_scale_std = p.number("wheel_scale_std", o.wheel_scale_std, kPositive);
-	o.wheel_scale_walk = p.number("wheel_scale_walk", o.wheel_scale_walk, kNonNegative);
-	if (p.has("track_width_std")) o.track_width_std = p.number("track_width_std", kPositive);
-	o.track_width_walk = p.number("track_width_walk", o.track_width_walk, kNonNegative);
-	o.track_width_spread = p.number("track_width_spread", o.track_width_spread, kPositive);
-	o.imu_pitch_std = p.number("imu_pitch_std", o.imu_pitch_std, kNonNegative);
+	if (p.has("s_anchor_std")) o.s_anchor_std = p.number("s_anchor_std", pos);
+	o.s_anchor_walk = p.number("s_anchor_walk", o.s_anchor_walk, nonneg);
+	o.wheel_scale_std = p.number("wheel_scale_std", o.wheel_scale_std, pos);
+	o.wheel_scale_walk = p.number("wheel_scale_walk", o.wheel_scale_walk, nonneg);
+	if (p.has("track_width_std")) o.track_width_std = p.number("track_width_std", pos);
+	o.track_width_walk = p.number("track_width_walk", o.track_width_walk, nonneg);
+	o.track_width_spread = p.number("track_width_spread", o.track_width_spread, pos);
+	o.imu_pitch_std = p.number("imu_pitch_std", o.imu_pitch_std, nonneg);
 	if (o.imu_pitch_std > 0 && !o.model_errors)
 		p.fail("imu_pitch_std", "needs model_errors: true (a state of the 20-state filter)");
 	for (const char* key : {"track_width_std", "track_width_walk", "track_width_spread"})
@@ -166,18 +168,19 @@ void loadCalibration(io::YamlSection& p, Params& o)
 	                              std::pair{"slide_widens_position", o.slide_widens_position}})
 		if (on && !o.model_errors)
 			p.fail(key, "needs model_errors: true (the 20-state filter's e_x, e_y)");
-	o.calibration_max_z = p.number("calibration_max_z", o.calibration_max_z, kPositive);
+	o.calibration_max_z = p.number("calibration_max_z", o.calibration_max_z, pos);
 	o.calibration_min_yaw_rate =
-	    p.number("calibration_min_yaw_rate", o.calibration_min_yaw_rate, kNonNegative);
+	    p.number("calibration_min_yaw_rate", o.calibration_min_yaw_rate, nonneg);
 }
 
 /** The initial uncertainty. */
 void loadInitialUncertainty(io::YamlSection& p, Params& o)
 {
-	o.init_yaw_std = p.number("init_yaw_std", o.init_yaw_std, kPositive);
-	o.init_velocity_std = p.number("init_velocity_std", o.init_velocity_std, kPositive);
-	o.init_accel_bias_std = p.number("init_accel_bias_std", o.init_accel_bias_std, kPositive);
-	o.init_gyro_bias_std = p.number("init_gyro_bias_std", o.init_gyro_bias_std, kPositive);
+	const auto pos = io::YamlSection::positive();
+	o.init_yaw_std = p.number("init_yaw_std", o.init_yaw_std, pos);
+	o.init_velocity_std = p.number("init_velocity_std", o.init_velocity_std, pos);
+	o.init_accel_bias_std = p.number("init_accel_bias_std", o.init_accel_bias_std, pos);
+	o.init_gyro_bias_std = p.number("init_gyro_bias_std", o.init_gyro_bias_std, pos);
 }
 
 }  // namespace

@@ -289,12 +289,17 @@ private:
 	ConstraintModel<Core> forwardModel(const Core& c, const WheelStep& w) const;
 	template <class Core>
 	ConstraintModel<Core> lateralModel(const Core& c, const WheelStep& w, bool s_law) const;
+	/** The v_Bx, v_By updates' R; also sets sd_x_, sd_y_ (this step's σ of e_x, e_y), which
+	 *  the gate, the calibration's sample test and the next driveParameters read. */
 	template <class Core>
 	Eigen::Vector2d constraintVariances(const Core& c, const WheelStep& w, bool s_law);
 	template <class Core>
 	void updateGate(const Core& c, const MeasurementSet& m, bool vy,
 	                const typename Core::Pending& px, const typename Core::Pending& py,
 	                const Eigen::Vector2d& R);
+	/** Which robot parameters this sample may teach (mask) and the track width's update.
+	 *  `turning` is the track width's condition, w.learning_k the wheel scale's (the same
+	 *  today). */
 	template <class Core>
 	void selectCalibrationSamples(const Core& c, const MeasurementSet& m, bool vy, bool turning,
 	                              const WheelStep& w, const typename Core::Pending& px,
