@@ -70,13 +70,14 @@ struct SlipAwareEKF::ConstraintModel
 };
 
 /** What the horizontal constraints of one step are computed from: the wheels' forward speed
- *  for (6) (with the slips (7) or without), γ (9), the lever-arm velocity, whether the
- *  wheel-radius scale learns. */
+ *  for (6) (with the slips (7) or without), γ (9), the lever-arm velocity, and whether the
+ *  robot turns (|ψ̇| ≥ calibration_min_yaw_rate: the wheel-radius scale, the track width and
+ *  the IMU's pitch learn only then). */
 struct SlipAwareEKF::WheelStep
 {
 	double v_wheels = 0, gamma = 0;
 	Eigen::Vector3d lever = Eigen::Vector3d::Zero();
-	bool learning_k = false;
+	bool turning = false;
 };
 
 template <class Core>
@@ -110,7 +111,11 @@ SlipAwareEKF::ConstraintModel<Core> SlipAwareEKF::forwardModel(const Core& c,
 	o.value = v_Gx + w.lever.x();                    // (6) derived
 	if constexpr (kRobust<Core>)
 	{
-		if (w.learning_k) o.gradient[kWheelScale] = w.v_wheels;
+		// The wheel-radius scale is a state only while turning, when the centripetal acceleration
+		// ψ̇ v_x measures v_x apart from the wheels (docs/equations.md, "Online calibration").
+		// Otherwise its gradient is 0, so that it neither moves nor widens the v_x constraint:
+		// driving straight, the filter is the one without calibration, sample for sample.
+		if (w.turning) o.gradient[kWheelScale] = w.v_wheels;
 		o.gradient[kEx] = 1;
 		o.value += o.error = c.x[kEx];
 	}
@@ -123,11 +128,12 @@ SlipAwareEKF::ConstraintModel<Core> SlipAwareEKF::lateralModel(const Core& c, co
 {
 	ConstraintModel<Core> o;
 	double dS0 = 0, dS1 = 0;
-	const double S = s_law ? anchors(c)(w.gamma, &dS0, &dS1) : 0.0;  // (10); 0 for vy_zero
-	o.value = -S * yaw_rate_ + w.lever.y();                          // (8) derived, with (3)
+	const auto an = anchors(c);
+	const double S = s_law ? an(w.gamma, &dS0, &dS1) : 0.0;  // (10); 0 for vy_zero
+	o.value = -S * yaw_rate_ + w.lever.y();                  // (8) derived, with (3)
 	if constexpr (kRobust<Core>)
 	{
-		const auto an = anchors(c);  // ∂/∂ln S = S ∂/∂S
+		// ∂/∂ln S = S ∂/∂S
 		o.gradient[kS0] = -yaw_rate_ * dS0 * an.s0;
 		o.gradient[kS1] = -yaw_rate_ * dS1 * an.s1;
 		o.gradient[kEy] = 1;
@@ -175,8 +181,7 @@ void SlipAwareEKF::updateGate(const Core& c, const MeasurementSet& m, bool vy,
 
 template <class Core>
 void SlipAwareEKF::selectCalibrationSamples(const Core& c, const MeasurementSet& m, bool vy,
-                                            bool turning, const WheelStep& w,
-                                            const typename Core::Pending& px,
+                                            const WheelStep& w, const typename Core::Pending& px,
                                             const typename Core::Pending& py,
                                             typename Core::Vec& mask)
 {
@@ -189,7 +194,7 @@ void SlipAwareEKF::selectCalibrationSamples(const Core& c, const MeasurementSet&
 	const bool explained = !((m.vx && z(innovation_.x(), px.HPH, sd_x_) > zmax) ||
 	                         (vy && z(innovation_.y(), py.HPH, sd_y_) > zmax));
 	if (!explained) mask.template segment<3>(kS0).setZero();
-	if (!w.learning_k) mask[kWheelScale] = 0;
+	if (!w.turning) mask[kWheelScale] = 0;
 	// What the calibration has learned from, for `skidloc calibrate` and summary.json.
 	if (calibrating_s_ && mask[kS0] != 0 && m.vy && std::abs(yaw_rate_) >= params_.s_min_yaw_rate)
 		++events_.calibration_s_samples;
@@ -199,7 +204,7 @@ void SlipAwareEKF::selectCalibrationSamples(const Core& c, const MeasurementSet&
 	// changes faster than its spread within response_time (the body lags them).
 	const auto& wh = *wheels_;
 	const double spread = params_.track_width_spread * std::abs(yaw_rate_);
-	if (calibrating_wheels_ && turning && explained && !was_sliding_ &&
+	if (calibrating_wheels_ && w.turning && explained && !was_sliding_ &&
 	    params_.response_time * accel_envelope_.y() <= spread && last_dt_ > 0)
 		track_width_.update(wheelScale(c) * robot_.wheel_radius * (wh.omega_r - wh.omega_l),
 		                    yaw_rate_, last_dt_);
@@ -217,14 +222,14 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	    constraintMask<Core>(was_sliding_ && !(kRobust<Core> && params_.slide_widens_position));
 	// β is told apart from the tilt only by turning: a consider state otherwise, so that the
 	// straights move it neither directly nor through its correlations.
-	const bool turning = std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate;
-	if constexpr (kMounting<Core>)
-		if (!turning) mask[kImuPitch] = 0;
 	WheelStep w;
+	w.turning = std::abs(yaw_rate_) >= params_.calibration_min_yaw_rate;
+	if constexpr (kMounting<Core>)
+		if (!w.turning) mask[kImuPitch] = 0;
 	// The IMU point M moves with v_G + ω × r_M (docs/equations.md, "Body velocities at the
 	// IMU"): the lever-arm part of each body-velocity constraint.
 	w.lever = omega_.cross(robot_.imu_position);
-	if (m.vz) applyVerticalConstraint(c, w.lever, turning, mask, K);
+	if (m.vz) applyVerticalConstraint(c, w.lever, w.turning, mask, K);
 	if (!wheelsFresh(t))
 	{
 		if (wheels_) ++events_.wheel_data_stale;
@@ -241,11 +246,6 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	    kinematics::forwardSpeedFromWheels(robot_.wheel_radius, {wh.omega_l, wh.omega_r, ll, lr});
 	w.gamma = kinematics::gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
 	const bool vy = m.vy || m.vy_zero;
-	// The wheel-radius scale is a state only while turning, when the centripetal acceleration
-	// ψ̇ v_x measures v_x apart from the wheels (docs/equations.md, "Online calibration").
-	// Otherwise its gradient is 0, so that it neither moves nor widens the v_x constraint:
-	// driving straight, the filter is the one without calibration, sample for sample.
-	w.learning_k = turning;
 	Eigen::Vector2d R = constraintVariances(c, w, m.vy);
 	const auto mx = forwardModel(c, w);
 	const auto my = lateralModel(c, w, m.vy);
@@ -258,7 +258,7 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	if (m.gated) updateGate(c, m, vy, px, py, R);
 	// Without e_x, e_y a slide widens the constraints themselves.
 	if (!kRobust<Core> && was_sliding_) R.setConstant(std::pow(params_.slide_error_std, 2));
-	if constexpr (kRobust<Core>) selectCalibrationSamples(c, m, vy, turning, w, px, py, mask);
+	if constexpr (kRobust<Core>) selectCalibrationSamples(c, m, vy, w, px, py, mask);
 	if (m.vx)
 	{
 		c.apply(px, R.x(), &K, 0, &mask);

@@ -297,11 +297,9 @@ private:
 	void updateGate(const Core& c, const MeasurementSet& m, bool vy,
 	                const typename Core::Pending& px, const typename Core::Pending& py,
 	                const Eigen::Vector2d& R);
-	/** Which robot parameters this sample may teach (mask) and the track width's update.
-	 *  `turning` is the track width's condition, w.learning_k the wheel scale's (the same
-	 *  today). */
+	/** Which robot parameters this sample may teach (mask) and the track width's update. */
 	template <class Core>
-	void selectCalibrationSamples(const Core& c, const MeasurementSet& m, bool vy, bool turning,
+	void selectCalibrationSamples(const Core& c, const MeasurementSet& m, bool vy,
 	                              const WheelStep& w, const typename Core::Pending& px,
 	                              const typename Core::Pending& py, typename Core::Vec& mask);
 	template <class Core>
