@@ -18,6 +18,44 @@ skidloc_require(CLI11 DEBIAN libcli11-dev)
 skidloc_require(nlohmann_json 3 DEBIAN nlohmann-json3-dev)
 skidloc_require(ZLIB DEBIAN zlib1g-dev)
 
+skidloc_require(SQLite3 DEBIAN libsqlite3-dev)
+
+# ROS 1 bags (`skidloc import --bag F.bag`): Debian's rosbag_storage and the ROS 1 message
+# headers. Their catkin CMake files look for ROS 2's pluginlib through ament, so the library
+# is put together here from its files.
+function(skidloc_find_ros1_bag)
+  set(_hdrs rosbag/bag.h sensor_msgs/Imu.h sensor_msgs/JointState.h nav_msgs/Odometry.h
+            geometry_msgs/PoseStamped.h tf2_msgs/TFMessage.h)
+  set(_debs librosbag-storage-dev libsensor-msgs-dev libsensor-msgs-dev libnav-msgs-dev
+            libgeometry-msgs-dev libtf2-msgs-dev)
+  foreach(_h _d IN ZIP_LISTS _hdrs _debs)
+    find_path(_dir ${_h})
+    if(NOT _dir)
+      message(FATAL_ERROR "skidloc: '${_h}' not found: install the Debian package '${_d}' (or run scripts/setup.sh)")
+    endif()
+    unset(_dir CACHE)
+  endforeach()
+  find_path(SKIDLOC_PLUGINLIB_DIR pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib)
+  find_path(SKIDLOC_CLASS_LOADER_DIR class_loader/class_loader.hpp PATH_SUFFIXES class_loader)
+  find_path(SKIDLOC_RCUTILS_DIR rcutils/types.h PATH_SUFFIXES rcutils)
+  find_path(SKIDLOC_RCPPUTILS_DIR rcpputils/shared_library.hpp PATH_SUFFIXES rcpputils)
+  find_path(SKIDLOC_AMENT_INDEX_DIR ament_index_cpp/get_resource.hpp PATH_SUFFIXES ament_index_cpp)
+  set(_libs)
+  foreach(_l rosbag_storage roscpp_serialization rostime cpp_common console_bridge boost_filesystem)
+    find_library(SKIDLOC_LIB_${_l} ${_l})
+    if(NOT SKIDLOC_LIB_${_l})
+      message(FATAL_ERROR "skidloc: library '${_l}' not found: install the Debian package 'librosbag-storage-dev' (or run scripts/setup.sh)")
+    endif()
+    list(APPEND _libs ${SKIDLOC_LIB_${_l}})
+  endforeach()
+  add_library(skidloc_ros1_bag INTERFACE)
+  add_library(skidloc::ros1_bag ALIAS skidloc_ros1_bag)
+  target_include_directories(skidloc_ros1_bag SYSTEM INTERFACE ${SKIDLOC_PLUGINLIB_DIR}
+    ${SKIDLOC_CLASS_LOADER_DIR} ${SKIDLOC_RCUTILS_DIR} ${SKIDLOC_RCPPUTILS_DIR} ${SKIDLOC_AMENT_INDEX_DIR})
+  target_link_libraries(skidloc_ros1_bag INTERFACE ${_libs})
+endfunction()
+skidloc_find_ros1_bag()
+
 find_program(SKIDLOC_FASTDDSGEN fastddsgen)
 if(NOT SKIDLOC_FASTDDSGEN)
   message(FATAL_ERROR "skidloc: 'fastddsgen' not found: install the Debian package 'fastddsgen'")

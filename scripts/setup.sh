@@ -15,6 +15,9 @@ PACKAGES=(
   # math, maps, middleware
   libeigen3-dev liboctomap-dev octomap-tools
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # recordings of real robots (`skidloc import`): ROS 2 bags (sqlite3), ROS 1 bags
+  libsqlite3-dev librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  libtf2-msgs-dev
   # CLI, JSON, tests, benchmarks, plots
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
   # loopback-only network namespaces for DDS tests

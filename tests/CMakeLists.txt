@@ -156,6 +156,24 @@ skidloc_add_test(dds_integration_test
 target_compile_definitions(dds_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(dds_integration_test skidloc)
 
+# Real robots' recordings (`skidloc import`): CSV files and ROS bags the tests write themselves
+# (tests/common/bag_writers.h: rosbag2's sqlite3 tables with CDR bytes of the ROS 2 types, and
+# ROS 1 bags through rosbag_storage).
+add_library(skidloc_bag_writers STATIC common/ros2_bag_writer.cpp common/ros1_bag_writer.cpp)
+target_link_libraries(skidloc_bag_writers PUBLIC Eigen3::Eigen PRIVATE skidloc_dds_types
+  SQLite::SQLite3 skidloc::ros1_bag)
+skidloc_add_test(recordings_test
+  SOURCES unit/recordings/csv_recording_test.cpp unit/recordings/sample_hold_test.cpp
+    unit/recordings/bag_import_test.cpp
+  DEPS skidloc::recordings skidloc::dds skidloc::pipeline skidloc_bag_writers skidloc_test_utils)
+
+skidloc_add_test(import_test
+  SOURCES integration/import_test.cpp
+  DEPS skidloc::recordings skidloc::pipeline skidloc_bag_writers nlohmann_json::nlohmann_json
+       skidloc_test_utils)
+target_compile_definitions(import_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(import_test skidloc)
+
 skidloc_add_test(robustness_test
   SOURCES integration/robustness_test.cpp
   DEPS skidloc::io nlohmann_json::nlohmann_json skidloc_test_utils)

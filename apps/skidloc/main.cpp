@@ -5,6 +5,8 @@
 #include "eval_command.h"
 #include "eval_map_command.h"
 #include "fit_command.h"
+#include "geometry_command.h"
+#include "import_command.h"
 #include "replay_command.h"
 #include "signals.h"
 #include "sim_command.h"
@@ -38,6 +40,8 @@ int main(int argc, char** argv)
 	app::addPlayCommand(app);
 	app::addLiveCommand(app);
 	app::addEchoCommand(app);
+	app::addImportCommand(app);
+	app::addGeometryCommand(app);
 	app::installStopHandlers();
 
 	try

@@ -38,6 +38,7 @@ skidloc_add_module(dds
     src/topic_echo.cpp
     src/rawlog_player.cpp
     src/bare_relay.cpp
-  DEPS skidloc::io skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
+    src/ros2_bag.cpp
+  DEPS skidloc::io skidloc::recordings skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS}
-  PRIVATE_DEPS skidloc_dds_types)
+  PRIVATE_DEPS skidloc_dds_types SQLite::SQLite3)

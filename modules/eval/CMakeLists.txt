@@ -14,4 +14,5 @@ skidloc_add_module(eval
     src/run_evaluation.cpp
     src/run_set_summary.cpp
     src/run_report.cpp
-  DEPS skidloc::io skidloc::dynamics Eigen3::Eigen nlohmann_json::nlohmann_json)
+    src/effective_geometry.cpp
+  DEPS skidloc::io skidloc::dynamics skidloc::estimation Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -17,6 +17,7 @@ skidloc_add_module(pipeline
     src/data_checks.cpp
     src/calibration_run.cpp
     src/mrpt_odometry.cpp
+    src/motion_log.cpp
     src/dds_stages.cpp
     src/stages.cpp
   DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::mapping skidloc::dynamics skidloc::skidloc_mrpt skidloc::dds nlohmann_json::nlohmann_json

@@ -34,6 +34,7 @@ void SlipAwareEKF::initialize(const io::RobotConfig& robot, io::YamlSection& par
 	sp.wheel_timeout = params_.wheel_timeout;
 	standstill_ = StandstillDetector(sp);
 	alignment_ = StaticAlignment(params_.alignment_time, 10);
+	noise_ = params_.imu;
 	gate_ = ConstraintGate(params_.gate);
 	TrackWidthEstimate::Parameters tp;
 	const bool calibrated = robot.effective_track_width > 0;
@@ -51,7 +52,15 @@ bool SlipAwareEKF::onWheelSpeeds(const WheelSpeedSample& s)
 		++events_.wheel_out_of_order;
 		return false;
 	}
-	if (wheels_ && s.t - wheels_->t <= params_.wheel_timeout)
+	if (wheels_ && s.t - wheels_->t <= kMaxWheelInterval)
+	{
+		// The data's own wheel rate: a reading stays fresh for a few of its intervals (a
+		// robot logging its wheels at 8 Hz is not without wheels between readings).
+		const double gap = s.t - wheels_->t;
+		wheel_interval_ =
+		    wheel_interval_ > 0 ? wheel_interval_ + 0.1 * (gap - wheel_interval_) : gap;
+	}
+	if (wheels_ && s.t - wheels_->t <= wheelTimeout())
 	{
 		// The wheels' forward and yaw accelerations over the last 0.1 s or more (single
 		// readings of a coarse encoder jump by a tick), and their envelope decaying with
@@ -79,7 +88,7 @@ bool SlipAwareEKF::onWheelSpeeds(const WheelSpeedSample& s)
 
 bool SlipAwareEKF::wheelsFresh(double t) const
 {
-	return wheels_ && std::abs(t - wheels_->t) <= params_.wheel_timeout;
+	return wheels_ && std::abs(t - wheels_->t) <= wheelTimeout();
 }
 
 bool SlipAwareEKF::onImu(const ImuSample& s)
@@ -169,7 +178,16 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 	// are correlated, and what the filter integrates, b_a − g·tilt, is known to the mean's
 	// white noise (docs/equations.md, "Static alignment").
 	const double T = aligned ? std::max(params_.alignment_time, 1e-3) : 0.0;
-	const double sn2 = aligned ? std::pow(params_.imu.accel_noise_density, 2) / T : 0.0;
+	// The means are known to the configured noise over T, or to the samples' own scatter
+	// where that is clearly larger (imu_noise_from_rest: a noisier IMU than configured).
+	const auto known = [&](double density, double scatter)
+	{
+		const double configured = density * density / T;
+		constexpr double r2 = ImuNoiseMeter::kRatio * ImuNoiseMeter::kRatio;
+		return params_.imu_noise_from_rest && scatter > r2 * configured ? scatter : configured;
+	};
+	const double sn2 =
+	    aligned ? known(noise_.accel_noise_density, alignment_.accelMeanVariance()) : 0.0;
 	const double sb2 = Core::kBiases ? std::pow(params_.init_accel_bias_std, 2) : 0.0;
 	const double tilt2 = aligned ? (sb2 + sn2) / (kGravity * kGravity) : std::pow(0.02, 2);
 	c.P(kTh, kTh) = c.P(kTh + 1, kTh + 1) = std::max(tilt2, 1e-10);
@@ -187,7 +205,7 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 			// The mean rate at rest is the gyro bias, known to the white noise over the
 			// alignment.
 			c.x.template segment<3>(kBg) = alignment_.meanGyro();
-			const double sg2 = std::pow(params_.imu.gyro_noise_density, 2) / T;
+			const double sg2 = known(noise_.gyro_noise_density, alignment_.gyroMeanVariance());
 			c.P.diagonal().template segment<3>(kBg).setConstant(
 			    std::min(sg2, std::pow(params_.init_gyro_bias_std, 2)));
 		}
@@ -243,7 +261,7 @@ void SlipAwareEKF::propagate(Core& c, const ImuSample& s, double dt)
 	// the middle of the interval; with `start` the previous one, as printed in (13).
 	const bool end = params_.imu_timestamp_end;
 	c.predict(end ? s.accel_body : last_acc_, (end ? s.gyro_body : last_gyro_) - gyro_offset_, dt,
-	          params_.imu, end);
+	          noise_, end);
 	driveParameters(c, dt);
 	// A slide the 20-state filter keeps its constraints through (slide_widens_position)
 	// moves the body at up to slide_error_std beyond them, one way for the slide's
@@ -262,10 +280,27 @@ void SlipAwareEKF::propagate(Core& c, const ImuSample& s, double dt)
 	if (calibrating_wheels_) track_width_.predict(dt);
 }
 
+void SlipAwareEKF::measureNoise(const ImuSample& s, double dt)
+{
+	// A rate or a specific force no robot at rest has is motion the wheels did not report
+	// (carried, pushed): not noise.
+	// Still by the data's own wheel rate (the samples wait ImuNoiseMeter::kHoldBack before
+	// they count, so a start the wheels report late is dropped).
+	const bool rest = standstill_.still(s.t, wheelTimeout()) && dt > 0 && dt <= params_.max_gap &&
+	                  s.gyro_body.norm() < 0.1 && std::abs(s.accel_body.norm() - kGravity) < 1.0;
+	if (rest)
+		noise_meter_.add(s.t, s.gyro_body, s.accel_body, dt);
+	else if (metering_)
+		noise_meter_.endPeriod();
+	if (rest != metering_) noise_ = noise_meter_.effective(params_.imu);
+	metering_ = rest;
+}
+
 template <class Core>
 bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 {
 	if (!initialized_) start(c, s, false), initialized_ = true;
+	if (params_.imu_noise_from_rest) measureNoise(s, t_ > 0 ? s.t - t_ : 0.0);
 	// Static alignment: average the IMU while the wheels stand still at the start, then
 	// restart level, with the gyro bias removed, at the origin.
 	if (alignment_.active() && alignment_.add(s, standstill_))
@@ -326,7 +361,7 @@ void SlipAwareEKF::applyStandstill(Core& c, double t, const ImuSample& s, double
 	if constexpr (Core::kBiases)
 	{
 		if (dt <= 0) return;
-		const double Rg = std::pow(params_.imu.gyro_noise_density, 2) / dt;
+		const double Rg = std::pow(noise_.gyro_noise_density, 2) / dt;
 		for (int i = 0; i < 3; ++i)
 		{
 			const int k = kBg + i;
@@ -344,7 +379,7 @@ void SlipAwareEKF::applyStandstill(Core& c, double t, const ImuSample& s, double
 	if constexpr (Core::kBiases)
 	{
 		// Zero rate: at rest the gyro reads its bias plus white noise of variance σ²/ΔT.
-		const double Rg = std::pow(params_.imu.gyro_noise_density, 2) / dt;
+		const double Rg = std::pow(noise_.gyro_noise_density, 2) / dt;
 		for (int i = 0; i < 3; ++i) c.updateState(kBg + i, s.gyro_body[i], Rg);
 		omega_ = s.gyro_body - c.gyroBias();
 		yaw_rate_ = omega_.z();

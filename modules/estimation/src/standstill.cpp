@@ -20,9 +20,10 @@ bool StandstillDetector::wheelsKnown(double t) const
 	return last_ && std::abs(t - last_->t) <= p_.wheel_timeout;
 }
 
-bool StandstillDetector::still(double t) const
+bool StandstillDetector::still(double t, double wheel_timeout) const
 {
-	return wheelsKnown(t) && still_since_ >= 0 && t - still_since_ >= p_.settle_time;
+	return last_ && std::abs(t - last_->t) <= wheel_timeout && still_since_ >= 0 &&
+	       t - still_since_ >= p_.settle_time;
 }
 
 bool StandstillDetector::moving(double t) const
@@ -44,6 +45,8 @@ bool StaticAlignment::add(const ImuSample& s, const StandstillDetector& wheels)
 	if (wheels.wheelsKnown(s.t)) confirmed_ = true;
 	acc_ += s.accel_body;
 	gyro_ += s.gyro_body;
+	acc2_ += s.accel_body.cwiseProduct(s.accel_body);
+	gyro2_ += s.gyro_body.cwiseProduct(s.gyro_body);
 	++n_;
 	return false;
 }

@@ -1,5 +1,6 @@
 #include <skidloc/eval/run_files.h>
 #include <skidloc/io/errors.h>
+#include <skidloc/io/rawlog_names.h>
 
 #include <nlohmann/json.hpp>
 
@@ -46,9 +47,7 @@ RunFiles RunFiles::locate(const std::string& dir_name)
 	if (rawlog.is_relative() && !fs::exists(rawlog) && fs::exists(dir / rawlog))
 		rawlog = dir / rawlog;
 	r.rawlog = rawlog.string();
-	std::string base = r.rawlog;  // X.rawlog -> X, as skidloc sim names its outputs
-	if (base.size() > 7 && base.compare(base.size() - 7, 7, ".rawlog") == 0)
-		base.resize(base.size() - 7);
+	const std::string base = io::rawlogBase(r.rawlog);  // as skidloc sim names its outputs
 	r.gt_tum = ifExists(base + ".gt.tum");
 	if (r.gt_tum.empty())
 		throw io::InputError(dir_name + ": no ground truth " + base + ".gt.tum beside the rawlog " +

@@ -1,5 +1,6 @@
 #include <skidloc/dynamics/integrator.h>
 #include <skidloc/io/atomic_file.h>
+#include <skidloc/io/rawlog_names.h>
 #include <skidloc/kinematics/s_model.h>
 #include <skidloc/mrpt/CActionSkidSteerMovement.h>
 #include <skidloc/mrpt/register.h>
@@ -22,9 +23,7 @@ namespace skidloc::sim
 {
 SimOutputs SimOutputs::beside(const std::string& rawlog)
 {
-	std::string base = rawlog;
-	if (base.size() > 7 && base.compare(base.size() - 7, 7, ".rawlog") == 0)
-		base = base.substr(0, base.size() - 7);
+	const std::string base = io::rawlogBase(rawlog);
 	return {rawlog, base + ".gt.tum", base + ".truth.csv", base + ".slides.json"};
 }
 

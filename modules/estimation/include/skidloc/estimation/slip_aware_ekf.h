@@ -11,6 +11,7 @@
 #include <skidloc/estimation/constraint_gate.h>
 #include <skidloc/estimation/ekf_core.h>
 #include <skidloc/estimation/estimator.h>
+#include <skidloc/estimation/imu_noise_meter.h>
 #include <skidloc/estimation/standstill.h>
 #include <skidloc/estimation/track_width_estimate.h>
 #include <skidloc/kinematics/s_model.h>
@@ -86,6 +87,10 @@ public:
 		 *  filter without the gate, its covariance admits the slide. */
 		bool slide_widens_position = false;
 		estimation::ImuNoise imu;
+		/** Measure the IMU's white noise at standstill and filter with it where it is clearly
+		 *  above `imu` (ImuNoiseMeter): a decimated or shaking IMU is noisier than its
+		 *  datasheet. */
+		bool imu_noise_from_rest = true;
 		/** σ of the constraints' errors: σ(v_Bx) = vx_std + vx_rel |v| [m/s], σ(v_By) =
 		 *  vy_std + s_std |ψ̇| [m/s], s_std [m] being the spread of S around Ŝ(γ). With
 		 *  model_errors the σ of the correlated errors e_x, e_y. */
@@ -128,7 +133,12 @@ public:
 		double slip_time_constant = 3.0;
 		double min_rim_speed = 0.05;  ///< no slip estimate below this rim speed [m/s]
 		double s_min_yaw_rate = 0.1;  ///< S = −v_Gy/ψ̇ only above this |ψ̇| [rad/s]
-		double wheel_timeout = 0.1;   ///< wheel data older than this is not used [s]
+		/** Wheel data older than this, or than kWheelIntervals of the data's own mean wheel
+		 *  interval if that is longer, is not used by the constraints [s]. Standstill takes
+		 *  this alone: a zero-velocity and zero-rate update claims rest to 1 cm/s, which only a
+		 *  fresh zero reading supports (a robot whose wheels report at 4 Hz has started to move
+		 *  a quarter of a second before its wheels say so). */
+		double wheel_timeout = 0.1;
 		double max_gap = 0.5;         ///< an IMU gap longer than this inflates the covariance [s]
 		double alignment_time = 1.0;  ///< static alignment at rest before moving [s]
 		/** `imu_timestamp`: "end" (a sample is the mean over the interval ending at its stamp:
@@ -233,6 +243,9 @@ private:
 	std::optional<estimation::WheelSpeedSample> wheels_;
 	estimation::StandstillDetector standstill_;
 	estimation::StaticAlignment alignment_{1.0, 10};
+	estimation::ImuNoiseMeter noise_meter_;
+	estimation::ImuNoise noise_;  ///< in effect: params_.imu, or what noise_meter_ measured
+	bool metering_ = false;       ///< noise_meter_ is in a still period
 	estimation::ConstraintGate gate_;
 	estimation::TrackWidthEstimate track_width_;
 	bool was_still_ = false, was_sliding_ = false;
@@ -264,6 +277,8 @@ private:
 
 	template <class Core>
 	bool step(Core& c, const estimation::ImuSample& s);
+	/** Feeds a standstill sample to noise_meter_ and updates noise_. */
+	void measureNoise(const estimation::ImuSample& s, double dt);
 	template <class Core>
 	void start(Core& c, const estimation::ImuSample& s, bool aligned);
 	/** The robot parameters and model errors a (re)start begins with: the learned ones after
@@ -315,6 +330,15 @@ private:
 	template <class Core>
 	estimation::EstimatorState stateOf(const Core& c) const;
 	bool wheelsFresh(double t) const;
+	/** Parameters::wheel_timeout, or kWheelIntervals of the mean wheel interval. */
+	double wheelTimeout() const
+	{
+		return std::max(params_.wheel_timeout, kWheelIntervals * wheel_interval_);
+	}
+	static constexpr double kWheelIntervals = 2.5;
+	/** Longer intervals are dropouts, not the data's rate [s]. */
+	static constexpr double kMaxWheelInterval = 1.0;
+	double wheel_interval_ = 0;  ///< running mean of the wheel readings' intervals [s]
 	/** (6) takes the slip estimates (Parameters::vx_slip, after `auto`). */
 	bool slipInVx() const
 	{

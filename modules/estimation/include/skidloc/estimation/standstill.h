@@ -28,7 +28,9 @@ public:
 	/** Whether there is fresh wheel data at time t [s]. */
 	bool wheelsKnown(double t) const;
 	/** Still at time t: fresh wheel data, zero for at least settle_time. */
-	bool still(double t) const;
+	bool still(double t) const { return still(t, p_.wheel_timeout); }
+	/** The same with wheel data fresh for `wheel_timeout` [s]. */
+	bool still(double t, double wheel_timeout) const;
 	/** Fresh wheel data at time t says the wheels turn. */
 	bool moving(double t) const;
 
@@ -52,6 +54,11 @@ public:
 	bool active() const { return active_; }
 	Eigen::Vector3d meanAccel() const { return acc_ / n_; }
 	Eigen::Vector3d meanGyro() const { return gyro_ / n_; }
+	/** The variance of meanGyro() / meanAccel() from the samples' own scatter (their
+	 *  variance over n, averaged over the axes): what the means are known to when the IMU is
+	 *  noisier than configured. 0 with fewer than 2 samples. */
+	double gyroMeanVariance() const { return meanVariance(gyro_, gyro2_); }
+	double accelMeanVariance() const { return meanVariance(acc_, acc2_); }
 	int samples() const { return n_; }
 
 private:
@@ -61,7 +68,15 @@ private:
 	bool confirmed_ = false;  ///< some wheel data said still
 	double start_ = -1;
 	Eigen::Vector3d acc_ = Eigen::Vector3d::Zero(), gyro_ = Eigen::Vector3d::Zero();
+	Eigen::Vector3d acc2_ = Eigen::Vector3d::Zero(), gyro2_ = Eigen::Vector3d::Zero();
 	int n_ = 0;
+
+	double meanVariance(const Eigen::Vector3d& sum, const Eigen::Vector3d& sum2) const
+	{
+		if (n_ < 2) return 0.0;
+		const Eigen::Vector3d var = (sum2 - sum.cwiseProduct(sum) / n_) / (n_ - 1);
+		return var.cwiseMax(0.0).mean() / n_;
+	}
 };
 
 }  // namespace skidloc::estimation

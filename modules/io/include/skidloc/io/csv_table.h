@@ -20,10 +20,14 @@ public:
 	/** A column as numbers ("nan" and empty cells give NaN). */
 	std::vector<double> numbers(const std::string& name) const;
 	const std::string& cell(std::size_t row, std::size_t col) const { return cells_[row][col]; }
+	/** The file's line number of a row (1 is the header). */
+	std::size_t line(std::size_t row) const { return lines_[row]; }
+	const std::string& path() const { return path_; }
 
 private:
 	std::string path_;
 	std::vector<std::string> header_;
 	std::vector<std::vector<std::string>> cells_;
+	std::vector<std::size_t> lines_;
 };
 }  // namespace skidloc::io
