@@ -36,7 +36,7 @@ struct EvalArgs
 	                             velocity_frame = "inertial";
 	std::vector<std::string> est, runs;
 	double rpe_distance = 1.0;
-	bool json = false, markdown = false;
+	bool json = false, markdown = false, planar = false;
 };
 
 ordered_json stats(const eval::ErrorStats& s)
@@ -86,8 +86,8 @@ int runEval(const EvalArgs& a)
 	    option("--velocity-frame", [&] { return eval::parseVelocityErrorFrame(a.velocity_frame); });
 	for (std::size_t i = 0; i < a.est.size(); ++i)
 	{
-		const auto m = eval::compareTrajectories(gt, io::readTum(a.est[i]),
-		                                         eval::parseAlignment(a.align), a.rpe_distance);
+		const auto m = eval::compareTrajectories(
+		    gt, io::readTum(a.est[i]), eval::parseAlignment(a.align), a.rpe_distance, a.planar);
 		ordered_json e;
 		e["name"] = names[i];
 		e["est"] = a.est[i];
@@ -258,6 +258,9 @@ void addEvalCommand(CLI::App& app)
 	           "--align", a->align,
 	           "Alignment before ATE: none (default: runs start at a known pose), se2, se3")
 	        ->check(CLI::IsMember({"none", "se2", "se3"}));
+	auto* planar = cmd->add_flag("--planar", a->planar,
+	                             "ATE and RPE in x and y only (a reference whose height says "
+	                             "nothing: GNSS altitude, ICP on rolling ground)");
 	auto* rpe = cmd->add_option("--rpe-distance", a->rpe_distance,
 	                            "Travelled distance of the RPE pairs [m]")
 	                ->capture_default_str()
@@ -286,7 +289,7 @@ void addEvalCommand(CLI::App& app)
 	auto* alerts = cmd->add_option(
 	    "--alerts", a->alerts,
 	    "Slide alerts (DIR/alerts.jsonl): precision, recall, latency, false alarms");
-	for (auto* other : {truth, slides, alerts, plot, align, rpe, vmodel, vframe})
+	for (auto* other : {truth, slides, alerts, plot, align, rpe, planar, vmodel, vframe})
 		runs->excludes(other);  // --runs compares without alignment, RPE over 1 m
 	cmd->add_flag("--json", a->json,
 	              "Print one JSON object (with --runs: {\"runs\": [...], \"summary\": {...}})");

@@ -443,3 +443,68 @@ TEST(Calibrate, BadInputIsOneLineNamingIt)
 	for (const auto& e : fs::directory_iterator(dir)) ++entries, (void)e;
 	EXPECT_EQ(entries, 0u);
 }
+
+TEST(Calibrate, LowRatesAreJudgedByTheSigmaTheyReachNotTheirSampleCount)
+{
+	// The paper's figure-eight with a 20 Hz IMU and 8 Hz wheels, as a Warthog logs them: six
+	// times fewer samples carry about the same information, and the effective track width is
+	// learned as well as at 125/50 Hz.
+	const auto dir = freshDir("calibrate_low_rates");
+	const auto robot = kSrc + "/config/robot.yaml";
+	std::string sc = slurp(kSrc + "/config/scenarios/figure8.yaml");
+	for (const auto& [from, to] :
+	     {std::pair<std::string, std::string>{"imu: {rate: 125}", "imu: {rate: 20}"},
+	      {"wheels: {rate: 50}", "wheels: {rate: 8}"},
+	      {"lidar: {rate: 1,", "lidar: {enabled: false, rate: 1,"},
+	      {"lidar2d: {enabled: true,", "lidar2d: {enabled: false,"}})
+	{
+		const auto at = sc.find(from);
+		ASSERT_NE(at, std::string::npos) << from;
+		sc.replace(at, from.size(), to);
+	}
+	std::ofstream(dir / "figure8_low.yaml") << sc;
+	const auto low = simulate((dir / "figure8_low.yaml").string(), 411, robot, dir);
+	const auto high = simulate("figure8", 411, robot, dir);
+	const auto jl = calibrate(low, robot, dir / "low.yaml");
+	const auto jh = calibrate(high, robot, dir / "high.yaml");
+	const auto& wl = jl["effective_track_width"];
+	const auto& wh = jh["effective_track_width"];
+	ASSERT_TRUE(wl["observable"].get<bool>()) << jl.dump(2);
+	EXPECT_LT(wl["samples"].get<int>(), wh["samples"].get<int>() / 4);
+	EXPECT_NEAR(wl["value"].get<double>(), wh["value"].get<double>(), 0.01);
+	EXPECT_LT(wl["std"].get<double>(), 1.3 * wh["std"].get<double>());
+	EXPECT_TRUE(jl["wheel_scale"]["observable"].get<bool>());
+	// and the file says why what was kept was kept
+	const auto text = slurp(dir / "low.yaml");
+	if (!jl["s1"]["observable"].get<bool>())
+	{
+		EXPECT_NE(text.find("observable needs below 50 %"), std::string::npos) << text;
+	}
+}
+
+TEST(Calibrate, LearnsTheWarthogsEffectiveTrackWidthFromARealDrive)
+{
+	const fs::path run_dir =
+	    fs::path(kSrc) / ".." / "shared" / "realdata" / "warthog" / "grass_2024_7_29_14h46s15";
+	if (!fs::exists(run_dir / "imu.csv"))
+		GTEST_SKIP() << "no real data at " << run_dir << " (a clone without ../shared/realdata)";
+	const auto dir = freshDir("calibrate_warthog");
+	const auto robot = kSrc + "/config/robots/warthog.yaml";
+	const auto rawlog = (dir / "drive.rawlog").string();
+	ASSERT_EQ(
+	    run(kExe + " import --quiet --dir " + quote(run_dir.string()) + " --out " + quote(rawlog))
+	        .exit_code,
+	    0);
+	const auto g =
+	    run(kExe + " geometry --json --rawlog " + quote(rawlog) + " --robot " + quote(robot));
+	ASSERT_EQ(g.exit_code, 0) << g.output;
+	const double gyro = json::parse(g.output)["effective_track_width_gyro"]["value"].get<double>();
+	std::string err;
+	const auto j = calibrate(rawlog, robot, dir / "cal.yaml", &err);
+	// 20 Hz IMU, wheel speeds changing at 8 Hz, heavy skid: W_e is about 1.7 W, and learned
+	ASSERT_TRUE(j["effective_track_width"]["observable"].get<bool>()) << err;
+	EXPECT_NEAR(j["effective_track_width"]["value"].get<double>() / gyro, 1.0, 0.10);
+	EXPECT_NEAR(j["wheel_scale"]["value"].get<double>(), 1.0, 0.1);
+	const auto cal = io::RobotConfig::load((dir / "cal.yaml").string());
+	EXPECT_NEAR(cal.effective_track_width, j["effective_track_width"]["value"].get<double>(), 1e-6);
+}

@@ -179,12 +179,12 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 	// white noise (docs/equations.md, "Static alignment").
 	const double T = aligned ? std::max(params_.alignment_time, 1e-3) : 0.0;
 	// The means are known to the configured noise over T, or to the samples' own scatter
-	// where that is clearly larger (imu_noise_from_rest: a noisier IMU than configured).
+	// where that is clearly larger (imu_noise_from_data: a noisier IMU than configured).
 	const auto known = [&](double density, double scatter)
 	{
 		const double configured = density * density / T;
 		constexpr double r2 = ImuNoiseMeter::kRatio * ImuNoiseMeter::kRatio;
-		return params_.imu_noise_from_rest && scatter > r2 * configured ? scatter : configured;
+		return params_.imu_noise_from_data && scatter > r2 * configured ? scatter : configured;
 	};
 	const double sn2 =
 	    aligned ? known(noise_.accel_noise_density, alignment_.accelMeanVariance()) : 0.0;
@@ -282,25 +282,17 @@ void SlipAwareEKF::propagate(Core& c, const ImuSample& s, double dt)
 
 void SlipAwareEKF::measureNoise(const ImuSample& s, double dt)
 {
-	// A rate or a specific force no robot at rest has is motion the wheels did not report
-	// (carried, pushed): not noise.
-	// Still by the data's own wheel rate (the samples wait ImuNoiseMeter::kHoldBack before
-	// they count, so a start the wheels report late is dropped).
-	const bool rest = standstill_.still(s.t, wheelTimeout()) && dt > 0 && dt <= params_.max_gap &&
-	                  s.gyro_body.norm() < 0.1 && std::abs(s.accel_body.norm() - kGravity) < 1.0;
-	if (rest)
-		noise_meter_.add(s.t, s.gyro_body, s.accel_body, dt);
-	else if (metering_)
-		noise_meter_.endPeriod();
-	if (rest != metering_) noise_ = noise_meter_.effective(params_.imu);
-	metering_ = rest;
+	// Across a gap the samples' difference is motion, not noise.
+	if (dt > params_.max_gap) noise_meter_.restart();
+	noise_meter_.add(s.gyro_body, s.accel_body, dt);
+	noise_ = noise_meter_.effective(params_.imu);
 }
 
 template <class Core>
 bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 {
 	if (!initialized_) start(c, s, false), initialized_ = true;
-	if (params_.imu_noise_from_rest) measureNoise(s, t_ > 0 ? s.t - t_ : 0.0);
+	if (params_.imu_noise_from_data) measureNoise(s, t_ > 0 ? s.t - t_ : 0.0);
 	// Static alignment: average the IMU while the wheels stand still at the start, then
 	// restart level, with the gyro bias removed, at the origin.
 	if (alignment_.active() && alignment_.add(s, standstill_))

@@ -94,7 +94,7 @@ void loadNoise(io::YamlSection& p, Params& o)
 	o.imu.gyro_noise_density = p.number("gyro_noise_density", o.imu.gyro_noise_density, pos);
 	o.imu.accel_bias_walk = p.number("accel_bias_walk", o.imu.accel_bias_walk, nonneg);
 	o.imu.gyro_bias_walk = p.number("gyro_bias_walk", o.imu.gyro_bias_walk, nonneg);
-	o.imu_noise_from_rest = p.boolean("imu_noise_from_rest", o.imu_noise_from_rest);
+	o.imu_noise_from_data = p.boolean("imu_noise_from_data", o.imu_noise_from_data);
 	o.vx_std = p.number("vx_std", o.vx_std, pos);
 	o.vx_rel = p.number("vx_rel", o.vx_rel, nonneg);
 	o.vy_std = p.number("vy_std", o.vy_std, pos);

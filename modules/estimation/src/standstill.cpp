@@ -20,10 +20,9 @@ bool StandstillDetector::wheelsKnown(double t) const
 	return last_ && std::abs(t - last_->t) <= p_.wheel_timeout;
 }
 
-bool StandstillDetector::still(double t, double wheel_timeout) const
+bool StandstillDetector::still(double t) const
 {
-	return last_ && std::abs(t - last_->t) <= wheel_timeout && still_since_ >= 0 &&
-	       t - still_since_ >= p_.settle_time;
+	return wheelsKnown(t) && still_since_ >= 0 && t - still_since_ >= p_.settle_time;
 }
 
 bool StandstillDetector::moving(double t) const

@@ -89,8 +89,10 @@ Eigen::Isometry3d iso(const io::StampedPose& p)
 
 TrajectoryMetrics compareTrajectories(const std::vector<io::StampedPose>& gt,
                                       const std::vector<io::StampedPose>& est, Alignment align,
-                                      double rpe_distance)
+                                      double rpe_distance, bool planar)
 {
+	const auto norm = [planar](const Eigen::Vector3d& v)
+	{ return planar ? v.head<2>().norm() : v.norm(); };
 	// Matched pairs at the ground truth's times, or at the estimate's where it is much
 	// sparser (e.g. icp-slam's path, one pose per scan): interpolating a 1 Hz estimate through
 	// a turn would be an error of the interpolation, not of the estimate.
@@ -123,8 +125,8 @@ TrajectoryMetrics compareTrajectories(const std::vector<io::StampedPose>& gt,
 	std::vector<double> ate, dist(g.size(), 0.0);
 	for (std::size_t i = 0; i < g.size(); ++i)
 	{
-		ate.push_back((g[i].position - e[i].position).norm());
-		if (i) dist[i] = dist[i - 1] + (g[i].position - g[i - 1].position).norm();
+		ate.push_back(norm(g[i].position - e[i].position));
+		if (i) dist[i] = dist[i - 1] + norm(g[i].position - g[i - 1].position);
 	}
 	m.ate = ErrorStats::of(ate);
 	m.path_length = dist.back();
@@ -139,7 +141,7 @@ TrajectoryMetrics compareTrajectories(const std::vector<io::StampedPose>& gt,
 		if (j == g.size()) break;
 		const Eigen::Vector3d dg = (iso(g[i]).inverse() * iso(g[j])).translation();
 		const Eigen::Vector3d de = (iso(e[i]).inverse() * iso(e[j])).translation();
-		rpe.push_back((dg - de).norm());
+		rpe.push_back(norm(dg - de));
 	}
 	m.rpe = ErrorStats::of(rpe);
 	return m;

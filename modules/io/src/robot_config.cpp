@@ -59,10 +59,11 @@ RobotConfig RobotConfig::load(const std::string& file)
 
 std::string RobotConfig::toYaml(const std::string& header) const
 {
+	// The header is added as a string: a long comment block (calibrate's warnings) must not
+	// cut the keys short in a fixed buffer.
 	char b[2048];
 	std::snprintf(
 	    b, sizeof b,
-	    "%s"
 	    "wheel_radius: %.9g          # r [m], effective wheel radius; in [0.01, 2]\n"
 	    "track_width: %.9g           # W [m], between the wheel centre lines; in [0.05, 10]\n"
 	    "wheelbase: %.9g             # L [m], between the axles; in [0.02, 10]\n"
@@ -73,10 +74,9 @@ std::string RobotConfig::toYaml(const std::string& header) const
 	    "encoder_ticks_per_rev: %ld  # encoder ticks per wheel revolution; integer in [1, 1e8]\n"
 	    "imu:                        # IMU location (x_M, y_M, z_M) in B [m], each in [-10, 10]\n"
 	    "  x: %.9g\n  y: %.9g\n  z: %.9g\n",
-	    header.c_str(), wheel_radius, track_width, wheelbase, mass, yaw_inertia, mass_centre_x,
-	    max_wheel_speed, encoder_ticks_per_rev, imu_position.x(), imu_position.y(),
-	    imu_position.z());
-	std::string out = b;
+	    wheel_radius, track_width, wheelbase, mass, yaw_inertia, mass_centre_x, max_wheel_speed,
+	    encoder_ticks_per_rev, imu_position.x(), imu_position.y(), imu_position.z());
+	std::string out = header + b;
 	if (effective_track_width > 0)
 	{
 		std::snprintf(b, sizeof b,

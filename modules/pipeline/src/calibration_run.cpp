@@ -17,7 +17,11 @@ namespace skidloc::pipeline
 {
 namespace
 {
-constexpr std::size_t kMinSamples = 250;  // 2 s of learning at 125 Hz
+/** A parameter is observable when the data took its σ below this share of the prior's (its
+ *  variance down four times: three quarters of what is known of it came from the drive).
+ *  The σ is what the information says, whatever the rate the samples came at: a 20 Hz IMU
+ *  with 8 Hz wheels learns as much from a turn as a 125 Hz one, in fewer samples. */
+constexpr double kObservableShare = 0.5;
 
 /** The config's estimator with the calibration of both Ŝ(γ) and the wheels switched on. */
 PipelineConfig calibratingConfig(PipelineConfig c)
@@ -48,7 +52,7 @@ CalibratedParameter parameter(const nlohmann::json& cal, const nlohmann::json& e
 	p.value = cal.value(key, prior);
 	p.std = cal.value(std::string(key) + "_std", prior_std);
 	p.samples = events.value(samples_key, std::size_t{0});
-	p.observable = p.samples >= kMinSamples && p.std < 0.5 * prior_std;
+	p.observable = p.std < kObservableShare * prior_std;
 	return p;
 }
 
@@ -71,6 +75,69 @@ void residual(const std::string& states, CalibrationResult& r)
 		std::nth_element(turning.begin(), turning.begin() + turning.size() / 2, turning.end());
 		r.gamma_median = turning[turning.size() / 2];
 	}
+}
+/** Ŝ(γ) of what was observable into r.robot, or the prior kept (and said why). */
+void writeSModel(CalibrationResult& r, const io::RobotConfig& prior)
+{
+	if (!r.s0.observable && !r.s1.observable)
+	{
+		r.s0.value = r.s0.prior, r.s1.value = r.s1.prior;  // what is written: the prior
+		return;
+	}
+	// (10) is fixed by both values: an unobserved one keeps what the run left it at (the
+	// prior moved only along what the data told).
+	kinematics::SAnchors an_cal{r.s0.value, r.s1.value};
+	// (10) with a2 ≥ 0: S does not grow with |γ| (the paper's law and every fit to its
+	// robots). An S1 above S0 is the data's γ range too narrow to separate the two, and
+	// extrapolating it to |γ| = 1 can make S tens of centimetres: what the data does
+	// tell, S at its median |γ|, is kept as a constant law instead.
+	if (an_cal.s1 > an_cal.s0)
+	{
+		const double s_med = an_cal(r.gamma_median);
+		an_cal = {s_med, s_med};
+		r.s0.value = r.s1.value = s_med;
+		r.s0.constant_fallback = r.s1.constant_fallback = true;
+		char b[200];
+		std::snprintf(b, sizeof b,
+		              "S_hat(1) came out above S_hat(0) (the turns cover too narrow a range "
+		              "of gamma): written as a constant S = %.2f cm, its value at |gamma| = %.2f",
+		              100 * s_med, r.gamma_median);
+		r.warnings.push_back(b);
+	}
+	const auto m = an_cal.coefficients(prior.s_model.a1);
+	// robot.yaml's ranges of a2, a3 (io::RobotConfig): an S within a1/1000 of zero (the ICR
+	// at G) or coefficients beyond them cannot be written as (10) and read back.
+	if (!(m.a2 >= 0 && m.a2 <= 1000 && m.a3 >= 1e-4 && m.a3 <= 1000))
+	{
+		char b[240];
+		std::snprintf(b, sizeof b,
+		              "S_hat came out as %.3g cm and %.3g cm, which eq. (10) with a1 = %.4g m "
+		              "cannot hold (a2 in [0, 1000], a3 in [0.0001, 1000]): the prior is kept",
+		              100 * an_cal.s0, 100 * an_cal.s1, prior.s_model.a1);
+		r.warnings.push_back(b);
+		r.s0.observable = r.s1.observable = false;
+		r.s0.constant_fallback = r.s1.constant_fallback = false;
+		r.s0.value = r.s0.prior, r.s1.value = r.s1.prior;
+		return;
+	}
+	r.robot.s_model = m;
+	r.robot.s_model_fitted = true;
+}
+
+/** A wheel's effective radius is within kMaxScaleError of its nominal one (tyre compression,
+ *  tread, slip): a scale beyond that is the filter's velocity gone wrong, not the wheel. */
+void rejectImplausibleScale(CalibrationResult& r)
+{
+	constexpr double kMaxScaleError = 0.3;
+	if (!r.wheel_scale.observable || std::abs(r.wheel_scale.value - 1) <= kMaxScaleError) return;
+	char b[240];
+	std::snprintf(b, sizeof b,
+	              "the wheels' effective radius came out %.0f %% off robot.yaml's, more than a "
+	              "wheel can be (%.0f %%): not written, check wheel_radius and the wheel data's "
+	              "units",
+	              100 * (r.wheel_scale.value - 1), 100 * kMaxScaleError);
+	r.warnings.push_back(b);
+	r.wheel_scale.observable = false;
 }
 }  // namespace
 
@@ -112,34 +179,8 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	residual(r.states_csv, r);
 
 	r.robot = prior;
-	if (r.s0.observable || r.s1.observable)
-	{
-		// (10) is fixed by both values: an unobserved one keeps what the run left it at (the
-		// prior moved only along what the data told).
-		kinematics::SAnchors an_cal{r.s0.value, r.s1.value};
-		// (10) with a2 ≥ 0: S does not grow with |γ| (the paper's law and every fit to its
-		// robots). An S1 above S0 is the data's γ range too narrow to separate the two, and
-		// extrapolating it to |γ| = 1 can make S tens of centimetres: what the data does
-		// tell, S at its median |γ|, is kept as a constant law instead.
-		if (an_cal.s1 > an_cal.s0)
-		{
-			const double s_med = an_cal(r.gamma_median);
-			an_cal = {s_med, s_med};
-			r.s0.value = r.s1.value = s_med;
-			r.s0.constant_fallback = r.s1.constant_fallback = true;
-			char b[200];
-			std::snprintf(
-			    b, sizeof b,
-			    "S_hat(1) came out above S_hat(0) (the turns cover too narrow a range "
-			    "of gamma): written as a constant S = %.2f cm, its value at |gamma| = %.2f",
-			    100 * s_med, r.gamma_median);
-			r.warnings.push_back(b);
-		}
-		r.robot.s_model = an_cal.coefficients(prior.s_model.a1);
-		r.robot.s_model_fitted = true;
-	}
-	else
-		r.s0.value = r.s0.prior, r.s1.value = r.s1.prior;  // what is written: the prior
+	writeSModel(r, prior);
+	rejectImplausibleScale(r);
 	if (r.wheel_scale.observable)
 		r.robot.wheel_radius = prior.wheel_radius * r.wheel_scale.value;
 	else
@@ -208,7 +249,17 @@ std::string calibrationHeader(const CalibrationResult& r, const std::string& raw
 		    : p.constant_fallback ? ": NOT observable alone, set by the warning below"
 		    : p.value == p.prior  ? ": NOT observable, prior kept"
 		                          : ": NOT observable alone, moved with the other anchor");
-		return std::string(b);
+		std::string text = b;
+		if (!p.observable && !p.constant_fallback)
+		{
+			// Why: the σ the data reached against what observability needs.
+			std::snprintf(b, sizeof b,
+			              "#     (the data took its sigma to %.2g %s, %.0f %% of the prior's; "
+			              "observable needs below %.0f %%)\n",
+			              p.std * unit, u, 100 * p.std / p.prior_std, 100 * kObservableShare);
+			text += b;
+		}
+		return text;
 	};
 	char b[512];
 	std::snprintf(

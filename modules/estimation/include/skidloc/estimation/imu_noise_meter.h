@@ -1,21 +1,26 @@
 #pragma once
-// The IMU's white noise measured where the truth is known: at standstill the gyro reads its
-// bias and the accelerometer gravity plus its bias, so what varies about their means is the
-// sensor's noise (and the idling motors' vibration). A datasheet's noise density describes a
-// part sampled as designed; a logger that decimates it (the Warthog's 20 Hz of a faster IMU)
-// or a robot that shakes it gives samples 2–10× noisier. A filter that trusts the IMU more
-// than its own samples allow rejects its standstill updates as outliers and keeps a wrong gyro
-// bias (docs/equations.md, "The IMU's noise, measured at rest").
+// The IMU's white noise, measured from its own samples as the robot drives. A datasheet's
+// noise density describes a part at rest, sampled as designed; on a robot the motors, the
+// terrain and a logger that decimates the part (the Warthog's 20 Hz of a faster IMU) make
+// its samples 10–50× noisier (docs/results.md, "Real robots"): a filter that trusts the IMU
+// by its datasheet integrates that vibration into velocity and learns it as wheel scale and
+// Ŝ(γ), and rejects its standstill updates as outliers.
 //
-// Each still period's samples are taken about that period's own mean (a bias or tilt that
-// differs between stops is no noise), pooled over the periods, and expressed as a density
-// σ √ΔT for a sample interval ΔT: the variance of a sample is density²/ΔT (ImuNoise). A
-// sample counts once kHoldBack has passed with the robot still at rest: the wheels report a
-// start a reading late, and the first fraction of a second of motion is no noise.
+// The robot's own motion is smooth from one sample to the next; the noise is not. The second
+// difference d_k = a_k − 2 a_{k−1} + a_{k−2} of the samples cancels any motion that is linear
+// over three samples (a ramp of acceleration, a turn entry's yaw acceleration) and keeps
+// 6 σ² of white noise of variance σ² (coefficients 1, −2, 1), so |d_k|²/18 per axis (three
+// axes) measures σ², and σ² ΔT the density² for a sample interval ΔT (the variance of a
+// sample is density²/ΔT: ImuNoise). The density in effect is the median of the last
+// kWindow samples' (about 2 s at 20 Hz, less at higher rates; the median of a χ²₃/3 is
+// kChi3Median of its mean): vibration lasts, it follows speed and ground; a manoeuvre that
+// is not linear over three samples lasts a sample or two and does not move a median
+// (docs/equations.md, "The IMU's noise, measured").
 
 #include <skidloc/estimation/ekf_core.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -24,91 +29,67 @@ namespace skidloc::estimation
 class ImuNoiseMeter
 {
 public:
-	/** Samples needed before a measured density is used (and per still period). */
+	/** Samples needed before a measured density is used. */
 	static constexpr int kMinSamples = 10;
 	/** The configured density is kept unless the measured one exceeds it by this factor: a
-	 *  variance from 10 samples of 3 axes (27 degrees of freedom) scatters by about 27 %, and a
-	 * part that meets its datasheet should be filtered as configured. */
-	static constexpr double kRatio = 1.5;
+	 *  part that meets its datasheet is filtered as configured (a variance from a few dozen
+	 *  differences scatters by tens of percent). */
+	static constexpr double kRatio = 2.0;
+	/** Samples the median is taken over. */
+	static constexpr int kWindow = 41;
+	/** The median of χ²₃/3 (a sum of three squared standard normals over 3) [-]. */
+	static constexpr double kChi3Median = 0.7887;
 
-	/** Samples of the last kHoldBack [s] wait (at most kHeld of them) before they count. */
-	static constexpr double kHoldBack = 0.25;
-	static constexpr int kHeld = 256;
-
-	/** One IMU sample at time t of interval dt [s] taken while the robot stands still. */
-	void add(double t, const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double dt)
+	/** One IMU sample, dt [s] after the one before (dt ≤ 0: a new start, nothing measured). */
+	void add(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double dt)
 	{
-		if (!(dt > 0)) return;
-		if (held_ == kHeld || (held_ > 0 && t - ring_[first_].t >= kHoldBack))
+		if (!(dt > 0)) return restart();
+		if (kept_ == 2)
 		{
-			const Held& h = ring_[first_];
-			count(h.gyro, h.accel, h.dt);
-			first_ = (first_ + 1) % kHeld;
-			--held_;
+			// density² per axis: |d|² / (6 · 3 axes) · ΔT, the median corrected to the mean
+			const double k = dt / (18.0 * kChi3Median);
+			ring_g_[n_ % kWindow] = (gyro - 2 * g_[1] + g_[0]).squaredNorm() * k;
+			ring_a_[n_ % kWindow] = (accel - 2 * a_[1] + a_[0]).squaredNorm() * k;
+			++n_;
+			dens2_g_ = median(ring_g_), dens2_a_ = median(ring_a_);
 		}
-		ring_[(first_ + held_) % kHeld] = {t, gyro, accel, dt};
-		++held_;
+		g_[0] = g_[1], a_[0] = a_[1];
+		g_[1] = gyro, a_[1] = accel;
+		kept_ = std::min(kept_ + 1, 2);
 	}
 
-	/** The robot moves again: the samples still held are dropped, this period's join the
-	 *  pool. */
-	void endPeriod()
-	{
-		held_ = first_ = 0;
-		if (n_ >= 2)
-		{
-			pool_g_ += m2_g_, pool_a_ += m2_a_;
-			pool_dof_ += 3.0 * (n_ - 1);
-			pool_dt_ += sum_dt_, pool_n_ += n_;
-		}
-		n_ = 0;
-		mean_g_.setZero(), mean_a_.setZero();
-		m2_g_ = m2_a_ = sum_dt_ = 0;
-	}
+	/** The next samples start afresh (a gap in the data: the motion across it is no noise). */
+	void restart() { kept_ = 0; }
 
-	/** Samples counted so far, the current period's included. */
-	int samples() const { return pool_n_ + n_; }
+	int samples() const { return n_; }
 
 	/** `configured` with each white-noise density replaced by the measured one where that is
-	 *  kRatio times larger (the bias walks are kept). */
+	 *  kRatio times larger (the bias walks are kept). A simulated robot on sand shakes its IMU
+	 *  to 1.5× the part's noise, a real one on grass to 10–50×. */
 	ImuNoise effective(const ImuNoise& configured) const
 	{
 		ImuNoise n = configured;
-		const double dof = pool_dof_ + (n_ >= 2 ? 3.0 * (n_ - 1) : 0.0);
-		const int count = samples();
-		if (count < kMinSamples || dof <= 0) return n;
-		const double dt = (pool_dt_ + sum_dt_) / count;  // mean sample interval
-		const double g = std::sqrt((pool_g_ + (n_ >= 2 ? m2_g_ : 0.0)) / dof * dt);
-		const double a = std::sqrt((pool_a_ + (n_ >= 2 ? m2_a_ : 0.0)) / dof * dt);
+		if (n_ < kMinSamples) return n;
+		const double g = std::sqrt(dens2_g_), a = std::sqrt(dens2_a_);
 		if (g > kRatio * n.gyro_noise_density) n.gyro_noise_density = g;
 		if (a > kRatio * n.accel_noise_density) n.accel_noise_density = a;
 		return n;
 	}
 
 private:
-	struct Held
-	{
-		double t = 0;
-		Eigen::Vector3d gyro, accel;
-		double dt = 0;
-	};
-	std::array<Held, kHeld> ring_;
-	int first_ = 0, held_ = 0;
-	int n_ = 0, pool_n_ = 0;
-	Eigen::Vector3d mean_g_ = Eigen::Vector3d::Zero(), mean_a_ = Eigen::Vector3d::Zero();
-	double m2_g_ = 0, m2_a_ = 0, sum_dt_ = 0;
-	double pool_g_ = 0, pool_a_ = 0, pool_dof_ = 0, pool_dt_ = 0;
+	int kept_ = 0;  ///< previous samples held (g_[1] the last)
+	Eigen::Vector3d g_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+	Eigen::Vector3d a_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+	std::array<double, kWindow> ring_g_{}, ring_a_{};  ///< the last bins' density² [unit²/Hz]
+	double dens2_g_ = 0, dens2_a_ = 0;                 ///< their medians
 
-	void count(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double dt)
+	double median(std::array<double, kWindow> v) const
 	{
-		++n_;
-		const Eigen::Vector3d dg = gyro - mean_g_, da = accel - mean_a_;
-		mean_g_ += dg / n_;
-		mean_a_ += da / n_;
-		m2_g_ += dg.cwiseProduct(gyro - mean_g_).sum();
-		m2_a_ += da.cwiseProduct(accel - mean_a_).sum();
-		sum_dt_ += dt;
+		const int n = std::min(n_, kWindow);
+		std::nth_element(v.begin(), v.begin() + n / 2, v.begin() + n);
+		return v[n / 2];
 	}
+	int n_ = 0;
 };
 
 }  // namespace skidloc::estimation

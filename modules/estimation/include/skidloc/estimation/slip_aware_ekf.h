@@ -87,10 +87,10 @@ public:
 		 *  filter without the gate, its covariance admits the slide. */
 		bool slide_widens_position = false;
 		estimation::ImuNoise imu;
-		/** Measure the IMU's white noise at standstill and filter with it where it is clearly
-		 *  above `imu` (ImuNoiseMeter): a decimated or shaking IMU is noisier than its
-		 *  datasheet. */
-		bool imu_noise_from_rest = true;
+		/** Measure the IMU's white noise from its samples as the robot drives and filter
+		 *  with it where it is clearly above `imu` (ImuNoiseMeter): a vibrating or decimated
+		 *  IMU is 10–50× noisier than its datasheet. */
+		bool imu_noise_from_data = true;
 		/** σ of the constraints' errors: σ(v_Bx) = vx_std + vx_rel |v| [m/s], σ(v_By) =
 		 *  vy_std + s_std |ψ̇| [m/s], s_std [m] being the spread of S around Ŝ(γ). With
 		 *  model_errors the σ of the correlated errors e_x, e_y. */
@@ -245,7 +245,6 @@ private:
 	estimation::StaticAlignment alignment_{1.0, 10};
 	estimation::ImuNoiseMeter noise_meter_;
 	estimation::ImuNoise noise_;  ///< in effect: params_.imu, or what noise_meter_ measured
-	bool metering_ = false;       ///< noise_meter_ is in a still period
 	estimation::ConstraintGate gate_;
 	estimation::TrackWidthEstimate track_width_;
 	bool was_still_ = false, was_sliding_ = false;
@@ -277,7 +276,7 @@ private:
 
 	template <class Core>
 	bool step(Core& c, const estimation::ImuSample& s);
-	/** Feeds a standstill sample to noise_meter_ and updates noise_. */
+	/** Feeds a sample dt [s] after the last to noise_meter_ and updates noise_. */
 	void measureNoise(const estimation::ImuSample& s, double dt);
 	template <class Core>
 	void start(Core& c, const estimation::ImuSample& s, bool aligned);

@@ -28,9 +28,7 @@ public:
 	/** Whether there is fresh wheel data at time t [s]. */
 	bool wheelsKnown(double t) const;
 	/** Still at time t: fresh wheel data, zero for at least settle_time. */
-	bool still(double t) const { return still(t, p_.wheel_timeout); }
-	/** The same with wheel data fresh for `wheel_timeout` [s]. */
-	bool still(double t, double wheel_timeout) const;
+	bool still(double t) const;
 	/** Fresh wheel data at time t says the wheels turn. */
 	bool moving(double t) const;
 

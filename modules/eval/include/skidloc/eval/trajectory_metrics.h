@@ -45,8 +45,11 @@ std::optional<io::StampedPose> interpolate(const std::vector<io::StampedPose>& e
  *  when the estimate has fewer than half as many poses (icp-slam's path: one per scan), at
  *  the estimate's times inside the ground truth's. Throws std::invalid_argument when they share
  * fewer than 2 times. */
+/** `planar`: errors in x and y only (a reference whose height means nothing for a ground
+ *  robot's planar estimate: GNSS altitude, ICP on rolling terrain); else 3-D. */
 TrajectoryMetrics compareTrajectories(const std::vector<io::StampedPose>& gt,
                                       const std::vector<io::StampedPose>& est,
-                                      Alignment align = Alignment::None, double rpe_distance = 1.0);
+                                      Alignment align = Alignment::None, double rpe_distance = 1.0,
+                                      bool planar = false);
 
 }  // namespace skidloc::eval

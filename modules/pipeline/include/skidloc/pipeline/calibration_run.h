@@ -25,7 +25,9 @@ struct CalibratedParameter
 	 *  wheel scale), with its σ. */
 	double prior = 0, value = 0, std = 0, prior_std = 0;
 	std::size_t samples = 0;  ///< filter steps that learned from the data
-	bool observable = false;  ///< enough samples, and the data halved its σ at least
+	/** The data took its σ below half the prior's (kObservableShare), however many samples
+	 *  that took. */
+	bool observable = false;
 	/** Written as the constant S of the S1 > S0 fallback (a warning says so). */
 	bool constant_fallback = false;
 };
