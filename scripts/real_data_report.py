@@ -72,7 +72,9 @@ def run_metrics(robot, run, d, data_dir):
     r["sample_and_hold_dropped"] = sum(imp.get(s, {}).get("dropped", {}).get("repeats", 0)
                                        for s in ("imu", "wheels"))
     geo = load(os.path.join(d, "geometry.json")) or {}
-    r["track_width_gyro"] = geo.get("effective_track_width_gyro", {}).get("value")
+    gyro = geo.get("effective_track_width_gyro", {})
+    # a run that turns for fewer than 5 one-second windows tells no W_e
+    r["track_width_gyro"] = gyro.get("value") if gyro.get("windows", 0) >= 5 else None
     r["track_width_reference"] = geo.get("effective_track_width_reference", {}).get("value")
     r["wheel_radius_reference"] = geo.get("effective_wheel_radius_reference", {}).get("value")
     r["online"] = online_track_width(os.path.join(d, "default", "states.csv"))
@@ -182,7 +184,9 @@ def main(out, data_dir):
         errs = s["calibrated_vs_gyro_percent"]
         print("- %s, on %s: %s; W_e against the other runs' gyro: %s" % (
             robot, s["calibrated_on"], "; ".join(parts),
-            ", ".join("%+.1f %%" % e for e in errs) if errs else "no W_e written"))
+            ", ".join("%+.1f %%" % e for e in errs) if errs else
+            ("no other run turns enough to tell" if s["track_width_calibrated"] else
+             "no W_e written")))
     with open(os.path.join(out, "real_data.json"), "w") as f:
         json.dump({"runs": rows, "robots": summary}, f, indent=2)
     print("\n(written to %s)" % os.path.join(out, "real_data.json"))

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 
 using namespace skidloc;
 using namespace skidloc::test;
@@ -189,4 +190,86 @@ TEST(Import, RealRobotsRecordingsWhenTheDevelopmentSetIsThere)
 		}
 	}
 	EXPECT_GE(runs, 10);
+}
+
+TEST(Import, AFormatFileNamesColumnsUnitsAndFrames)
+{
+	const auto dir = freshDir("import_format");
+	const auto run_dir = writeDrive(dir / "drive");
+	// The same IMU as a logger in deg/s, g and FRD axes would write it, under other names.
+	{
+		std::ifstream in(run_dir / "imu.csv");
+		std::ofstream out(dir / "frd.csv");
+		out << std::fixed << std::setprecision(9);
+		std::string line;
+		std::getline(in, line);
+		out << "stamp,wx,wy,wz,fx,fy,fz\n";
+		while (std::getline(in, line))
+		{
+			std::stringstream ss(line);
+			std::vector<double> v;
+			for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
+			const double r2d = 180 / M_PI, g = 9.80665;
+			out << v[0] << "," << v[1] * r2d << "," << -v[2] * r2d << "," << -v[3] * r2d << ","
+			    << v[4] / g << "," << -v[5] / g << "," << -v[6] / g << "\n";
+		}
+	}
+	std::ofstream(dir / "format.yaml")
+	    << "csv:\n  imu_columns: [stamp, wx, wy, wz, fx, fy, fz]\n"
+	    << "imu:\n  gyro_unit: deg/s\n  accel_unit: g\n  frame: frd\n";
+	const auto a = (dir / "a.rawlog").string(), b = (dir / "b.rawlog").string();
+	ASSERT_EQ(run(kExe + " import --quiet --dir " + quote(run_dir.string()) + " --out " + quote(a))
+	              .exit_code,
+	          0);
+	const auto r = run(kExe + " import --quiet --imu " + quote((dir / "frd.csv").string()) +
+	                   " --wheels " + quote((run_dir / "wheels.csv").string()) + " --format " +
+	                   quote((dir / "format.yaml").string()) + " --out " + quote(b));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	// what replay sees is the same drive, to the precision of the converted file
+	const auto replay = [&](const std::string& rawlog, const std::string& name)
+	{
+		const auto out = dir / name;
+		EXPECT_EQ(run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) + " --out " +
+		              quote(out.string()))
+		              .exit_code,
+		          0);
+		return json::parse(slurp(out / "summary.json"));
+	};
+	const auto sa = replay(a, "ra"), sb = replay(b, "rb");
+	EXPECT_EQ(sa["samples"], sb["samples"]);
+	EXPECT_LT(ateRmse(SKIDLOC_EXE, (dir / "a.gt.tum").string(), dir / "rb" / "trajectory.tum"),
+	          0.25);
+}
+
+TEST(Import, DataBelowTheRatesTheFilterNeedsIsWarnedInTheSummary)
+{
+	const auto dir = freshDir("import_rates");
+	const auto run_dir = writeDrive(dir / "drive");
+	// keep every tenth wheel row: 2 Hz wheel data
+	{
+		std::ifstream in(run_dir / "wheels.csv");
+		std::ofstream out(dir / "slow_wheels.csv");
+		std::string line;
+		for (int i = 0; std::getline(in, line); ++i)
+			if (i == 0 || i % 10 == 1) out << line << "\n";
+	}
+	const auto rawlog = (dir / "slow.rawlog").string();
+	ASSERT_EQ(run(kExe + " import --quiet --imu " + quote((run_dir / "imu.csv").string()) +
+	              " --wheels " + quote((dir / "slow_wheels.csv").string()) + " --out " +
+	              quote(rawlog))
+	              .exit_code,
+	          0);
+	const auto out = dir / "replay";
+	const auto r = run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) + " --out " +
+	                   quote(out.string()));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const auto sum = json::parse(slurp(out / "summary.json"));
+	ASSERT_TRUE(sum.contains("warnings")) << sum.dump(2);
+	bool said = false;
+	for (const auto& w : sum["warnings"])
+		said |= w.get<std::string>().find("the wheel data runs at 2.0 Hz") != std::string::npos;
+	EXPECT_TRUE(said) << sum["warnings"].dump();
+	// and not about the 100 Hz IMU
+	for (const auto& w : sum["warnings"])
+		EXPECT_EQ(w.get<std::string>().find("the IMU runs at"), std::string::npos) << w;
 }

@@ -37,13 +37,44 @@ void DataChecks::onImuMounting(const mrpt::poses::CPose3D& p)
 	mounting_warning_ += "; using robot.yaml's position and the IMU's own axes as the body's";
 }
 
+void DataChecks::RateMeter::add(double t)
+{
+	if (last_ >= 0 && t > last_ && t - last_ <= 1.0)
+	{
+		if (intervals_.size() < kKept)
+			intervals_.push_back(static_cast<float>(t - last_));
+		else
+			intervals_[next_] = static_cast<float>(t - last_), next_ = (next_ + 1) % kKept;
+	}
+	last_ = t;
+}
+
+void DataChecks::RateMeter::pause()
+{
+	last_ = -1;
+}
+
+double DataChecks::RateMeter::rate() const
+{
+	if (intervals_.empty()) return 0.0;
+	std::vector<float> v = intervals_;
+	std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+	return v[v.size() / 2] > 0 ? 1.0 / v[v.size() / 2] : 0.0;
+}
+
 void DataChecks::onWheels(const estimation::WheelSpeedSample& s)
 {
 	wheels_ = s;
+	// The rate while the wheels turn: a logger may repeat a standing robot's zeros slowly.
+	if (s.omega_l != 0 || s.omega_r != 0)
+		wheel_rate_.add(s.t);
+	else
+		wheel_rate_.pause();
 }
 
 void DataChecks::onImu(const estimation::ImuSample& s)
 {
+	imu_rate_.add(s.t);
 	if (!wheels_ || std::abs(s.t - wheels_->t) > 0.1) return;
 	const double gyro = s.gyro_body.z();
 	if (std::abs(gyro) < kMinYawRate) return;
@@ -82,6 +113,18 @@ std::vector<std::string> DataChecks::warnings() const
 		              *q, ratios_.size());
 		w.push_back(buf);
 	}
+	const auto slow = [&](const char* what, double rate, double need)
+	{
+		if (rate <= 0 || rate >= need) return;
+		char buf[240];
+		std::snprintf(buf, sizeof buf,
+		              "rates: the %s runs at %.1f Hz (median interval), below the %.0f Hz the "
+		              "filter needs to keep its accuracy (README, \"Rates the filter needs\")",
+		              what, rate, need);
+		w.push_back(buf);
+	};
+	slow("IMU", imuRate(), kMinImuRate);
+	slow("wheel data", wheelRate(), kMinWheelRate);
 	return w;
 }
 

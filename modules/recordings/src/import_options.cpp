@@ -60,7 +60,13 @@ void loadBag(io::YamlSection y, ImportOptions& o)
 	o.joints_topic = y.string("joints_topic", o.joints_topic);
 	o.reference_topic = y.string("reference_topic", o.reference_topic);
 	o.cloud_topic = y.string("cloud_topic", o.cloud_topic);
-	if (y.has("cloud_pose")) o.cloud_pose = y.numbers("cloud_pose", 6);
+	if (y.has("cloud_pose"))
+	{
+		o.cloud_pose = y.numbers("cloud_pose");
+		if (!o.cloud_pose.empty() && o.cloud_pose.size() != 6)
+			y.fail("cloud_pose", "needs 6 numbers [x, y, z, roll, pitch, yaw], got " +
+			                         std::to_string(o.cloud_pose.size()));
+	}
 	o.header_stamps = y.choice<bool>("stamps", o.header_stamps, {{"header", true}, {"bag", false}});
 	y.rejectUnknownKeys();
 }

@@ -7,7 +7,9 @@
 // - the geometry: the yaw rate the wheels imply with robot.yaml's r and W, r(ω_R − ω_L)/W,
 //   against the gyro's. On a skid-steered robot the wheels claim more turning than happens
 //   (the tracks' ICRs lie outside the wheels, ratio 1 to about 2.5); a ratio below 0.8 or
-//   above 4 means r, W or the encoder ticks in robot.yaml do not describe this robot.
+//   above 4 means r, W or the encoder ticks in robot.yaml do not describe this robot;
+// - the rates: the IMU's and the wheels' median sample rates against what the filter needs
+//   (kMinImuRate, kMinWheelRate; README "Rates the filter needs", docs/results.md "Rates").
 
 #include <skidloc/estimation/samples.h>
 #include <skidloc/io/robot_config.h>
@@ -37,9 +39,34 @@ public:
 
 	static constexpr double kMinYawRate = 0.3;       ///< turning [rad/s]
 	static constexpr std::size_t kMinSamples = 250;  ///< 2 s at 125 Hz
+	/** Below these the filter's accuracy falls off (docs/results.md "Rates the filter
+	 *  needs"): a warning in summary.json [Hz]. */
+	static constexpr double kMinImuRate = 10.0, kMinWheelRate = 5.0;
+
+	/** Median rate of the samples seen [Hz] (the wheels' while they turn), 0 with fewer
+	 *  than two. */
+	double imuRate() const { return imu_rate_.rate(); }
+	double wheelRate() const { return wheel_rate_.rate(); }
 
 private:
+	/** The median of a stream's last kKept sample intervals (gaps of more than 1 s left out). */
+	class RateMeter
+	{
+	public:
+		void add(double t);
+		/** The next sample starts a new span (no interval to the one before). */
+		void pause();
+		double rate() const;
+
+	private:
+		static constexpr std::size_t kKept = 2048;
+		std::vector<float> intervals_;  ///< a ring of the last kKept
+		std::size_t next_ = 0;
+		double last_ = -1;
+	};
+
 	io::RobotConfig robot_;
+	RateMeter imu_rate_, wheel_rate_;
 	bool mounting_seen_ = false;
 	std::string mounting_warning_;
 	std::optional<estimation::WheelSpeedSample> wheels_;
