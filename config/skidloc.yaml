@@ -137,6 +137,12 @@ monitor:                    # slide alerts (every key optional; defaults shown)
   min_duration: 0.1         # evidence must last this long to raise [s]
   clear_duration: 0.3       # and stay below the clear level this long to end [s]
   merge_gap: 0.5            # events of one cause closer than this are one event [s]
+  slide_detector: s_spike   # what raises slide alerts: s_spike (S - S_hat and the v_By innovation in
+                            # metres, the thresholds above), cusum (the lateral residual in units of
+                            # the filter's own sigma, the keys below), or both
+  cusum_reference: 1.0      # k [sigma]: lateral residual below this counts against a slide, >= 0
+  cusum_threshold: 0.5      # h [sigma s]: raise when the sum of (|z| - k) dt exceeds it, > 0
+  cusum_clear: 0.3          # the sums at 0 this long clear the alert [s], >= 0
 
 mapping:                    # OctoMap of every range observation at the estimated pose (--no-map: off)
   enabled: true

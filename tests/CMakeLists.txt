@@ -115,11 +115,11 @@ endif()
 
 skidloc_add_test(eval_test
   SOURCES unit/eval/velocity_error_test.cpp unit/eval/chi_square_test.cpp
-    unit/eval/sample_summary_test.cpp unit/eval/consistency_test.cpp
+    unit/eval/sample_summary_test.cpp unit/eval/consistency_test.cpp unit/eval/slide_labeller_test.cpp
   DEPS skidloc::eval)
 
 skidloc_add_test(monitor_test
-  SOURCES unit/monitor/monitor_test.cpp
+  SOURCES unit/monitor/monitor_test.cpp unit/monitor/cusum_test.cpp
   DEPS skidloc::monitor skidloc::eval)
 
 skidloc_add_test(monitor_integration_test

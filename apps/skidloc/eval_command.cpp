@@ -44,6 +44,24 @@ ordered_json stats(const eval::ErrorStats& s)
 	return {{"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median}, {"max", s.max}, {"n", s.n}};
 }
 
+ordered_json slideScoreJson(const eval::SlideScore& sc)
+{
+	return {{"true_slides", sc.true_slides},
+	        {"alerts", sc.alerts},
+	        {"detected", sc.detected},
+	        {"precision", sc.precision},
+	        {"recall", sc.recall},
+	        {"latency_median",
+	         sc.latencies.empty() ? ordered_json(nullptr) : ordered_json(sc.latency.median)},
+	        {"latency_max", sc.latencies.empty() ? ordered_json(nullptr)
+	                                             : ordered_json(*std::max_element(
+	                                                   sc.latencies.begin(), sc.latencies.end()))},
+	        {"latencies", sc.latencies},
+	        {"false_alarms_per_minute", sc.false_alarms_per_minute},
+	        {"stability_warnings", sc.warnings},
+	        {"stability_warnings_at_slides", sc.warnings_before_or_during_slides}};
+}
+
 std::string statesBeside(const std::string& tum)
 {
 	const auto p = fs::path(tum).parent_path() / "states.csv";
@@ -127,23 +145,14 @@ int runEval(const EvalArgs& a)
 		throw std::runtime_error("give both --slides and --alerts, or neither");
 	if (!a.slides.empty())
 	{
-		const auto sc = eval::scoreSlides(eval::readSlides(a.slides), eval::readAlerts(a.alerts),
-		                                  gt.back().t - gt.front().t);
-		out["slides"] = {
-		    {"true_slides", sc.true_slides},
-		    {"alerts", sc.alerts},
-		    {"detected", sc.detected},
-		    {"precision", sc.precision},
-		    {"recall", sc.recall},
-		    {"latency_median",
-		     sc.latencies.empty() ? ordered_json(nullptr) : ordered_json(sc.latency.median)},
-		    {"latency_max", sc.latencies.empty() ? ordered_json(nullptr)
-		                                         : ordered_json(*std::max_element(
-		                                               sc.latencies.begin(), sc.latencies.end()))},
-		    {"latencies", sc.latencies},
-		    {"false_alarms_per_minute", sc.false_alarms_per_minute},
-		    {"stability_warnings", sc.warnings},
-		    {"stability_warnings_at_slides", sc.warnings_before_or_during_slides}};
+		const auto slides = eval::readSlides(a.slides), skipped = eval::readSkipped(a.slides);
+		const auto alerts = eval::readAlerts(a.alerts);
+		const double duration = gt.back().t - gt.front().t;
+		out["slides"] = slideScoreJson(eval::scoreSlides(slides, alerts, duration, skipped));
+		out["slides_by_kind"] = ordered_json::object();
+		for (const auto& k : eval::alertKinds())
+			out["slides_by_kind"][k] =
+			    slideScoreJson(eval::scoreSlidesOfKind(slides, alerts, k, duration, skipped));
 	}
 	if (!a.plot.empty())
 	{

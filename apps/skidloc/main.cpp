@@ -7,6 +7,7 @@
 #include "fit_command.h"
 #include "geometry_command.h"
 #include "import_command.h"
+#include "label_slides_command.h"
 #include "replay_command.h"
 #include "signals.h"
 #include "sim_command.h"
@@ -42,6 +43,7 @@ int main(int argc, char** argv)
 	app::addEchoCommand(app);
 	app::addImportCommand(app);
 	app::addGeometryCommand(app);
+	app::addLabelSlidesCommand(app);
 	app::installStopHandlers();
 
 	try

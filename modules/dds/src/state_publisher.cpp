@@ -98,6 +98,7 @@ public:
 		a.active(started);
 		a.cause(monitor::toString(e.cause));
 		a.severity(monitor::toString(e.severity));
+		a.kind(monitor::toString(monitor::kindOf(e.cause)));
 		toTime(e.start, a.start());
 		if (!started) toTime(e.end, a.end());
 		a.peak_s(e.peak_S);

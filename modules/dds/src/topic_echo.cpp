@@ -53,6 +53,7 @@ json toJson(const skidloc_msgs::msg::dds_::SlideAlert_& m)
 	        {"robot_id", m.robot_id()},
 	        {"active", m.active()},
 	        {"cause", m.cause()},
+	        {"kind", m.kind()},
 	        {"severity", m.severity()},
 	        {"start", fromTime(m.start())},
 	        {"end", m.active() ? json(nullptr) : json(fromTime(m.end()))},

@@ -215,6 +215,7 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 {
 	const MeasurementSet m = measurementSet();
 	innovation_.setConstant(EstimatorState::kNaN);
+	innovation_std_.setConstant(EstimatorState::kNaN);
 	W2_.setZero();
 	typename Core::Vec K;
 	// A slide that widens only the position changes nothing the constraints correct.
@@ -255,6 +256,12 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	// monitor watches.
 	if (m.vx) innovation_.x() = px.innovation - mx.error;
 	if (vy) innovation_.y() = py.innovation - my.error;
+	// Their σ: the filter's (HPHᵀ), the white part and, with e_x, e_y as states, the errors'
+	// own spread, which the published residual leaves in.
+	const double ex2 = kRobust<Core> ? sd_x_ * sd_x_ : 0.0,
+	             ey2 = kRobust<Core> ? sd_y_ * sd_y_ : 0.0;
+	if (m.vx) innovation_std_.x() = std::sqrt(px.HPH + R.x() + ex2);
+	if (vy) innovation_std_.y() = std::sqrt(py.HPH + R.y() + ey2);
 	if (m.gated) updateGate(c, m, vy, px, py, R);
 	// Without e_x, e_y a slide widens the constraints themselves.
 	if (!kRobust<Core> && was_sliding_) R.setConstant(std::pow(params_.slide_error_std, 2));

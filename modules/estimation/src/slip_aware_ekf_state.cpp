@@ -79,6 +79,7 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 	                                   params_.s_min_yaw_rate))
 		st.s_measured = *S;
 	st.innovation = innovation_;
+	st.innovation_std = innovation_std_;
 	// G = C_B0ᵀ W2 of (24), with C_B0 the yaw-only rotation of (23).
 	const double cy = trig.cp, sy = trig.sp;
 	Eigen::Matrix3d C0;

@@ -8,7 +8,22 @@
 
 namespace skidloc::eval
 {
-std::vector<Interval> readSlides(const std::string& path)
+std::string kindOfCause(const std::string& cause)
+{
+	if (cause == "slip") return "wheel_slip";
+	if (cause == "stability_margin") return "stability_warning";
+	return "slide";
+}
+
+const std::vector<std::string>& alertKinds()
+{
+	static const std::vector<std::string> k = {"slide", "stability_warning", "wheel_slip"};
+	return k;
+}
+
+namespace
+{
+std::vector<Interval> readIntervals(const std::string& path, const char* key, bool required)
 {
 	std::ifstream f(path);
 	if (!f) throw io::InputError(path + ": cannot open slides file");
@@ -16,14 +31,27 @@ std::vector<Interval> readSlides(const std::string& path)
 	{
 		const auto j = nlohmann::json::parse(f);
 		std::vector<Interval> out;
-		for (const auto& i : j.at("intervals"))
-			out.push_back({i.at("start").get<double>(), i.at("end").get<double>(), "slide"});
+		if (!required && !j.contains(key)) return out;
+		for (const auto& i : j.at(key))
+			out.push_back({i.at("start").get<double>(), i.at("end").get<double>(),
+			               i.value("reason", std::string("slide")), ""});
 		return out;
 	}
 	catch (const std::exception& e)
 	{
 		throw io::InputError(path + ": not a slides file (" + io::oneLine(e) + ")");
 	}
+}
+}  // namespace
+
+std::vector<Interval> readSlides(const std::string& path)
+{
+	return readIntervals(path, "intervals", true);
+}
+
+std::vector<Interval> readSkipped(const std::string& path)
+{
+	return readIntervals(path, "skipped", false);
 }
 
 std::vector<Interval> readAlerts(const std::string& path)
@@ -41,11 +69,12 @@ std::vector<Interval> readAlerts(const std::string& path)
 			const auto j = nlohmann::json::parse(line);
 			const std::string ev = j.at("event"), cause = j.at("cause");
 			const double start = j.at("start");
+			const std::string kind = j.value("kind", kindOfCause(cause));
 			if (ev == "start")
 				open.emplace(std::make_pair(cause, start), false);
 			else
 			{
-				out.push_back({start, j.at("end").get<double>(), cause});
+				out.push_back({start, j.at("end").get<double>(), cause, kind});
 				open[{cause, start}] = true;
 			}
 		}
@@ -55,7 +84,8 @@ std::vector<Interval> readAlerts(const std::string& path)
 		}
 	}
 	for (const auto& [k, ended] : open)
-		if (!ended) out.push_back({k.second, k.second, k.first});  // cut off: a crash, say
+		if (!ended)  // cut off: a crash, say
+			out.push_back({k.second, k.second, k.first, kindOfCause(k.first)});
 	return out;
 }
 
@@ -67,14 +97,32 @@ bool overlap(const Interval& a, const Interval& b)
 }
 }  // namespace
 
-SlideScore scoreSlides(const std::vector<Interval>& truth, const std::vector<Interval>& all,
-                       double duration)
+SlideScore scoreSlidesOfKind(const std::vector<Interval>& truth,
+                             const std::vector<Interval>& alerts, const std::string& kind,
+                             double duration, const std::vector<Interval>& skipped)
+{
+	std::vector<Interval> some;
+	for (const auto& a : alerts)
+		if (a.kind == kind) some.push_back(a);
+	return scoreSlides(truth, some, duration, skipped);
+}
+
+SlideScore scoreSlides(const std::vector<Interval>& truth, const std::vector<Interval>& given,
+                       double duration, const std::vector<Interval>& skipped)
 {
 	SlideScore s;
 	s.true_slides = truth.size();
 	// Every event counts: a stability-margin warning that comes before a slide and lasts into
-	// it has detected it (early).
-	const std::vector<Interval>& alerts = all;
+	// it has detected it (early). Where the truth is not known (a skipped stretch of a
+	// labeller's reference) an alert is neither right nor wrong.
+	std::vector<Interval> alerts;
+	for (const auto& a : given)
+	{
+		bool inside = false;
+		for (const auto& k : skipped) inside = inside || (a.start >= k.start && a.end <= k.end);
+		if (!inside) alerts.push_back(a);
+	}
+	const std::vector<Interval>& all = alerts;
 	std::vector<Interval> warnings;
 	for (const auto& a : all)
 		if (a.cause == "stability_margin") warnings.push_back(a);
@@ -111,7 +159,9 @@ SlideScore scoreSlides(const std::vector<Interval>& truth, const std::vector<Int
 		std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
 		s.latency.median = v[v.size() / 2];
 	}
-	const double quiet_minutes = std::max(duration - sliding, 1e-9) / 60.0;
+	double unknown = 0;
+	for (const auto& k : skipped) unknown += k.end - k.start;
+	const double quiet_minutes = std::max(duration - sliding - unknown, 1e-9) / 60.0;
 	s.false_alarms_per_minute = double(s.alerts - s.matched_alerts) / quiet_minutes;
 	return s;
 }

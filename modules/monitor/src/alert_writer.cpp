@@ -13,6 +13,7 @@ std::string AlertWriter::toJson(const SlideEvent& e, bool started)
 	nlohmann::ordered_json j;
 	j["event"] = started ? "start" : "end";
 	j["cause"] = toString(e.cause);
+	j["kind"] = toString(kindOf(e.cause));
 	j["severity"] = toString(e.severity);
 	j["start"] = e.start;
 	if (!started)

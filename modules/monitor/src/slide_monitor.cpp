@@ -19,6 +19,8 @@ const char* toString(SlideCause c)
 			return "slip";
 		case SlideCause::stability_margin:
 			return "stability_margin";
+		case SlideCause::lateral_cusum:
+			return "lateral_cusum";
 	}
 	return "?";
 }
@@ -35,6 +37,33 @@ const char* toString(Severity s)
 			return "critical";
 	}
 	return "?";
+}
+
+const char* toString(AlertKind k)
+{
+	switch (k)
+	{
+		case AlertKind::slide:
+			return "slide";
+		case AlertKind::stability_warning:
+			return "stability_warning";
+		case AlertKind::wheel_slip:
+			return "wheel_slip";
+	}
+	return "?";
+}
+
+AlertKind kindOf(SlideCause c)
+{
+	switch (c)
+	{
+		case SlideCause::slip:
+			return AlertKind::wheel_slip;
+		case SlideCause::stability_margin:
+			return AlertKind::stability_warning;
+		default:
+			return AlertKind::slide;
+	}
 }
 
 void SlideMonitor::Parameters::loadFrom(YamlSection& p)
@@ -74,6 +103,12 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 	min_duration = p.number("min_duration", min_duration, nonneg);
 	clear_duration = p.number("clear_duration", clear_duration, nonneg);
 	merge_gap = p.number("merge_gap", merge_gap, nonneg);
+	detector = p.choice<Detector>(
+	    "slide_detector", detector,
+	    {{"cusum", Detector::cusum}, {"s_spike", Detector::s_spike}, {"both", Detector::both}});
+	cusum.reference = p.number("cusum_reference", cusum.reference, nonneg);
+	cusum.threshold = p.number("cusum_threshold", cusum.threshold, pos);
+	cusum.clear_time = p.number("cusum_clear", cusum.clear_time, nonneg);
 	if (residual_clear > residual_raise) p.fail("residual_clear", "must not exceed residual_raise");
 	if (residual_fall_raise > 0 && residual_fall_clear > residual_fall_raise)
 		p.fail("residual_fall_clear", "must not exceed residual_fall_raise");
@@ -121,7 +156,9 @@ SlideMonitor::SlideMonitor(const Parameters& p, MinStableRadius min_stable_radiu
       margin_{SlideCause::stability_margin,
               Hysteresis(-p.margin_raise, -p.margin_clear, p.min_duration, p.clear_duration),
               {},
-              {}}
+              {}},
+      lateral_{SlideCause::lateral_cusum, Hysteresis(0, 0, 0, 0), {}, {}},
+      cusum_(p.cusum)
 {
 }
 
@@ -208,10 +245,15 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	// A fall counts from the recent high or from the model, whichever is lower: S coming back
 	// down to Ŝ(γ) after a spike is the end of a slide, not a new one.
 	const double fall = s_valid ? std::min(fall_reference_, 0.0) - residual_ : 0.0;
-	step(s_spike_, st, std::max(rise, fall_counts ? fall / p_.residual_fall_raise : 0.0));
+	using D = Parameters::Detector;
+	const bool spikes = p_.detector != D::cusum;
+	step(s_spike_, st,
+	     spikes ? std::max(rise, fall_counts ? fall / p_.residual_fall_raise : 0.0) : 0.0);
 	step(slip_, st, settled ? slip : 0.0);
 	step(margin_, st, -margin);
-	for (Channel* c : {&s_spike_, &slip_, &margin_})
+	if (p_.detector != D::s_spike)
+		stepLateral(st, moving || std::abs(st.yaw_rate) >= p_.min_yaw_rate);
+	for (Channel* c : {&s_spike_, &slip_, &margin_, &lateral_})
 		if (c->open)
 		{
 			auto& e = *c->open;
@@ -223,17 +265,32 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 			e.max_slip = std::max(e.max_slip, slip);
 			e.min_margin = std::min(e.min_margin, margin);
 		}
-	return s_spike_.open.has_value() || slip_.open.has_value();
+	return s_spike_.open.has_value() || slip_.open.has_value() || lateral_.open.has_value();
+}
+
+void SlideMonitor::stepLateral(const estimation::EstimatorState& st, bool moving)
+{
+	flushEnded(lateral_, st.t, false);
+	const double sd = st.innovation_std.y();
+	const double z = moving && std::isfinite(st.innovation.y()) && std::isfinite(sd) && sd > 0
+	                     ? st.innovation.y() / sd
+	                     : std::numeric_limits<double>::quiet_NaN();
+	if (const auto tr = cusum_.update(st.t, z))
+		transition(lateral_, st, tr->raised, tr->raised ? tr->onset : tr->t);
 }
 
 void SlideMonitor::step(Channel& c, const estimation::EstimatorState& st, double value)
 {
 	flushEnded(c, st.t, false);
-	const auto tr = c.h.update(st.t, value);
-	if (!tr) return;
-	if (tr->raised)
+	if (const auto tr = c.h.update(st.t, value)) transition(c, st, tr->raised, tr->t);
+}
+
+void SlideMonitor::transition(Channel& c, const estimation::EstimatorState& st, bool raised,
+                              double t)
+{
+	if (raised)
 	{
-		if (c.ended && tr->t - c.ended->end < p_.merge_gap)
+		if (c.ended && t - c.ended->end < p_.merge_gap)
 		{
 			c.open = c.ended;  // close to the previous one: the same event goes on
 			c.ended.reset();
@@ -243,7 +300,7 @@ void SlideMonitor::step(Channel& c, const estimation::EstimatorState& st, double
 		SlideEvent e;
 		e.cause = c.cause;
 		e.severity = c.cause == SlideCause::stability_margin ? Severity::warning : Severity::alert;
-		e.start = e.end = tr->t;
+		e.start = e.end = t;
 		e.x = st.position.x();
 		e.y = st.position.y();
 		e.min_margin = 1e9;
@@ -253,7 +310,7 @@ void SlideMonitor::step(Channel& c, const estimation::EstimatorState& st, double
 	}
 	else if (c.open)
 	{
-		c.open->end = tr->t;
+		c.open->end = t;
 		c.ended = c.open;
 		c.open.reset();
 	}
@@ -272,7 +329,7 @@ void SlideMonitor::flushEnded(Channel& c, double t, bool force)
 
 void SlideMonitor::finish()
 {
-	for (Channel* c : {&s_spike_, &slip_, &margin_})
+	for (Channel* c : {&s_spike_, &slip_, &margin_, &lateral_})
 	{
 		if (c->open)
 		{

@@ -63,7 +63,8 @@ monitor::SlideMonitor::MinStableRadius minStableRadius(const io::RobotConfig& r,
 }  // namespace
 
 /** The slide monitor (`monitor:` or its params): sets the estimate's `sliding` note and hands
- *  its alerts to every stage. summary.json: alerts, alerts_by_cause, monitor_skipped_states. */
+ *  its alerts to every stage. summary.json: alerts, alerts_by_cause, alerts_by_kind,
+ *  monitor_skipped_states. */
 class SlideMonitorStage : public ConfigurableStage
 {
 	DEFINE_MRPT_OBJECT(SlideMonitorStage, skidloc)
@@ -94,11 +95,17 @@ public:
 	void finish() override { monitor_->finish(); }
 	void addToSummary(nlohmann::json& s) const override
 	{
-		nlohmann::json alerts = nlohmann::json::object();
+		nlohmann::json alerts = nlohmann::json::object(), kinds = nlohmann::json::object();
 		std::size_t n = 0;
-		for (const auto& [k, v] : monitor_->counts()) alerts[monitor::toString(k)] = v, n += v;
+		for (const auto& [k, v] : monitor_->counts())
+		{
+			alerts[monitor::toString(k)] = v, n += v;
+			const char* kind = monitor::toString(monitor::kindOf(k));
+			kinds[kind] = kinds.value(kind, std::size_t{0}) + v;
+		}
 		s["alerts"] = n;
 		s["alerts_by_cause"] = alerts;
+		s["alerts_by_kind"] = kinds;
 		if (monitor_->skipped()) s["monitor_skipped_states"] = monitor_->skipped();
 	}
 

@@ -24,6 +24,10 @@ struct EstimatorState
 	/** Innovations of the v_Bx, v_By, v_Bz pseudo-measurements at this step [m/s]; NaN for
 	 *  those not applied. */
 	Eigen::Vector3d innovation = Eigen::Vector3d::Constant(kNaN);
+	/** Their predicted σ [m/s] (the filter's uncertainty, the model's error and its white part):
+	 *  innovation / innovation_std is in units of the filter's own uncertainty, what the slide
+	 *  monitor's CUSUM watches. NaN where not applied or not known. */
+	Eigen::Vector3d innovation_std = Eigen::Vector3d::Constant(kNaN);
 	/** For the velocity-error analysis of §III-C, eq. (20)–(24): G = (C_B0^I)ᵀ W2, the
 	 *  body-frame velocity block of this step's Kalman gain (columns: v_Bx, v_By, v_Bz
 	 *  pseudo-measurements; zero for those not applied), the horizontal specific force

@@ -261,6 +261,7 @@ private:
 	Eigen::Vector2d accel_ref_ = Eigen::Vector2d::Zero();  ///< speeds at accel_ref_t_
 	double accel_ref_t_ = -1;
 	Eigen::Vector3d innovation_ = Eigen::Vector3d::Constant(estimation::EstimatorState::kNaN);
+	Eigen::Vector3d innovation_std_ = Eigen::Vector3d::Constant(estimation::EstimatorState::kNaN);
 	/** What happened, counted per sample: plain counters (a string map in the per-sample path
 	 *  cost a lookup and an allocation per IMU step), named for summary.json by named(). */
 	struct Events

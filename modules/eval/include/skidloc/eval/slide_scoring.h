@@ -12,8 +12,17 @@ namespace skidloc::eval
 struct Interval
 {
 	double start = 0, end = 0;  ///< [s]
-	std::string cause;          ///< for alerts
+	std::string cause = {};     ///< for alerts; "gap" or "jump" for skipped reference stretches
+	/** For alerts: "slide", "stability_warning" or "wheel_slip" (alerts.jsonl's `kind`, or
+	 *  kindOfCause() for files written before it). */
+	std::string kind = {};
 };
+
+/** The kind an alert cause belongs to: S_spike, lateral_cusum → slide; slip → wheel_slip;
+ *  stability_margin → stability_warning (unknown causes: slide). */
+std::string kindOfCause(const std::string& cause);
+/** The kinds, in the order eval reports them. */
+const std::vector<std::string>& alertKinds();
 
 struct SlideScore
 {
@@ -30,11 +39,19 @@ struct SlideScore
 
 /** The "intervals" of X.slides.json. Throws io::InputError for a malformed file. */
 std::vector<Interval> readSlides(const std::string& slides_json);
+/** Its "skipped" stretches (a labeller's reference gaps and jumps; none in the simulator's). */
+std::vector<Interval> readSkipped(const std::string& slides_json);
 /** The ended events of alerts.jsonl (an event that started but never ended ends at its start). */
 std::vector<Interval> readAlerts(const std::string& alerts_jsonl);
 
 /** Every event counts as an alert (S_spike, slip and stability_margin); the warnings are also
- *  counted apart. `duration` is the length of the run [s]. */
+ *  counted apart. `duration` is the length of the run [s]. Alerts that lie within a
+ *  `skipped` stretch (the truth is not known there) are left out, and the skipped time is
+ *  not quiet time. */
 SlideScore scoreSlides(const std::vector<Interval>& truth, const std::vector<Interval>& alerts,
-                       double duration);
+                       double duration, const std::vector<Interval>& skipped = {});
+/** The same with the alerts of one kind alone. */
+SlideScore scoreSlidesOfKind(const std::vector<Interval>& truth,
+                             const std::vector<Interval>& alerts, const std::string& kind,
+                             double duration, const std::vector<Interval>& skipped = {});
 }  // namespace skidloc::eval

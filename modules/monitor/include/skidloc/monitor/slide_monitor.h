@@ -8,6 +8,7 @@
 #include <skidloc/estimation/estimator_state.h>
 #include <skidloc/estimation/samples.h>
 #include <skidloc/io/yaml_section.h>
+#include <skidloc/monitor/cusum.h>
 #include <skidloc/monitor/hysteresis.h>
 
 #include <cmath>
@@ -22,9 +23,10 @@ namespace skidloc::monitor
  *  SlideAlert carry. */
 enum class SlideCause
 {
-	S_spike,          ///< S far from Ŝ(γ), or a large v_By innovation with it
-	slip,             ///< a large slip estimate
-	stability_margin  ///< the commanded turn close to the smallest stable radius (a warning)
+	S_spike,           ///< S far from Ŝ(γ), or a large v_By innovation with it
+	slip,              ///< a large slip estimate
+	stability_margin,  ///< the commanded turn close to the smallest stable radius (a warning)
+	lateral_cusum      ///< the v_By residual out by several of the filter's σ, for a while
 };
 enum class Severity
 {
@@ -32,9 +34,22 @@ enum class Severity
 	alert,    ///< a slide
 	critical  ///< a slide whose evidence reached twice the raise level
 };
-/** "S_spike", "slip", "stability_margin"; "warning", "alert", "critical". */
+/** What an event tells a subscriber (issue 33): the robot slides, the turn is tighter than the
+ *  stability condition allows (it may slide next), or a wheel slips (the robot may still go
+ *  where it steers). A subscriber that acts on slides takes `slide` alone. */
+enum class AlertKind
+{
+	slide,              ///< S_spike (and the lateral CUSUM)
+	stability_warning,  ///< stability_margin
+	wheel_slip          ///< slip
+};
+AlertKind kindOf(SlideCause c);
+
+/** "S_spike", "slip", "stability_margin", "lateral_cusum"; "warning", "alert", "critical"; "slide",
+ *  "stability_warning", "wheel_slip". */
 const char* toString(SlideCause c);
 const char* toString(Severity s);
+const char* toString(AlertKind k);
 
 struct SlideEvent
 {
@@ -98,6 +113,18 @@ public:
 		double min_duration = 0.1;                   ///< evidence must last this long to raise [s]
 		double clear_duration = 0.3;  ///< and stay below the clear level this long to end [s]
 		double merge_gap = 0.5;       ///< events of one cause closer than this are one event [s]
+		/** What raises slide alerts: `s_spike`, S − Ŝ(γ) and the v_By innovation in centimetres
+		 *  (tuned on the simulated robots; the default); `cusum`, the CUSUM of the lateral
+		 *  constraint's residual in units of the filter's own σ (Cusum: thresholds that do not
+		 *  depend on the robot's size; docs/results.md "Slide alerts by kind" for what each
+		 *  gives where); `both`. */
+		enum class Detector
+		{
+			cusum,
+			s_spike,
+			both
+		} detector = Detector::s_spike;
+		Cusum::Parameters cusum;  ///< cusum_reference [σ], cusum_threshold [σ·s], cusum_clear [s]
 
 		/** Reads `monitor:` keys; clear levels above raise levels or negative times are errors. */
 		void loadFrom(io::YamlSection& p);
@@ -135,7 +162,8 @@ private:
 	double r_min_ = 0;      ///< of the last commanded turn [m]
 	double s_clear_ratio_;  ///< clear level of the S evidence (1: its raise level)
 	Sink sink_;
-	Channel s_spike_, slip_, margin_;
+	Channel s_spike_, slip_, margin_, lateral_;
+	Cusum cusum_;
 	double residual_ = 0, innovation_ = 0, residual_base_ = 0, innovation_base_ = 0, last_t_ = 0;
 	double fall_reference_ = 0;  ///< the evidence's recent high (fall_reference_up)
 	bool smoothed_ = false;
@@ -149,6 +177,10 @@ private:
 	double speed_ref_ = 0, speed_ref_t_ = -1;  ///< the rim speed 0.1 s or more ago [m/s, s]
 
 	void step(Channel& c, const estimation::EstimatorState& st, double value);
+	/** The CUSUM channel: z = v_By residual / its σ while the robot moves. */
+	void stepLateral(const estimation::EstimatorState& st, bool moving);
+	/** A channel's transition (raised at `start`, or cleared at `t`) into its events. */
+	void transition(Channel& c, const estimation::EstimatorState& st, bool raised, double t);
 	void flushEnded(Channel& c, double t, bool force);
 };
 }  // namespace skidloc::monitor

@@ -1,0 +1,326 @@
+#include <skidloc/eval/slide_labeller.h>
+#include <skidloc/io/errors.h>
+#include <skidloc/kinematics/s_model_fit.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace skidloc::eval
+{
+namespace
+{
+double yawOf(const Eigen::Quaterniond& q)
+{
+	return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+double median(std::vector<double> v)
+{
+	if (v.empty()) return 0;
+	std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+	return v[v.size() / 2];
+}
+
+std::string fmt(const char* f, double a, double b = 0)
+{
+	char s[300];
+	std::snprintf(s, sizeof s, f, a, b);
+	return s;
+}
+
+/** The reference as arrays (yaw unwrapped) with its bad stretches marked. */
+struct Track
+{
+	std::vector<double> t, x, y, yaw;
+	std::vector<Interval> bad;  ///< gaps and jumps, widened by the smoothing
+
+	Track(const std::vector<io::StampedPose>& ref, const SlideLabelOptions& o, SlideLabels& l)
+	{
+		for (const auto& p : ref)
+		{
+			double a = yawOf(p.orientation);
+			if (!yaw.empty()) a = yaw.back() + std::remainder(a - yaw.back(), 2 * M_PI);
+			t.push_back(p.t), x.push_back(p.position.x()), y.push_back(p.position.y()),
+			    yaw.push_back(a);
+		}
+		for (std::size_t i = 1; i < t.size(); ++i)
+		{
+			const double dt = t[i] - t[i - 1];
+			const bool gap = dt > o.max_gap;
+			// a jump moves further than timing jitter can explain: beyond max_jump, faster
+			// than max_speed (two stamps 10 ms apart by jitter are no jump)
+			const double step = std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
+			const bool jump = !gap && step > o.max_jump && step > o.max_speed * dt;
+			if (!gap && !jump) continue;
+			++(gap ? l.gaps : l.jumps);
+			bad.push_back({t[i - 1] - o.smoothing, t[i] + o.smoothing, gap ? "gap" : "jump", ""});
+		}
+		// merge overlapping bad stretches
+		std::vector<Interval> merged;
+		for (const auto& b : bad)
+			if (!merged.empty() && b.start <= merged.back().end)
+				merged.back().end = std::max(merged.back().end, b.end);
+			else
+				merged.push_back(b);
+		bad = merged;
+	}
+
+	bool isBad(double time) const
+	{
+		for (const auto& b : bad)
+			if (time >= b.start && time <= b.end) return true;
+		return false;
+	}
+
+	/** Local linear fit over ±h: position, yaw and their rates at `time`, and in out[6] the σ
+	 *  of the fitted velocity from the positions' scatter about the line (σ_p √(1/Σ(t−t̄)²));
+	 *  false with fewer than 4 samples or not spanning both sides. */
+	bool fit(double time, double h, double out[7]) const
+	{
+		const auto lo = std::lower_bound(t.begin(), t.end(), time - h) - t.begin();
+		const auto hi = std::upper_bound(t.begin(), t.end(), time + h) - t.begin();
+		if (hi - lo < 4 || t[lo] > time || t[hi - 1] < time) return false;
+		double st = 0, stt = 0, n = 0;
+		for (auto i = lo; i < hi; ++i) st += t[i] - time, stt += (t[i] - time) * (t[i] - time), ++n;
+		const double det = n * stt - st * st;
+		if (det <= 1e-12) return false;
+		const std::vector<double>* series[3] = {&x, &y, &yaw};
+		for (int k = 0; k < 3; ++k)
+		{
+			double sv = 0, stv = 0;
+			for (auto i = lo; i < hi; ++i)
+				sv += (*series[k])[i], stv += (t[i] - time) * (*series[k])[i];
+			out[k] = (stt * sv - st * stv) / det;    // value at `time`
+			out[k + 3] = (n * stv - st * sv) / det;  // rate
+		}
+		double ss = 0;  // the positions' residuals about the fitted lines
+		for (auto i = lo; i < hi; ++i)
+			for (int k = 0; k < 2; ++k)
+			{
+				const double e = (*series[k])[i] - out[k] - out[k + 3] * (t[i] - time);
+				ss += e * e;
+			}
+		const double var_p = ss / std::max(1.0, 2 * (n - 2));
+		out[6] = std::sqrt(var_p * n / det);  // var(slope) = σ² n / (n Σt² − (Σt)²)
+		return true;
+	}
+};
+
+/** The latest wheel sample at time t (nullptr before the first or after a 0.5 s silence). */
+const estimation::WheelSpeedSample* wheelsAt(const std::vector<estimation::WheelSpeedSample>& w,
+                                             double t)
+{
+	auto it =
+	    std::upper_bound(w.begin(), w.end(), t, [](double x, const auto& s) { return x < s.t; });
+	if (it == w.begin()) return nullptr;
+	--it;
+	return t - it->t <= 0.5 ? &*it : nullptr;
+}
+
+double gyroAt(const std::vector<estimation::ImuSample>& imu, double t)
+{
+	auto it = std::lower_bound(imu.begin(), imu.end(), t,
+	                           [](const auto& s, double x) { return s.t < x; });
+	if (it == imu.end()) return NAN;
+	return it->gyro_body.z();
+}
+
+/** The frame checks: the reference's yaw rate follows the gyro's (least-squares slope near 1)
+ *  and its heading is its direction of travel (a skid-steered robot's lateral velocity is a
+ *  small part of its speed; forward or backward alike). */
+void checkFrame(const std::vector<double>& wz_ref, const std::vector<double>& wz_gyro,
+                const std::vector<double>& heading_error, const std::string& name, SlideLabels& l)
+{
+	double num = 0, den = 0;
+	for (std::size_t i = 0; i < wz_ref.size(); ++i)
+		if (std::isfinite(wz_gyro[i]) && std::abs(wz_gyro[i]) > 0.1)
+			num += wz_ref[i] * wz_gyro[i], den += wz_gyro[i] * wz_gyro[i];
+	if (den > 0)
+	{
+		l.yaw_rate_slope = num / den;
+		if (l.yaw_rate_slope < 0.7 || l.yaw_rate_slope > 1.3)
+			throw io::InputError(
+			    name + fmt(": the reference's yaw rate is %.2f times the gyro's: another frame "
+			               "than the robot's (z down? the axes of a sensor?), or another time base",
+			               l.yaw_rate_slope));
+	}
+	if (heading_error.size() >= 20)
+	{
+		const double m = median(heading_error);
+		if (m > 20 * M_PI / 180)
+			throw io::InputError(name + fmt(": the reference's heading is %.0f deg from its "
+			                                "direction of travel (median while moving): not the "
+			                                "robot's body frame (x forward)",
+			                                m * 180 / M_PI));
+	}
+}
+/** Ŝ(γ) of (10) fitted to the reference's turning samples (|ψ̇| ≥ 0.3 rad/s, moving),
+ *  twice more without those beyond the margin (the slides); a constant S (their median) when
+ *  the turns are too alike for (10)'s slope or the fit leaves the wheelbase. */
+template <class Rows>
+Kinematics fitKinematics(const Rows& rows, const io::RobotConfig& robot, double margin,
+                         double min_speed)
+{
+	Kinematics k{robot.s_model, NAN, "robot.yaml's s_model (too little turning to fit)"};
+	for (int pass = 0; pass < 3; ++pass)
+	{
+		std::vector<kinematics::SSample> samples;
+		std::vector<double> s;
+		for (const auto& r : rows)
+		{
+			if (!r.ok || std::abs(r.wz) < 0.3 || std::abs(r.vx) < min_speed) continue;
+			if (pass > 0 && std::abs(r.lateral + k(r.gamma) * r.wz) > margin) continue;
+			samples.push_back({r.gamma, -r.lateral / r.wz});
+			s.push_back(-r.lateral / r.wz);
+		}
+		if (samples.size() < 20) return k;
+		k = {robot.s_model, median(s), "a constant S, the median of the reference's turns"};
+		try
+		{
+			const auto f = kinematics::fitSModel(samples, robot.s_model.a1);
+			const double s0 = f.model(0.0), s1 = f.model(1.0);
+			if (f.model.a2 >= 0 && s0 > 0 && s1 > 0 && s0 < robot.wheelbase && s1 < robot.wheelbase)
+				k = {f.model, NAN, "eq. (10) fitted to the reference's turns"};
+		}
+		catch (const std::invalid_argument&)
+		{
+		}
+	}
+	return k;
+}
+}  // namespace
+
+SlideLabels labelSlides(const std::vector<io::StampedPose>& reference,
+                        const std::vector<estimation::ImuSample>& imu,
+                        const std::vector<estimation::WheelSpeedSample>& wheels,
+                        const io::RobotConfig& robot, const SlideLabelOptions& o,
+                        const std::string& name)
+{
+	SlideLabels l;
+	if (reference.size() < 4) throw io::InputError(name + ": fewer than 4 reference poses");
+	if (wheels.empty()) throw io::InputError(name + ": no wheel data to compare it with");
+	const double t0 = std::max(reference.front().t, wheels.front().t),
+	             t1 = std::min(reference.back().t, wheels.back().t);
+	if (t1 <= t0)
+		throw io::InputError(
+		    name +
+		    fmt(": its times (%.3f to %.3f s) do not overlap the ", reference.front().t,
+		        reference.back().t) +
+		    fmt("rawlog's (%.3f to %.3f s): another time base", wheels.front().t, wheels.back().t));
+	const Track tr(reference, o, l);
+	struct Row
+	{
+		double t, lateral, gamma, vx, wz;
+		bool ok;
+		double model = 0;
+	};
+	std::vector<Row> rows;
+	std::vector<double> wz_ref, wz_gyro, heading_error, fit_sd;
+	for (double t = t0; t <= t1; t += o.step)
+	{
+		double f[7];
+		const auto* w = wheelsAt(wheels, t);
+		if (tr.isBad(t) || !w || !tr.fit(t, o.smoothing, f))
+		{
+			rows.push_back({t, 0, 0, 0, 0, false});
+			continue;
+		}
+		const double c = std::cos(f[2]), s = std::sin(f[2]);
+		const double vx = c * f[3] + s * f[4], vy = -s * f[3] + c * f[4], wz = f[5];
+		const double sum = w->omega_l + w->omega_r;
+		// eq. (9) with no slip: γ = (ω_L − ω_R)/(ω_L + ω_R); eq. (10), (3): v_Gy = −Ŝ ψ̇
+		const double gamma =
+		    std::abs(sum) > 1e-6 ? std::clamp((w->omega_l - w->omega_r) / sum, -1.0, 1.0) : 0.0;
+		rows.push_back({t, vy, gamma, vx, wz, true});
+		fit_sd.push_back(f[6]);
+		wz_ref.push_back(wz), wz_gyro.push_back(gyroAt(imu, t));
+		if (std::hypot(vx, vy) > 0.3)
+			heading_error.push_back(std::abs(std::atan2(vy, std::abs(vx))));
+	}
+	checkFrame(wz_ref, wz_gyro, heading_error, name, l);
+	// The kinematics: robot.yaml's Ŝ(γ), or (10) fitted to the reference's own turns with the
+	// slides left out (fitKinematics). The reference's noise (jitter of its stamps, ICP) is the
+	// robust spread of the lateral velocity about the model while moving (slides are few), and
+	// the margin at least noise_factor times it; the fit is made again with that margin.
+	const auto kinematicsWith = [&](double margin)
+	{
+		return o.fit_kinematics ? fitKinematics(rows, robot, margin, o.min_speed)
+		                        : Kinematics{robot.s_model, NAN, "robot.yaml's s_model"};
+	};
+	l.model = kinematicsWith(o.margin);
+	// The reference's noise: the median σ of the fitted velocity from its positions' scatter
+	// about each local fit (stamp jitter, ICP or vision noise; slides are no scatter).
+	l.noise_std = median(fit_sd);
+	l.margin_used = std::max(o.margin, o.noise_factor * l.noise_std);
+	if (l.margin_used > o.margin) l.model = kinematicsWith(l.margin_used);
+	for (auto& r : rows) r.model = -l.model(r.gamma) * r.wz;
+	// Slides: |lateral − model| beyond the margin while moving, for min_duration, merged.
+	std::vector<Interval> raw;
+	for (const auto& r : rows)
+	{
+		const bool sliding =
+		    r.ok && std::abs(r.vx) >= o.min_speed && std::abs(r.lateral - r.model) > l.margin_used;
+		if (sliding && !raw.empty() && r.t - raw.back().end <= o.step * 1.5)
+			raw.back().end = r.t;
+		else if (sliding)
+			raw.push_back({r.t, r.t, "slide", ""});
+		if (r.ok) l.labelled_time += o.step;
+	}
+	for (const auto& s : raw)
+	{
+		if (!l.slides.empty() && s.start - l.slides.back().end < o.merge_gap)
+			l.slides.back().end = s.end;
+		else
+			l.slides.push_back(s);
+	}
+	l.slides.erase(
+	    std::remove_if(l.slides.begin(), l.slides.end(),
+	                   [&](const Interval& s) { return s.end - s.start < o.min_duration; }),
+	    l.slides.end());
+	for (const auto& s : l.slides) l.sliding_time += s.end - s.start;
+	for (const auto& b : tr.bad)
+	{
+		const Interval clipped{std::max(b.start, t0), std::min(b.end, t1), b.cause, ""};
+		if (clipped.end > clipped.start)
+			l.skipped.push_back(clipped), l.skipped_time += clipped.end - clipped.start;
+	}
+	return l;
+}
+
+nlohmann::ordered_json SlideLabels::toJson(const SlideLabelOptions& o) const
+{
+	nlohmann::ordered_json j;
+	j["source"] = "skidloc label-slides";
+	j["criterion"] =
+	    "body-frame lateral velocity at G from the reference beyond -S_hat(gamma) yaw_rate (eq. 3, "
+	    "8-10) by more than the margin, for min_duration, while moving";
+	j["parameters"] = {{"smoothing", o.smoothing},       {"margin", o.margin},
+	                   {"noise_factor", o.noise_factor}, {"min_duration", o.min_duration},
+	                   {"merge_gap", o.merge_gap},       {"min_speed", o.min_speed},
+	                   {"max_gap", o.max_gap},           {"max_speed", o.max_speed},
+	                   {"max_jump", o.max_jump},         {"fit_kinematics", o.fit_kinematics}};
+	j["kinematics"] = {{"source", model.source},
+	                   {"S_hat_0", model(0.0)},
+	                   {"S_hat_1", model(1.0)},
+	                   {"constant", std::isfinite(model.constant_s)}};
+	j["reference_noise_std"] = noise_std;
+	j["margin_used"] = margin_used;
+	j["yaw_rate_slope"] = yaw_rate_slope;
+	j["merge_gap"] = o.merge_gap;
+	j["intervals"] = nlohmann::ordered_json::array();
+	for (const auto& s : slides)
+		j["intervals"].push_back(
+		    {{"start", s.start}, {"end", s.end}, {"duration", s.end - s.start}});
+	j["sliding_time"] = sliding_time;
+	j["labelled_time"] = labelled_time;
+	j["skipped"] = nlohmann::ordered_json::array();
+	for (const auto& s : skipped)
+		j["skipped"].push_back({{"start", s.start}, {"end", s.end}, {"reason", s.cause}});
+	j["skipped_time"] = skipped_time;
+	j["reference_gaps"] = gaps;
+	j["reference_jumps"] = jumps;
+	return j;
+}
+
+}  // namespace skidloc::eval
