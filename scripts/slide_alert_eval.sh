@@ -66,8 +66,11 @@ for robot in $robots; do
           --out "$d/out" > /dev/null 2>&1
         $bin eval --json --gt "$d/x.gt.tum" --est "$d/out/trajectory.tum" \
           --slides "$d/x.slides.json" --alerts "$d/out/alerts.jsonl" > "$d/eval.json"
+        # the labeller against the simulator's true slides
+        $bin label-slides --quiet --gt "$d/x.gt.tum" --rawlog "$d/x.rawlog" --robot "$robot" \
+          --out "$d/x.labels.json"
         rm -f "$d/x.rawlog" "$d/out/estimates.rawlog" "$d/out/states.csv"
-        echo "$fam $tag $sc $seed $d/eval.json" >> "$tmp/runs.txt"
+        echo "$fam $tag $sc $seed $d/eval.json $d/x.slides.json $d/x.labels.json" >> "$tmp/runs.txt"
       done
     done
   done
@@ -117,8 +120,17 @@ def quantile(v, q):
 
 groups = collections.OrderedDict()
 quiet = collections.OrderedDict()
+agree = collections.OrderedDict()
+def overlap(a, b):
+    return a["start"] <= b["end"] and b["start"] <= a["end"]
 for line in open(sys.argv[1]):
-    fam, robot, sc, seed, path = line.split()
+    fam, robot, sc, seed, path, *labels = line.split()
+    if labels:
+        truth = json.load(open(labels[0]))["intervals"]
+        lab = json.load(open(labels[1]))["intervals"]
+        a = agree.setdefault((fam, robot), [0, 0, 0, 0])
+        a[0] += len(truth); a[1] += sum(any(overlap(t, l) for l in lab) for t in truth)
+        a[2] += len(lab); a[3] += sum(any(overlap(l, t) for t in truth) for l in lab)
     j = json.load(open(path))
     if fam == "real_unlabelled":
         n = j.get("alerts_by_kind", {}).get("slide", 0)
@@ -164,4 +176,13 @@ for robot, v in quiet.items():
     n = sum(x for x, _ in v); minutes = sum(dd for _, dd in v) / 60
     print("| real, no reference | %s | slide | %d | — | — | — | — | %.2f (%d alerts in %.1f min) |" % (
         robot, len(v), n / minutes if minutes else 0, n, minutes))
+print()
+print("Labeller (`skidloc label-slides`) against the simulator's true slides:")
+print()
+print("| family | robot | true slides | found by a label | labels | on a true slide |")
+print("|---|---|---|---|---|---|")
+for (fam, robot), a in agree.items():
+    print("| %s | %s | %d | %d (%.2f) | %d | %d (%.2f) |" % (fam, robot, a[0], a[1],
+          a[1] / a[0] if a[0] else 1, a[2], a[3], a[3] / a[2] if a[2] else 1))
+print()
 PY
