@@ -141,7 +141,7 @@ monitor:                    # slide alerts (every key optional; defaults shown)
                             # metres, the thresholds above), cusum (the lateral residual in units of
                             # the filter's own sigma, the keys below), or both
   cusum_reference: 1.0      # k [sigma]: lateral residual below this counts against a slide, >= 0
-  cusum_threshold: 0.5      # h [sigma s]: raise when the sum of (|z| - k) dt exceeds it, > 0
+  cusum_threshold: 0.5      # h [sigma s]: raise when the sum of (z - k) dt or of (-z - k) dt exceeds it, > 0
   cusum_clear: 0.3          # the sums at 0 this long clear the alert [s], >= 0
 
 mapping:                    # OctoMap of every range observation at the estimated pose (--no-map: off)

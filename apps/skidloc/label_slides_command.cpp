@@ -50,10 +50,11 @@ void addLabelSlidesCommand(CLI::App& app)
 	auto* cmd = app.add_subcommand(
 	    "label-slides",
 	    "Label the slides of a drive from its reference trajectory: where the body's lateral "
-	    "velocity at G (the reference, smoothed) leaves what the robot's kinematics allow, "
-	    "-S_hat(gamma) yaw_rate (eq. 3, 8-10, with the robot file's s_model: calibrate first), "
-	    "by more than the margin for longer than the minimum duration. Reference gaps and jumps "
-	    "are skipped and counted. Writes X.slides.json, which `eval --slides` reads "
+	    "velocity (the reference, smoothed) leaves what the robot's kinematics allow, "
+	    "-S_hat(gamma) yaw_rate (eq. 3, 8-10: eq. 10 fitted to the reference's own turns with "
+	    "the slides left out, or the robot file's s_model with --robot-kinematics), by more "
+	    "than the margin for longer than the minimum duration. Reference gaps and jumps are "
+	    "skipped and counted. Writes X.slides.json, which `eval --slides` reads "
 	    "(docs/howto-slide-alerts.md).");
 	cmd->add_option("--gt", a->gt, "Reference trajectory (TUM)")->required();
 	cmd->add_option("--rawlog", a->rawlog, "The drive's rawlog (wheels, IMU)")->required();

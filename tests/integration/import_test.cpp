@@ -128,7 +128,17 @@ TEST(Import, BadInputIsOneLineNonZeroAndNothingWritten)
 	{
 		std::ofstream bad(run_dir / "bad_wheels.csv");
 		bad << "t,w_left,w_right\n1700000000.0,0,0\n1700000000.1,0,x\n";
+		std::ofstream back(run_dir / "back_wheels.csv");
+		back << "t,w_left,w_right\n1700000000.5,0,0\n1700000000.2,0,0\n";
 	}
+	BagContents bag;
+	for (int i = 0; i < 100; ++i)
+		bag.imu.push_back({1700000000.0 + 0.01 * i, {0, 0, 0}, {0, 0, 9.8}});
+	for (int k = 0; k < 10; ++k)
+		bag.joints.push_back(
+		    {1700000000.0 + 0.1 * k, {"left_wheel", "right_wheel"}, {}, {0.0, 0.0}});
+	writeRos1Bag((dir / "run.bag").string(), bag);
+	writeRos2Bag((dir / "run_ros2").string(), bag);
 	struct Case
 	{
 		std::string args, says;
@@ -141,6 +151,13 @@ TEST(Import, BadInputIsOneLineNonZeroAndNothingWritten)
 	    {"--dir " + quote(run_dir.string()) + " --accel-unit g", "far from g"},
 	    {"--bag " + quote((run_dir / "imu.csv").string()), "not a rosbag2 sqlite3 file"},
 	    {"--bag " + quote((dir / "none.bag").string()), "no such file"},
+	    {"--imu " + quote((run_dir / "imu.csv").string()) + " --wheels " +
+	         quote((run_dir / "back_wheels.csv").string()),
+	     "back_wheels.csv: line 3, column 't': time goes back"},
+	    {"--bag " + quote((dir / "run.bag").string()) + " --imu-topic /nope",
+	     "no topic '/nope' (IMU); the bag has: /imu/data (sensor_msgs/Imu, 100)"},
+	    {"--bag " + quote((dir / "run_ros2").string()) + " --right-joints rear_right",
+	     "without the right wheel joints 'rear_right'; its joints: left_wheel, right_wheel"},
 	    {"--dir " + quote(run_dir.string()) + " --wheel-unit ticks", "ticks_per_rev"},
 	};
 	for (const auto& c : cases)
@@ -254,11 +271,11 @@ TEST(Import, DataBelowTheRatesTheFilterNeedsIsWarnedInTheSummary)
 			if (i == 0 || i % 10 == 1) out << line << "\n";
 	}
 	const auto rawlog = (dir / "slow.rawlog").string();
-	ASSERT_EQ(run(kExe + " import --quiet --imu " + quote((run_dir / "imu.csv").string()) +
-	              " --wheels " + quote((dir / "slow_wheels.csv").string()) + " --out " +
-	              quote(rawlog))
-	              .exit_code,
-	          0);
+	ASSERT_EQ(
+	    run(kExe + " import --quiet --imu " + quote((run_dir / "imu.csv").string()) + " --wheels " +
+	        quote((dir / "slow_wheels.csv").string()) + " --out " + quote(rawlog))
+	        .exit_code,
+	    0);
 	const auto out = dir / "replay";
 	const auto r = run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) + " --out " +
 	                   quote(out.string()));

@@ -126,12 +126,15 @@ TEST(MonitorSecondRobot, SandSlidesAlertedWithoutFalseAlarms)
 			EXPECT_GE(s.score["recall"].get<double>(), 0.875) << seed;
 		else
 			EXPECT_EQ(s.score["recall"], 1.0) << seed;
-		EXPECT_LT(s.score["latency_median"].get<double>(), 0.6) << seed;  // worst: 0.51 s
+		// Since issue 33 a latency counts from when the alert was raised (`raised`), which is
+		// min_duration (0.1 s) after the evidence first crossed (its `start`, what it counted
+		// from before): each bound is the earlier one plus min_duration.
+		EXPECT_LT(s.score["latency_median"].get<double>(), 0.7) << seed;  // worst: 0.61 s
 		for (const auto& l : s.score["latencies"]) latencies.push_back(l.get<double>());
 	}
 	ASSERT_GT(latencies.size(), 60u);
 	std::nth_element(latencies.begin(), latencies.begin() + latencies.size() / 2, latencies.end());
-	EXPECT_LT(latencies[latencies.size() / 2], 0.3);
+	EXPECT_LT(latencies[latencies.size() / 2], 0.4);  // 0.371 s (0.258 s from `start`)
 }
 
 TEST(Monitor, EverySandSlideOfCircleSandIsAlertedQuickly)

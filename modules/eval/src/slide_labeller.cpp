@@ -56,7 +56,43 @@ struct Track
 			++(gap ? l.gaps : l.jumps);
 			bad.push_back({t[i - 1] - o.smoothing, t[i] + o.smoothing, gap ? "gap" : "jump", ""});
 		}
-		// merge overlapping bad stretches
+		mergeBad();
+	}
+
+	/** Jumps spread over a few samples (an ICP relocalisation of 0.3–1 m in 0.2 s): the
+	 *  reference's displacement over 0.3 s off what the wheels roll along its heading by more
+	 *  than max_jump. */
+	void markSlowJumps(const std::vector<estimation::WheelSpeedSample>& wheels, double r,
+	                   const SlideLabelOptions& o, SlideLabels& l)
+	{
+		bool in_jump = false;
+		for (std::size_t i = 1, j = 0; i < t.size(); ++i)
+		{
+			while (j + 1 < i && t[i] - t[j] > 0.3) ++j;
+			double rolled = 0;  // ∫ r ω̄ dt over [t_j, t_i], signed
+			auto it = std::upper_bound(wheels.begin(), wheels.end(), t[j],
+			                           [](double time, const auto& s) { return time < s.t; });
+			for (; it != wheels.end() && it->t - it->dt < t[i]; ++it)
+			{
+				const double lo = std::max(t[j], it->t - it->dt), hi = std::min(t[i], it->t);
+				if (hi > lo) rolled += r * 0.5 * (it->omega_l + it->omega_r) * (hi - lo);
+			}
+			// the displacement the wheels predict, along the heading (a slide adds centimetres)
+			const double h = 0.5 * (yaw[i] + yaw[j]);
+			const double ex = x[i] - x[j] - rolled * std::cos(h),
+			             ey = y[i] - y[j] - rolled * std::sin(h);
+			const bool jump = std::hypot(ex, ey) > o.max_jump;
+			if (jump && !in_jump && !isBad(t[i])) ++l.jumps;  // not one found by its speed
+			if (jump) bad.push_back({t[j] - o.smoothing, t[i] + o.smoothing, "jump", ""});
+			in_jump = jump;
+		}
+		mergeBad();
+	}
+
+	void mergeBad()
+	{
+		std::sort(bad.begin(), bad.end(),
+		          [](const Interval& a, const Interval& b) { return a.start < b.start; });
 		std::vector<Interval> merged;
 		for (const auto& b : bad)
 			if (!merged.empty() && b.start <= merged.back().end)
@@ -64,6 +100,32 @@ struct Track
 			else
 				merged.push_back(b);
 		bad = merged;
+	}
+
+	/** The heading is the direction of travel (a skid-steered robot's lateral velocity is a
+	 *  small part of its speed; forward or backward alike), over steps of 0.5 s or more. */
+	void checkHeading(const std::string& name) const
+	{
+		std::vector<double> err;
+		for (std::size_t i = 1, j = 0; i < t.size(); ++i)
+		{
+			if (t[i] - t[j] < 0.5) continue;
+			const double dx = x[i] - x[j], dy = y[i] - y[j], h = 0.5 * (yaw[i] + yaw[j]);
+			if (std::hypot(dx, dy) > 0.3 * (t[i] - t[j]) && t[i] - t[j] < 1.0)
+			{
+				const double fwd = dx * std::cos(h) + dy * std::sin(h);
+				const double side = -dx * std::sin(h) + dy * std::cos(h);
+				err.push_back(std::abs(std::atan2(side, std::abs(fwd))));
+			}
+			j = i;
+		}
+		if (err.size() < 20) return;
+		const double m = median(err);
+		if (m > 20 * M_PI / 180)
+			throw io::InputError(name + fmt(": the reference's heading is %.0f deg from its "
+			                                "direction of travel (median while moving): not the "
+			                                "robot's body frame (x forward)",
+			                                m * 180 / M_PI));
 	}
 
 	bool isBad(double time) const
@@ -126,11 +188,9 @@ double gyroAt(const std::vector<estimation::ImuSample>& imu, double t)
 	return it->gyro_body.z();
 }
 
-/** The frame checks: the reference's yaw rate follows the gyro's (least-squares slope near 1)
- *  and its heading is its direction of travel (a skid-steered robot's lateral velocity is a
- *  small part of its speed; forward or backward alike). */
+/** The reference's yaw rate follows the gyro's (least-squares slope near 1). */
 void checkFrame(const std::vector<double>& wz_ref, const std::vector<double>& wz_gyro,
-                const std::vector<double>& heading_error, const std::string& name, SlideLabels& l)
+                const std::string& name, SlideLabels& l)
 {
 	double num = 0, den = 0;
 	for (std::size_t i = 0; i < wz_ref.size(); ++i)
@@ -145,16 +205,8 @@ void checkFrame(const std::vector<double>& wz_ref, const std::vector<double>& wz
 			               "than the robot's (z down? the axes of a sensor?), or another time base",
 			               l.yaw_rate_slope));
 	}
-	if (heading_error.size() >= 20)
-	{
-		const double m = median(heading_error);
-		if (m > 20 * M_PI / 180)
-			throw io::InputError(name + fmt(": the reference's heading is %.0f deg from its "
-			                                "direction of travel (median while moving): not the "
-			                                "robot's body frame (x forward)",
-			                                m * 180 / M_PI));
-	}
 }
+
 /** Ŝ(γ) of (10) fitted to the reference's turning samples (|ψ̇| ≥ 0.3 rad/s, moving),
  *  twice more without those beyond the margin (the slides); a constant S (their median) when
  *  the turns are too alike for (10)'s slope or the fit leaves the wheelbase. */
@@ -208,7 +260,9 @@ SlideLabels labelSlides(const std::vector<io::StampedPose>& reference,
 		    fmt(": its times (%.3f to %.3f s) do not overlap the ", reference.front().t,
 		        reference.back().t) +
 		    fmt("rawlog's (%.3f to %.3f s): another time base", wheels.front().t, wheels.back().t));
-	const Track tr(reference, o, l);
+	Track tr(reference, o, l);
+	tr.checkHeading(name);  // before the jumps: a turned frame would make every window one
+	tr.markSlowJumps(wheels, robot.wheel_radius, o, l);
 	struct Row
 	{
 		double t, lateral, gamma, vx, wz;
@@ -216,7 +270,7 @@ SlideLabels labelSlides(const std::vector<io::StampedPose>& reference,
 		double model = 0;
 	};
 	std::vector<Row> rows;
-	std::vector<double> wz_ref, wz_gyro, heading_error, fit_sd;
+	std::vector<double> wz_ref, wz_gyro, fit_sd;
 	for (double t = t0; t <= t1; t += o.step)
 	{
 		double f[7];
@@ -235,10 +289,8 @@ SlideLabels labelSlides(const std::vector<io::StampedPose>& reference,
 		rows.push_back({t, vy, gamma, vx, wz, true});
 		fit_sd.push_back(f[6]);
 		wz_ref.push_back(wz), wz_gyro.push_back(gyroAt(imu, t));
-		if (std::hypot(vx, vy) > 0.3)
-			heading_error.push_back(std::abs(std::atan2(vy, std::abs(vx))));
 	}
-	checkFrame(wz_ref, wz_gyro, heading_error, name, l);
+	checkFrame(wz_ref, wz_gyro, name, l);
 	// The kinematics: robot.yaml's Ŝ(γ), or (10) fitted to the reference's own turns with the
 	// slides left out (fitKinematics). The reference's noise (jitter of its stamps, ICP) is the
 	// robust spread of the lateral velocity about the model while moving (slides are few), and
@@ -267,17 +319,16 @@ SlideLabels labelSlides(const std::vector<io::StampedPose>& reference,
 			raw.push_back({r.t, r.t, "slide", ""});
 		if (r.ok) l.labelled_time += o.step;
 	}
+	// Exceedances shorter than min_duration are no slide; those left closer than merge_gap are
+	// one.
 	for (const auto& s : raw)
 	{
+		if (s.end - s.start < o.min_duration) continue;
 		if (!l.slides.empty() && s.start - l.slides.back().end < o.merge_gap)
 			l.slides.back().end = s.end;
 		else
 			l.slides.push_back(s);
 	}
-	l.slides.erase(
-	    std::remove_if(l.slides.begin(), l.slides.end(),
-	                   [&](const Interval& s) { return s.end - s.start < o.min_duration; }),
-	    l.slides.end());
 	for (const auto& s : l.slides) l.sliding_time += s.end - s.start;
 	for (const auto& b : tr.bad)
 	{

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <limits>
 #include <map>
 
 namespace skidloc::eval
@@ -70,11 +71,12 @@ std::vector<Interval> readAlerts(const std::string& path)
 			const std::string ev = j.at("event"), cause = j.at("cause");
 			const double start = j.at("start");
 			const std::string kind = j.value("kind", kindOfCause(cause));
+			const double raised = j.value("raised", std::numeric_limits<double>::quiet_NaN());
 			if (ev == "start")
 				open.emplace(std::make_pair(cause, start), false);
 			else
 			{
-				out.push_back({start, j.at("end").get<double>(), cause, kind});
+				out.push_back({start, j.at("end").get<double>(), cause, kind, raised});
 				open[{cause, start}] = true;
 			}
 		}
@@ -130,10 +132,12 @@ SlideScore scoreSlides(const std::vector<Interval>& truth, const std::vector<Int
 	s.warnings = warnings.size();
 	for (const auto& t : truth)
 	{
+		// The first alert raised that overlaps the slide; its latency from when it was raised
+		// (a CUSUM's alert starts at its estimated onset, before it was raised).
 		const Interval* first = nullptr;
 		for (const auto& a : alerts)
-			if (overlap(a, t) && (!first || a.start < first->start)) first = &a;
-		if (first) ++s.detected, s.latencies.push_back(first->start - t.start);
+			if (overlap(a, t) && (!first || a.raisedAt() < first->raisedAt())) first = &a;
+		if (first) ++s.detected, s.latencies.push_back(first->raisedAt() - t.start);
 	}
 	double sliding = 0;
 	for (const auto& t : truth) sliding += t.end - t.start;

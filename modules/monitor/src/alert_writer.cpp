@@ -16,6 +16,7 @@ std::string AlertWriter::toJson(const SlideEvent& e, bool started)
 	j["kind"] = toString(kindOf(e.cause));
 	j["severity"] = toString(e.severity);
 	j["start"] = e.start;
+	j["raised"] = e.raised;
 	if (!started)
 	{
 		j["end"] = e.end;

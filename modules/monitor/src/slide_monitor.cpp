@@ -190,7 +190,7 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	    !std::isfinite(st.yaw_rate))
 	{
 		++skipped_;
-		return s_spike_.open.has_value() || slip_.open.has_value();
+		return s_spike_.open.has_value() || slip_.open.has_value() || lateral_.open.has_value();
 	}
 	const double dt = smoothed_ ? std::max(0.0, st.t - last_t_) : 0.0;
 	const auto gain = [&](double tau)
@@ -301,6 +301,7 @@ void SlideMonitor::transition(Channel& c, const estimation::EstimatorState& st, 
 		e.cause = c.cause;
 		e.severity = c.cause == SlideCause::stability_margin ? Severity::warning : Severity::alert;
 		e.start = e.end = t;
+		e.raised = st.t;
 		e.x = st.position.x();
 		e.y = st.position.y();
 		e.min_margin = 1e9;

@@ -115,6 +115,7 @@ void writeSModel(CalibrationResult& r, const io::RobotConfig& prior)
 		              "cannot hold (a2 in [0, 1000], a3 in [0.0001, 1000]): the prior is kept",
 		              100 * an_cal.s0, 100 * an_cal.s1, prior.s_model.a1);
 		r.warnings.push_back(b);
+		r.s0.rejected = r.s1.rejected = "eq. (10) cannot hold it";
 		r.s0.observable = r.s1.observable = false;
 		r.s0.constant_fallback = r.s1.constant_fallback = false;
 		r.s0.value = r.s0.prior, r.s1.value = r.s1.prior;
@@ -137,6 +138,7 @@ void rejectImplausibleScale(CalibrationResult& r)
 	              "units",
 	              100 * (r.wheel_scale.value - 1), 100 * kMaxScaleError);
 	r.warnings.push_back(b);
+	r.wheel_scale.rejected = "more than 30 % off robot.yaml's";
 	r.wheel_scale.observable = false;
 }
 }  // namespace
@@ -200,6 +202,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 		              "check track_width, wheel_radius and encoder_ticks_per_rev",
 		              multiplier, io::kTrackMultiplierMin, io::kTrackMultiplierMax);
 		r.warnings.push_back(b);
+		r.track_width.rejected = "outside what effective_track_width may be";
 		r.track_width.observable = false;
 	}
 	else if (r.track_width.observable && (multiplier < io::kPlausibleTrackMultiplierMin ||
@@ -250,7 +253,13 @@ std::string calibrationHeader(const CalibrationResult& r, const std::string& raw
 		    : p.value == p.prior  ? ": NOT observable, prior kept"
 		                          : ": NOT observable alone, moved with the other anchor");
 		std::string text = b;
-		if (!p.observable && !p.constant_fallback)
+		if (!p.rejected.empty())
+		{
+			std::snprintf(b, sizeof b, "#     (learned, but not written: %s; see the warning)\n",
+			              p.rejected.c_str());
+			text += b;
+		}
+		else if (!p.observable && !p.constant_fallback)
 		{
 			// Why: the σ the data reached against what observability needs.
 			std::snprintf(b, sizeof b,

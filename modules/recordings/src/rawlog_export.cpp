@@ -11,6 +11,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
@@ -135,7 +136,14 @@ ExportCounts writeRawlog(const Recording& r, const RawlogExport& e)
 		n.reference = gt->count();
 	}
 	path.commit();
-	if (gt) gt->commit();
+	if (gt)
+		gt->commit();
+	else if (!e.reference.empty())
+	{
+		// A reference left by an earlier import to the same name belongs to another drive.
+		std::error_code ec;
+		std::filesystem::remove(e.reference, ec);
+	}
 	return n;
 }
 

@@ -43,7 +43,7 @@ public:
 		rosbag::Bag bag(path_, rosbag::bagmode::Read);
 		chooseTopics(bag);
 		rosbag::View view(bag, rosbag::TopicQuery(selected_));
-		JointSelector joints(o_, joints_topic_);
+		JointSelector joints(o_, path_ + ":" + joints_topic_);
 		for (const rosbag::MessageInstance& m : view) handle(m, joints);
 		putInTimeOrder(r_);
 		for (auto& p : r_.reference) p = referencePose(p, o_);
@@ -96,6 +96,19 @@ private:
 		r_.ticks_per_rev = o_.ticks_per_rev;
 	}
 
+	/** The message as T, or an error naming the bag, topic and type (a definition whose MD5
+	 *  differs from the ROS 1 headers' is not read). */
+	template <class T>
+	boost::shared_ptr<T> instantiate(const rosbag::MessageInstance& m) const
+	{
+		auto p = m.instantiate<T>();
+		if (!p)
+			throw io::InputError(path_ + ": topic '" + m.getTopic() + "': a " + m.getDataType() +
+			                     " whose definition (MD5 " + m.getMD5Sum() +
+			                     ") is not this ROS's: not read");
+		return p;
+	}
+
 	double stamp(const rosbag::MessageInstance& m, const std_msgs::Header& h) const
 	{
 		return o_.header_stamps ? seconds(h.stamp) : seconds(m.getTime());
@@ -106,7 +119,7 @@ private:
 		const std::string& topic = m.getTopic();
 		if (topic == imu_topic_)
 		{
-			const auto s = m.instantiate<sensor_msgs::Imu>();
+			const auto s = instantiate<sensor_msgs::Imu>(m);
 			++r_.imu_stats.read;
 			const auto& w = s->angular_velocity;
 			const auto& a = s->linear_acceleration;
@@ -118,7 +131,7 @@ private:
 		}
 		else if (topic == joints_topic_)
 		{
-			const auto s = m.instantiate<sensor_msgs::JointState>();
+			const auto s = instantiate<sensor_msgs::JointState>(m);
 			if (auto w = joints.wheels({stamp(m, s->header), &s->name, &s->position, &s->velocity},
 			                           r_.wheel_stats))
 				r_.wheels.push_back(*w);
@@ -141,15 +154,21 @@ private:
 	void handleReference(const rosbag::MessageInstance& m)
 	{
 		++r_.reference_stats.read;
-		if (const auto o = m.instantiate<nav_msgs::Odometry>())
+		if (m.getDataType() == "nav_msgs/Odometry")
+		{
+			const auto o = instantiate<nav_msgs::Odometry>(m);
 			r_.reference.push_back(pose(stamp(m, o->header), o->pose.pose));
-		else if (const auto p = m.instantiate<geometry_msgs::PoseStamped>())
+		}
+		else
+		{
+			const auto p = instantiate<geometry_msgs::PoseStamped>(m);
 			r_.reference.push_back(pose(stamp(m, p->header), p->pose));
+		}
 	}
 
 	void handleCloud(const rosbag::MessageInstance& m)
 	{
-		const auto c = m.instantiate<sensor_msgs::PointCloud2>();
+		const auto c = instantiate<sensor_msgs::PointCloud2>(m);
 		++r_.cloud_stats.read;
 		CloudSample s;
 		s.t = stamp(m, c->header);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -118,6 +119,24 @@ TEST(SlideLabeller, GapsAndJumpsOfTheReferenceAreSkippedNotLabelled)
 	EXPECT_EQ(j["skipped"].size(), 2u);
 }
 
+TEST(SlideLabeller, ARelocalisationSpreadOverSamplesIsAJumpNotASlide)
+{
+	// 0.4 m sideways over 0.2 s (two samples of the 10 Hz reference): 2 m/s, no step faster
+	// than max_speed, but far more than the wheels rolled
+	auto d = drive(0.0);
+	for (auto& p : d.ref)
+	{
+		const double t = p.t - 1.7e9;
+		const double shift = std::clamp((t - 30.0) / 0.2, 0.0, 1.0) * 0.4;
+		p.position.x() += shift * std::cos(0.5 * t + M_PI / 2);
+		p.position.y() += shift * std::sin(0.5 * t + M_PI / 2);
+	}
+	const auto l = labelSlides(d.ref, d.imu, d.wheels, robot(), {}, "ref.tum");
+	EXPECT_TRUE(l.slides.empty()) << l.slides.size() << " slides, first at "
+	                              << (l.slides.empty() ? 0 : l.slides[0].start - 1.7e9);
+	EXPECT_EQ(l.jumps, 1u);
+}
+
 TEST(SlideLabeller, AnotherFrameOrTimeBaseIsOneClearError)
 {
 	auto flipped = drive();
@@ -126,7 +145,7 @@ TEST(SlideLabeller, AnotherFrameOrTimeBaseIsOneClearError)
 		                                   -p.orientation.z());
 	auto e = errorOf(flipped);
 	EXPECT_NE(e.find("ref.tum"), std::string::npos) << e;
-	EXPECT_NE(e.find("yaw rate"), std::string::npos) << e;
+	EXPECT_NE(e.find("frame"), std::string::npos) << e;  // its heading or its yaw rate says so
 	auto sideways = drive();
 	for (auto& p : sideways.ref)  // a sensor's frame, turned 90 degrees
 		p.orientation = p.orientation *

@@ -4,6 +4,8 @@
 
 #include <skidloc/eval/trajectory_metrics.h>
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,10 @@ struct Interval
 	/** For alerts: "slide", "stability_warning" or "wheel_slip" (alerts.jsonl's `kind`, or
 	 *  kindOfCause() for files written before it). */
 	std::string kind = {};
+	/** For alerts: when the monitor raised it (alerts.jsonl's `raised`; NaN: its start, as for
+	 *  files written before it) [s]. A latency counts from it. */
+	double raised = std::numeric_limits<double>::quiet_NaN();
+	double raisedAt() const { return std::isnan(raised) ? start : raised; }
 };
 
 /** The kind an alert cause belongs to: S_spike, lateral_cusum → slide; slip → wheel_slip;

@@ -55,12 +55,14 @@ struct SlideEvent
 {
 	SlideCause cause = SlideCause::S_spike;
 	Severity severity = Severity::alert;
-	double start = 0, end = 0;  ///< [s]
-	double peak_S = 0;          ///< largest measured S during the event [m]
-	double peak_residual = 0;   ///< S − Ŝ(γ) of largest magnitude (< 0: S fell below) [m]
-	double max_slip = 0;        ///< largest |λ| [–]
-	double x = 0, y = 0;        ///< position of G at the start [m]
-	double min_margin = 0;      ///< smallest |R|/R_min − 1 (R_min of monitor.stability_model)
+	double start = 0, end = 0;  ///< [s]; start: when the evidence began (the CUSUM's onset)
+	/** When the monitor raised it [s]: what an operator hears, and what a latency counts. */
+	double raised = 0;
+	double peak_S = 0;         ///< largest measured S during the event [m]
+	double peak_residual = 0;  ///< S − Ŝ(γ) of largest magnitude (< 0: S fell below) [m]
+	double max_slip = 0;       ///< largest |λ| [–]
+	double x = 0, y = 0;       ///< position of G at the start [m]
+	double min_margin = 0;     ///< smallest |R|/R_min − 1 (R_min of monitor.stability_model)
 };
 
 class SlideMonitor

@@ -28,6 +28,8 @@ struct CalibratedParameter
 	/** The data took its σ below half the prior's (kObservableShare), however many samples
 	 *  that took. */
 	bool observable = false;
+	/** Why a value the data did inform was not written (a warning's reason); "" otherwise. */
+	std::string rejected;
 	/** Written as the constant S of the S1 > S0 fallback (a warning says so). */
 	bool constant_fallback = false;
 };
