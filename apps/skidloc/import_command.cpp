@@ -137,6 +137,14 @@ int runImport(const ImportArgs& a)
 	std::unique_ptr<io::RobotConfig> robot;
 	if (!a.robot.empty()) robot = std::make_unique<io::RobotConfig>(io::RobotConfig::load(a.robot));
 	const ImportOptions o = options(a, robot.get());
+	// Replay takes a coarse encoder's speeds over a window of the stored ticks with robot.yaml's
+	// ticks per revolution: the two must be one encoder's.
+	if (robot && o.wheel_unit == WheelUnit::ticks &&
+	    o.ticks_per_rev != robot->encoder_ticks_per_rev)
+		throw std::runtime_error(
+		    a.robot + ": encoder_ticks_per_rev " + std::to_string(robot->encoder_ticks_per_rev) +
+		    " differs from the recording's " + std::to_string(o.ticks_per_rev) +
+		    " ticks per revolution (replay reads the ticks with robot.yaml's)");
 	Recording r = read(a, o);
 	dropRepeats(r, o);
 	const RecordingReport rep = checkRecording(r);

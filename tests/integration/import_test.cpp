@@ -139,6 +139,10 @@ TEST(Import, BadInputIsOneLineNonZeroAndNothingWritten)
 		    {1700000000.0 + 0.1 * k, {"left_wheel", "right_wheel"}, {}, {0.0, 0.0}});
 	writeRos1Bag((dir / "run.bag").string(), bag);
 	writeRos2Bag((dir / "run_ros2").string(), bag);
+	fs::create_directories(dir / "zstd");
+	std::ofstream(dir / "zstd" / "metadata.yaml")
+	    << "rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: sqlite3\n"
+	    << "  compression_format: zstd\n  relative_file_paths:\n    - zstd_0.db3.zstd\n";
 	struct Case
 	{
 		std::string args, says;
@@ -156,6 +160,10 @@ TEST(Import, BadInputIsOneLineNonZeroAndNothingWritten)
 	     "back_wheels.csv: line 3, column 't': time goes back"},
 	    {"--bag " + quote((dir / "run.bag").string()) + " --imu-topic /nope",
 	     "no topic '/nope' (IMU); the bag has: /imu/data (sensor_msgs/Imu, 100)"},
+	    {"--bag " + quote((dir / "zstd").string()), "compressed with 'zstd': decompress it first"},
+	    {"--dir " + quote(run_dir.string()) + " --wheel-unit ticks --ticks-per-rev 500 --robot " +
+	         quote(kSrc + "/config/robot.yaml"),
+	     "encoder_ticks_per_rev 19150 differs from the recording's 500"},
 	    {"--bag " + quote((dir / "run_ros2").string()) + " --right-joints rear_right",
 	     "without the right wheel joints 'rear_right'; its joints: left_wheel, right_wheel"},
 	    {"--dir " + quote(run_dir.string()) + " --wheel-unit ticks", "ticks_per_rev"},

@@ -44,12 +44,13 @@ std::vector<fs::path> bagFiles(const std::string& path)
 	std::vector<fs::path> files;
 	if (fs::exists(meta))
 	{
-		std::string storage;
+		std::string storage, compression;
 		try
 		{
 			const auto y = mrpt::containers::yaml::FromFile(meta.string());
 			const auto& info = y["rosbag2_bagfile_information"];
 			storage = info.getOrDefault<std::string>("storage_identifier", "sqlite3");
+			compression = info.getOrDefault<std::string>("compression_format", "");
 			for (const auto& f : info["relative_file_paths"].asSequence())
 				files.push_back(dir / f.as<std::string>());
 		}
@@ -60,6 +61,9 @@ std::vector<fs::path> bagFiles(const std::string& path)
 			                     "relative_file_paths): " +
 			                     io::oneLine(e));
 		}
+		if (!compression.empty())
+			throw io::InputError(meta.string() + ": a bag compressed with '" + compression +
+			                     "': decompress it first (`ros2 bag decompress`)");
 		if (storage != "sqlite3")
 			throw io::InputError(meta.string() + ": storage '" + storage +
 			                     "': skidloc reads rosbag2's sqlite3 storage (convert with `ros2 "
