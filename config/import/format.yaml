@@ -40,6 +40,6 @@ bag:                        # ROS 1 (.bag) and ROS 2 (rosbag2 sqlite3) bags
   stamps: header            # header: the messages' stamps; bag: the bag's receive times
 
 repeats:                    # a logger that records the latest message again and again
-  mode: auto                # auto: dropped in a stream found to be held (README, "Bringing your
-                            # robot's data"); drop; keep
+  mode: auto                # auto: dropped in a stream found to be held (docs/howto-import.md,
+                            # "Sample-and-hold loggers"); drop; keep
   max_hold: 0.25            # a held value is kept once this long after the last kept one [s], > 0

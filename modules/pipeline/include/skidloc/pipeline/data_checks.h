@@ -9,7 +9,8 @@
 //   (the tracks' ICRs lie outside the wheels, ratio 1 to about 2.5); a ratio below 0.8 or
 //   above 4 means r, W or the encoder ticks in robot.yaml do not describe this robot;
 // - the rates: the IMU's and the wheels' median sample rates against what the filter needs
-//   (kMinImuRate, kMinWheelRate; README "Rates the filter needs", docs/results.md "Rates").
+//   (kMinImuRate, kMinWheelRate; docs/howto-import.md "Rates the filter needs", docs/results.md
+//   "Rates").
 
 #include <skidloc/estimation/samples.h>
 #include <skidloc/io/robot_config.h>
