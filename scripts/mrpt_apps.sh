@@ -63,30 +63,39 @@ labels_of() {
 }
 
 declare -A apps_of  # per odometry: the rawlog the apps read
+# The data's range sensors: a first run's odometry rawlog holds them alone.
+"$bin" replay --quiet --no-map --rawlog "$rawlog" --out "$out/corrected" \
+  --mrpt-odometry "$out/corrected.rawlog"
+range_labels=$(labels_of "$out/corrected.rawlog")
+if [ -z "$scans" ]; then
+  if grep -qx lidar2d <<< "$range_labels"; then scans=lidar2d
+  else scans=$(paste -sd, <<< "$range_labels"); fi
+fi
+for l in ${scans//,/ }; do
+  grep -qx -- "$l" <<< "$range_labels" ||
+    { echo "mrpt_apps.sh: --scans $l: $rawlog has no range observations with that label (it has: $(paste -sd' ' <<< "$range_labels"))" >&2; exit 1; }
+done
+# The range sensors the apps do not see (removed from the map's rawlog too).
+others=$(grep -vxF -f <(tr ',' '\n' <<< "$scans") <<< "$range_labels" | paste -sd, || true)
+input=$rawlog
+if [ -n "$others" ]; then
+  # They leave the input before the odometry is made, so that its frames are at the chosen
+  # sensors' times alone: removed from the odometry rawlog after, they would leave empty
+  # sensory frames, on which icp-slam asserts. The estimates do not change (no estimator
+  # reads range data).
+  input="$out/input.$(tr ',' '+' <<< "$scans").rawlog"
+  rawlog-edit --quiet --overwrite --remove-label "$others" -i "$rawlog" -o "$input" > /dev/null 2>&1 ||
+    { echo "mrpt_apps.sh: rawlog-edit --remove-label $others failed on $rawlog" >&2; exit 1; }
+fi
 for kind in corrected wheels; do
-  est=""
-  [ "$kind" = wheels ] && est="--estimator skidloc::WheelOdometry"
-  # shellcheck disable=SC2086
-  "$bin" replay --quiet --no-map $est --rawlog "$rawlog" --out "$out/$kind" \
-    --mrpt-odometry "$out/$kind.rawlog"
-  if [ "$kind" = corrected ]; then
-    range_labels=$(labels_of "$out/$kind.rawlog")
-    if [ -z "$scans" ]; then
-      if grep -qx lidar2d <<< "$range_labels"; then scans=lidar2d
-      else scans=$(paste -sd, <<< "$range_labels"); fi
-    fi
-    for l in ${scans//,/ }; do
-      grep -qx -- "$l" <<< "$range_labels" ||
-        { echo "mrpt_apps.sh: --scans $l: $rawlog has no range observations with that label (it has: $(paste -sd' ' <<< "$range_labels"))" >&2; exit 1; }
-    done
-    # The range sensors the apps do not see (removed from the map's rawlog too).
-    others=$(grep -vxF -f <(tr ',' '\n' <<< "$scans") <<< "$range_labels" | paste -sd, || true)
-  fi
   apps="$out/$kind.rawlog"
-  if [ -n "$others" ]; then
-    apps="$out/$kind.$(tr ',' '+' <<< "$scans").rawlog"
-    rawlog-edit --quiet --overwrite --keep-label "$scans" -i "$out/$kind.rawlog" -o "$apps" > /dev/null 2>&1 ||
-      { echo "mrpt_apps.sh: rawlog-edit --keep-label $scans failed on $out/$kind.rawlog" >&2; exit 1; }
+  [ -n "$others" ] && apps="$out/$kind.$(tr ',' '+' <<< "$scans").rawlog"
+  if [ "$kind" = wheels ] || [ -n "$others" ]; then
+    est=""
+    [ "$kind" = wheels ] && est="--estimator skidloc::WheelOdometry"
+    # shellcheck disable=SC2086
+    "$bin" replay --quiet --no-map $est --rawlog "$input" --out "$out/$kind" \
+      --mrpt-odometry "$apps"
   fi
   mkdir -p "$out/icp_$kind"
   (cd "$out/icp_$kind" && icp-slam "$root/config/mrpt/icp-slam.ini" "$apps" > icp-slam.log 2>&1) ||

@@ -233,7 +233,7 @@ void addImportCommand(CLI::App& app)
 	    "ROS 2 bag (rosbag2 sqlite3: a folder with metadata.yaml or a .db3) or a ROS 1 bag "
 	    "(.bag). Writes X.rawlog (IMU, wheel speeds as recorded, point clouds) and X.gt.tum from "
 	    "a reference. A logger's repeated messages (sample-and-hold) are found, dropped and "
-	    "counted. See the README, \"Bringing your robot's data\".");
+	    "counted. See docs/howto-import.md.");
 	cmd->add_option("--imu", a->imu, "IMU CSV (header t,gx,gy,gz,ax,ay,az)");
 	cmd->add_option("--wheels", a->wheels, "wheel CSV (header t,w_left,w_right)");
 	cmd->add_option("--dir", a->dir, "a run folder holding imu.csv, wheels.csv and gt.tum");

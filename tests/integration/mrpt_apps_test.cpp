@@ -332,3 +332,43 @@ TEST(MrptOdometry, TheScriptNamesAScanLabelTheDataDoesNotHave)
 	EXPECT_NE(r.output.find("it has: lidar lidar2d"), std::string::npos) << r.output;
 	EXPECT_FALSE(fs::exists(dir / "out" / "icp_corrected")) << "nothing run after the error";
 }
+
+TEST(MrptOdometry, TheScriptsOneSensorOfTwoGivesFramesOfItsScansAloneAndIcpSlamRuns)
+{
+	// circle_sand has a 3-D cloud (`lidar`) and the planar scanner (`lidar2d`) at other times.
+	// `--scans lidar` once removed lidar2d from the odometry rawlog and left its frames empty,
+	// on which icp-slam asserts (issue 34): now the other sensor leaves the input first, so
+	// every frame holds a scan of the chosen one, and the estimates are those of the full data.
+	const auto dir = freshDir("mrpt_apps_one_of_two");
+	const auto r = run("bash " + quote(kSrc + "/scripts/mrpt_apps.sh") + " " +
+	                   quote(kSrc + "/rawlogs/circle_sand.rawlog") + " " +
+	                   quote((dir / "out").string()) + " --scans lidar --json");
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const auto j = json::parse(r.output.substr(r.output.find('{')));
+	ASSERT_EQ(j["estimates"].size(), 4u) << j.dump(2);
+	for (const char* kind : {"corrected", "wheels"})
+	{
+		const auto apps = dir / "out" / (std::string(kind) + ".lidar.rawlog");
+		ASSERT_TRUE(fs::exists(apps)) << apps;
+		std::size_t frames = 0;
+		io::RawlogReader in(apps.string());
+		while (auto obj = in.next())
+			if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
+			{
+				++frames;
+				EXPECT_GT(sf->size(), 0u) << kind << ": frame " << frames << " is empty";
+				for (const auto& o : *sf) EXPECT_EQ(o->sensorLabel, "lidar");
+			}
+		EXPECT_GE(frames, 20u) << kind;
+		EXPECT_GT(fs::file_size(dir / "out" / ("icp_" + std::string(kind)) / "LOG_ICP-SLAM" /
+		                        "log_estimated_path.txt"),
+		          100u);
+	}
+	ASSERT_EQ(run(kExe + " replay --quiet --no-map --rawlog " +
+	              quote(kSrc + "/rawlogs/circle_sand.rawlog") + " --out " +
+	              quote((dir / "full").string()))
+	              .exit_code,
+	          0);
+	EXPECT_EQ(slurp(dir / "full" / "trajectory.tum"),
+	          slurp(dir / "out" / "corrected" / "trajectory.tum"));
+}

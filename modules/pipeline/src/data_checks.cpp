@@ -117,10 +117,11 @@ std::vector<std::string> DataChecks::warnings() const
 	{
 		if (rate <= 0 || rate >= need) return;
 		char buf[240];
-		std::snprintf(buf, sizeof buf,
-		              "rates: the %s runs at %.1f Hz (median interval), below the %.0f Hz the "
-		              "filter needs to keep its accuracy (README, \"Rates the filter needs\")",
-		              what, rate, need);
+		std::snprintf(
+		    buf, sizeof buf,
+		    "rates: the %s runs at %.1f Hz (median interval), below the %.0f Hz the "
+		    "filter needs to keep its accuracy (docs/howto-import.md, \"Rates the filter needs\")",
+		    what, rate, need);
 		w.push_back(buf);
 	};
 	slow("IMU", imuRate(), kMinImuRate);
