@@ -135,6 +135,11 @@ monitor:                    # slide alerts (every key optional; defaults shown)
   stability_terrain: concrete  # built-in material the derived R_min assumes: concrete, grass,
                             # gravel or sand
   min_duration: 0.1         # evidence must last this long to raise [s]
+  min_wheel_intervals: 2.0  # ... and S_spike and slip evidence this many of the data's own wheel
+                            # intervals (a running mean) [-]: at 6.5 Hz that is 0.31 s, so one or
+                            # two wheel readings raise nothing; 0: min_duration alone
+  start_settle: 2.0         # no slide or slip alert in the estimate's first seconds: a recording
+                            # that starts in motion leaves the filter converging from a guess [s]
   clear_duration: 0.3       # and stay below the clear level this long to end [s]
   merge_gap: 0.5            # events of one cause closer than this are one event [s]
   slide_detector: s_spike   # what raises slide alerts: s_spike (S - S_hat and the v_By innovation in

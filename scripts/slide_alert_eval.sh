@@ -7,13 +7,14 @@
 #     give the slide alerts per minute of driving.
 # Prints per family and robot, for the `slide` kind alone (and for every alert): slides, pooled
 # precision and recall, median and 90th-percentile latency of the detected ones, false alarms
-# per minute. Needs a build and python3.
+# per minute; for each real run with a reference, how much its IMU sees of the reference's
+# lateral velocity changes (scripts/slide_observability.py). Needs a build and python3.
 # Usage: scripts/slide_alert_eval.sh [--monitor "KEY: VALUE, ..."] [--seeds "401 402 ..."]
 #          [--robots "config/robot.yaml ..."] [--families "tyre kin mm"] [--no-real] [REALDATA]
 #   (defaults: seeds 401-410, both simulated robots, all families, ../shared/realdata)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=build/bin/skidloc
+bin=${SKIDLOC_BIN:-build/bin/skidloc}  # SKIDLOC_BIN: another build or an installed one
 monitor="" seeds="401 402 403 404 405 406 407 408 409 410"
 robots="config/robot.yaml config/robots/jackal_like.yaml" families="tyre kin mm" real=1
 while [ $# -gt 0 ]; do
@@ -95,6 +96,9 @@ if [ "$real" = 1 ] && [ -d "$data" ]; then
       if [ -f "$d/x.gt.tum" ]; then
         $bin label-slides --quiet --gt "$d/x.gt.tum" --rawlog "$d/x.rawlog" --robot "$rfile" \
           --out "$d/x.slides.json"
+        # what the run's IMU says of the labelled lateral velocity changes
+        python3 scripts/slide_observability.py "$run_dir/imu.csv" "$d/x.gt.tum" \
+          "$d/x.slides.json" --name "$name/$run" >> "$tmp/observability.jsonl"
         $bin eval --json --gt "$d/x.gt.tum" --est "$d/out/trajectory.tum" \
           --slides "$d/x.slides.json" --alerts "$d/out/alerts.jsonl" > "$d/eval.json"
         echo "real $name $run 0 $d/eval.json" >> "$tmp/runs.txt"
@@ -186,3 +190,19 @@ for (fam, robot), a in agree.items():
           a[1] / a[0] if a[0] else 1, a[2], a[3], a[3] / a[2] if a[2] else 1))
 print()
 PY
+
+if [ -s "$tmp/observability.jsonl" ]; then
+  python3 - "$tmp/observability.jsonl" <<'PY'
+import json, sys
+rows = [json.loads(l) for l in open(sys.argv[1])]
+print("What the IMU says of the reference's lateral velocity changes over %.1f s"
+      " (scripts/slide_observability.py):" % rows[0]["window_s"])
+print()
+print("| run | IMU [Hz] | windows | corr | IMU integral std [m/s] | reference dv std [m/s] | dv in slides, median [m/s] |")
+print("|---|---|---|---|---|---|---|")
+for r in rows:
+    print("| %s | %.0f | %d | %.2f | %.3f | %.3f | %s |" % (r["run"], r["imu_hz"], r["windows"], r["corr"],
+          r["imu_std"], r["ref_std"], "%.3f" % r["slide_dv_median"] if r["slide_dv_median"] is not None else "—"))
+print()
+PY
+fi

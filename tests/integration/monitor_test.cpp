@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <random>
 #include <set>
 
 using namespace skidloc::test;
@@ -245,5 +247,69 @@ TEST(MonitorOtherSeeds, TurnsWindingDownAreNoSlides)
 		EXPECT_EQ(s.score["true_slides"], 1) << robot;
 		EXPECT_EQ(s.score["precision"], 1.0) << robot;
 		EXPECT_EQ(s.score["recall"], 1.0) << robot;
+	}
+}
+
+namespace
+{
+/** A drive at 0.8 m/s whose lateral velocity varies by ±0.1 m/s over seconds (the size of
+ *  the Warthog's labelled slides), integrated at 200 Hz: the IMU at 20 Hz with a_y from the
+ *  motion (v_y' + ψ̇ v_x) or, with `ay_noise`, a_y of pure noise; the reference at 10 Hz. */
+void writeLateralDrive(const fs::path& dir, double ay_noise)
+{
+	std::ofstream imu(dir / "imu.csv"), gt(dir / "x.gt.tum"), lab(dir / "x.slides.json");
+	imu << "t,gx,gy,gz,ax,ay,az\n";
+	std::mt19937 rng(5);
+	std::normal_distribution<double> noise(0.0, ay_noise);
+	const double dt = 0.005;
+	double x = 0, y = 0, psi = 0, prev_v = 0;
+	for (int k = 0; k < int(120 / dt); ++k)
+	{
+		const double t = k * dt, u = 0.8, w = 0.6 * std::sin(0.3 * t);
+		const double v = 0.1 * std::sin(1.7 * t) * std::sin(0.23 * t);
+		const double ay = ay_noise > 0 ? noise(rng) : (k ? (v - prev_v) / dt : 0.0) + w * u;
+		prev_v = v;
+		imu.precision(9), gt.precision(9);
+		if (k % 10 == 0) imu << t << ",0,0," << w << ",0," << ay << ",9.81\n";
+		if (k % 20 == 0)
+			gt << t << ' ' << x << ' ' << y << " 0 0 0 " << std::sin(psi / 2) << ' '
+			   << std::cos(psi / 2) << '\n';
+		x += (u * std::cos(psi) - v * std::sin(psi)) * dt;
+		y += (u * std::sin(psi) + v * std::cos(psi)) * dt;
+		psi += w * dt;
+	}
+	lab << R"({"intervals": [{"start": 10.0, "end": 11.0}]})";
+}
+}  // namespace
+
+TEST(SlideObservability, TheScriptSeesLateralVelocityChangesThatTheImuMeasuresAndNotNoise)
+{
+	// scripts/slide_observability.py (docs/results.md, "Slide alerts by kind") says whether a
+	// run's IMU carries its reference's lateral velocity changes: correlation near 1 when a_y
+	// is the motion's, near 0 when it is noise.
+	for (const double noise : {0.0, 1.0})
+	{
+		const auto dir = freshDir(noise > 0 ? "observability_noise" : "observability_clean");
+		writeLateralDrive(dir, noise);
+		const auto r =
+		    run("python3 " + quote(kSrc + "/scripts/slide_observability.py") + " " +
+		        quote((dir / "imu.csv").string()) + " " + quote((dir / "x.gt.tum").string()) + " " +
+		        quote((dir / "x.slides.json").string()));
+		ASSERT_EQ(r.exit_code, 0) << r.output;
+		const auto j = json::parse(r.output);
+		EXPECT_NEAR(j["imu_hz"].get<double>(), 20.0, 0.1);
+		EXPECT_GT(j["windows"].get<int>(), 1000);
+		EXPECT_GT(j["slide_windows"].get<int>(), 0);
+		if (noise == 0)
+		{
+			EXPECT_GT(j["corr"].get<double>(), 0.95) << j.dump();
+			EXPECT_NEAR(j["imu_std"].get<double>(), j["ref_std"].get<double>(),
+			            0.3 * j["ref_std"].get<double>());
+		}
+		else
+		{
+			EXPECT_LT(std::abs(j["corr"].get<double>()), 0.2) << j.dump();
+			EXPECT_GT(j["imu_std"].get<double>(), 2 * j["ref_std"].get<double>());
+		}
 	}
 }

@@ -101,6 +101,8 @@ void SlideMonitor::Parameters::loadFrom(YamlSection& p)
 		p.fail("stability_terrain",
 		       "must be concrete, grass, gravel or sand, got '" + stability_terrain + "'");
 	min_duration = p.number("min_duration", min_duration, nonneg);
+	min_wheel_intervals = p.number("min_wheel_intervals", min_wheel_intervals, nonneg);
+	start_settle = p.number("start_settle", start_settle, nonneg);
 	clear_duration = p.number("clear_duration", clear_duration, nonneg);
 	merge_gap = p.number("merge_gap", merge_gap, nonneg);
 	detector = p.choice<Detector>(
@@ -164,6 +166,11 @@ SlideMonitor::SlideMonitor(const Parameters& p, MinStableRadius min_stable_radiu
 
 void SlideMonitor::onWheels(const estimation::WheelSpeedSample& s, double r, double W)
 {
+	// The data's own wheel interval (gaps of a second or more are stops of the logger).
+	if (const double gap = s.t - wheel_t_; gap > 0 && gap < 1.0)
+		wheel_interval_ =
+		    wheel_interval_ > 0 ? wheel_interval_ + 0.1 * (gap - wheel_interval_) : gap;
+	if (!(s.t <= wheel_t_)) wheel_t_ = s.t;
 	// The commanded turn, without slip: y_Gc = (W/2)(ω_L + ω_R)/(ω_R − ω_L) (docs/equations.md).
 	const double moving = std::abs(s.omega_l) + std::abs(s.omega_r);
 	const double diff = s.omega_r - s.omega_l;
@@ -195,9 +202,13 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	const double dt = smoothed_ ? std::max(0.0, st.t - last_t_) : 0.0;
 	const auto gain = [&](double tau)
 	{ return !smoothed_ ? 1.0 : (tau > 0 ? dt / (tau + dt) : 1.0); };
+	// While the estimate settles (start_settle) its S is a converging guess: ignored, and the
+	// baselines start afresh after.
+	if (std::isnan(first_t_)) first_t_ = st.t;
+	const bool settling = st.t - first_t_ < p_.start_settle;
 	// S = −v_Gy/ψ̇ means nothing when the robot barely turns or moves: the monitor never
 	// divides by a small yaw rate, it ignores S there (and holds its baselines).
-	const bool s_valid = std::isfinite(st.s_measured) && std::isfinite(st.s_hat) &&
+	const bool s_valid = !settling && std::isfinite(st.s_measured) && std::isfinite(st.s_hat) &&
 	                     std::abs(st.yaw_rate) >= p_.min_yaw_rate &&
 	                     std::abs(st.velocity_body.x()) >= p_.min_speed && st.t > transient_until_;
 	double rise_res = 0, rise_inn = 0, res = 0, evidence = 0;
@@ -225,6 +236,10 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 		smoothed_ = true;
 	}
 	last_t_ = st.t;
+	const double wheel_min_duration =
+	    std::max(p_.min_duration, p_.min_wheel_intervals * wheel_interval_);
+	s_spike_.h.setMinDuration(wheel_min_duration);
+	slip_.h.setMinDuration(wheel_min_duration);
 	const bool moving = std::abs(st.velocity_body.x()) >= p_.min_speed;
 	if (!moving)
 		moving_since_ = NAN;
@@ -249,10 +264,10 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	const bool spikes = p_.detector != D::cusum;
 	step(s_spike_, st,
 	     spikes ? std::max(rise, fall_counts ? fall / p_.residual_fall_raise : 0.0) : 0.0);
-	step(slip_, st, settled ? slip : 0.0);
+	step(slip_, st, settled && !settling ? slip : 0.0);
 	step(margin_, st, -margin);
 	if (p_.detector != D::s_spike)
-		stepLateral(st, moving || std::abs(st.yaw_rate) >= p_.min_yaw_rate);
+		stepLateral(st, !settling && (moving || std::abs(st.yaw_rate) >= p_.min_yaw_rate));
 	for (Channel* c : {&s_spike_, &slip_, &margin_, &lateral_})
 		if (c->open)
 		{

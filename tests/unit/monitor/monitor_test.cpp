@@ -532,3 +532,73 @@ TEST(SlideMonitor, SWhileTheWheelsStopIsNoSlide)
 	EXPECT_TRUE(stopping(on).empty());
 	EXPECT_EQ(stopping({}).size(), 1u);
 }
+
+namespace
+{
+/** The turning robot of drive() with its wheels read at `wheel_hz` and S = `S(t)`. */
+std::vector<SlideEvent> driveAtWheelRate(double wheel_hz, const std::function<double(double)>& S,
+                                         const SlideMonitor::Parameters& p = {})
+{
+	std::vector<SlideEvent> ended;
+	SlideMonitor m(p, 0.5,
+	               [&](const SlideEvent& e, bool started)
+	               {
+		               if (!started) ended.push_back(e);
+	               });
+	double next_wheel = 0;
+	for (int k = 0; k < 10 * 125; ++k)
+	{
+		const double t = k / 125.0;
+		if (t >= next_wheel)
+		{
+			m.onWheels({t, 0.02, 8.38, 4.19}, 0.1075, 0.4);
+			next_wheel += 1.0 / wheel_hz;
+		}
+		estimation::EstimatorState st;
+		st.t = t;
+		st.velocity_body = {0.67, 0.07, 0};
+		st.yaw_rate = -1.05;
+		st.s_hat = 0.07;
+		st.s_measured = S(t);
+		st.slip_l = 0.02;
+		st.slip_r = -0.02;
+		st.innovation = {0, 0, 0};
+		m.update(st);
+	}
+	m.finish();
+	return ended;
+}
+}  // namespace
+
+TEST(SlideMonitor, AtLowWheelRatesEvidenceMustOutlastTwoWheelReadings)
+{
+	// S 13 cm off the model for 0.2 s at 4 s and for 0.6 s at 7 s. At 6.5 Hz (a Husky's wheels)
+	// 0.2 s is one or two readings: no slide; 0.6 s is one. At 50 Hz both are slides, and so
+	// they are at 6.5 Hz with min_wheel_intervals 0 (min_duration, 0.1 s, alone).
+	const auto S = [](double t) { return (t > 4 && t < 4.2) || (t > 7 && t < 7.6) ? 0.2 : 0.07; };
+	const auto low = driveAtWheelRate(6.5, S);
+	ASSERT_EQ(low.size(), 1u);
+	EXPECT_NEAR(low[0].start, 7.0, 0.05);  // the start is still the first crossing
+	EXPECT_GE(low[0].raised - low[0].start, 2 / 6.5 - 0.02);
+	EXPECT_EQ(driveAtWheelRate(50, S).size(), 2u);
+	SlideMonitor::Parameters off;
+	off.min_wheel_intervals = 0;
+	EXPECT_EQ(driveAtWheelRate(6.5, S, off).size(), 2u);
+}
+
+TEST(SlideMonitor, NothingIsRaisedWhileTheEstimateSettlesAtTheStart)
+{
+	// A recording that starts in motion: S is 30 cm off the model for the first 1.8 s while
+	// the filter converges, then right; no slide with start_settle (2 s), one without it. A
+	// spike after the settling time is a slide either way.
+	const auto S = [](double t)
+	{ return t > 0.3 && t < 1.8 ? -0.25 : (t > 5 && t < 5.5 ? 0.2 : 0.07); };
+	const auto settled = driveAtWheelRate(50, S);
+	ASSERT_EQ(settled.size(), 1u);
+	EXPECT_NEAR(settled[0].start, 5.0, 0.05);
+	SlideMonitor::Parameters none;
+	none.start_settle = 0;
+	const auto all = driveAtWheelRate(50, S, none);
+	ASSERT_EQ(all.size(), 2u);
+	EXPECT_LT(all[0].start, 0.5);
+}

@@ -23,6 +23,8 @@ public:
 	/** Feeds one value at time t [s]; returns a transition when one happens. */
 	std::optional<Transition> update(double t, double value);
 	bool active() const { return active_; }
+	/** The raise's minimum duration from now on [s] (the data's rate can lengthen it). */
+	void setMinDuration(double d) { min_duration_ = d; }
 
 private:
 	double raise_, clear_, min_duration_, clear_duration_;

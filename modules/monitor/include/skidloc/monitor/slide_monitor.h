@@ -113,6 +113,14 @@ public:
 		std::string stability_model = "derived";
 		std::string stability_terrain = "concrete";  ///< a built-in material, for "derived"
 		double min_duration = 0.1;                   ///< evidence must last this long to raise [s]
+		/** ... and, for the wheel-driven causes (S_spike, slip), this many of the data's own
+		 *  wheel intervals [–]: at a Husky's 6.5 Hz one reading lasts 0.15 s, and a "slide"
+		 *  raised on one or two wheel readings is no evidence (0: min_duration alone). */
+		double min_wheel_intervals = 2.0;
+		/** Nothing raises a slide or slip alert during the estimate's first seconds [s]: a
+		 *  recording that starts in motion leaves the filter converging from a guess, and its
+		 *  first lateral velocities are no slide (0: from the first state). */
+		double start_settle = 2.0;
 		double clear_duration = 0.3;  ///< and stay below the clear level this long to end [s]
 		double merge_gap = 0.5;       ///< events of one cause closer than this are one event [s]
 		/** What raises slide alerts: `s_spike`, S − Ŝ(γ) and the v_By innovation in centimetres
@@ -177,6 +185,9 @@ private:
 	double last_valid_t_ = NAN;                ///< last time S was observed
 	double transient_until_ = -INFINITY;       ///< S ignored until then [s]
 	double speed_ref_ = 0, speed_ref_t_ = -1;  ///< the rim speed 0.1 s or more ago [m/s, s]
+	double wheel_t_ = NAN;                     ///< last wheel reading [s]
+	double wheel_interval_ = 0;  ///< the data's wheel interval, a running mean [s] (0: unknown)
+	double first_t_ = NAN;       ///< first state [s]
 
 	void step(Channel& c, const estimation::EstimatorState& st, double value);
 	/** The CUSUM channel: z = v_By residual / its σ while the robot moves. */
