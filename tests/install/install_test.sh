@@ -9,7 +9,8 @@
 #  3. with the source and build trees hidden (a private mount namespace, when run as root):
 #     P/bin/skidloc replays a committed rawlog with the defaults of P/share/skidloc, with the
 #     out-of-tree plugin's estimator, with its stage in a config's `stages:`, with
-#     SKIDLOC_DATA_DIR; MRPT's rawlog-edit reads the
+#     SKIDLOC_DATA_DIR, with docs/howto-write-a-stage.md's stage (its code, CMakeLists.txt
+#     and config taken out of the page and built against P); MRPT's rawlog-edit reads the
 #     replay's estimates.rawlog with P/lib/libskidloc_mrpt.so; errors name SKIDLOC_DATA_DIR.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR CMAKE CXX RAWLOG_EDIT
 set -euo pipefail
@@ -86,6 +87,24 @@ stage=$tmp/example/build/libexample_stage.so
 [ -f "$stage" ] || fail "no $stage"
 ! readelf -d "$stage" | grep -qF -e "$src" -e "$build" || fail "$stage links the build tree"
 
+step "docs/howto-write-a-stage.md: its files, built against $prefix"
+# Every fenced block whose info string names a file ("```cpp file=slide_log.cpp"), as it is.
+mkdir -p "$tmp/howto"
+awk -v dir="$tmp/howto" '
+	/^```[a-z]* file=/ { sub(/^```[a-z]* file=/, ""); out = dir "/" $0; printf "" > out; next }
+	/^```/ && out != "" { close(out); out = ""; next }
+	out != "" { print >> out }' "$src/docs/howto-write-a-stage.md"
+for f in slide_log.cpp CMakeLists.txt stages.yaml; do
+	[ -s "$tmp/howto/$f" ] || fail "docs/howto-write-a-stage.md has no block 'file=$f'"
+done
+"$cmake" -S "$tmp/howto" -B "$tmp/howto/build" -DCMAKE_BUILD_TYPE=Release \
+	-DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix" > "$tmp/howto.log" 2>&1 ||
+	fail "configuring the how-to's project failed: $(grep -A3 -m1 'Error' "$tmp/howto.log" || tail -n 5 "$tmp/howto.log")"
+"$cmake" --build "$tmp/howto/build" > "$tmp/howto_build.log" 2>&1 ||
+	fail "building the how-to's stage failed: $(tail -n 10 "$tmp/howto_build.log")"
+[ -f "$tmp/howto/build/libacme_slide_log.so" ] || fail "the how-to's build made no libacme_slide_log.so"
+cp "$src/rawlogs/circle_sand.rawlog" "$tmp/data/"
+
 # The runs of the installed program: in a script of their own, so that they can run with the
 # source and build trees hidden.
 cat > "$tmp/run_installed.sh" << 'RUNS'
@@ -142,6 +161,25 @@ counted=$(cut -d' ' -f1 "$tmp/run_stage/counted.txt" 2> /dev/null || true)
 [ -n "$counted" ] && [ "$counted" = "$(json "$tmp/run_stage" .poses_written)" ] &&
 	[ "$(json "$tmp/run_stage" .acme_counter.estimates)" = "$counted" ] ||
 	fail "the stage counted ${counted:-nothing}, not the $(json "$tmp/run_stage" .poses_written) estimates written"
+
+step "replay with docs/howto-write-a-stage.md's stage and config"
+cfg=$tmp/howto.yaml
+sed "s|^robot: robot.yaml|robot: $prefix/share/skidloc/config/robot.yaml|" \
+	"$prefix/share/skidloc/config/skidloc.yaml" > "$cfg"
+cat "$tmp/howto/stages.yaml" >> "$cfg"
+runs "$exe" replay --quiet --no-map --rawlog "$tmp/data/circle_sand.rawlog" --out "$tmp/run_howto" \
+	--config "$cfg" --plugins "$tmp/howto/build/libacme_slide_log.so"
+[ "$rc" = 0 ] || fail "replay with the how-to's stage: exit $rc: $(cat "$tmp/err")"
+csv=$tmp/run_howto/slides.csv
+[ -f "$csv" ] && [ ! -e "$csv.tmp" ] || fail "the how-to's stage left no $csv (or its .tmp)"
+# One line per slide alert of alerts.jsonl, with its start and end.
+want=$(jq -r 'select(.event == "end" and .kind == "slide") | "\(.start) \(.end)"' "$tmp/run_howto/alerts.jsonl" |
+	awk '{ printf "%.3f,%.3f\n", $1, $2 }')
+got=$(tail -n +2 "$csv" | cut -d, -f1,2)
+[ -n "$want" ] && [ "$got" = "$want" ] ||
+	fail "slides.csv has $(tail -n +2 "$csv" | wc -l) slides, alerts.jsonl $(echo "$want" | grep -c . || true): $got / $want"
+[ "$(json "$tmp/run_howto" .acme_slide_log.slides)" = "$(echo "$want" | wc -l)" ] ||
+	fail "summary.json's acme_slide_log: $(json "$tmp/run_howto" .acme_slide_log)"
 
 step "rawlog-edit --plugins $prefix/lib/libskidloc_mrpt.so --info"
 objects() { sed -n 's/^Overall number of objects *: *//p'; }
