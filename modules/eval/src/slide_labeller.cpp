@@ -210,6 +210,42 @@ void checkFrame(const std::vector<double>& wz_ref, const std::vector<double>& wz
 /** Ŝ(γ) of (10) fitted to the reference's turning samples (|ψ̇| ≥ 0.3 rad/s, moving),
  *  twice more without those beyond the margin (the slides); a constant S (their median) when
  *  the turns are too alike for (10)'s slope or the fit leaves the wheelbase. */
+/** One time step of the labeller: the reference's body velocities against the wheels' γ. */
+struct Row
+{
+	double t, lateral, gamma, vx, wz;
+	bool ok;           ///< a valid step (reference fitted, wheels there, not a bad stretch)
+	double model = 0;  ///< the lateral velocity the kinematics allow, −Ŝ(γ) ψ̇ [m/s]
+};
+
+/** Slides of `rows` into l.slides, l.sliding_time and l.labelled_time. */
+void labelRows(const std::vector<Row>& rows, const SlideLabelOptions& o, SlideLabels& l)
+{
+	// Slides: |lateral − model| beyond the margin while moving, for min_duration, merged.
+	std::vector<Interval> raw;
+	for (const auto& r : rows)
+	{
+		const bool sliding =
+		    r.ok && std::abs(r.vx) >= o.min_speed && std::abs(r.lateral - r.model) > l.margin_used;
+		if (sliding && !raw.empty() && r.t - raw.back().end <= o.step * 1.5)
+			raw.back().end = r.t;
+		else if (sliding)
+			raw.push_back({r.t, r.t, "slide", ""});
+		if (r.ok) l.labelled_time += o.step;
+	}
+	// Exceedances shorter than min_duration are no slide; those left closer than merge_gap are
+	// one.
+	for (const auto& s : raw)
+	{
+		if (s.end - s.start < o.min_duration) continue;
+		if (!l.slides.empty() && s.start - l.slides.back().end < o.merge_gap)
+			l.slides.back().end = s.end;
+		else
+			l.slides.push_back(s);
+	}
+	for (const auto& s : l.slides) l.sliding_time += s.end - s.start;
+}
+
 template <class Rows>
 Kinematics fitKinematics(const Rows& rows, const io::RobotConfig& robot, double margin,
                          double min_speed)
@@ -263,12 +299,6 @@ SlideLabels labelSlides(const std::vector<io::StampedPose>& reference,
 	Track tr(reference, o, l);
 	tr.checkHeading(name);  // before the jumps: a turned frame would make every window one
 	tr.markSlowJumps(wheels, robot.wheel_radius, o, l);
-	struct Row
-	{
-		double t, lateral, gamma, vx, wz;
-		bool ok;
-		double model = 0;
-	};
 	std::vector<Row> rows;
 	std::vector<double> wz_ref, wz_gyro, fit_sd;
 	for (double t = t0; t <= t1; t += o.step)
@@ -307,29 +337,7 @@ SlideLabels labelSlides(const std::vector<io::StampedPose>& reference,
 	l.margin_used = std::max(o.margin, o.noise_factor * l.noise_std);
 	if (l.margin_used > o.margin) l.model = kinematicsWith(l.margin_used);
 	for (auto& r : rows) r.model = -l.model(r.gamma) * r.wz;
-	// Slides: |lateral − model| beyond the margin while moving, for min_duration, merged.
-	std::vector<Interval> raw;
-	for (const auto& r : rows)
-	{
-		const bool sliding =
-		    r.ok && std::abs(r.vx) >= o.min_speed && std::abs(r.lateral - r.model) > l.margin_used;
-		if (sliding && !raw.empty() && r.t - raw.back().end <= o.step * 1.5)
-			raw.back().end = r.t;
-		else if (sliding)
-			raw.push_back({r.t, r.t, "slide", ""});
-		if (r.ok) l.labelled_time += o.step;
-	}
-	// Exceedances shorter than min_duration are no slide; those left closer than merge_gap are
-	// one.
-	for (const auto& s : raw)
-	{
-		if (s.end - s.start < o.min_duration) continue;
-		if (!l.slides.empty() && s.start - l.slides.back().end < o.merge_gap)
-			l.slides.back().end = s.end;
-		else
-			l.slides.push_back(s);
-	}
-	for (const auto& s : l.slides) l.sliding_time += s.end - s.start;
+	labelRows(rows, o, l);
 	for (const auto& b : tr.bad)
 	{
 		const Interval clipped{std::max(b.start, t0), std::min(b.end, t1), b.cause, ""};

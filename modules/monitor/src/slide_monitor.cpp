@@ -191,17 +191,62 @@ void SlideMonitor::onWheels(const estimation::WheelSpeedSample& s, double r, dou
 	}
 }
 
+bool SlideMonitor::sliding() const
+{
+	return s_spike_.open.has_value() || slip_.open.has_value() || lateral_.open.has_value();
+}
+
+SlideMonitor::SRise SlideMonitor::smoothS(const estimation::EstimatorState& st)
+{
+	const double dt = smoothed_ ? std::max(0.0, st.t - last_t_) : 0.0;
+	const auto gain = [&](double tau)
+	{ return !smoothed_ ? 1.0 : (tau > 0 ? dt / (tau + dt) : 1.0); };
+	SRise r;
+	r.residual = st.s_measured - st.s_hat;
+	// The residual in proportion to how well S is known (its error ∝ 1/|ψ̇|).
+	const double evidence = r.residual * std::min(1.0, std::abs(st.yaw_rate) / p_.full_yaw_rate);
+	const double inn = std::isfinite(st.innovation.y()) ? std::abs(st.innovation.y()) : 0.0;
+	// After S went unobserved (a straight stretch, a stop) for longer than the smoothing,
+	// the baselines belong to another turn: the evidence starts afresh against the model
+	// itself (baseline 0: S = Ŝ(γ), innovation 0), not against what S was then.
+	if (smoothed_ && st.t - last_valid_t_ > std::max(0.2, 4 * p_.smoothing))
+		residual_ = evidence, innovation_ = inn,
+		residual_base_ = innovation_base_ = fall_reference_ = 0.0;
+	last_valid_t_ = st.t;
+	residual_ += gain(p_.smoothing) * (evidence - residual_);
+	residual_base_ += gain(p_.baseline) * (evidence - residual_base_);
+	innovation_ += gain(p_.smoothing) * (inn - innovation_);
+	innovation_base_ += gain(p_.baseline) * (inn - innovation_base_);
+	const double up = residual_ > fall_reference_ ? p_.fall_reference_up : p_.baseline;
+	fall_reference_ += gain(up) * (residual_ - fall_reference_);
+	r.residual_rise = residual_ - residual_base_;
+	r.innovation_rise = innovation_ - innovation_base_;
+	smoothed_ = true;
+	return r;
+}
+
+double SlideMonitor::sEvidence(const SRise& r, bool s_valid, double t)
+{
+	const bool corroborated = r.residual_rise >= p_.innovation_min_residual;
+	const double rise = std::max(r.residual_rise / p_.residual_raise,
+	                             corroborated ? r.innovation_rise / p_.innovation_raise : 0.0);
+	if (rise >= s_clear_ratio_) last_rise_t_ = t;
+	const bool fall_counts =
+	    p_.residual_fall_raise > 0 && !(t - last_rise_t_ < p_.fall_holdoff);  // NaN: no rise yet
+	// A fall counts from the recent high or from the model, whichever is lower: S coming back
+	// down to Ŝ(γ) after a spike is the end of a slide, not a new one.
+	const double fall = s_valid ? std::min(fall_reference_, 0.0) - residual_ : 0.0;
+	return std::max(rise, fall_counts ? fall / p_.residual_fall_raise : 0.0);
+}
+
 bool SlideMonitor::update(const estimation::EstimatorState& st)
 {
 	if (!std::isfinite(st.t) || !st.position.allFinite() || !st.velocity_body.allFinite() ||
 	    !std::isfinite(st.yaw_rate))
 	{
 		++skipped_;
-		return s_spike_.open.has_value() || slip_.open.has_value() || lateral_.open.has_value();
+		return sliding();
 	}
-	const double dt = smoothed_ ? std::max(0.0, st.t - last_t_) : 0.0;
-	const auto gain = [&](double tau)
-	{ return !smoothed_ ? 1.0 : (tau > 0 ? dt / (tau + dt) : 1.0); };
 	// While the estimate settles (start_settle) its S is a converging guess: ignored, and the
 	// baselines start afresh after.
 	if (std::isnan(first_t_)) first_t_ = st.t;
@@ -211,30 +256,7 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	const bool s_valid = !settling && std::isfinite(st.s_measured) && std::isfinite(st.s_hat) &&
 	                     std::abs(st.yaw_rate) >= p_.min_yaw_rate &&
 	                     std::abs(st.velocity_body.x()) >= p_.min_speed && st.t > transient_until_;
-	double rise_res = 0, rise_inn = 0, res = 0, evidence = 0;
-	if (s_valid)
-	{
-		res = st.s_measured - st.s_hat;
-		// The residual in proportion to how well S is known (its error ∝ 1/|ψ̇|).
-		evidence = res * std::min(1.0, std::abs(st.yaw_rate) / p_.full_yaw_rate);
-		const double inn = std::isfinite(st.innovation.y()) ? std::abs(st.innovation.y()) : 0.0;
-		// After S went unobserved (a straight stretch, a stop) for longer than the smoothing,
-		// the baselines belong to another turn: the evidence starts afresh against the model
-		// itself (baseline 0: S = Ŝ(γ), innovation 0), not against what S was then.
-		if (smoothed_ && st.t - last_valid_t_ > std::max(0.2, 4 * p_.smoothing))
-			residual_ = evidence, innovation_ = inn,
-			residual_base_ = innovation_base_ = fall_reference_ = 0.0;
-		last_valid_t_ = st.t;
-		residual_ += gain(p_.smoothing) * (evidence - residual_);
-		residual_base_ += gain(p_.baseline) * (evidence - residual_base_);
-		innovation_ += gain(p_.smoothing) * (inn - innovation_);
-		innovation_base_ += gain(p_.baseline) * (inn - innovation_base_);
-		const double up = residual_ > fall_reference_ ? p_.fall_reference_up : p_.baseline;
-		fall_reference_ += gain(up) * (residual_ - fall_reference_);
-		rise_res = residual_ - residual_base_;
-		rise_inn = innovation_ - innovation_base_;
-		smoothed_ = true;
-	}
+	const SRise rise = s_valid ? smoothS(st) : SRise{};
 	last_t_ = st.t;
 	const double wheel_min_duration =
 	    std::max(p_.min_duration, p_.min_wheel_intervals * wheel_interval_);
@@ -251,19 +273,9 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	// |R|/R_min − 1 with R_min of (31) or of the derived condition; R_min = 0: nothing to warn.
 	const double margin = r_min_ > 0 ? std::abs(commanded_radius_) / r_min_ - 1.0
 	                                 : std::numeric_limits<double>::max();
-	const bool corroborated = rise_res >= p_.innovation_min_residual;
-	const double rise =
-	    std::max(rise_res / p_.residual_raise, corroborated ? rise_inn / p_.innovation_raise : 0.0);
-	if (rise >= s_clear_ratio_) last_rise_t_ = st.t;
-	const bool fall_counts =
-	    p_.residual_fall_raise > 0 && !(st.t - last_rise_t_ < p_.fall_holdoff);  // NaN: no rise yet
-	// A fall counts from the recent high or from the model, whichever is lower: S coming back
-	// down to Ŝ(γ) after a spike is the end of a slide, not a new one.
-	const double fall = s_valid ? std::min(fall_reference_, 0.0) - residual_ : 0.0;
+	const double s_evidence = sEvidence(rise, s_valid, st.t);
 	using D = Parameters::Detector;
-	const bool spikes = p_.detector != D::cusum;
-	step(s_spike_, st,
-	     spikes ? std::max(rise, fall_counts ? fall / p_.residual_fall_raise : 0.0) : 0.0);
+	step(s_spike_, st, p_.detector != D::cusum ? s_evidence : 0.0);
 	step(slip_, st, settled && !settling ? slip : 0.0);
 	step(margin_, st, -margin);
 	if (p_.detector != D::s_spike)
@@ -275,12 +287,13 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 			if (s_valid)
 			{
 				e.peak_S = std::max(e.peak_S, st.s_measured);
-				if (std::abs(res) > std::abs(e.peak_residual)) e.peak_residual = res;
+				if (std::abs(rise.residual) > std::abs(e.peak_residual))
+					e.peak_residual = rise.residual;
 			}
 			e.max_slip = std::max(e.max_slip, slip);
 			e.min_margin = std::min(e.min_margin, margin);
 		}
-	return s_spike_.open.has_value() || slip_.open.has_value() || lateral_.open.has_value();
+	return sliding();
 }
 
 void SlideMonitor::stepLateral(const estimation::EstimatorState& st, bool moving)

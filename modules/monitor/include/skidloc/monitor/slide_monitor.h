@@ -189,6 +189,19 @@ private:
 	double wheel_interval_ = 0;  ///< the data's wheel interval, a running mean [s] (0: unknown)
 	double first_t_ = NAN;       ///< first state [s]
 
+	/** What the S channel found in one estimate: S − Ŝ(γ) and the rises of its smoothed
+	 *  evidence and of the v_By innovation above their baselines. */
+	struct SRise
+	{
+		double residual = 0, residual_rise = 0, innovation_rise = 0;
+	};
+	/** An S_spike or slip event, or the CUSUM's, is open. */
+	bool sliding() const;
+	/** Smooths S − Ŝ(γ) and the innovation of an estimate whose S is valid (their baselines). */
+	SRise smoothS(const estimation::EstimatorState& st);
+	/** The S channel's evidence in units of its raise level: the rise, or a fall once the
+	 *  hold-off after the last rise is over. */
+	double sEvidence(const SRise& r, bool s_valid, double t);
 	void step(Channel& c, const estimation::EstimatorState& st, double value);
 	/** The CUSUM channel: z = v_By residual / its σ while the robot moves. */
 	void stepLateral(const estimation::EstimatorState& st, bool moving);
