@@ -46,7 +46,7 @@ skidloc_add_test(replay_test
   SOURCES integration/replay_test.cpp unit/pipeline/read_ahead_test.cpp unit/pipeline/replay_outputs_test.cpp
     unit/pipeline/time_jump_filter_test.cpp unit/pipeline/source_stage_test.cpp
     unit/pipeline/encoder_speed_test.cpp
-  DEPS skidloc::pipeline skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils
+  DEPS skidloc::pipeline skidloc::dds skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils
   LABELS threads)
 target_compile_definitions(replay_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(replay_test skidloc)

@@ -7,6 +7,7 @@
 
 #include "signals.h"
 
+#include <skidloc/dds/dds_stages.h>
 #include <skidloc/dds/rawlog_player.h>
 #include <skidloc/dds/sensor_io.h>
 #include <skidloc/dds/state_publisher.h>
@@ -15,7 +16,6 @@
 #include <skidloc/io/errors.h>
 #include <skidloc/io/robot_config.h>
 #include <skidloc/io/yaml_section.h>
-#include <skidloc/pipeline/dds_stages.h>
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>
 
@@ -87,14 +87,13 @@ int runLive(const LiveArgs& a)
 	opt.config.overrideEstimator(a.estimator, a.scheme);
 	opt.out_dir = a.out;
 	opt.map = !a.no_map;
-	pipeline::DdsSourceOptions so;
+	dds::DdsSourceOptions so;
 	so.dds = a.dds.resolve(opt.config.dds, opt.config.file);
 	so.encoder_ticks_per_rev = opt.config.robot.encoder_ticks_per_rev;
 	so.idle_exit = a.idle_exit;
 	so.quiet = a.quiet;
-	opt.stages.push_back(
-	    std::make_shared<pipeline::DdsPublisherStage>(so.dds, /*flush_timeout=*/2.0));
-	pipeline::DdsSource source(so);
+	opt.stages.push_back(std::make_shared<dds::DdsPublisherStage>(so.dds, /*flush_timeout=*/2.0));
+	dds::DdsSource source(so);
 
 	const auto res = pipeline::runPipeline(source, opt, stopRequested());
 	reportErrorOrWarnings(res);

@@ -9,7 +9,7 @@
 
 #include <skidloc/io/errors.h>
 #include <skidloc/io/robot_config.h>
-#include <skidloc/pipeline/dds_stages.h>
+#include <skidloc/dds/dds_stages.h>
 #include <skidloc/pipeline/mrpt_odometry.h>
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>
@@ -54,10 +54,10 @@ int runReplayCommand(const ReplayArgs& a)
 	opt.rate = a.rate;
 	opt.max_object_mb = a.max_object_mb;
 	opt.allow_truncated = a.allow_truncated;
-	std::shared_ptr<pipeline::DdsPublisherStage> pub;
+	std::shared_ptr<dds::DdsPublisherStage> pub;
 	if (a.dds)
 	{
-		pub = std::make_shared<pipeline::DdsPublisherStage>(
+		pub = std::make_shared<dds::DdsPublisherStage>(
 		    a.dds_args.resolve(opt.config.dds, opt.config.file), /*flush_timeout=*/5.0);
 		opt.stages.push_back(pub);
 	}

@@ -1,4 +1,5 @@
-# The only module that includes Fast DDS headers. The ROS 2 message types are compiled from
+# The only module that includes Fast DDS headers; it also holds the pipeline's DDS source and
+# stage (dds_stages.h), so that the pipeline itself does not link it. The ROS 2 message types are compiled from
 # idl/*.idl by fastddsgen at build time (-cs: its IDL parser is case-insensitive otherwise).
 
 set(_idls builtin_interfaces std_msgs geometry_msgs nav_msgs sensor_msgs tf2_msgs skidloc_msgs)
@@ -39,6 +40,7 @@ skidloc_add_module(dds
     src/rawlog_player.cpp
     src/bare_relay.cpp
     src/ros2_bag.cpp
-  DEPS skidloc::io skidloc::recordings skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
+    src/dds_stages.cpp
+  DEPS skidloc::pipeline skidloc::io skidloc::recordings skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS}
   PRIVATE_DEPS skidloc_dds_types SQLite::SQLite3)

@@ -18,7 +18,6 @@ skidloc_add_module(pipeline
     src/calibration_run.cpp
     src/mrpt_odometry.cpp
     src/motion_log.cpp
-    src/dds_stages.cpp
     src/stages.cpp
-  DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::mapping skidloc::dynamics skidloc::skidloc_mrpt skidloc::dds nlohmann_json::nlohmann_json
+  DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::mapping skidloc::dynamics skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS})

@@ -2,7 +2,6 @@
 // built-in ones: the slide monitor, the estimate files, the alert file, the occupancy mapper
 // (the default `pipeline:`) and the DDS publisher.
 
-#include <skidloc/dds/dds_options.h>
 #include <skidloc/dynamics/stability.h>
 #include <skidloc/dynamics/steady_turn.h>
 #include <skidloc/io/errors.h>
@@ -10,7 +9,6 @@
 #include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
-#include <skidloc/pipeline/dds_stages.h>
 #include <skidloc/pipeline/pipeline_config.h>
 #include <skidloc/pipeline/replay.h>
 #include <skidloc/pipeline/replay_outputs.h>
@@ -231,37 +229,8 @@ private:
 	std::unique_ptr<mapping::OccupancyMapper> mapper_;  ///< null: not mapping
 };
 
-/** `stages: [{class_name: skidloc::DdsPublisher, params: {flush_timeout: 2.0}}]`: what
- *  `replay --dds` adds, with the config's `dds:` section. */
-class DdsPublisher : public ConfigurableStage
-{
-	DEFINE_MRPT_OBJECT(DdsPublisher, skidloc)
-public:
-	std::string name() const override { return "dds_publisher"; }
-	void initialize(const pipeline::PipelineConfig& c, const std::string&,
-	                io::YamlSection& params) override
-	{
-		const double timeout =
-		    params.number("flush_timeout", 2.0, io::YamlSection::between(0, 600));  // [s]
-		params.rejectUnknownKeys();
-		auto o = dds::DdsOptions::fromConfig(c.dds, c.file);
-		if (o.profile_file.empty()) o.profile_file = dds::defaultProfilePath();
-		impl_ = std::make_unique<pipeline::DdsPublisherStage>(o, timeout);
-	}
-	void onEstimate(const estimation::EstimatorState& st) override { impl_->onEstimate(st); }
-	void onAlert(const monitor::SlideEvent& e, bool started) override
-	{
-		impl_->onAlert(e, started);
-	}
-	void finish() override { impl_->finish(); }
-	void addToSummary(nlohmann::json& s) const override { impl_->addToSummary(s); }
-
-private:
-	std::unique_ptr<pipeline::DdsPublisherStage> impl_;
-};
 }  // namespace skidloc
 
-IMPLEMENTS_MRPT_OBJECT(DdsPublisher, skidloc::ConfigurableStage, skidloc)
 IMPLEMENTS_MRPT_OBJECT(SlideMonitorStage, skidloc::ConfigurableStage, skidloc)
 IMPLEMENTS_MRPT_OBJECT(EstimateFilesStage, skidloc::ConfigurableStage, skidloc)
 IMPLEMENTS_MRPT_OBJECT(AlertFileStage, skidloc::ConfigurableStage, skidloc)
@@ -270,7 +239,6 @@ IMPLEMENTS_MRPT_OBJECT(OccupancyMapStage, skidloc::ConfigurableStage, skidloc)
 MRPT_INITIALIZER(skidloc_register_stages)
 {
 	mrpt::rtti::registerClass(CLASS_ID(skidloc::ConfigurableStage));
-	mrpt::rtti::registerClass(CLASS_ID(skidloc::DdsPublisher));
 	mrpt::rtti::registerClass(CLASS_ID(skidloc::SlideMonitorStage));
 	mrpt::rtti::registerClass(CLASS_ID(skidloc::EstimateFilesStage));
 	mrpt::rtti::registerClass(CLASS_ID(skidloc::AlertFileStage));

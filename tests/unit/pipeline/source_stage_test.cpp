@@ -5,7 +5,7 @@
 
 #include "../../common/test_utils.h"
 
-#include <skidloc/pipeline/dds_stages.h>
+#include <skidloc/dds/dds_stages.h>
 #include <skidloc/pipeline/replay.h>
 
 #include <gtest/gtest.h>
@@ -150,7 +150,7 @@ TEST(LatencyHistogram, QuantilesWithinOnePercentOfTheExactOnes)
 {
 	std::mt19937 rng(7);
 	std::lognormal_distribution<double> d(std::log(20.0), 1.0);  // µs, a long tail
-	LatencyHistogram h;
+	skidloc::dds::LatencyHistogram h;
 	std::vector<double> v;
 	for (int i = 0; i < 200000; ++i)
 	{
@@ -165,9 +165,9 @@ TEST(LatencyHistogram, QuantilesWithinOnePercentOfTheExactOnes)
 	}
 	EXPECT_EQ(h.max(), v.back());
 	EXPECT_EQ(h.count(), v.size());
-	EXPECT_EQ(LatencyHistogram().quantile(0.5), 0.0);
+	EXPECT_EQ(skidloc::dds::LatencyHistogram().quantile(0.5), 0.0);
 	// Outside the bins' span: clamped into the first and last, the maximum still exact.
-	LatencyHistogram edge;
+	skidloc::dds::LatencyHistogram edge;
 	edge.add(0.0);
 	edge.add(5e7);
 	EXPECT_EQ(edge.quantile(0.0), 0.1);

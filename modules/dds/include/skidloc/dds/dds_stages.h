@@ -1,7 +1,9 @@
 #pragma once
-// The pipeline's DDS ends: `live`'s source (sensor_msgs/Imu on rt/imu/data and
-// sensor_msgs/JointState on rt/joint_states) and the stage that publishes every estimate
-// (nav_msgs/Odometry, geometry_msgs/PoseStamped) and slide alert (skidloc_msgs/SlideAlert).
+// The pipeline's DDS ends, kept here with the rest of the middleware (the pipeline does not
+// link Fast DDS): `live`'s source (sensor_msgs/Imu on rt/imu/data, sensor_msgs/JointState on
+// rt/joint_states, point clouds and their mounts) and the stage that publishes every estimate
+// (nav_msgs/Odometry, geometry_msgs/PoseStamped) and slide alert (skidloc_msgs/SlideAlert);
+// `skidloc::DdsPublisher`, the stage a config lists, is registered by this library.
 
 #include <skidloc/dds/dds_options.h>
 #include <skidloc/pipeline/source.h>
@@ -14,10 +16,7 @@
 namespace skidloc::dds
 {
 class StatePublisher;
-}
 
-namespace skidloc::pipeline
-{
 /** Per-sample handling times in constant memory (a live run may last for days): log-spaced
  *  bins 1 % wide from 0.1 µs to 10 s, so quantiles are within 1 %; the maximum is exact. */
 class LatencyHistogram
@@ -47,7 +46,7 @@ struct DdsSourceOptions
 
 /** Samples are handled on the DDS thread that delivered them, under one lock: no hand-over to
  *  another thread, whose wake-up would add to the latency. */
-class DdsSource : public Source
+class DdsSource : public pipeline::Source
 {
 public:
 	explicit DdsSource(DdsSourceOptions o) : opt_(std::move(o)) {}
@@ -58,7 +57,7 @@ public:
 	bool complete() const override { return false; }
 	/** Until `stop`, idle_exit seconds without a sample, or the first error in handling one
 	 *  (thrown). */
-	SourceEnd feed(PipelineRun& run, const std::atomic<bool>& stop) override;
+	pipeline::SourceEnd feed(pipeline::PipelineRun& run, const std::atomic<bool>& stop) override;
 	/** "dds": the subscriber's statistics and "handling_us" (median, p99, max). */
 	void addToSummary(nlohmann::json& s) const override;
 
@@ -70,7 +69,7 @@ private:
 
 /** Publishes every estimate and alert; at the end waits up to `flush_timeout` seconds for
  *  the readers' acknowledgements. summary.json: "dds": {"published_estimates"}. */
-class DdsPublisherStage : public Stage
+class DdsPublisherStage : public pipeline::Stage
 {
 public:
 	DdsPublisherStage(const dds::DdsOptions& o, double flush_timeout);
@@ -85,4 +84,4 @@ private:
 	std::unique_ptr<dds::StatePublisher> pub_;
 	const double flush_timeout_;
 };
-}  // namespace skidloc::pipeline
+}  // namespace skidloc::dds

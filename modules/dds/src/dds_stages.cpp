@@ -1,8 +1,11 @@
+#include <skidloc/dds/dds_stages.h>
 #include <skidloc/dds/sensor_io.h>
 #include <skidloc/dds/state_publisher.h>
 #include <skidloc/io/errors.h>
-#include <skidloc/pipeline/dds_stages.h>
+#include <skidloc/pipeline/pipeline_config.h>
 #include <skidloc/pipeline/replay.h>
+
+#include <mrpt/core/initializer.h>
 
 #include <algorithm>
 #include <chrono>
@@ -12,8 +15,11 @@
 #include <optional>
 #include <thread>
 
-namespace skidloc::pipeline
+namespace skidloc::dds
 {
+using pipeline::PipelineRun;
+using pipeline::SourceEnd;
+
 void LatencyHistogram::add(double us)
 {
 	const double b = us > kMinUs ? std::ceil(std::log(us / kMinUs) / std::log(kGrowth)) : 0.0;
@@ -117,4 +123,43 @@ void DdsPublisherStage::addToSummary(nlohmann::json& s) const
 {
 	s["dds"]["published_estimates"] = pub_->published();
 }
-}  // namespace skidloc::pipeline
+}  // namespace skidloc::dds
+
+namespace skidloc
+{
+/** `stages: [{class_name: skidloc::DdsPublisher, params: {flush_timeout: 2.0}}]`: what
+ *  `replay --dds` adds, with the config's `dds:` section. */
+class DdsPublisher : public ConfigurableStage
+{
+	DEFINE_MRPT_OBJECT(DdsPublisher, skidloc)
+public:
+	std::string name() const override { return "dds_publisher"; }
+	void initialize(const pipeline::PipelineConfig& c, const std::string&,
+	                io::YamlSection& params) override
+	{
+		const double timeout =
+		    params.number("flush_timeout", 2.0, io::YamlSection::between(0, 600));  // [s]
+		params.rejectUnknownKeys();
+		auto o = dds::DdsOptions::fromConfig(c.dds, c.file);
+		if (o.profile_file.empty()) o.profile_file = dds::defaultProfilePath();
+		impl_ = std::make_unique<dds::DdsPublisherStage>(o, timeout);
+	}
+	void onEstimate(const estimation::EstimatorState& st) override { impl_->onEstimate(st); }
+	void onAlert(const monitor::SlideEvent& e, bool started) override
+	{
+		impl_->onAlert(e, started);
+	}
+	void finish() override { impl_->finish(); }
+	void addToSummary(nlohmann::json& s) const override { impl_->addToSummary(s); }
+
+private:
+	std::unique_ptr<dds::DdsPublisherStage> impl_;
+};
+}  // namespace skidloc
+
+IMPLEMENTS_MRPT_OBJECT(DdsPublisher, skidloc::ConfigurableStage, skidloc)
+
+MRPT_INITIALIZER(skidloc_register_dds_stages)
+{
+	mrpt::rtti::registerClass(CLASS_ID(skidloc::DdsPublisher));
+}
