@@ -1,4 +1,5 @@
 #include <skidloc/dds/rawlog_player.h>
+#include <skidloc/io/rawlog_items.h>
 #include <skidloc/io/rawlog_reader.h>
 
 #include <mrpt/obs/CActionCollection.h>
@@ -60,12 +61,12 @@ bool playRawlog(SensorPublisher& pub, const std::string& rawlog, const PlayOptio
 		if (publish(&ns) && sent) sent << std::fixed << t << ',' << ns << '\n';
 		return true;
 	};
-	// Samples of one instant go out wheel data first, then the IMU: the order replay's time
-	// orderer gives them, so that a live estimator sees the same sequence.
+	// Samples of one instant go out wheel data first, then the IMU (io::sameTimeRank): the
+	// order replay's time orderer gives them, so that a live estimator sees the same sequence.
 	struct Pending
 	{
 		double t;
-		int rank;  ///< 0 wheel data, 1 IMU, 2 other
+		int rank;  ///< io::sameTimeRank: wheel data, IMU, other
 		mrpt::serialization::CSerializable::Ptr obj;
 	};
 	std::vector<Pending> group;
@@ -94,27 +95,16 @@ bool playRawlog(SensorPublisher& pub, const std::string& rawlog, const PlayOptio
 		if (!group.empty() && t != group.front().t) flushGroup();
 		group.push_back({t, rank, o});
 	};
-	const auto rankOf = [](const mrpt::obs::CObservation& o)
-	{
-		if (dynamic_cast<const mrpt::obs::CObservationIMU*>(&o)) return 1;
-		if (dynamic_cast<const mrpt::obs::CObservationOdometry*>(&o)) return 0;
-		return 2;
-	};
 	while (!stopped)
 	{
 		auto obj = reader.next();
 		if (!obj) break;
-		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
-		{
-			for (const auto& o : *sf) add(mrpt::Clock::toDouble(o->timestamp), rankOf(*o), o);
-		}
-		else if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj))
-		{
-			for (const auto& act : *acts)
-				add(mrpt::Clock::toDouble(act->timestamp), 0, act.get_ptr());
-		}
-		else if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
-			add(mrpt::Clock::toDouble(o->timestamp), rankOf(*o), o);
+		io::forEachItem(
+		    obj,
+		    [&](const mrpt::obs::CObservation::Ptr& o)
+		    { add(mrpt::Clock::toDouble(o->timestamp), io::sameTimeRank(*o), o); },
+		    [&](const auto& act)
+		    { add(mrpt::Clock::toDouble(act->timestamp), io::kWheelRank, act.get_ptr()); });
 		if (stop.load()) stopped = true;
 	}
 	if (!stopped) flushGroup();

@@ -1,4 +1,5 @@
 #include <skidloc/io/atomic_file.h>
+#include <skidloc/io/rawlog_items.h>
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/io/tum_writer.h>
 #include <skidloc/mrpt/CObservationSkidSteerState.h>
@@ -150,13 +151,14 @@ void stream(const std::string& file, OnState on_state, OnObservation on_obs)
 	{
 		if (auto st = std::dynamic_pointer_cast<CObservationSkidSteerState>(obj))
 			on_state(planar(*st));
-		else if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
-		{
-			for (const auto& o : *sf)
-				if (o) on_obs(o);
-		}
-		else if (auto o = std::dynamic_pointer_cast<CObservation>(obj))
-			on_obs(o);
+		else
+			io::forEachItem(
+			    obj,
+			    [&](const CObservation::Ptr& o)
+			    {
+				    if (o) on_obs(o);
+			    },
+			    [](const auto&) {});
 	}
 }
 }  // namespace

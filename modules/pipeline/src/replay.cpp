@@ -4,6 +4,7 @@
 #include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/class_cast.h>
+#include <skidloc/io/rawlog_items.h>
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/monitor/alert_writer.h>
@@ -117,19 +118,13 @@ public:
 	{
 		++objects_handled_;
 		for (const auto& st : stages_) guarded(*st, [&] { st->onInput(obj, raw); });
-		if (auto sf = io::classPointerCast<mrpt::obs::CSensoryFrame>(obj))
-		{
-			for (const auto& o : *sf) handleObservation(o);
-		}
-		else if (auto acts = io::classPointerCast<mrpt::obs::CActionCollection>(obj))
-		{
-			for (const auto& a : *acts)
-				if (auto s = adapter_.fromAction(*a)) route(*s);
-		}
-		else if (auto o = io::classPointerCast<mrpt::obs::CObservation>(obj))
-			handleObservation(o);
-		else
-			++other_objects_;
+		const bool known = io::forEachItem(
+		    obj, [&](const mrpt::obs::CObservation::Ptr& o) { handleObservation(o); },
+		    [&](const auto& a)
+		    {
+			    if (auto s = adapter_.fromAction(*a)) route(*s);
+		    });
+		if (!known) ++other_objects_;
 	}
 
 	/** Flushes the time orderer and the estimator, then finishes the stages in order (the

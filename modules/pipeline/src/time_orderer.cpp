@@ -1,3 +1,4 @@
+#include <skidloc/io/rawlog_items.h>
 #include <skidloc/pipeline/time_orderer.h>
 
 #include <algorithm>
@@ -20,7 +21,8 @@ void TimeOrderer::push(const Sample& s, const std::function<void(const Sample&)>
 			++late_;
 		return;
 	}
-	const int rank = std::holds_alternative<estimation::ImuSample>(s) ? 1 : 0;
+	const int rank =
+	    std::holds_alternative<estimation::ImuSample>(s) ? io::kImuRank : io::kWheelRank;
 	q_.push({t, rank, seq_++, s});
 	newest_ = std::max(newest_, t);
 	seen_[rank] = true;

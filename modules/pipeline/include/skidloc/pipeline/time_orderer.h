@@ -38,7 +38,8 @@ private:
 	struct Item
 	{
 		double t;
-		int rank;         ///< at equal times wheel data goes before the IMU step that uses it
+		int rank;  ///< io::sameTimeRank: at equal times wheel data goes before the IMU step using
+		           ///< it
 		std::size_t seq;  ///< then arrival order
 		Sample s;
 		bool operator>(const Item& o) const
