@@ -31,6 +31,20 @@ function(_skidloc_sdk_library tgt export_name)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # private/: headers of the library's own sources and of skidloc's tests, never installed
+  # (what another team builds against is include/ alone).
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/private)
+    target_include_directories(${tgt} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)
+    set_property(GLOBAL APPEND PROPERTY SKIDLOC_PRIVATE_INCLUDE_DIRS
+                 ${CMAKE_CURRENT_SOURCE_DIR}/private)
+  endif()
+endfunction()
+
+# skidloc_use_private_headers(TARGET): the modules' private/ headers for a test, benchmark or
+# tool of this tree (never for anything installed).
+function(skidloc_use_private_headers tgt)
+  get_property(dirs GLOBAL PROPERTY SKIDLOC_PRIVATE_INCLUDE_DIRS)
+  target_include_directories(${tgt} PRIVATE ${dirs})
 endfunction()
 
 # skidloc_add_module(NAME SOURCES a.cpp b.cpp [DEPS dep1 dep2] [PRIVATE_DEPS ...])
@@ -98,6 +112,7 @@ function(skidloc_add_test name)
   cmake_parse_arguments(T "" "EXECUTOR" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
+  skidloc_use_private_headers(${name})
   target_compile_definitions(${name} PRIVATE
     SKIDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SKIDLOC_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -103,11 +103,13 @@ add_dependencies(estimation_test skidloc)
 
 if(SKIDLOC_BUILD_BENCHMARKS)
   add_executable(skidloc_benchmarks benchmarks/ekf_benchmark.cpp)
+  skidloc_use_private_headers(skidloc_benchmarks)
   target_link_libraries(skidloc_benchmarks PRIVATE skidloc::pipeline skidloc::skidloc_mrpt benchmark::benchmark)
   target_compile_definitions(skidloc_benchmarks PRIVATE SKIDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(skidloc_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
   add_executable(skidloc_mapping_benchmarks benchmarks/mapping_benchmark.cpp)
+  skidloc_use_private_headers(skidloc_mapping_benchmarks)
   target_link_libraries(skidloc_mapping_benchmarks PRIVATE skidloc::mapping skidloc::sim benchmark::benchmark)
   target_compile_definitions(skidloc_mapping_benchmarks PRIVATE SKIDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(skidloc_mapping_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
@@ -230,6 +232,7 @@ endif()
 
 # The bare DDS relay of scripts/bench_dds_latency.sh (the transport's floor).
 add_executable(dds_relay tools/dds_relay.cpp)
+skidloc_use_private_headers(dds_relay)
 target_link_libraries(dds_relay PRIVATE skidloc::dds)
 set_target_properties(dds_relay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 

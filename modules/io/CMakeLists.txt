@@ -25,6 +25,7 @@ skidloc_add_module(io
 add_library(skidloc_allocation_guard OBJECT src/allocation_guard.cpp src/allocation_guard_aligned.cpp)
 add_library(skidloc::allocation_guard ALIAS skidloc_allocation_guard)
 target_link_libraries(skidloc_allocation_guard PUBLIC skidloc::io)
+target_include_directories(skidloc_allocation_guard PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)
 target_link_options(skidloc_allocation_guard INTERFACE
   "LINKER:--export-dynamic-symbol=aligned_alloc"
   "LINKER:--export-dynamic-symbol=_Znwm" "LINKER:--export-dynamic-symbol=_Znam")

@@ -50,6 +50,13 @@ for inc in "$src"/modules/*/include "$src"/plugins/*/include; do
 	while IFS= read -r h; do expected+=("include/$h"); done < <(cd "$inc" && find . -name '*.h' | sed 's|^\./||')
 done
 for f in "${expected[@]}"; do [ -f "$prefix/$f" ] || fail "not installed: $f"; done
+# The modules' private/ headers (their own sources' and the tests') are not part of the SDK.
+for priv in "$src"/modules/*/private; do
+	[ -d "$priv" ] || continue
+	while IFS= read -r h; do
+		[ ! -e "$prefix/include/$h" ] || fail "a private header is installed: include/$h"
+	done < <(cd "$priv" && find . -name '*.h' | sed 's|^\./||')
+done
 step "  ${#expected[@]} files where expected"
 [ "$(ls "$prefix/bin")" = skidloc ] || fail "bin/ holds more than skidloc: $(ls "$prefix/bin" | tr '\n' ' ')"
 extra=$(cd "$prefix" && find . \( -name '*_test' -o -name '*benchmark*' -o -name 'fuzz_*' -o \
