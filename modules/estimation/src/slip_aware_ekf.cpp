@@ -21,6 +21,14 @@ void SlipAwareEKF::initialize(const io::RobotConfig& robot, io::YamlSection& par
 {
 	params_.loadFrom(params);
 	robot_ = robot;
+	if (!params_.estimate_biases)
+		core_.emplace<EkfCore<9>>();
+	else if (!params_.model_errors)
+		core_.emplace<EkfCore<15>>();
+	else if (params_.imu_pitch_std > 0)
+		core_.emplace<EkfCore<21>>();
+	else
+		core_.emplace<EkfCore<20>>();
 	// `auto`: the wheel-radius scale is always learned (tyres wear, pressure varies), Ŝ(γ) only
 	// when nobody fitted (10) to this robot.
 	using Cal = Parameters::Calibration;
@@ -103,23 +111,17 @@ bool SlipAwareEKF::onImu(const ImuSample& s)
 		++events_.imu_out_of_order;
 		return false;
 	}
-	if (!params_.estimate_biases) return step(core9_, s);
-	if (!params_.model_errors) return step(core15_, s);
-	return params_.imu_pitch_std > 0 ? step(core21_, s) : step(core20_, s);
+	return std::visit([&](auto& core) { return step(core, s); }, core_);
 }
 
 EstimatorState SlipAwareEKF::state() const
 {
-	if (!params_.estimate_biases) return stateOf(core9_);
-	if (!params_.model_errors) return stateOf(core15_);
-	return params_.imu_pitch_std > 0 ? stateOf(core21_) : stateOf(core20_);
+	return std::visit([&](const auto& core) { return stateOf(core); }, core_);
 }
 
 Eigen::MatrixXd SlipAwareEKF::covariance() const
 {
-	if (!params_.estimate_biases) return core9_.P;
-	if (!params_.model_errors) return core15_.P;
-	return params_.imu_pitch_std > 0 ? Eigen::MatrixXd(core21_.P) : Eigen::MatrixXd(core20_.P);
+	return std::visit([](const auto& core) { return Eigen::MatrixXd(core.P); }, core_);
 }
 
 template <class Core>

@@ -21,6 +21,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace skidloc
@@ -70,10 +71,12 @@ private:
 	io::RobotConfig robot_;
 	bool calibrating_s_ = false, calibrating_wheels_ = false;  ///< in effect (after `auto`)
 	double s_anchor_std_ = 0.03;                               ///< in effect [m]
-	estimation::EkfCore<9> core9_;
-	estimation::EkfCore<15> core15_;
-	estimation::EkfCore<20> core20_;
-	estimation::EkfCore<21> core21_;  ///< the 20 states and the IMU's mounting pitch
+	/** The one state layout of this filter, chosen by initialize() from the parameters: 9
+	 *  states, 15 (estimate_biases), 20 (model_errors) or 21 (imu_pitch_std > 0: the 20 and
+	 *  the IMU's mounting pitch). */
+	std::variant<estimation::EkfCore<9>, estimation::EkfCore<15>, estimation::EkfCore<20>,
+	             estimation::EkfCore<21>>
+	    core_;
 	bool initialized_ = false;
 	std::size_t steps_ = 0;
 	double last_dt_ = 0;
