@@ -180,6 +180,83 @@ private:
 	Eigen::Vector3d m_, force_ = Eigen::Vector3d::Zero();
 	double yaw_ = 0, time_ = 0;
 };
+
+using Ground = std::array<const dynamics::TerrainMaterial*, dynamics::kWheels>;
+
+/** The terrain under each wheel of the robot at `s`. */
+Ground groundUnder(const dynamics::RobotDynamicsParams& p, const dynamics::PlanarState& s,
+                   const TerrainMap& terrain)
+{
+	Ground ground;
+	for (int i = 0; i < dynamics::kWheels; ++i)
+	{
+		const Eigen::Vector2d pw = p.wheelPosition(i);
+		const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+		ground[i] =
+		    &terrain.materialAt({s.x + c * pw.x() - sn * pw.y(), s.y + sn * pw.x() + c * pw.y()});
+	}
+	return ground;
+}
+
+/** The IMU's reading at t: the means since the last one, in the IMU's frame, with its errors. */
+mrpt::obs::CObservationIMU::Ptr imuReading(double t, const io::RobotConfig& robot,
+                                           const Scenario& sc, ImuAverager& mean, ImuErrors& errors,
+                                           const dynamics::PlanarState& s,
+                                           const dynamics::DynamicsOutput& d)
+{
+	auto o = mrpt::obs::CObservationIMU::Create();
+	o->timestamp = mrpt::Clock::fromDouble(kSimEpoch + t);
+	o->sensorLabel = "imu";
+	o->sensorPose = mrpt::poses::CPose3D(robot.imu_position.x(), robot.imu_position.y(),
+	                                     robot.imu_position.z(), 0, 0, 0);
+	auto [acc, yaw_rate] = mean.take(s, d);
+	Eigen::Vector3d gyr(0, 0, yaw_rate);
+	sc.mismatch.toImuFrame(acc, gyr);
+	errors.corrupt(acc, gyr);
+	using namespace mrpt::obs;
+	o->set(IMU_X_ACC, acc.x());
+	o->set(IMU_Y_ACC, acc.y());
+	o->set(IMU_Z_ACC, acc.z());
+	o->set(IMU_WX, gyr.x());
+	o->set(IMU_WY, gyr.y());
+	o->set(IMU_WZ, gyr.z());
+	return o;
+}
+/** A wheel reading at t, unless the encoders drop it: the odometry observation, with the action
+ *  collection before it when the scenario records actions. */
+void writeWheelReading(mrpt::serialization::CArchive& arch, double t, double angle_l,
+                       double angle_r, bool actions, EncoderFirmware& encoders,
+                       EncoderDropouts& dropouts, SimStats& st)
+{
+	auto o = mrpt::obs::CObservationOdometry::Create();
+	auto a = CActionSkidSteerMovement::Create();
+	const bool had_prev = encoders.hasPrevious();
+	if (dropouts.drop()) return;
+	encoders.reading(t, angle_l, angle_r, *o, actions ? a.get() : nullptr);
+	if (actions && had_prev)
+	{
+		mrpt::obs::CActionCollection acts;
+		acts.insert(*a);
+		arch << acts;
+		++st.actions;
+	}
+	arch << *o;
+	++st.odometry;
+}
+
+/** When each sensor, the ground truth and the progress report are next due. */
+struct Schedules
+{
+	explicit Schedules(const Scenario& sc)
+	    : imu{1.0 / sc.sensors.imu.rate},
+	      wheels{1.0 / sc.sensors.wheels.rate},
+	      lidar{1.0 / sc.sensors.lidar.rate},
+	      lidar2d{1.0 / sc.sensors.lidar2d.rate},
+	      gt{1.0 / sc.sensors.ground_truth.rate}
+	{
+	}
+	Schedule imu, wheels, lidar, lidar2d, gt, progress{1.0};
+};
 }  // namespace
 
 SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigned long seed,
@@ -199,18 +276,12 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 	EncoderDropouts dropouts(sc.mismatch, seed);
 	Plant plant(sc, real, seed);
 	SimStats st;
-
 	const auto& p = plant.params();
 	const double dt = 1.0 / sc.dynamics_rate;
 	dynamics::PlanarState s;
-	s.x = sc.start_x;
-	s.y = sc.start_y;
-	s.yaw = sc.start_yaw;
+	s.x = sc.start_x, s.y = sc.start_y, s.yaw = sc.start_yaw;
 	double angle_l = 0, angle_r = 0;
-	Schedule imu_s{1.0 / sc.sensors.imu.rate}, odo_s{1.0 / sc.sensors.wheels.rate};
-	Schedule lidar_s{1.0 / sc.sensors.lidar.rate}, gt_s{1.0 / sc.sensors.ground_truth.rate};
-	Schedule lidar2d_s{1.0 / sc.sensors.lidar2d.rate};
-	Schedule progress_s{1.0};
+	Schedules due(sc);
 	{
 		mrpt::io::CFileGZOutputStream f;
 		if (!f.open(rawlog_path.tempPath()))
@@ -221,81 +292,34 @@ SimStats runSimulation(const Scenario& sc, const io::RobotConfig& robot, unsigne
 		{
 			const double t = k * dt;
 			const auto [wl, wr] = sc.commandAt(t);
-			std::array<const dynamics::TerrainMaterial*, dynamics::kWheels> ground;
-			for (int i = 0; i < dynamics::kWheels; ++i)
-			{
-				const Eigen::Vector2d pw = p.wheelPosition(i);
-				const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
-				ground[i] = &sc.terrain.materialAt(
-				    {s.x + c * pw.x() - sn * pw.y(), s.y + sn * pw.x() + c * pw.y()});
-			}
+			const Ground ground = groundUnder(p, s, sc.terrain);
 			const dynamics::DynamicsOutput d = plant.evaluate(s, wl, wr, ground);
 			truth.step(t, s, d, wl, wr, ground, dt);
 
-			if (imu_s.due(t))
+			if (due.imu.due(t))
 			{
-				auto o = mrpt::obs::CObservationIMU::Create();
-				o->timestamp = mrpt::Clock::fromDouble(kSimEpoch + t);
-				o->sensorLabel = "imu";
-				o->sensorPose = mrpt::poses::CPose3D(robot.imu_position.x(), robot.imu_position.y(),
-				                                     robot.imu_position.z(), 0, 0, 0);
-				auto [acc, yaw_rate] = imu_mean.take(s, d);
-				Eigen::Vector3d gyr(0, 0, yaw_rate);
-				sc.mismatch.toImuFrame(acc, gyr);
-				imu_errors.corrupt(acc, gyr);
-				using namespace mrpt::obs;
-				o->set(IMU_X_ACC, acc.x());
-				o->set(IMU_Y_ACC, acc.y());
-				o->set(IMU_Z_ACC, acc.z());
-				o->set(IMU_WX, gyr.x());
-				o->set(IMU_WY, gyr.y());
-				o->set(IMU_WZ, gyr.z());
-				arch << *o;
+				arch << *imuReading(t, robot, sc, imu_mean, imu_errors, s, d);
 				truth.imuSample(t, s, d, wl, wr);
 				++st.imu;
-				imu_s.advance();
+				due.imu.advance();
 			}
-			if (odo_s.due(t))
+			if (due.wheels.due(t))
 			{
-				auto o = mrpt::obs::CObservationOdometry::Create();
-				auto a = CActionSkidSteerMovement::Create();
-				const bool had_prev = encoders.hasPrevious();
-				const bool lost = dropouts.drop();
-				if (!lost)
-				{
-					encoders.reading(t, angle_l, angle_r, *o,
-					                 sc.sensors.wheels.actions ? a.get() : nullptr);
-					if (sc.sensors.wheels.actions && had_prev)
-					{
-						mrpt::obs::CActionCollection acts;
-						acts.insert(*a);
-						arch << acts;
-						++st.actions;
-					}
-					arch << *o;
-					++st.odometry;
-				}
-				odo_s.advance();
+				writeWheelReading(arch, t, angle_l, angle_r, sc.sensors.wheels.actions, encoders,
+				                  dropouts, st);
+				due.wheels.advance();
 			}
-			if (sc.sensors.lidar.enabled && lidar_s.due(t))
-			{
-				arch << *lidar.scan(kSimEpoch + t, s);
-				++st.scans;
-				lidar_s.advance();
-			}
-			if (sc.sensors.lidar2d.enabled && lidar2d_s.due(t))
-			{
-				arch << *lidar2d.scan(kSimEpoch + t, s);
-				++st.scans_2d;
-				lidar2d_s.advance();
-			}
-			if (gt_s.due(t))
+			if (sc.sensors.lidar.enabled && due.lidar.due(t))
+				arch << *lidar.scan(kSimEpoch + t, s), ++st.scans, due.lidar.advance();
+			if (sc.sensors.lidar2d.enabled && due.lidar2d.due(t))
+				arch << *lidar2d.scan(kSimEpoch + t, s), ++st.scans_2d, due.lidar2d.advance();
+			if (due.gt.due(t))
 			{
 				truth.groundTruth(t, s);
 				++st.gt_poses;
-				gt_s.advance();
+				due.gt.advance();
 			}
-			if (progress && progress_s.due(t)) progress(t), progress_s.advance();
+			if (progress && due.progress.due(t)) progress(t), due.progress.advance();
 
 			const dynamics::PlanarState before = s;
 			s = plant.step(s, wl, wr, ground, dt);
