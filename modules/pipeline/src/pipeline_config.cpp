@@ -58,43 +58,71 @@ PipelineConfig PipelineConfig::loadOrDefault(const std::string& file)
 	return load(file.empty() ? defaultConfigPath() : file);
 }
 
+namespace
+{
+/** `robot:`, a path (relative to the config's folder) or an inline map. */
+io::RobotConfig loadRobot(io::YamlSection& root, const std::string& file)
+{
+	const auto robot_node = root.node("robot");
+	if (robot_node.isScalar())
+	{
+		fs::path p = robot_node.as<std::string>();
+		if (p.is_relative()) p = fs::path(file).parent_path() / p;
+		return io::RobotConfig::load(p.string());
+	}
+	io::YamlSection r(robot_node, file, "robot");
+	return io::RobotConfig::fromYaml(r);
+}
+
+/** `estimator:`, a class name or {class_name, params}. */
+void loadEstimator(const mrpt::containers::yaml& est, const std::string& file, PipelineConfig& c)
+{
+	if (est.isScalar())
+	{
+		c.estimator_class = est.as<std::string>();
+		return;
+	}
+	io::YamlSection e(est, file, "estimator");
+	c.estimator_class = e.string("class_name");
+	if (e.has("params"))
+	{
+		c.estimator_params = e.node("params");
+		if (!c.estimator_params.isMap())
+			e.fail("params", "expected a map of the estimator's parameters");
+	}
+	e.rejectUnknownKeys();
+}
+
+/** `pipeline:` or `stages:`: a list of {class_name, params}. */
+std::vector<StageConfig> stageList(io::YamlSection& root, const std::string& key)
+{
+	std::vector<StageConfig> list;
+	std::size_t i = 0;
+	for (auto& st : root.sections(key))
+	{
+		StageConfig sc;
+		sc.path = key + "[" + std::to_string(i++) + "]";
+		sc.class_name = st.string("class_name");
+		if ((sc.has_params = st.has("params")))
+		{
+			sc.params = st.node("params");
+			if (!sc.params.isMap()) st.fail("params", "expected a map of the stage's parameters");
+		}
+		st.rejectUnknownKeys();
+		list.push_back(std::move(sc));
+	}
+	return list;
+}
+}  // namespace
+
 PipelineConfig PipelineConfig::load(const std::string& file)
 {
 	PipelineConfig c;
 	c.file = file;
 	io::YamlSection root(io::YamlSection::parseFile(file), file);
 
-	const auto robot_node = root.node("robot");
-	if (robot_node.isScalar())
-	{
-		fs::path p = robot_node.as<std::string>();
-		if (p.is_relative()) p = fs::path(file).parent_path() / p;
-		c.robot = io::RobotConfig::load(p.string());
-	}
-	else
-	{
-		io::YamlSection r(robot_node, file, "robot");
-		c.robot = io::RobotConfig::fromYaml(r);
-	}
-
-	if (root.has("estimator"))
-	{
-		const auto est = root.node("estimator");
-		if (est.isScalar())
-			c.estimator_class = est.as<std::string>();
-		else
-		{
-			io::YamlSection e(est, file, "estimator");
-			c.estimator_class = e.string("class_name");
-			if (e.has("params"))
-			{
-				c.estimator_params = e.node("params");
-				if (!c.estimator_params.isMap())
-					e.fail("params", "expected a map of the estimator's parameters");
-			}
-			e.rejectUnknownKeys();
-		}
-	}
+	c.robot = loadRobot(root, file);
+	if (root.has("estimator")) loadEstimator(root.node("estimator"), file, c);
 
 	if (root.has("scheme"))
 		c.scheme = static_cast<int>(root.integer("scheme", io::YamlSection::between(1, 3)));
@@ -133,28 +161,8 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 	}
 	if (root.has("plugins")) c.plugins = root.strings("plugins");
 	// Classes are checked when the run starts: a plugin may register them.
-	const auto stageList = [&](const std::string& key)
-	{
-		std::vector<StageConfig> list;
-		std::size_t i = 0;
-		for (auto& st : root.sections(key))
-		{
-			StageConfig sc;
-			sc.path = key + "[" + std::to_string(i++) + "]";
-			sc.class_name = st.string("class_name");
-			if ((sc.has_params = st.has("params")))
-			{
-				sc.params = st.node("params");
-				if (!sc.params.isMap())
-					st.fail("params", "expected a map of the stage's parameters");
-			}
-			st.rejectUnknownKeys();
-			list.push_back(std::move(sc));
-		}
-		return list;
-	};
-	if (root.has("pipeline")) c.pipeline = stageList("pipeline");
-	if (root.has("stages")) c.stages = stageList("stages");
+	if (root.has("pipeline")) c.pipeline = stageList(root, "pipeline");
+	if (root.has("stages")) c.stages = stageList(root, "stages");
 	root.rejectUnknownKeys();
 	return c;
 }
