@@ -141,6 +141,44 @@ void rejectImplausibleScale(CalibrationResult& r)
 	r.wheel_scale.rejected = "more than 30 % off robot.yaml's";
 	r.wheel_scale.observable = false;
 }
+/** The effective track width of r into r.robot, or the prior kept: W_e is written for the
+ *  radius written (over the online scale when the scale is not), and refused outside what
+ *  effective_track_width may be. */
+void writeTrackWidth(CalibrationResult& r, const io::RobotConfig& prior, double online_scale)
+{
+	// Each sample measured k r (ω_R − ω_L) = W_e ψ̇ with the online scale k: wheel odometry
+	// needs W_e/r = (ω_R − ω_L)/ψ̇, so with r written unscaled W_e is written over k.
+	if (r.track_width.observable && !r.wheel_scale.observable) r.track_width.value /= online_scale;
+	const double multiplier = r.track_width.value / prior.track_width;
+	if (r.track_width.observable &&
+	    (multiplier < io::kTrackMultiplierMin || multiplier > io::kTrackMultiplierMax))
+	{
+		char b[260];
+		std::snprintf(b, sizeof b,
+		              "the effective track width came out %.2f times robot.yaml's track_width, "
+		              "outside what effective_track_width may be (%.1f to %.1f): not written, "
+		              "check track_width, wheel_radius and encoder_ticks_per_rev",
+		              multiplier, io::kTrackMultiplierMin, io::kTrackMultiplierMax);
+		r.warnings.push_back(b);
+		r.track_width.rejected = "outside what effective_track_width may be";
+		r.track_width.observable = false;
+	}
+	else if (r.track_width.observable && (multiplier < io::kPlausibleTrackMultiplierMin ||
+	                                      multiplier > io::kPlausibleTrackMultiplierMax))
+	{
+		char b[240];
+		std::snprintf(b, sizeof b,
+		              "the effective track width is %.2f times robot.yaml's track_width (a "
+		              "skid-steered robot gives 1 to about 2.5): check track_width, "
+		              "wheel_radius and encoder_ticks_per_rev",
+		              multiplier);
+		r.warnings.push_back(b);
+	}
+	if (r.track_width.observable)
+		r.robot.effective_track_width = r.track_width.value;
+	else
+		r.track_width.value = r.track_width.prior;
+}
 }  // namespace
 
 CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>& stop)
@@ -187,39 +225,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 		r.robot.wheel_radius = prior.wheel_radius * r.wheel_scale.value;
 	else
 		r.wheel_scale.value = 1.0;
-	// Each sample measured k r (ω_R − ω_L) = W_e ψ̇ with the online scale k: wheel odometry
-	// needs W_e/r = (ω_R − ω_L)/ψ̇, so with r written unscaled W_e is written over k.
-	if (r.track_width.observable && !r.wheel_scale.observable)
-		r.track_width.value /= cal.value("wheel_scale", 1.0);
-	const double multiplier = r.track_width.value / prior.track_width;
-	if (r.track_width.observable &&
-	    (multiplier < io::kTrackMultiplierMin || multiplier > io::kTrackMultiplierMax))
-	{
-		char b[260];
-		std::snprintf(b, sizeof b,
-		              "the effective track width came out %.2f times robot.yaml's track_width, "
-		              "outside what effective_track_width may be (%.1f to %.1f): not written, "
-		              "check track_width, wheel_radius and encoder_ticks_per_rev",
-		              multiplier, io::kTrackMultiplierMin, io::kTrackMultiplierMax);
-		r.warnings.push_back(b);
-		r.track_width.rejected = "outside what effective_track_width may be";
-		r.track_width.observable = false;
-	}
-	else if (r.track_width.observable && (multiplier < io::kPlausibleTrackMultiplierMin ||
-	                                      multiplier > io::kPlausibleTrackMultiplierMax))
-	{
-		char b[240];
-		std::snprintf(b, sizeof b,
-		              "the effective track width is %.2f times robot.yaml's track_width (a "
-		              "skid-steered robot gives 1 to about 2.5): check track_width, "
-		              "wheel_radius and encoder_ticks_per_rev",
-		              multiplier);
-		r.warnings.push_back(b);
-	}
-	if (r.track_width.observable)
-		r.robot.effective_track_width = r.track_width.value;
-	else
-		r.track_width.value = r.track_width.prior;
+	writeTrackWidth(r, prior, cal.value("wheel_scale", 1.0));
 	if (!r.s0.observable && !r.s1.observable && !r.wheel_scale.observable &&
 	    !r.track_width.observable)
 		r.warnings.push_back(
