@@ -219,14 +219,26 @@ void ScanInserter::trace(const OcTree& tree, const octomap::point3d& origin, std
 	for (std::size_t i = begin; i < end; ++i) traceRay(tree, origin, ends_[i], workers_[worker]);
 }
 
-ScanInserter::Stats ScanInserter::insert(OcTree& tree, const octomap::Pointcloud& scan,
-                                         const octomap::point3d& origin, double max_range)
+namespace
 {
-	Stats st;
-	OcTreeKey ko;
-	if (!tree.coordToKeyChecked(origin, ko)) return st;
+/** Creates the tree's root through OctoMap itself, with a neutral update of the voxel whose
+ *  Morton code is `m`. */
+void createRoot(OcTree& tree, std::uint64_t m)
+{
+	OcTreeKey k;
+	for (int a = 0; a < 3; ++a)
+	{
+		k[a] = 0;
+		for (unsigned b = 0; b < kTreeDepth; ++b) k[a] |= ((m >> (3 * b + a)) & 1) << b;
+	}
+	tree.updateNode(k, 0.0f, true);
+}
+}  // namespace
 
-	// Ray ends and the window of keys they span.
+void ScanInserter::collectRays(const OcTree& tree, const octomap::Pointcloud& scan,
+                               const octomap::point3d& origin, const OcTreeKey& ko,
+                               double max_range, Stats& st)
+{
 	ends_.clear();
 	hit_.clear();
 	std::array<int, 3> lo{ko[0], ko[1], ko[2]}, hi = lo;
@@ -255,6 +267,16 @@ ScanInserter::Stats ScanInserter::insert(OcTree& tree, const octomap::Pointcloud
 	           hi[0] - lo[0] + 1 + 2 * pad,
 	           hi[1] - lo[1] + 1 + 2 * pad,
 	           hi[2] - lo[2] + 1 + 2 * pad};
+}
+
+ScanInserter::Stats ScanInserter::insert(OcTree& tree, const octomap::Pointcloud& scan,
+                                         const octomap::point3d& origin, double max_range)
+{
+	Stats st;
+	OcTreeKey ko;
+	if (!tree.coordToKeyChecked(origin, ko)) return st;
+
+	collectRays(tree, scan, origin, ko, max_range, st);
 	prepareBitmap();
 	for (auto& w : workers_) w.found.clear();
 
@@ -288,17 +310,7 @@ ScanInserter::Stats ScanInserter::insert(OcTree& tree, const octomap::Pointcloud
 	for (auto c : all_) ++((c & 1) ? st.occupied_voxels : st.free_voxels);
 	if (all_.empty()) return st;
 
-	if (!tree.getRoot())  // create the root through OctoMap itself, with a neutral update
-	{
-		const std::uint64_t m = all_.front() >> 1;
-		OcTreeKey k;
-		for (int a = 0; a < 3; ++a)
-		{
-			k[a] = 0;
-			for (unsigned b = 0; b < kTreeDepth; ++b) k[a] |= ((m >> (3 * b + a)) & 1) << b;
-		}
-		tree.updateNode(k, 0.0f, true);
-	}
+	if (!tree.getRoot()) createRoot(tree, all_.front() >> 1);
 	descend(tree, tree.getRoot(), false, 0, all_.data(), all_.data() + all_.size(),
 	        tree.getProbHitLog(), tree.getProbMissLog());
 	return st;

@@ -69,6 +69,11 @@ private:
 	           std::size_t end, unsigned worker);
 	/** Marks the voxel found; true if this call found it first. */
 	bool firstVisit(const octomap::OcTreeKey& k, unsigned worker);
+	/** The scan's ray ends (clipped at max_range: no hit) into ends_ and hit_, and the window
+	 *  of keys they and the origin `ko` span (padded) into window_. */
+	void collectRays(const octomap::OcTree& tree, const octomap::Pointcloud& scan,
+	                 const octomap::point3d& origin, const octomap::OcTreeKey& ko, double max_range,
+	                 Stats& st);
 	void prepareBitmap();
 	void clearBitmap();
 
