@@ -6,6 +6,7 @@ skidloc_add_module(mapping
     src/pose_history.cpp
     src/scan_inserter.cpp
     src/occupancy_mapper.cpp
+    src/map_outputs.cpp
     src/map_quality.cpp
   DEPS skidloc::io nlohmann_json::nlohmann_json ${SKIDLOC_MRPT_OBS} mrpt::maps Eigen3::Eigen
        octomap Threads::Threads)

@@ -1,6 +1,7 @@
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/channel.h>
 #include <skidloc/io/number_format.h>
+#include <skidloc/mapping/map_outputs.h>
 #include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/mapping/range_points.h>
 #include <skidloc/mapping/scan_inserter.h>
@@ -30,73 +31,10 @@ struct Job
 	StampedPose pose;  ///< of B at the observation's time
 };
 
-/** Range observations not inserted, by cause. Each thread has its own (the pipeline's and the
- *  mapping thread's), added up once the mapping thread has ended: no counter is shared. */
-struct SkipCounts
-{
-	std::size_t other_sensor_label = 0, no_timestamp = 0, outside_trajectory = 0, interrupted = 0,
-	            dropped_behind = 0, bad_sensor_pose = 0, outside_tree = 0, map_memory_limit = 0;
-
-	SkipCounts& operator+=(const SkipCounts& o)
-	{
-		other_sensor_label += o.other_sensor_label, no_timestamp += o.no_timestamp;
-		outside_trajectory += o.outside_trajectory, interrupted += o.interrupted;
-		dropped_behind += o.dropped_behind, bad_sensor_pose += o.bad_sensor_pose;
-		outside_tree += o.outside_tree, map_memory_limit += o.map_memory_limit;
-		return *this;
-	}
-	/** (summary.json key, count, warning text or null), in the key order of summary.json. */
-	template <class F>
-	void forEach(F&& f) const
-	{
-		f("bad_sensor_pose", bad_sensor_pose, "range observations with a non-finite sensor pose");
-		f("dropped_behind", dropped_behind,
-		  "range observations dropped: the mapping thread was behind");
-		f("interrupted", interrupted, nullptr);
-		f("map_memory_limit", map_memory_limit,
-		  "range observations: the map reached mapping.max_memory_mb");
-		f("no_timestamp", no_timestamp, "range observations without a timestamp");
-		f("other_sensor_label", other_sensor_label, nullptr);
-		f("outside_trajectory", outside_trajectory,
-		  "range observations outside the trajectory's time span");
-		f("outside_tree", outside_tree,
-		  "range observations whose sensor lies outside the map's extent");
-	}
-};
-
 /** What a tree node takes on the heap, children arrays and allocator overhead included, on
  *  average (tree size × this bounds the map's memory without walking the tree). */
 constexpr std::size_t kBytesPerNode = 48;
 
-bool endsWith(const std::string& s, const std::string& tail)
-{
-	return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-/** OcTree::writeBinaryConst() without its progress text on stderr: the same header, then the
- *  tree's own binary node encoding. Const: the non-const writeBinary() would prune in place. */
-void writeBinaryTree(const octomap::OcTree& tree, std::ostream& s)
-{
-	s << "# Octomap OcTree binary file\n"
-	  << "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
-	  << "id " << tree.getTreeType() << "\nsize " << tree.size() << "\nres " << tree.getResolution()
-	  << "\ndata\n";
-	if (tree.getRoot()) tree.writeBinaryNode(s, tree.getRoot());
-}
-
-/** map.bt (maximum likelihood) or map.ot (full probabilities), under a temporary name. */
-std::unique_ptr<io::AtomicFile> writeTree(const octomap::OcTree& tree, const std::string& path)
-{
-	auto f = std::make_unique<io::AtomicFile>(path, /*binary=*/true);
-	bool ok = true;
-	if (endsWith(path, ".bt"))
-		writeBinaryTree(tree, f->stream());
-	else
-		ok = tree.write(f->stream());
-	if (!ok || !f->stream()) throw std::runtime_error("cannot write map '" + path + "'");
-	f->close();
-	return f;
-}
 }  // namespace
 
 class OccupancyMapper::Impl
@@ -224,29 +162,7 @@ public:
 		s["points_inserted"] = points_;
 		s["points_skipped"] = {{"non_finite", non_finite_}, {"z_limits", z_limited_}};
 		s["max_range_rays"] = max_range_rays_;
-		std::size_t occ = 0, fr = 0;
-		double occ_v = 0, free_v = 0;
-		for (auto it = tree_.begin_leafs(), end = tree_.end_leafs(); it != end; ++it)
-		{
-			const double v = std::pow(it.getSize(), 3);
-			if (tree_.isNodeOccupied(*it))
-				++occ, occ_v += v;
-			else
-				++fr, free_v += v;
-		}
-		s["leaves_occupied"] = occ;
-		s["leaves_free"] = fr;
-		s["voxels_occupied"] = std::llround(occ_v / std::pow(cfg_.resolution, 3));
-		s["voxels_free"] = std::llround(free_v / std::pow(cfg_.resolution, 3));
-		s["volume_occupied_m3"] = occ_v;
-		s["volume_free_m3"] = free_v;
-		s["tree_nodes"] = tree_.size();
-		s["memory_bytes"] = tree_.memoryUsage();
-		double x0, y0, z0, x1, y1, z1;
-		tree_.getMetricMin(x0, y0, z0);
-		tree_.getMetricMax(x1, y1, z1);
-		s["bbox_min"] = tree_.size() ? json::array({x0, y0, z0}) : json(nullptr);
-		s["bbox_max"] = tree_.size() ? json::array({x1, y1, z1}) : json(nullptr);
+		addTreeSummary(tree_, cfg_.resolution, s);
 		s["insertion_seconds"] = busy_seconds_;
 		s["points_per_second"] = busy_seconds_ > 0 ? json(points_ / busy_seconds_) : json(nullptr);
 		s["snapshots"] = snapshots_;
@@ -405,47 +321,9 @@ private:
 		snapshot(j.pose.t);
 	}
 
-	/** The box of occupancy.csv around `p`, clipped to the tree's extent (OctoMap's box
-	 *  iterator dereferences a null tree when a corner lies outside it); false if empty. */
-	bool occupancyBox(const StampedPose& p, octomap::point3d& lo, octomap::point3d& hi) const
-	{
-		// 2^15 voxels on either side of the origin, less one for rounding.
-		const double edge = (32768 - 1) * tree_.getResolution();
-		const double b = cfg_.occupancy_box;
-		const Eigen::Vector3d l = p.position + Eigen::Vector3d(-b, -b, cfg_.occupancy_z_min);
-		const Eigen::Vector3d h = p.position + Eigen::Vector3d(b, b, cfg_.occupancy_z_max);
-		for (int k = 0; k < 3; ++k)
-		{
-			if (!std::isfinite(l[k]) || !std::isfinite(h[k]) || h[k] < -edge || l[k] > edge)
-				return false;
-			lo(k) = float(std::max(l[k], -edge));
-			hi(k) = float(std::min(h[k], edge));
-		}
-		return true;
-	}
-
 	void logOccupancy(const StampedPose& p, std::size_t points)
 	{
-		octomap::point3d lo, hi;
-		std::size_t occupied = 0;
-		double nearest = INFINITY;
-		if (occupancyBox(p, lo, hi))
-			for (auto it = tree_.begin_leafs_bbx(lo, hi), end = tree_.end_leafs_bbx(); it != end;
-			     ++it)
-			{
-				if (!tree_.isNodeOccupied(*it)) continue;
-				occupied += std::lround(std::pow(it.getSize() / cfg_.resolution, 3));
-				const auto c = it.getCoordinate();
-				nearest =
-				    std::min(nearest, (Eigen::Vector3d(c.x(), c.y(), c.z()) - p.position).norm());
-			}
-		line_.clear();
-		io::appendFixed(line_, p.t, 6);
-		for (double v : {p.position.x(), p.position.y(), p.position.z()})
-			line_ += ',', io::appendFixed(line_, v, 4);
-		line_ += ',' + std::to_string(points) + ',' + std::to_string(occupied) + ',';
-		if (std::isfinite(nearest)) io::appendFixed(line_, nearest, 4);
-		line_ += '\n';
+		appendOccupancyLine(tree_, cfg_, p, points, line_);
 		csv_.stream() << line_;
 	}
 
