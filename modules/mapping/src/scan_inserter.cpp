@@ -176,12 +176,7 @@ void ScanInserter::traceRay(const OcTree& tree, const octomap::point3d& origin,
 	const double resolution = tree.getResolution();
 	for (unsigned int i = 0; i < 3; ++i)
 	{
-		if (direction(i) > 0.0)
-			step[i] = 1;
-		else if (direction(i) < 0.0)
-			step[i] = -1;
-		else
-			step[i] = 0;
+		step[i] = direction(i) > 0.0 ? 1 : (direction(i) < 0.0 ? -1 : 0);
 		if (step[i] != 0)
 		{
 			double voxelBorder = tree.keyToCoord(current_key[i]);
