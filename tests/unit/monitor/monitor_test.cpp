@@ -55,6 +55,22 @@ TEST(Hysteresis, ClearsOnlyBelowTheClearLevelForTheClearDuration)
 
 namespace
 {
+/** The estimate of a robot turning at −1.05 rad/s, 0.67 m/s, with S = Ŝ(γ) = 7 cm and small
+ *  slips, at time t. */
+estimation::EstimatorState turningState(double t)
+{
+	estimation::EstimatorState st;
+	st.t = t;
+	st.velocity_body = {0.67, 0.07, 0};
+	st.yaw_rate = -1.05;
+	st.s_hat = 0.07;
+	st.s_measured = 0.07;
+	st.slip_l = 0.02;
+	st.slip_r = -0.02;
+	st.innovation = {0, 0, 0};
+	return st;
+}
+
 /** A turning robot at 125 Hz (S = Ŝ = 7 cm, small slips) for `seconds`; `f(k, st)` changes
  *  sample k's fields. Returns the ended events; the slide flags and skipped count if asked. */
 std::vector<SlideEvent> drive(double seconds,
@@ -71,15 +87,7 @@ std::vector<SlideEvent> drive(double seconds,
 	m.onWheels({0, 0.02, 8.38, 4.19}, 0.1075, 0.4);  // R = 0.6 m > 0.5 m: no margin warning
 	for (int k = 0; k < seconds * 125; ++k)
 	{
-		estimation::EstimatorState st;
-		st.t = k / 125.0;
-		st.velocity_body = {0.67, 0.07, 0};
-		st.yaw_rate = -1.05;
-		st.s_hat = 0.07;
-		st.s_measured = 0.07;
-		st.slip_l = 0.02;
-		st.slip_r = -0.02;
-		st.innovation = {0, 0, 0};
+		estimation::EstimatorState st = turningState(k / 125.0);
 		f(k, st);
 		const bool flag = m.update(st);
 		if (flags) flags->push_back(flag);
@@ -513,15 +521,10 @@ TEST(SlideMonitor, SWhileTheWheelsStopIsNoSlide)
 		{
 			const double t = k / 125.0, f = t < 3 ? 1.0 : std::max(0.0, 1 - (t - 3) / 0.5);
 			if (k % 3 == 0) m.onWheels({t, 0.024, 8.38 * f, 4.19 * f}, 0.1075, 0.4);
-			estimation::EstimatorState st;
-			st.t = t;
-			st.velocity_body = {0.67 * std::max(f, 0.2), 0.07, 0};
-			st.yaw_rate = -1.05 * std::max(f, 0.3);
-			st.s_hat = 0.07;
+			estimation::EstimatorState st = turningState(t);
+			st.velocity_body.x() *= std::max(f, 0.2);
+			st.yaw_rate *= std::max(f, 0.3);
 			st.s_measured = t > 3.1 && t < 3.5 ? -0.02 : 0.07;
-			st.slip_l = 0.02;
-			st.slip_r = -0.02;
-			st.innovation = {0, 0, 0};
 			m.update(st);
 		}
 		m.finish();
@@ -554,15 +557,8 @@ std::vector<SlideEvent> driveAtWheelRate(double wheel_hz, const std::function<do
 			m.onWheels({t, 0.02, 8.38, 4.19}, 0.1075, 0.4);
 			next_wheel += 1.0 / wheel_hz;
 		}
-		estimation::EstimatorState st;
-		st.t = t;
-		st.velocity_body = {0.67, 0.07, 0};
-		st.yaw_rate = -1.05;
-		st.s_hat = 0.07;
+		estimation::EstimatorState st = turningState(t);
 		st.s_measured = S(t);
-		st.slip_l = 0.02;
-		st.slip_r = -0.02;
-		st.innovation = {0, 0, 0};
 		m.update(st);
 	}
 	m.finish();
