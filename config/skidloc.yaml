@@ -197,7 +197,8 @@ wheel_speeds:               # wheel speeds from encoder tick counts (every key o
                             # its speeds taken over a longer window; 1.0: always one reading
   max_window: 0.25          # ... of at most this [s]
 
-# plugins: [path/to/libother.so]   # extra libraries to load (same as --plugins)
+# plugins: [path/to/libother.so]   # extra libraries to load (same as --plugins); an entry of
+#                           # estimator:, pipeline: or stages: may name its own with plugin:
 # pipeline:                 # the run's own stages, in order (absent: these four); drop or
 #   - class_name: skidloc::SlideMonitorStage    # reorder them. Alerts, states.csv's slide flag
 #   - class_name: skidloc::EstimateFilesStage   # trajectory.tum, states.csv, estimates.rawlog
@@ -208,4 +209,5 @@ wheel_speeds:               # wheel speeds from encoder tick counts (every key o
 # stages:                   # more stages after those of `pipeline:`, by class name
 #   - class_name: skidloc::DdsPublisher   # = replay --dds: odometry, pose, alerts over DDS
 #     params: {flush_timeout: 2.0}        # wait this long for acknowledgements at the end [s]
-#   - class_name: acme::EstimateCounter   # another library's (load it with plugins:)
+#   - class_name: acme::EstimateCounter   # another library's, loaded from its entry's
+#     plugin: build/libacme.so            # plugin: (relative to this file's folder) or plugins:

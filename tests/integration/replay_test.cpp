@@ -458,6 +458,36 @@ TEST_F(Replay, StageFromAnotherLibraryByClassName)
 	EXPECT_EQ(s["poses_written"].get<std::size_t>(), traj.size());
 }
 
+// Issue 34: an entry names the library of its class (`plugin:`, as mp2p_icp's pipelines do),
+// relative to the config's folder; no `plugins:` list or --plugins needed.
+TEST_F(Replay, AStageEntryNamesItsOwnPlugin)
+{
+	const auto dir = freshDir("stage_entry_plugin");
+	const std::string file = (dir / "e.rawlog").string();
+	writeRawlog(file, encoderDrive(robot_, 2.0, 50.0));
+	const auto config = [&](const std::string& name, const std::string& plugin)
+	{
+		const auto cfg = dir / (name + ".yaml");
+		std::ofstream(cfg) << "robot: " << kRobot
+		                   << "\nestimator: skidloc::WheelOdometry\nstages:\n"
+		                   << "  - {class_name: acme::EstimateCounter, plugin: " << plugin
+		                   << ", params: {file: n.txt}}\n";
+		return "--config " + quote(cfg.string());
+	};
+	const auto relative =
+	    fs::relative(fs::path(SKIDLOC_EXAMPLE_STAGE), fs::absolute(dir)).string();
+	ASSERT_FALSE(fs::path(relative).is_absolute());
+	const auto r = replay(file, dir / "out", config("relative", relative));
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	EXPECT_EQ(slurp(dir / "out" / "n.txt"), "100 0\n");
+	EXPECT_EQ(summaryOf(dir / "out")["acme_counter"]["estimates"], 100);
+	// A plugin that is not there: one line naming it.
+	const auto missing = replay(file, dir / "out_missing", config("missing", "no_such_lib.so"));
+	EXPECT_NE(missing.exit_code, 0);
+	EXPECT_EQ(lines(missing.err), 1) << missing.err;
+	EXPECT_NE(missing.err.find("no_such_lib.so"), std::string::npos) << missing.err;
+}
+
 TEST(ReplaySignals, SigintStopsCleanlyWithValidOutputs)
 {
 	const auto dir = freshDir("sigint");

@@ -74,7 +74,15 @@ io::RobotConfig loadRobot(io::YamlSection& root, const std::string& file)
 	return io::RobotConfig::fromYaml(r);
 }
 
-/** `estimator:`, a class name or {class_name, params}. */
+/** A library named in an entry's `plugin:`: relative to the config's folder. */
+std::string pluginPath(const std::string& lib, const std::string& config_file)
+{
+	fs::path p = lib;
+	if (p.is_relative() && !config_file.empty()) p = fs::path(config_file).parent_path() / p;
+	return p.string();
+}
+
+/** `estimator:`, a class name or {class_name, plugin, params}. */
 void loadEstimator(const mrpt::containers::yaml& est, const std::string& file, PipelineConfig& c)
 {
 	if (est.isScalar())
@@ -84,6 +92,7 @@ void loadEstimator(const mrpt::containers::yaml& est, const std::string& file, P
 	}
 	io::YamlSection e(est, file, "estimator");
 	c.estimator_class = e.string("class_name");
+	if (e.has("plugin")) c.plugins.push_back(pluginPath(e.string("plugin"), file));
 	if (e.has("params"))
 	{
 		c.estimator_params = e.node("params");
@@ -103,6 +112,7 @@ std::vector<StageConfig> stageList(io::YamlSection& root, const std::string& key
 		StageConfig sc;
 		sc.path = key + "[" + std::to_string(i++) + "]";
 		sc.class_name = st.string("class_name");
+		if (st.has("plugin")) sc.plugin = pluginPath(st.string("plugin"), root.file());
 		if ((sc.has_params = st.has("params")))
 		{
 			sc.params = st.node("params");
@@ -159,10 +169,24 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 		c.dds = root.node("dds");
 		if (!c.dds.isMap()) root.fail("dds", "expected a map of DDS settings");
 	}
-	if (root.has("plugins")) c.plugins = root.strings("plugins");
+	if (root.has("plugins"))
+	{
+		const auto listed = root.strings("plugins");
+		c.plugins.insert(c.plugins.begin(), listed.begin(), listed.end());
+	}
 	// Classes are checked when the run starts: a plugin may register them.
 	if (root.has("pipeline")) c.pipeline = stageList(root, "pipeline");
 	if (root.has("stages")) c.stages = stageList(root, "stages");
+	// Each entry's plugin: loaded with the `plugins:` list (each library once).
+	const auto addPlugins = [&](const std::vector<StageConfig>& list)
+	{
+		for (const auto& sc : list)
+			if (!sc.plugin.empty() &&
+			    std::find(c.plugins.begin(), c.plugins.end(), sc.plugin) == c.plugins.end())
+				c.plugins.push_back(sc.plugin);
+	};
+	if (c.pipeline) addPlugins(*c.pipeline);
+	addPlugins(c.stages);
 	root.rejectUnknownKeys();
 	return c;
 }

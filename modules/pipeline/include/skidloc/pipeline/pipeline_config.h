@@ -21,6 +21,9 @@ struct StageConfig
 	mrpt::containers::yaml params = mrpt::containers::yaml::Map();
 	bool has_params = false;  ///< `params:` was given (possibly empty)
 	std::string path;         ///< "stages[i]", "pipeline[i]", for errors
+	/** `plugin:`, the library that registers the class (relative: to the config's folder);
+	 *  also appended to PipelineConfig::plugins, which are loaded before the run. */
+	std::string plugin;
 };
 
 struct PipelineConfig
