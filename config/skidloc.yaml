@@ -210,4 +210,4 @@ wheel_speeds:               # wheel speeds from encoder tick counts (every key o
 #   - class_name: skidloc::DdsPublisher   # = replay --dds: odometry, pose, alerts over DDS
 #     params: {flush_timeout: 2.0}        # wait this long for acknowledgements at the end [s]
 #   - class_name: acme::EstimateCounter   # another library's, loaded from its entry's
-#     plugin: build/libacme.so            # plugin: (relative to this file's folder) or plugins:
+#     plugin: /opt/acme/lib/libacme.so    # plugin: (a relative path: to this file's folder) or plugins:

@@ -27,7 +27,7 @@ while [ $# -gt 0 ]; do
     --json) fmt=--json ;;
     --rbpf) rbpf=1 ;;
     --pf) [ $# -ge 2 ] || { echo "$usage" >&2; exit 2; }; pf_map=$(realpath "$2"); shift ;;
-    --scans) [ $# -ge 2 ] || { echo "$usage" >&2; exit 2; }; scans=$2; shift ;;
+    --scans) [ $# -ge 2 ] || { echo "$usage" >&2; exit 2; }; scans=${2// /}; shift ;;
     -*) echo "$usage" >&2; exit 2 ;;
     *) if [ -z "$rawlog" ]; then rawlog=$(realpath "$1"); elif [ -z "$out" ]; then out=$1; else echo "$usage" >&2; exit 2; fi ;;
   esac
@@ -68,11 +68,11 @@ declare -A apps_of  # per odometry: the rawlog the apps read
   --mrpt-odometry "$out/corrected.rawlog"
 range_labels=$(labels_of "$out/corrected.rawlog")
 if [ -z "$scans" ]; then
-  if grep -qx lidar2d <<< "$range_labels"; then scans=lidar2d
+  if grep -qxF lidar2d <<< "$range_labels"; then scans=lidar2d
   else scans=$(paste -sd, <<< "$range_labels"); fi
 fi
 for l in ${scans//,/ }; do
-  grep -qx -- "$l" <<< "$range_labels" ||
+  grep -qxF -- "$l" <<< "$range_labels" ||
     { echo "mrpt_apps.sh: --scans $l: $rawlog has no range observations with that label (it has: $(paste -sd' ' <<< "$range_labels"))" >&2; exit 1; }
 done
 # The range sensors the apps do not see (removed from the map's rawlog too).

@@ -98,7 +98,8 @@ if [ "$real" = 1 ] && [ -d "$data" ]; then
           --out "$d/x.slides.json"
         # what the run's IMU says of the labelled lateral velocity changes
         python3 scripts/slide_observability.py "$run_dir/imu.csv" "$d/x.gt.tum" \
-          "$d/x.slides.json" --name "$name/$run" >> "$tmp/observability.jsonl"
+          "$d/x.slides.json" --name "$name/$run" >> "$tmp/observability.jsonl" ||
+          echo "slide_alert_eval.sh: $name/$run: no observability row (see the line above)" >&2
         $bin eval --json --gt "$d/x.gt.tum" --est "$d/out/trajectory.tum" \
           --slides "$d/x.slides.json" --alerts "$d/out/alerts.jsonl" > "$d/eval.json"
         echo "real $name $run 0 $d/eval.json" >> "$tmp/runs.txt"

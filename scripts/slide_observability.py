@@ -31,16 +31,20 @@ import statistics
 import sys
 
 
+def fail(msg):
+    sys.exit(f"slide_observability.py: {msg}")
+
+
 def read_imu(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
-        sys.exit(f"slide_observability.py: {path}: no IMU rows")
+        fail(f"{path}: no IMU rows")
     try:
         return ([float(r["t"]) for r in rows], [float(r["gz"]) for r in rows],
                 [float(r["ay"]) for r in rows])
-    except (KeyError, ValueError) as e:
-        sys.exit(f"slide_observability.py: {path}: column t, gz or ay missing or not a number ({e})")
+    except (KeyError, ValueError, TypeError) as e:
+        fail(f"{path}: column t, gz or ay missing or not a number ({e!r})")
 
 
 def read_tum(path):
@@ -50,11 +54,14 @@ def read_tum(path):
             if not line.strip() or line.startswith("#"):
                 continue
             v = line.split()
-            if len(v) != 8:
-                sys.exit(f"slide_observability.py: {path}:{n}: a TUM line has 8 numbers")
-            tt, px, py, _pz, qx, qy, qz, qw = map(float, v)
+            try:
+                tt, px, py, _pz, qx, qy, qz, qw = map(float, v)
+            except ValueError:
+                fail(f"{path}:{n}: a TUM line has 8 numbers")
             t.append(tt), x.append(px), y.append(py)
             yaw.append(math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz)))
+    if len(t) < 4:
+        fail(f"{path}: fewer than 4 poses")
     for i in range(1, len(yaw)):  # unwrap
         while yaw[i] - yaw[i - 1] > math.pi:
             yaw[i] -= 2 * math.pi
@@ -115,10 +122,16 @@ def main():
     ap.add_argument("--window", type=float, default=0.5, help="integration window T [s]")
     ap.add_argument("--name", default="")
     a = ap.parse_args()
+    if not a.window > 0:
+        fail(f"--window {a.window}: must be > 0")
     t, gz, ay = read_imu(a.imu)
     gt, gx, gy, gyaw = read_tum(a.gt)
-    with open(a.slides) as f:
-        labels = json.load(f)
+    try:
+        with open(a.slides) as f:
+            labels = json.load(f)
+        intervals = [(float(iv["start"]), float(iv["end"])) for iv in labels.get("intervals", [])]
+    except (ValueError, KeyError, TypeError, AttributeError) as e:
+        fail(f"{a.slides}: not a slides file of skidloc label-slides ({e!r})")
     # The reference's body velocities (3-sample smoothing, central differences).
     sx, sy, syaw = moving_mean(gx, 3), moving_mean(gy, 3), moving_mean(gyaw, 3)
     vx_w, vy_w = gradient(sx, gt), gradient(sy, gt)
@@ -128,8 +141,12 @@ def main():
     t = [q for q, k in zip(t, inside) if k]
     gz = [q for q, k in zip(gz, inside) if k]
     ay = [q for q, k in zip(ay, inside) if k]
+    if len(t) < 3:
+        fail(f"{a.imu}: fewer than 3 IMU samples inside the reference's time span ({a.gt})")
     u, v = interp(t, gt, u_ref), interp(t, gt, v_ref)
     dt = statistics.median(b - a_ for a_, b in zip(t, t[1:]))
+    if not dt > 0:
+        fail(f"{a.imu}: the IMU's median sample interval is {dt} s (repeated times?)")
     lat = [a_ - w * s for a_, w, s in zip(ay, gz, u)]
     slow = moving_mean(lat, max(1, round(5.0 / dt)))
     lat = [a_ - b for a_, b in zip(lat, slow)]
@@ -138,8 +155,8 @@ def main():
     for x in lat:
         pre.append(pre[-1] + x * dt)
     sliding = [False] * len(t)
-    for iv in labels.get("intervals", []):
-        lo, hi = bisect.bisect_left(t, iv["start"]), bisect.bisect_right(t, iv["end"])
+    for start, end in intervals:
+        lo, hi = bisect.bisect_left(t, start), bisect.bisect_right(t, end)
         for i in range(lo, hi):
             sliding[i] = True
     imu_dv, ref_dv, slide_dv = [], [], []
@@ -151,10 +168,11 @@ def main():
         if sliding[i + W]:
             slide_dv.append(abs(v[i + W] - v[i]))
     if len(imu_dv) < 10:
-        sys.exit(f"slide_observability.py: {a.imu}: fewer than 10 windows in motion")
+        fail(f"{a.imu}: fewer than 10 windows in motion")
+    c = corr(imu_dv, ref_dv)
     print(json.dumps({
         "run": a.name or a.imu, "window_s": a.window, "imu_hz": round(1 / dt, 1),
-        "windows": len(imu_dv), "corr": round(corr(imu_dv, ref_dv), 3),
+        "windows": len(imu_dv), "corr": round(c, 3) if math.isfinite(c) else None,
         "imu_std": round(statistics.pstdev(imu_dv), 4),
         "ref_std": round(statistics.pstdev(ref_dv), 4),
         "slide_windows": len(slide_dv),
@@ -162,4 +180,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except OSError as e:
+        fail(f"{e.filename}: {e.strerror}")

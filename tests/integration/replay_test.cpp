@@ -486,6 +486,8 @@ TEST_F(Replay, AStageEntryNamesItsOwnPlugin)
 	EXPECT_NE(missing.exit_code, 0);
 	EXPECT_EQ(lines(missing.err), 1) << missing.err;
 	EXPECT_NE(missing.err.find("no_such_lib.so"), std::string::npos) << missing.err;
+	EXPECT_NE(missing.err.find("stages[0].plugin"), std::string::npos) << missing.err;
+	EXPECT_FALSE(fs::exists(dir / "out_missing")) << "a config error: nothing written";
 }
 
 TEST(ReplaySignals, SigintStopsCleanlyWithValidOutputs)

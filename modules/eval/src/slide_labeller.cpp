@@ -207,9 +207,6 @@ void checkFrame(const std::vector<double>& wz_ref, const std::vector<double>& wz
 	}
 }
 
-/** Ŝ(γ) of (10) fitted to the reference's turning samples (|ψ̇| ≥ 0.3 rad/s, moving),
- *  twice more without those beyond the margin (the slides); a constant S (their median) when
- *  the turns are too alike for (10)'s slope or the fit leaves the wheelbase. */
 /** One time step of the labeller: the reference's body velocities against the wheels' γ. */
 struct Row
 {
@@ -246,6 +243,9 @@ void labelRows(const std::vector<Row>& rows, const SlideLabelOptions& o, SlideLa
 	for (const auto& s : l.slides) l.sliding_time += s.end - s.start;
 }
 
+/** Ŝ(γ) of (10) fitted to the reference's turning samples (|ψ̇| ≥ 0.3 rad/s, moving),
+ *  twice more without those beyond the margin (the slides); a constant S (their median) when
+ *  the turns are too alike for (10)'s slope or the fit leaves the wheelbase. */
 template <class Rows>
 Kinematics fitKinematics(const Rows& rows, const io::RobotConfig& robot, double margin,
                          double min_speed)

@@ -74,11 +74,13 @@ io::RobotConfig loadRobot(io::YamlSection& root, const std::string& file)
 	return io::RobotConfig::fromYaml(r);
 }
 
-/** A library named in an entry's `plugin:`: relative to the config's folder. */
-std::string pluginPath(const std::string& lib, const std::string& config_file)
+/** The library an entry's `plugin:` names, relative to the config's folder; a file that is
+ *  not there is an error naming the key. */
+std::string pluginPath(io::YamlSection& entry, const std::string& config_file)
 {
-	fs::path p = lib;
+	fs::path p = entry.string("plugin");
 	if (p.is_relative() && !config_file.empty()) p = fs::path(config_file).parent_path() / p;
+	if (!fs::is_regular_file(p)) entry.fail("plugin", "no library at '" + p.string() + "'");
 	return p.string();
 }
 
@@ -92,7 +94,7 @@ void loadEstimator(const mrpt::containers::yaml& est, const std::string& file, P
 	}
 	io::YamlSection e(est, file, "estimator");
 	c.estimator_class = e.string("class_name");
-	if (e.has("plugin")) c.plugins.push_back(pluginPath(e.string("plugin"), file));
+	if (e.has("plugin")) c.plugins.push_back(pluginPath(e, file));
 	if (e.has("params"))
 	{
 		c.estimator_params = e.node("params");
@@ -112,7 +114,7 @@ std::vector<StageConfig> stageList(io::YamlSection& root, const std::string& key
 		StageConfig sc;
 		sc.path = key + "[" + std::to_string(i++) + "]";
 		sc.class_name = st.string("class_name");
-		if (st.has("plugin")) sc.plugin = pluginPath(st.string("plugin"), root.file());
+		if (st.has("plugin")) sc.plugin = pluginPath(st, root.file());
 		if ((sc.has_params = st.has("params")))
 		{
 			sc.params = st.node("params");

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -540,7 +541,8 @@ namespace
 {
 /** The turning robot of drive() with its wheels read at `wheel_hz` and S = `S(t)`. */
 std::vector<SlideEvent> driveAtWheelRate(double wheel_hz, const std::function<double(double)>& S,
-                                         const SlideMonitor::Parameters& p = {})
+                                         const SlideMonitor::Parameters& p = {},
+                                         const std::function<double(double)>& slip = {})
 {
 	std::vector<SlideEvent> ended;
 	SlideMonitor m(p, 0.5,
@@ -559,6 +561,7 @@ std::vector<SlideEvent> driveAtWheelRate(double wheel_hz, const std::function<do
 		}
 		estimation::EstimatorState st = turningState(t);
 		st.s_measured = S(t);
+		if (slip) st.slip_l = slip(t);
 		m.update(st);
 	}
 	m.finish();
@@ -580,6 +583,22 @@ TEST(SlideMonitor, AtLowWheelRatesEvidenceMustOutlastTwoWheelReadings)
 	SlideMonitor::Parameters off;
 	off.min_wheel_intervals = 0;
 	EXPECT_EQ(driveAtWheelRate(6.5, S, off).size(), 2u);
+}
+
+TEST(SlideMonitor, AtLowWheelRatesASlipMustOutlastTwoWheelReadingsToo)
+{
+	// |λ| 0.5 (above slip_raise, 0.35) for 0.2 s at 4 s and for 0.6 s at 7 s, S on the model.
+	const auto S = [](double) { return 0.07; };
+	const auto slip = [](double t)
+	{ return (t > 4 && t < 4.2) || (t > 7 && t < 7.6) ? 0.5 : 0.02; };
+	const auto count = [](const std::vector<SlideEvent>& ev)
+	{
+		return std::count_if(ev.begin(), ev.end(),
+		                     [](const SlideEvent& e) { return e.cause == SlideCause::slip; });
+	};
+	const auto low = driveAtWheelRate(6.5, S, {}, slip);
+	EXPECT_EQ(count(low), 1);
+	EXPECT_EQ(count(driveAtWheelRate(50, S, {}, slip)), 2);
 }
 
 TEST(SlideMonitor, NothingIsRaisedWhileTheEstimateSettlesAtTheStart)
