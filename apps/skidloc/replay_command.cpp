@@ -7,9 +7,9 @@
 #include "run_report.h"
 #include "signals.h"
 
+#include <skidloc/dds/dds_stages.h>
 #include <skidloc/io/errors.h>
 #include <skidloc/io/robot_config.h>
-#include <skidloc/dds/dds_stages.h>
 #include <skidloc/pipeline/mrpt_odometry.h>
 #include <skidloc/pipeline/plugins.h>
 #include <skidloc/pipeline/replay.h>

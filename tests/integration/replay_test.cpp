@@ -474,8 +474,7 @@ TEST_F(Replay, AStageEntryNamesItsOwnPlugin)
 		                   << ", params: {file: n.txt}}\n";
 		return "--config " + quote(cfg.string());
 	};
-	const auto relative =
-	    fs::relative(fs::path(SKIDLOC_EXAMPLE_STAGE), fs::absolute(dir)).string();
+	const auto relative = fs::relative(fs::path(SKIDLOC_EXAMPLE_STAGE), fs::absolute(dir)).string();
 	ASSERT_FALSE(fs::path(relative).is_absolute());
 	const auto r = replay(file, dir / "out", config("relative", relative));
 	ASSERT_EQ(r.exit_code, 0) << r.output;
