@@ -1,4 +1,5 @@
 #include <skidloc/eval/effective_geometry.h>
+#include <skidloc/eval/planar_track.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,26 +29,10 @@ struct Timed
 	double t, dt, value;
 };
 
-double yawOf(const Eigen::Quaterniond& q)
-{
-	return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
-}
-
 /** The reference at time t (interpolated), or false when no sample is within max_gap. */
-struct ReferenceTrack
+struct ReferenceTrack : PlanarTrack
 {
-	std::vector<double> t, x, y, yaw;  ///< yaw unwrapped
-
-	explicit ReferenceTrack(const std::vector<io::StampedPose>& ref)
-	{
-		for (const auto& p : ref)
-		{
-			double a = yawOf(p.orientation);
-			if (!yaw.empty()) a = yaw.back() + std::remainder(a - yaw.back(), 2 * M_PI);
-			t.push_back(p.t), x.push_back(p.position.x()), y.push_back(p.position.y()),
-			    yaw.push_back(a);
-		}
-	}
+	using PlanarTrack::PlanarTrack;
 
 	bool at(double time, double max_gap, double out[3]) const
 	{

@@ -1,3 +1,4 @@
+#include <skidloc/eval/planar_track.h>
 #include <skidloc/eval/slide_labeller.h>
 #include <skidloc/io/errors.h>
 #include <skidloc/kinematics/s_model_fit.h>
@@ -10,11 +11,6 @@ namespace skidloc::eval
 {
 namespace
 {
-double yawOf(const Eigen::Quaterniond& q)
-{
-	return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
-}
-
 double median(std::vector<double> v)
 {
 	if (v.empty()) return 0;
@@ -30,20 +26,13 @@ std::string fmt(const char* f, double a, double b = 0)
 }
 
 /** The reference as arrays (yaw unwrapped) with its bad stretches marked. */
-struct Track
+struct Track : PlanarTrack
 {
-	std::vector<double> t, x, y, yaw;
 	std::vector<Interval> bad;  ///< gaps and jumps, widened by the smoothing
 
 	Track(const std::vector<io::StampedPose>& ref, const SlideLabelOptions& o, SlideLabels& l)
+	    : PlanarTrack(ref)
 	{
-		for (const auto& p : ref)
-		{
-			double a = yawOf(p.orientation);
-			if (!yaw.empty()) a = yaw.back() + std::remainder(a - yaw.back(), 2 * M_PI);
-			t.push_back(p.t), x.push_back(p.position.x()), y.push_back(p.position.y()),
-			    yaw.push_back(a);
-		}
 		for (std::size_t i = 1; i < t.size(); ++i)
 		{
 			const double dt = t[i] - t[i - 1];
