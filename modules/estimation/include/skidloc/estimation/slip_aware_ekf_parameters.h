@@ -4,6 +4,9 @@
 // gate, the standstill updates and the online calibration. Every key with its unit is in
 // config/skidloc.yaml; loadFrom() reads and checks them.
 
+#include <skidloc/estimation/constraint_gate.h>
+#include <skidloc/estimation/ekf_core.h>
+
 #include <string>
 #include <vector>
 
