@@ -171,6 +171,11 @@ void SlideMonitor::onWheels(const estimation::WheelSpeedSample& s, double r, dou
 		wheel_interval_ =
 		    wheel_interval_ > 0 ? wheel_interval_ + 0.1 * (gap - wheel_interval_) : gap;
 	if (!(s.t <= wheel_t_)) wheel_t_ = s.t;
+	// The wheel-driven causes' evidence must outlast min_wheel_intervals of them.
+	const double wheel_min_duration =
+	    std::max(p_.min_duration, p_.min_wheel_intervals * wheel_interval_);
+	s_spike_.h.setMinDuration(wheel_min_duration);
+	slip_.h.setMinDuration(wheel_min_duration);
 	// The commanded turn, without slip: y_Gc = (W/2)(ω_L + ω_R)/(ω_R − ω_L) (docs/equations.md).
 	const double moving = std::abs(s.omega_l) + std::abs(s.omega_r);
 	const double diff = s.omega_r - s.omega_l;
@@ -258,10 +263,6 @@ bool SlideMonitor::update(const estimation::EstimatorState& st)
 	                     std::abs(st.velocity_body.x()) >= p_.min_speed && st.t > transient_until_;
 	const SRise rise = s_valid ? smoothS(st) : SRise{};
 	last_t_ = st.t;
-	const double wheel_min_duration =
-	    std::max(p_.min_duration, p_.min_wheel_intervals * wheel_interval_);
-	s_spike_.h.setMinDuration(wheel_min_duration);
-	slip_.h.setMinDuration(wheel_min_duration);
 	const bool moving = std::abs(st.velocity_body.x()) >= p_.min_speed;
 	if (!moving)
 		moving_since_ = NAN;

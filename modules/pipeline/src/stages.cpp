@@ -1,6 +1,6 @@
 // Stages created by class name from a config's `pipeline:` and `stages:` lists, and the
 // built-in ones: the slide monitor, the estimate files, the alert file, the occupancy mapper
-// (the default `pipeline:`) and the DDS publisher.
+// (the default `pipeline:`); the DDS publisher is modules/dds's (dds_stages.h).
 
 #include <skidloc/dynamics/stability.h>
 #include <skidloc/dynamics/steady_turn.h>
