@@ -103,6 +103,9 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 		cal.s0_std = an.s0 * std::sqrt(c.P(kS0, kS0));
 		cal.s1_std = an.s1 * std::sqrt(c.P(kS1, kS1));
 		cal.wheel_scale_std = std::sqrt(c.P(kWheelScale, kWheelScale));
+		cal.s_samples = events_.calibration_s_samples;
+		cal.wheel_scale_samples = events_.calibration_wheel_samples;
+		cal.track_width_samples = track_width_.samples();
 		if (calibrating_wheels_)  // NaN when not estimated, like every parameter held
 		{
 			cal.effective_track_width = track_width_.value();

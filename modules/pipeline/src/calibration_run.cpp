@@ -1,5 +1,4 @@
 #include <skidloc/estimation/slip_aware_ekf.h>
-#include <skidloc/io/csv_table.h>
 #include <skidloc/io/gnuplot.h>
 #include <skidloc/io/yaml_section.h>
 #include <skidloc/kinematics/s_model.h>
@@ -23,7 +22,9 @@ namespace
  *  with 8 Hz wheels learns as much from a turn as a 125 Hz one, in fewer samples. */
 constexpr double kObservableShare = 0.5;
 
-/** The config's estimator with the calibration of both Ŝ(γ) and the wheels switched on. */
+/** The config's estimator with the calibration of both Ŝ(γ) and the wheels switched on, and
+ *  the slide monitor as its one stage (the recorder below reads its `sliding` note); no
+ *  output files but summary.json. */
 PipelineConfig calibratingConfig(PipelineConfig c)
 {
 	if (c.estimator_class != "skidloc::SlipAwareEKF")
@@ -35,46 +36,64 @@ PipelineConfig calibratingConfig(PipelineConfig c)
 	p["estimate_biases"] = true;
 	p["model_errors"] = true;
 	p["online_calibration"] = "true";
-	// The run's states.csv, with the monitor's slide flags, is what the residual is read
-	// from: the default stages, whatever the config's `pipeline:` and `stages:` say.
-	c.pipeline.reset();
+	StageConfig monitor;
+	monitor.class_name = "skidloc::SlideMonitorStage";
+	monitor.path = "pipeline[0]";
+	c.pipeline = std::vector<StageConfig>{monitor};
 	c.stages.clear();
 	return c;
 }
 
-CalibratedParameter parameter(const nlohmann::json& cal, const nlohmann::json& events,
-                              const char* key, const char* samples_key, double prior,
+/** The calibration's sink: the estimator's own online calibration at the last estimate, and
+ *  S − Ŝ(γ) over the turning, non-sliding estimates, read as the run goes. */
+class CalibrationRecorder : public Stage
+{
+public:
+	std::string name() const override { return "calibration"; }
+	void onNotedEstimate(const estimation::EstimatorState& st, const EstimateNotes& notes) override
+	{
+		last_ = st.calibration;
+		const bool row = index_++ % 3 == 0;  // the plot's points: every third estimate
+		if (notes.sliding || !std::isfinite(st.s_measured) || std::abs(st.yaw_rate) < kTurning)
+			return;
+		if (row && std::isfinite(st.gamma)) points.emplace_back(st.gamma, st.s_measured);
+		if (!std::isfinite(st.s_hat)) return;
+		const double e = st.s_measured - st.s_hat;
+		sum_sq_ += e * e;
+		turning_gamma_.push_back(std::abs(st.gamma));
+	}
+	const estimation::EstimatorState::Calibration& last() const { return last_; }
+	/** RMS of S − Ŝ, its sample count and the median |γ| of those samples into r. */
+	void residual(CalibrationResult& r)
+	{
+		r.residual_n = turning_gamma_.size();
+		r.residual_rms = r.residual_n ? std::sqrt(sum_sq_ / r.residual_n) : 0.0;
+		if (turning_gamma_.empty()) return;
+		const auto mid = turning_gamma_.begin() + turning_gamma_.size() / 2;
+		std::nth_element(turning_gamma_.begin(), mid, turning_gamma_.end());
+		r.gamma_median = *mid;
+	}
+	std::vector<std::pair<double, double>> points;  ///< (γ, S [m]) for the plot
+
+private:
+	static constexpr double kTurning = 0.3;  ///< |ψ̇| [rad/s] at which S is measured well
+	estimation::EstimatorState::Calibration last_;
+	std::size_t index_ = 0;
+	double sum_sq_ = 0;
+	std::vector<double> turning_gamma_;
+};
+
+CalibratedParameter parameter(double value, double std, std::size_t samples, double prior,
                               double prior_std)
 {
 	CalibratedParameter p;
 	p.prior = prior;
 	p.prior_std = prior_std;
-	p.value = cal.value(key, prior);
-	p.std = cal.value(std::string(key) + "_std", prior_std);
-	p.samples = events.value(samples_key, std::size_t{0});
+	p.value = std::isfinite(value) ? value : prior;
+	p.std = std::isfinite(std) ? std : prior_std;
+	p.samples = samples;
 	p.observable = p.std < kObservableShare * prior_std;
 	return p;
-}
-
-/** RMS of S − Ŝ over the turning, non-sliding rows of states.csv. */
-void residual(const std::string& states, CalibrationResult& r)
-{
-	const auto t = io::CsvTable::read(states);
-	const auto s = t.numbers("s_measured"), sh = t.numbers("s_hat"), w = t.numbers("yaw_rate"),
-	           slide = t.numbers("slide");
-	const auto g = t.numbers("gamma");
-	std::vector<double> turning;
-	double sum = 0;
-	for (std::size_t i = 0; i < s.size(); ++i)
-		if (std::isfinite(s[i]) && std::isfinite(sh[i]) && std::abs(w[i]) >= 0.3 && slide[i] == 0)
-			sum += (s[i] - sh[i]) * (s[i] - sh[i]), ++r.residual_n,
-			    turning.push_back(std::abs(g[i]));
-	r.residual_rms = r.residual_n ? std::sqrt(sum / r.residual_n) : 0.0;
-	if (!turning.empty())
-	{
-		std::nth_element(turning.begin(), turning.begin() + turning.size() / 2, turning.end());
-		r.gamma_median = turning[turning.size() / 2];
-	}
 }
 /** Ŝ(γ) of what was observable into r.robot, or the prior kept (and said why). */
 void writeSModel(CalibrationResult& r, const io::RobotConfig& prior)
@@ -189,12 +208,13 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	opt.out_dir = o.work_dir;
 	opt.map = false;
 	opt.write_estimates_rawlog = false;
+	const auto rec = std::make_shared<CalibrationRecorder>();
+	opt.stages.push_back(rec);
 	const ReplayResult res = runReplay(opt, stop);
 	if (!res.error.empty()) throw std::runtime_error(res.error);
 	if (!res.fallback.empty())
 		throw std::runtime_error(o.rawlog + ": no IMU data: calibration needs an IMU and wheels");
-	const auto& sum = res.summary;
-	if (sum.value("samples", nlohmann::json::object()).value("wheel_speeds", 0) == 0)
+	if (res.wheel_samples == 0)
 		throw std::runtime_error(o.rawlog + ": no wheel data: calibration needs wheel speeds");
 
 	CalibrationResult r;
@@ -206,17 +226,18 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	io::YamlSection params(o.config.estimator_params, o.config.file, "estimator.params");
 	ep.loadFrom(params);
 	const double sd_log = ep.sAnchorStd(prior.s_model_fitted), sd_k = ep.wheel_scale_std;
-	const auto cal = sum.value("calibration", nlohmann::json::object());
-	const auto ev = sum.value("estimator_events", nlohmann::json::object());
-	r.s0 = parameter(cal, ev, "s0", "calibration_s_samples", an.s0, an.s0 * sd_log);
-	r.s1 = parameter(cal, ev, "s1", "calibration_s_samples", an.s1, an.s1 * sd_log);
-	r.wheel_scale = parameter(cal, ev, "wheel_scale", "calibration_wheel_samples", 1.0, sd_k);
+	const auto& cal = rec->last();
+	r.s0 = parameter(cal.s0, cal.s0_std, cal.s_samples, an.s0, an.s0 * sd_log);
+	r.s1 = parameter(cal.s1, cal.s1_std, cal.s_samples, an.s1, an.s1 * sd_log);
+	r.wheel_scale =
+	    parameter(cal.wheel_scale, cal.wheel_scale_std, cal.wheel_scale_samples, 1.0, sd_k);
 	const double w0 = prior.yawTrackWidth();
-	r.track_width = parameter(cal, ev, "effective_track_width", "calibration_track_samples", w0,
-	                          w0 * ep.trackWidthStd(prior.effective_track_width > 0));
-	r.duration = sum.value("duration", 0.0);
-	r.states_csv = o.work_dir + "/states.csv";
-	residual(r.states_csv, r);
+	r.track_width =
+	    parameter(cal.effective_track_width, cal.effective_track_width_std,
+	              cal.track_width_samples, w0, w0 * ep.trackWidthStd(prior.effective_track_width > 0));
+	r.duration = res.duration;
+	rec->residual(r);
+	r.s_points = std::move(rec->points);
 
 	r.robot = prior;
 	writeSModel(r, prior);
@@ -225,7 +246,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 		r.robot.wheel_radius = prior.wheel_radius * r.wheel_scale.value;
 	else
 		r.wheel_scale.value = 1.0;
-	writeTrackWidth(r, prior, cal.value("wheel_scale", 1.0));
+	writeTrackWidth(r, prior, std::isfinite(cal.wheel_scale) ? cal.wheel_scale : 1.0);
 	if (!r.s0.observable && !r.s1.observable && !r.wheel_scale.observable &&
 	    !r.track_width.observable)
 		r.warnings.push_back(
@@ -240,8 +261,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 		              100 * (r.wheel_scale.value - 1));
 		r.warnings.push_back(b);
 	}
-	if (sum.contains("warnings"))
-		for (const auto& w : sum["warnings"]) r.warnings.push_back(w.get<std::string>());
+	r.warnings.insert(r.warnings.end(), res.warnings.begin(), res.warnings.end());
 	return r;
 }
 
@@ -296,14 +316,8 @@ void plotCalibration(const CalibrationResult& r, const std::string& png)
 {
 	const auto data = std::filesystem::path(png).replace_extension(".samples.tmp");
 	{
-		const auto t = io::CsvTable::read(r.states_csv);
-		const auto s = t.numbers("s_measured"), g = t.numbers("gamma"), w = t.numbers("yaw_rate"),
-		           slide = t.numbers("slide");
 		std::ofstream d(data);
-		for (std::size_t i = 0; i < s.size(); i += 3)
-			if (std::isfinite(s[i]) && std::isfinite(g[i]) && std::abs(w[i]) >= 0.3 &&
-			    slide[i] == 0)
-				d << g[i] << ' ' << s[i] * 100 << '\n';
+		for (const auto& [g, s] : r.s_points) d << g << ' ' << s * 100 << '\n';
 	}
 	const auto curve = [](const char* name, double s0, double s1)
 	{

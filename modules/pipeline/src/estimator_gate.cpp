@@ -1,8 +1,23 @@
+#include <skidloc/estimation/estimator_factory.h>
+#include <skidloc/io/yaml_section.h>
 #include <skidloc/pipeline/estimator_gate.h>
 #include <skidloc/pipeline/time_orderer.h>
 
 namespace skidloc::pipeline
 {
+std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::string& cls,
+                                         const mrpt::containers::yaml& params)
+{
+	auto est = estimation::createEstimator(cls);
+	// `scheme:` (the config's top level, or --scheme) is the estimator's parameter `scheme`,
+	// checked like any other: an estimator without one says so.
+	mrpt::containers::yaml with_scheme = params;
+	if (c.scheme) with_scheme["scheme"] = *c.scheme;
+	io::YamlSection p(with_scheme, c.file, "estimator.params");
+	est->initialize(c.robot, p);
+	return est;
+}
+
 EstimatorGate::EstimatorGate(std::shared_ptr<Estimator> primary, std::string fallback_class,
                              Factory factory, double decide_after)
     : active_(std::move(primary)),

@@ -1,13 +1,7 @@
-#include <skidloc/dynamics/stability.h>
-#include <skidloc/dynamics/steady_turn.h>
-#include <skidloc/estimation/estimator_factory.h>
-#include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/class_cast.h>
 #include <skidloc/io/rawlog_items.h>
 #include <skidloc/io/rawlog_reader.h>
-#include <skidloc/mapping/occupancy_mapper.h>
-#include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/data_checks.h>
 #include <skidloc/pipeline/estimator_gate.h>
@@ -37,19 +31,6 @@ namespace skidloc::pipeline
 namespace
 {
 using nlohmann::json;
-
-std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::string& cls,
-                                         const mrpt::containers::yaml& params)
-{
-	auto est = estimation::createEstimator(cls);
-	// `scheme:` (the config's top level, or --scheme) is the estimator's parameter `scheme`,
-	// checked like any other: an estimator without one says so.
-	mrpt::containers::yaml with_scheme = params;
-	if (c.scheme) with_scheme["scheme"] = *c.scheme;
-	io::YamlSection p(with_scheme, c.file, "estimator.params");
-	est->initialize(c.robot, p);
-	return est;
-}
 
 /** A built-in stage listed twice (in `pipeline:` and `stages:` together) would write the
  *  same files twice: an error naming the second entry. */
@@ -167,7 +148,7 @@ public:
 		const bool have_t = first_time_ <= last_time_;
 		s["data_start"] = have_t ? json(first_time_) : json(nullptr);
 		s["data_end"] = have_t ? json(last_time_) : json(nullptr);
-		const double duration = have_t ? last_time_ - first_time_ : 0.0;
+		const double duration = this->duration();
 		s["duration"] = duration;
 		s["wall_time"] = wall_time;
 		s["realtime_factor"] = wall_time > 0 ? json(duration / wall_time) : json(nullptr);
@@ -180,10 +161,7 @@ public:
 			s["calibration"] = calibrationSummary(st, opt_.config);
 		s["status"] = status;
 		if (!error.empty()) s["error"] = error;
-		json warnings = json::array();
-		if (!warning_.empty()) warnings.push_back(warning_);
-		for (const auto& w : checks_.warnings()) warnings.push_back(w);
-		if (const auto w = adapter_.encoders().warning()) warnings.push_back(*w);
+		const json warnings = this->warnings();
 		if (const auto& e = adapter_.encoders(); e.windowedReadings() > 0)
 			s["wheel_speeds"] = {{"encoder_step_ticks", e.step()},
 			                     {"window", e.window()},
@@ -198,6 +176,16 @@ public:
 	}
 
 	bool hasMotionSource() const { return gate_.wheelSamples() + gate_.odometrySamples() > 0; }
+	double duration() const { return first_time_ <= last_time_ ? last_time_ - first_time_ : 0.0; }
+	std::size_t wheelSamples() const { return gate_.wheelSamples(); }
+	std::vector<std::string> warnings() const
+	{
+		std::vector<std::string> w;
+		if (!warning_.empty()) w.push_back(warning_);
+		for (const auto& c : checks_.warnings()) w.push_back(c);
+		if (const auto e = adapter_.encoders().warning()) w.push_back(*e);
+		return w;
+	}
 	void recycleInputsTo(const std::shared_ptr<ObjectRecycler>& r)
 	{
 		for (const auto& st : stages_) st->recycleInputsTo(r);
@@ -246,7 +234,7 @@ private:
 	{
 		if (failed_stage_) return;  // the run has stopped: nothing after the failed estimate
 		notes_ = {};
-		for (const auto& s : stages_) guarded(*s, [&] { s->onEstimate(st); });
+		for (const auto& s : stages_) guarded(*s, [&] { s->onNotedEstimate(st, notes_); });
 	};
 	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
 	{
@@ -375,6 +363,18 @@ bool PipelineRun::hasMotionSource() const
 double PipelineRun::lastTime() const
 {
 	return impl_->lastTime();
+}
+double PipelineRun::duration() const
+{
+	return impl_->duration();
+}
+std::size_t PipelineRun::wheelSamples() const
+{
+	return impl_->wheelSamples();
+}
+std::vector<std::string> PipelineRun::warnings() const
+{
+	return impl_->warnings();
 }
 const std::string& PipelineRun::fellBackTo() const
 {

@@ -52,12 +52,19 @@ ReplayResult runPipeline(Source& source, const PipelineOptions& options,
 	                           : end.truncated.empty() ? "ok"
 	                                                   : "truncated";
 	res.summary = run.summary(wall, status, res.error);
+	res.duration = run.duration();
+	res.wheel_samples = run.wheelSamples();
+	res.warnings = run.warnings();
 	source.addToSummary(res.summary);
+	const auto warn = [&res](const std::string& w)
+	{
+		res.summary["warnings"].push_back(w);
+		res.warnings.push_back(w);
+	};
 	if (!end.truncated.empty())
-		res.summary["warnings"].push_back(end.truncated +
-		                                  " (--allow-truncated: the data before is used)");
+		warn(end.truncated + " (--allow-truncated: the data before is used)");
 	run.commitOutputs();
-	for (const auto& w : earlier.notRewritten()) res.summary["warnings"].push_back(w);
+	for (const auto& w : earlier.notRewritten()) warn(w);
 	io::writeFileAtomically(
 	    opt.out_dir + "/summary.json",
 	    res.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");

@@ -124,7 +124,6 @@ public:
 	void setUp(const pipeline::StageContext& ctx, io::YamlSection& params) override
 	{
 		params.rejectUnknownKeys();
-		notes_ = &ctx.notes;
 		out_ = std::make_unique<pipeline::ReplayOutputs>(ctx.options.out_dir,
 		                                                 ctx.options.write_estimates_rawlog);
 	}
@@ -133,9 +132,10 @@ public:
 	{
 		out_->input(obj, raw);
 	}
-	void onEstimate(const estimation::EstimatorState& st) override
+	void onNotedEstimate(const estimation::EstimatorState& st,
+	                     const pipeline::EstimateNotes& notes) override
 	{
-		out_->estimate(st, notes_->sliding);
+		out_->estimate(st, notes.sliding);
 	}
 	void commit() override { out_->commit(); }
 	void addToSummary(nlohmann::json& s) const override { s["poses_written"] = out_->estimates(); }
@@ -146,7 +146,6 @@ public:
 
 private:
 	std::unique_ptr<pipeline::ReplayOutputs> out_;
-	pipeline::EstimateNotes* notes_ = nullptr;
 };
 
 /** alerts.jsonl: a line per alert start and end. */

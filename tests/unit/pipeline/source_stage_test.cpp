@@ -6,6 +6,7 @@
 #include "../../common/test_utils.h"
 
 #include <skidloc/dds/dds_stages.h>
+#include <skidloc/io/csv_table.h>
 #include <skidloc/pipeline/replay.h>
 
 #include <gtest/gtest.h>
@@ -81,6 +82,43 @@ TEST(PipelineStages, AStageSeesEveryEstimateAndReportsIntoTheSummary)
 	const auto s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
 	EXPECT_EQ(s["counting"]["seen"].get<std::size_t>(), stage->estimates);
 	EXPECT_EQ(linesOf(out / "trajectory.tum"), stage->estimates + 1);  // and its header
+}
+
+/** Keeps the `sliding` note of every estimate it is handed. */
+class NotesStage : public Stage
+{
+public:
+	std::string name() const override { return "notes"; }
+	void onNotedEstimate(const estimation::EstimatorState&, const EstimateNotes& n) override
+	{
+		sliding.push_back(n.sliding);
+	}
+	std::vector<bool> sliding;
+};
+
+TEST(PipelineStages, AStageOfCodeGetsTheMonitorsSlideNoteWithEachEstimate)
+{
+	// kin_strip crosses a slippery strip: states.csv's `slide` is 1 on part of it. A stage of
+	// code, after the monitor, is handed the same note with the same estimate.
+	const auto out = freshOut("notes");
+	auto o = figure8(out);
+	o.rawlog = kSrc + "/rawlogs/kin_strip.rawlog";
+	o.map = false;
+	auto stage = std::make_shared<NotesStage>();
+	o.stages.push_back(stage);
+	std::atomic<bool> stop{false};
+	const auto r = runReplay(o, stop);
+	ASSERT_TRUE(r.error.empty()) << r.error;
+	const auto slide = io::CsvTable::read((out / "states.csv").string()).numbers("slide");
+	ASSERT_EQ(stage->sliding.size(), slide.size());
+	std::size_t on = 0;
+	for (std::size_t i = 0; i < slide.size(); ++i)
+	{
+		ASSERT_EQ(stage->sliding[i], slide[i] == 1) << "estimate " << i;
+		on += stage->sliding[i];
+	}
+	EXPECT_GT(on, 100u);  // the strip's slide was noted, not a run of all-false
+	EXPECT_LT(on, slide.size());
 }
 
 TEST(PipelineStages, AStageThatThrowsStopsTheRunAndTheOtherOutputsAreCommitted)

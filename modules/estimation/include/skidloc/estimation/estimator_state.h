@@ -2,6 +2,8 @@
 // What every estimator reports at each step.
 
 #include <Eigen/Core>
+
+#include <cstddef>
 #include <limits>
 
 namespace skidloc::estimation
@@ -50,6 +52,9 @@ struct EstimatorState
 		double effective_track_width = kNaN, effective_track_width_std = kNaN;
 		/** The IMU's mounting pitch relative to B [rad] (v_Mz = β v_Mx), when learned. */
 		double imu_pitch = kNaN, imu_pitch_std = kNaN;
+		/** The filter steps each has learned from so far: Ŝ's anchors, the wheel scale,
+		 *  W_e's turning samples (0 when not estimated). */
+		std::size_t s_samples = 0, wheel_scale_samples = 0, track_width_samples = 0;
 	} calibration;
 };
 

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace skidloc::pipeline
@@ -16,7 +17,7 @@ struct CalibrationOptions
 {
 	std::string rawlog;
 	PipelineConfig config;  ///< its robot is the prior; its estimator must be SlipAwareEKF
-	std::string work_dir;   ///< where the run's outputs go (states.csv is read back)
+	std::string work_dir;   ///< where the run's summary.json goes
 };
 
 struct CalibratedParameter
@@ -44,7 +45,8 @@ struct CalibrationResult
 	double gamma_median = 0;  ///< |γ| of those samples [-]
 	double duration = 0;      ///< of the data [s]
 	std::vector<std::string> warnings;
-	std::string states_csv;  ///< the run's states.csv (for the plot)
+	/** (γ, S [m]) of every third estimate that turned without sliding (for the plot). */
+	std::vector<std::pair<double, double>> s_points;
 };
 
 /** Runs the calibration; throws with one line on bad input (no IMU, no wheel data, a

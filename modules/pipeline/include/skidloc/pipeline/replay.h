@@ -50,6 +50,10 @@ struct ReplayResult
 	std::string error;       ///< empty on success; one line otherwise
 	bool interrupted = false;
 	std::string fallback;  ///< the estimator used instead of the requested one, if any
+	// What summary.json says of these, typed: what a caller reads instead of its keys.
+	double duration = 0;               ///< of the data [s] (`duration`)
+	std::size_t wheel_samples = 0;     ///< given to the estimator (`samples.wheel_speeds`)
+	std::vector<std::string> warnings;  ///< `warnings`
 };
 
 /** The pipeline without its source: objects in (rawlog objects, or the MRPT observations a
@@ -74,6 +78,11 @@ public:
 	void commitOutputs();
 	bool hasMotionSource() const;
 	double lastTime() const;
+	/** Of the data so far [s] (0 before any time). */
+	double duration() const;
+	std::size_t wheelSamples() const;
+	/** The run's own warnings (summary.json's, without the source's). */
+	std::vector<std::string> warnings() const;
 	const std::string& fellBackTo() const;
 
 private:

@@ -90,6 +90,13 @@ public:
 	/** Every wheel-speed sample, in time order, just before the estimator gets it. */
 	virtual void onWheels(const estimation::WheelSpeedSample&) {}
 	virtual void onEstimate(const estimation::EstimatorState&) {}
+	/** What the run calls for every estimate: with what the stages before this one found
+	 *  about it (the slide monitor's `sliding`). By default onEstimate(st); a stage that
+	 *  reads the notes (the estimate files, a stage of code) overrides this one instead. */
+	virtual void onNotedEstimate(const estimation::EstimatorState& st, const EstimateNotes&)
+	{
+		onEstimate(st);
+	}
 	virtual void onAlert(const monitor::SlideEvent&, bool /*started*/) {}
 	/** At the end of the run, before summary.json is written (e.g. wait for delivery, write
 	 *  a map). */

@@ -6,6 +6,7 @@
 
 #include <skidloc/estimation/estimator.h>
 #include <skidloc/pipeline/observation_adapter.h>
+#include <skidloc/pipeline/pipeline_config.h>
 
 #include <functional>
 #include <memory>
@@ -14,6 +15,12 @@
 
 namespace skidloc::pipeline
 {
+/** An estimator of class `cls` initialised with c's robot and `params` (c's `scheme:`, when
+ *  set, is its parameter `scheme`, checked like any other). Throws io::ConfigError naming the
+ *  key (`estimator.params.*`). */
+std::shared_ptr<Estimator> makeEstimator(const PipelineConfig& c, const std::string& cls,
+                                         const mrpt::containers::yaml& params);
+
 class EstimatorGate
 {
 public:
