@@ -62,12 +62,13 @@ int runReplayCommand(const ReplayArgs& a)
 		opt.stages.push_back(pub);
 	}
 
-	if ((!a.mrpt_simplemap.empty() || !a.mrpt_odometry.empty()) &&
-	    !opt.config.runs("skidloc::EstimateFilesStage"))
-		throw std::runtime_error(
-		    (a.mrpt_odometry.empty() ? "--mrpt-simplemap" : "--mrpt-odometry") +
-		    std::string(" is made from estimates.rawlog: the config's `pipeline:` needs "
-		                "skidloc::EstimateFilesStage"));
+	std::shared_ptr<pipeline::MrptAppsStage> mrpt_apps;
+	if (!a.mrpt_simplemap.empty() || !a.mrpt_odometry.empty())
+	{
+		mrpt_apps = std::make_shared<pipeline::MrptAppsStage>(
+		    pipeline::MrptAppsOutputs{a.rawlog, a.mrpt_odometry, a.mrpt_simplemap, a.map_poses});
+		opt.stages.push_back(mrpt_apps);
+	}
 	const auto res = pipeline::runReplay(opt, stopRequested());
 	if (pub)
 	{
@@ -78,24 +79,16 @@ int runReplayCommand(const ReplayArgs& a)
 			std::this_thread::sleep_for(std::chrono::milliseconds(20));
 	}
 	reportErrorOrWarnings(res);
-	if (!a.mrpt_simplemap.empty() && !res.interrupted)
-	{
-		const auto st = pipeline::writeMrptSimpleMap(a.out + "/estimates.rawlog", a.map_poses,
-		                                             a.mrpt_simplemap);
-		if (st.frames == 0)
-			std::cerr << "skidloc: warning: " << a.rawlog << " has no range observations"
-			          << (a.map_poses.empty() ? "" : " within " + a.map_poses + "'s times") << ": "
-			          << a.mrpt_simplemap << " is an empty map\n";
-	}
-	if (!a.mrpt_odometry.empty() && !res.interrupted)
-	{
-		const auto st = pipeline::writeMrptOdometry(a.out + "/estimates.rawlog", a.mrpt_odometry);
-		if (st.observations == 0 && a.mrpt_simplemap.empty())
-			std::cerr << "skidloc: warning: " << a.rawlog
-			          << " has no range observations: " << a.mrpt_odometry
-			          << " holds the odometry alone (a frame every 0.2 s), with nothing for "
-			             "MRPT's mapping apps to match\n";
-	}
+	if (!a.mrpt_simplemap.empty() && mrpt_apps->simplemapStats().frames == 0)
+		std::cerr << "skidloc: warning: " << a.rawlog << " has no range observations"
+		          << (a.map_poses.empty() ? "" : " within " + a.map_poses + "'s times") << ": "
+		          << a.mrpt_simplemap << " is an empty map\n";
+	if (!a.mrpt_odometry.empty() && mrpt_apps->odometryStats().observations == 0 &&
+	    a.mrpt_simplemap.empty())
+		std::cerr << "skidloc: warning: " << a.rawlog << " has no range observations: "
+		          << a.mrpt_odometry
+		          << " holds the odometry alone (a frame every 0.2 s), with nothing for "
+		             "MRPT's mapping apps to match\n";
 	if (!a.quiet) reportRun("replay", res, a.out);
 	return 0;
 }

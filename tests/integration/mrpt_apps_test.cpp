@@ -203,25 +203,34 @@ TEST(MrptOdometry, WithoutRangeObservationsTheOdometryAloneAndAWarning)
 	for (const auto& f : frames) EXPECT_EQ(f.observations, 0u);
 }
 
-TEST(MrptOdometry, APipelineWithoutTheEstimateFilesSaysWhatItNeeds)
+TEST(MrptOdometry, APipelineWithoutTheEstimateFilesGivesTheSameOdometry)
 {
-	// The odometry rawlog is made from estimates.rawlog: a `pipeline:` list without the
-	// stage that writes it is one line naming that stage, not a missing-file error.
+	// The odometry rawlog is made from the estimates as the run hands them over, not from
+	// estimates.rawlog: a `pipeline:` list without the stage that writes that file gives the
+	// same bytes (it was an error while the file was read back).
 	const auto dir = freshDir("mrpt_odo_nofiles");
-	const auto cfg = dir / "c.yaml";
-	std::ofstream(cfg) << "robot: " << kSrc << "/config/robot.yaml\n"
-	                   << "pipeline: [{class_name: skidloc::SlideMonitorStage}]\n";
-	const auto r =
-	    run(kExe + " replay --quiet --rawlog " + quote(kSrc + "/rawlogs/figure8.rawlog") +
-	        " --config " + quote(cfg.string()) + " --out " + quote((dir / "run").string()) +
-	        " --mrpt-odometry " + quote((dir / "odometry.rawlog").string()));
-	EXPECT_EQ(r.exit_code, 1) << r.output;
-	EXPECT_NE(r.err.find("--mrpt-odometry is made from estimates.rawlog: the config's "
-	                     "`pipeline:` needs skidloc::EstimateFilesStage"),
-	          std::string::npos)
-	    << r.err;
-	EXPECT_FALSE(fs::exists(dir / "odometry.rawlog"));
-	EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));  // said before the run, not after
+	const std::string rawlog = kSrc + "/rawlogs/circle_sand.rawlog";
+	std::string odometry[2];
+	for (int files = 0; files < 2; ++files)
+	{
+		const auto sub = dir / (files ? "with" : "without");
+		fs::create_directories(sub);
+		std::ofstream(sub / "c.yaml")
+		    << "robot: " << kSrc << "/config/robot.yaml\n"
+		    << "pipeline: [{class_name: skidloc::SlideMonitorStage}"
+		    << (files ? ", {class_name: skidloc::EstimateFilesStage}" : "") << "]\n";
+		const auto r = run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) +
+		                   " --config " + quote((sub / "c.yaml").string()) + " --out " +
+		                   quote((sub / "run").string()) + " --mrpt-odometry " +
+		                   quote((sub / "odometry.rawlog").string()));
+		ASSERT_EQ(r.exit_code, 0) << r.output;
+		EXPECT_EQ(fs::exists(sub / "run" / "estimates.rawlog"), files == 1);
+		EXPECT_GT(readFrames((sub / "odometry.rawlog").string()).size(), 100u);
+		odometry[files] = slurp(sub / "odometry.rawlog");
+	}
+	EXPECT_TRUE(odometry[0] == odometry[1])
+	    << odometry[0].size() << " bytes without the estimate files, " << odometry[1].size()
+	    << " with them";
 }
 
 TEST(MrptOdometry, SimpleMapAtTheGroundTruthPoses)

@@ -44,14 +44,16 @@ struct Planar
 	Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
 };
 
-Planar planar(const CObservationSkidSteerState& s)
+/** t as estimates.rawlog stores it (mrpt::Clock's 100 ns ticks): the same frames from the
+ *  run and from its file. */
+Planar planar(const estimation::EstimatorState& s)
 {
 	Planar p;
-	p.t = mrpt::Clock::toDouble(s.timestamp);
-	p.pose = mrpt::poses::CPose2D(s.position.x, s.position.y, s.yaw);
+	p.t = mrpt::Clock::toDouble(mrpt::Clock::fromDouble(s.t));
+	p.pose = mrpt::poses::CPose2D(s.position.x(), s.position.y(), s.euler.z());
 	constexpr int idx[3] = {0, 1, 5};  // x, y, yaw of (x, y, z, roll, pitch, yaw)
 	for (int i = 0; i < 3; ++i)
-		for (int j = 0; j < 3; ++j) p.cov(i, j) = s.covariance(idx[i], idx[j]);
+		for (int j = 0; j < 3; ++j) p.cov(i, j) = s.pose_cov(idx[i], idx[j]);
 	return p;
 }
 
@@ -79,11 +81,8 @@ bool isRange(const CObservation& o)
 class Writer
 {
 public:
-	explicit Writer(const std::string& out) : path_(out), file_(path_.tempPath())
-	{
-		if (!file_.fileOpenCorrectly())
-			throw std::runtime_error(out + ": cannot write the odometry rawlog");
-	}
+	/** The file is opened with the first frame (a run's output folder is made by the run). */
+	explicit Writer(const std::string& out) : out_(out) {}
 
 	/** One frame at `at`: the pose change since the previous frame, then `obs`. */
 	void frame(const Planar& at, const std::vector<CObservation::Ptr>& obs)
@@ -104,7 +103,7 @@ public:
 		acts.insert(act);
 		mrpt::obs::CSensoryFrame sf;
 		for (const auto& o : obs) sf.insert(o);
-		auto ar = mrpt::serialization::archiveFrom(file_);
+		auto ar = mrpt::serialization::archiveFrom(file());
 		ar << acts << sf;
 		last_ = at;
 		++stats.frames;
@@ -113,22 +112,32 @@ public:
 
 	void commit()
 	{
-		file_.close();
-		path_.commit();
+		file().close();
+		path_->commit();
 	}
 
 	std::optional<Planar> first_;  ///< the frame before the first one: the first estimate
 	MrptOdometryStats stats;
 
 private:
-	io::AtomicPath path_;
-	mrpt::io::CFileOutputStream file_;
+	const std::string out_;
+	std::optional<io::AtomicPath> path_;
+	std::optional<mrpt::io::CFileOutputStream> file_;
 	std::optional<Planar> last_;
 
 	/** The covariance of last⁻¹ ⊕ at: the filter's growth over the frame, P_at − P_last,
 	 *  rotated into last's body axes. A dead-reckoning filter (nothing corrects x, y, yaw
 	 *  absolutely) adds independent errors, so that growth is the increment's covariance;
 	 *  made symmetric positive definite (σ ≥ 0.1 mm, 0.1 mrad) for apps that sample it. */
+	mrpt::io::CFileOutputStream& file()
+	{
+		if (file_) return *file_;
+		path_.emplace(out_);
+		file_.emplace(path_->tempPath());
+		if (!file_->fileOpenCorrectly())
+			throw std::runtime_error(out_ + ": cannot write the odometry rawlog");
+		return *file_;
+	}
 	static Eigen::Matrix3d incrementCovariance(const Planar& last, const Planar& at)
 	{
 		const double c = std::cos(last.pose.phi()), s = std::sin(last.pose.phi());
@@ -142,133 +151,229 @@ private:
 	}
 };
 
-/** The estimates of a run, one at a time, with the observations between them. */
-template <class OnState, class OnObservation>
-void stream(const std::string& file, OnState on_state, OnObservation on_obs)
+/** The range observations of an input object (those of its sensory frame too). */
+template <class OnObservation>
+void rangeObservations(const mrpt::serialization::CSerializable::Ptr& obj, OnObservation on_obs)
+{
+	io::forEachItem(
+	    obj,
+	    [&](const CObservation::Ptr& o)
+	    {
+		    if (o && isRange(*o)) on_obs(o);
+	    },
+	    [](const auto&) {});
+}
+
+/** A run's estimates.rawlog into `w`: its estimates and inputs, in the order the run had them. */
+template <class W>
+void replayFile(const std::string& file, W& w)
 {
 	io::RawlogReader in(file);
 	while (auto obj = in.next())
-	{
 		if (auto st = std::dynamic_pointer_cast<CObservationSkidSteerState>(obj))
-			on_state(planar(*st));
+			w.estimate(st->toState());
 		else
-			io::forEachItem(
-			    obj,
-			    [&](const CObservation::Ptr& o)
-			    {
-				    if (o) on_obs(o);
-			    },
-			    [](const auto&) {});
-	}
+			w.input(obj);
 }
-}  // namespace
 
-MrptOdometryStats writeMrptOdometry(const std::string& estimates_rawlog, const std::string& out)
+/** writeMrptOdometry()'s frames, streamed: range observations wait for the estimate after
+ *  their time (a frame's pose is interpolated between the two estimates around it). */
+class OdometryFrames
 {
-	Writer w(out);
-	std::optional<Planar> prev;  ///< the latest estimate
-	// Range observations wait for the estimate after their time: a frame's pose is
-	// interpolated between the two estimates around it.
-	std::deque<CObservation::Ptr> pending;
-	const auto flush = [&](const Planar* next)
+public:
+	explicit OdometryFrames(const std::string& out) : w_(out) {}
+	void estimate(const estimation::EstimatorState& st)
 	{
-		while (!pending.empty())
+		const Planar p = planar(st);
+		++w_.stats.states;
+		if (!w_.first_) w_.first_ = p;
+		flush(&p);
+		prev_ = p;
+		// Without range observations, the odometry alone at 5 Hz: its frames are kept
+		// aside until the end tells whether any range observation came.
+		if (p.t + 1e-4 >= next_odometry_t_)  // stamps of 1.7e9 s: 0.2 µs steps
+			odometry_only_.push_back(p), next_odometry_t_ = p.t + 0.2;
+	}
+	void input(const mrpt::serialization::CSerializable::Ptr& obj)
+	{
+		rangeObservations(obj,
+		                  [&](const CObservation::Ptr& o)
+		                  {
+			                  // In time order (the reader's reordering window may deliver
+			                  // one late).
+			                  auto at = pending_.end();
+			                  while (at != pending_.begin() &&
+			                         (*std::prev(at))->timestamp > o->timestamp)
+				                  --at;
+			                  pending_.insert(at, o);
+		                  });
+	}
+	/** Writes what waits; throws naming `from` when no estimate came. */
+	void finish(const std::string& from)
+	{
+		if (!prev_) throw std::runtime_error(from + ": no skidloc estimates in it");
+		flush(nullptr);
+		if (w_.stats.frames == 0)
+			for (const auto& p : odometry_only_) w_.frame(p, {});
+	}
+	void commit() { w_.commit(); }
+	const MrptOdometryStats& stats() const { return w_.stats; }
+
+private:
+	Writer w_;
+	std::optional<Planar> prev_;  ///< the latest estimate
+	std::deque<CObservation::Ptr> pending_;
+	std::vector<Planar> odometry_only_;
+	double next_odometry_t_ = -INFINITY;
+
+	void flush(const Planar* next)
+	{
+		while (!pending_.empty())
 		{
-			const double t = mrpt::Clock::toDouble(pending.front()->timestamp);
+			const double t = mrpt::Clock::toDouble(pending_.front()->timestamp);
 			if (next && next->t < t) return;
 			std::vector<CObservation::Ptr> same;
-			while (!pending.empty() && mrpt::Clock::toDouble(pending.front()->timestamp) == t)
-				same.push_back(pending.front()), pending.pop_front();
-			w.frame(!next ? *prev : (prev && prev->t <= t ? interpolate(*prev, *next, t) : *next),
-			        same);
+			while (!pending_.empty() && mrpt::Clock::toDouble(pending_.front()->timestamp) == t)
+				same.push_back(pending_.front()), pending_.pop_front();
+			w_.frame(!next              ? *prev_
+			         : prev_ && prev_->t <= t ? interpolate(*prev_, *next, t)
+			                                  : *next,
+			         same);
 		}
-	};
-	stream(
-	    estimates_rawlog,
-	    [&](const Planar& p)
-	    {
-		    ++w.stats.states;
-		    if (!w.first_) w.first_ = p;
-		    flush(&p);
-		    prev = p;
-	    },
-	    [&](const CObservation::Ptr& o)
-	    {
-		    if (!isRange(*o)) return;
-		    // In time order (the reader's reordering window may deliver one late).
-		    auto at = pending.end();
-		    while (at != pending.begin() && (*std::prev(at))->timestamp > o->timestamp) --at;
-		    pending.insert(at, o);
-	    });
-	if (!prev) throw std::runtime_error(estimates_rawlog + ": no skidloc estimates in it");
-	flush(nullptr);
-	if (w.stats.frames == 0)
-	{
-		// No range observations: the odometry alone, at 5 Hz, with empty sensory frames.
-		double next_t = w.first_->t;
-		stream(
-		    estimates_rawlog,
-		    [&](const Planar& p)
-		    {
-			    if (p.t + 1e-4 < next_t) return;  // stamps of 1.7e9 s: 0.2 µs steps
-			    w.frame(p, {});
-			    next_t = p.t + 0.2;
-		    },
-		    [](const CObservation::Ptr&) {});
 	}
-	w.commit();
-	return w.stats;
-}
+};
 
-MrptOdometryStats writeMrptSimpleMap(const std::string& estimates_rawlog,
-                                     const std::string& poses_tum, const std::string& out)
+/** writeMrptSimpleMap()'s keyframes: the range observations and the poses to put them at. */
+class SimpleMapFrames
 {
-	MrptOdometryStats st;
-	std::vector<Planar> poses;
-	std::vector<CObservation::Ptr> obs;
-	stream(
-	    estimates_rawlog,
-	    [&](const Planar& p)
-	    {
-		    ++st.states;
-		    if (poses_tum.empty()) poses.push_back(p);
-	    },
-	    [&](const CObservation::Ptr& o)
-	    {
-		    if (isRange(*o)) obs.push_back(o);
-	    });
-	if (!poses_tum.empty())
-		for (const auto& p : io::readTum(poses_tum))
+public:
+	SimpleMapFrames(std::string poses_tum, std::string out)
+	    : poses_tum_(std::move(poses_tum)), out_(std::move(out))
+	{
+	}
+	void estimate(const estimation::EstimatorState& st)
+	{
+		++stats_.states;
+		if (poses_tum_.empty()) poses_.push_back(planar(st));
+	}
+	void input(const mrpt::serialization::CSerializable::Ptr& obj)
+	{
+		rangeObservations(obj, [&](const CObservation::Ptr& o) { obs_.push_back(o); });
+	}
+	/** Writes the map (atomically); `from`: what the estimates came from, for errors. */
+	void finish(const std::string& from);
+	const MrptOdometryStats& stats() const { return stats_; }
+
+private:
+	const std::string poses_tum_, out_;
+	MrptOdometryStats stats_;
+	std::vector<Planar> poses_;
+	std::vector<CObservation::Ptr> obs_;
+};
+
+void SimpleMapFrames::finish(const std::string& from_estimates)
+{
+	if (!poses_tum_.empty())
+		for (const auto& p : io::readTum(poses_tum_))
 		{
 			const Eigen::Vector3d x = p.orientation.toRotationMatrix().col(0);
 			Planar q;
 			q.t = p.t;
 			q.pose = mrpt::poses::CPose2D(p.position.x(), p.position.y(), std::atan2(x.y(), x.x()));
-			poses.push_back(q);
+			poses_.push_back(q);
 		}
-	const std::string& from = poses_tum.empty() ? estimates_rawlog : poses_tum;
-	if (poses.size() < 2) throw std::runtime_error(from + ": fewer than 2 poses to map with");
-	std::stable_sort(obs.begin(), obs.end(),
+	const std::string& from = poses_tum_.empty() ? from_estimates : poses_tum_;
+	if (poses_.size() < 2) throw std::runtime_error(from + ": fewer than 2 poses to map with");
+	std::stable_sort(obs_.begin(), obs_.end(),
 	                 [](const auto& a, const auto& b) { return a->timestamp < b->timestamp; });
 	mrpt::maps::CSimpleMap map;
-	for (std::size_t i = 0; i < obs.size();)
+	for (std::size_t i = 0; i < obs_.size();)
 	{
-		const auto stamp = obs[i]->timestamp;
+		const auto stamp = obs_[i]->timestamp;
 		auto sf = mrpt::obs::CSensoryFrame::Create();
-		for (; i < obs.size() && obs[i]->timestamp == stamp; ++i) sf->insert(obs[i]);
+		for (; i < obs_.size() && obs_[i]->timestamp == stamp; ++i) sf->insert(obs_[i]);
 		const double t = mrpt::Clock::toDouble(stamp);
-		if (t < poses.front().t || t > poses.back().t) continue;  // not covered by the poses
-		const auto b = std::lower_bound(poses.begin(), poses.end(), t,
+		if (t < poses_.front().t || t > poses_.back().t) continue;  // not covered by the poses
+		const auto b = std::lower_bound(poses_.begin(), poses_.end(), t,
 		                                [](const Planar& p, double x) { return p.t < x; });
-		const Planar at = b == poses.begin() ? *b : interpolate(*std::prev(b), *b, t);
+		const Planar at = b == poses_.begin() ? *b : interpolate(*std::prev(b), *b, t);
 		map.insert(mrpt::poses::CPose3DPDFGaussian::Create(mrpt::poses::CPose3D(at.pose)), sf);
-		++st.frames;
-		st.observations += sf->size();
+		++stats_.frames;
+		stats_.observations += sf->size();
 	}
-	io::AtomicPath path(out);
+	io::AtomicPath path(out_);
 	if (!map.saveToFile(path.tempPath()))
-		throw std::runtime_error(out + ": cannot write the simple map");
+		throw std::runtime_error(out_ + ": cannot write the simple map");
 	path.commit();
-	return st;
+}
+}  // namespace
+
+MrptOdometryStats writeMrptOdometry(const std::string& estimates_rawlog, const std::string& out)
+{
+	OdometryFrames f(out);
+	replayFile(estimates_rawlog, f);
+	f.finish(estimates_rawlog);
+	f.commit();
+	return f.stats();
+}
+
+MrptOdometryStats writeMrptSimpleMap(const std::string& estimates_rawlog,
+                                     const std::string& poses_tum, const std::string& out)
+{
+	SimpleMapFrames f(poses_tum, out);
+	replayFile(estimates_rawlog, f);
+	f.finish(estimates_rawlog);
+	return f.stats();
+}
+
+/** The two writers as one stage of the run. */
+class MrptAppsStage::Impl
+{
+public:
+	std::optional<OdometryFrames> odometry;
+	std::optional<SimpleMapFrames> simplemap;
+	std::string from;  ///< what the estimates are named by in errors
+};
+
+MrptAppsStage::MrptAppsStage(const MrptAppsOutputs& o) : impl_(std::make_unique<Impl>())
+{
+	impl_->from = o.rawlog;
+	if (!o.odometry.empty()) impl_->odometry.emplace(o.odometry);
+	if (!o.simplemap.empty()) impl_->simplemap.emplace(o.map_poses, o.simplemap);
+}
+MrptAppsStage::~MrptAppsStage() = default;
+void MrptAppsStage::onInput(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes&)
+{
+	if (impl_->odometry) impl_->odometry->input(obj);
+	if (impl_->simplemap) impl_->simplemap->input(obj);
+}
+void MrptAppsStage::onEstimate(const estimation::EstimatorState& st)
+{
+	if (impl_->odometry) impl_->odometry->estimate(st);
+	if (impl_->simplemap) impl_->simplemap->estimate(st);
+}
+void MrptAppsStage::finish()
+{
+	finished_ = true;
+}
+void MrptAppsStage::commit()
+{
+	// Written once the run is over, completed or not, like the run's other outputs; a run
+	// that never finished (it could not start) writes nothing.
+	if (!finished_ || (odometryStats().states == 0 && simplemapStats().states == 0)) return;
+	if (impl_->simplemap) impl_->simplemap->finish(impl_->from);
+	if (impl_->odometry)
+	{
+		impl_->odometry->finish(impl_->from);
+		impl_->odometry->commit();
+	}
+}
+MrptOdometryStats MrptAppsStage::odometryStats() const
+{
+	return impl_->odometry ? impl_->odometry->stats() : MrptOdometryStats{};
+}
+MrptOdometryStats MrptAppsStage::simplemapStats() const
+{
+	return impl_->simplemap ? impl_->simplemap->stats() : MrptOdometryStats{};
 }
 }  // namespace skidloc::pipeline

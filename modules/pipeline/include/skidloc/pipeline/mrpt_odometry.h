@@ -3,7 +3,10 @@
 // actions/sensory-frames rawlog whose actions are skidloc's pose increments, each followed by
 // the range observations of that instant (issue 19).
 
+#include <skidloc/pipeline/source.h>
+
 #include <cstddef>
+#include <memory>
 #include <string>
 
 namespace skidloc::pipeline
@@ -36,4 +39,38 @@ MrptOdometryStats writeMrptOdometry(const std::string& estimates_rawlog, const s
  *  atomically (gzip-compressed, MRPT's format). Throws std::runtime_error naming the file. */
 MrptOdometryStats writeMrptSimpleMap(const std::string& estimates_rawlog,
                                      const std::string& poses_tum, const std::string& out);
+
+/** What `replay --mrpt-odometry`/`--mrpt-simplemap` write ("": not that one). */
+struct MrptAppsOutputs
+{
+	std::string rawlog;     ///< the run's input, for errors
+	std::string odometry;   ///< writeMrptOdometry()'s file
+	std::string simplemap;  ///< writeMrptSimpleMap()'s file
+	std::string map_poses;  ///< the simple map's poses (TUM); "": the estimates
+};
+
+/** The files of writeMrptOdometry() and writeMrptSimpleMap() made as the run goes, from the
+ *  estimates and input objects it is handed (the same bytes as from the run's
+ *  estimates.rawlog, which it does not need): a stage of code (PipelineOptions::stages). They are written when the run is over, like its other outputs (after a stop or an
+ *  error: from the data up to then; nothing when no estimate came). summary.json names it
+ *  `mrpt_apps`. */
+class MrptAppsStage : public Stage
+{
+public:
+	explicit MrptAppsStage(const MrptAppsOutputs& o);
+	~MrptAppsStage() override;
+	std::string name() const override { return "mrpt_apps"; }
+	bool errorsNameTheirSource() const override { return true; }
+	void onInput(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes&) override;
+	void onEstimate(const estimation::EstimatorState& st) override;
+	void finish() override;
+	void commit() override;
+	MrptOdometryStats odometryStats() const;
+	MrptOdometryStats simplemapStats() const;
+
+private:
+	class Impl;
+	std::unique_ptr<Impl> impl_;
+	bool finished_ = false;
+};
 }  // namespace skidloc::pipeline
