@@ -37,7 +37,7 @@ skidloc_add_test(plugin_test
   SOURCES unit/estimation/action_test.cpp unit/estimation/estimator_test.cpp unit/estimation/ekf_test.cpp
     unit/estimation/state_observation_test.cpp unit/estimation/robust_ekf_test.cpp
     unit/estimation/track_width_estimate_test.cpp
-  DEPS skidloc::skidloc_mrpt skidloc::pipeline skidloc_test_utils)
+  DEPS skidloc::skidloc_mrpt skidloc::pipeline skidloc::mapping skidloc_test_utils)
 target_compile_definitions(plugin_test PRIVATE
   SKIDLOC_PLUGIN_PATH="$<TARGET_FILE:skidloc_mrpt>"
   SKIDLOC_RAWLOG_EDIT="${SKIDLOC_RAWLOG_EDIT}")
@@ -47,7 +47,7 @@ skidloc_add_test(replay_test
     unit/pipeline/time_jump_filter_test.cpp unit/pipeline/source_stage_test.cpp
     unit/pipeline/calibration_run_test.cpp unit/pipeline/mrpt_odometry_test.cpp
     unit/pipeline/encoder_speed_test.cpp
-  DEPS skidloc::pipeline skidloc::dds skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils
+  DEPS skidloc::pipeline skidloc::mapping skidloc::dds skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils
   LABELS threads)
 target_compile_definitions(replay_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(replay_test skidloc)
@@ -105,7 +105,7 @@ add_dependencies(estimation_test skidloc)
 if(SKIDLOC_BUILD_BENCHMARKS)
   add_executable(skidloc_benchmarks benchmarks/ekf_benchmark.cpp)
   skidloc_use_private_headers(skidloc_benchmarks)
-  target_link_libraries(skidloc_benchmarks PRIVATE skidloc::pipeline skidloc::skidloc_mrpt benchmark::benchmark)
+  target_link_libraries(skidloc_benchmarks PRIVATE skidloc::pipeline skidloc::mapping skidloc::skidloc_mrpt benchmark::benchmark)
   target_compile_definitions(skidloc_benchmarks PRIVATE SKIDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(skidloc_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
@@ -168,11 +168,11 @@ target_link_libraries(skidloc_bag_writers PUBLIC Eigen3::Eigen PRIVATE skidloc_d
 skidloc_add_test(recordings_test
   SOURCES unit/recordings/csv_recording_test.cpp unit/recordings/sample_hold_test.cpp
     unit/recordings/bag_import_test.cpp
-  DEPS skidloc::recordings skidloc::dds skidloc::pipeline skidloc_bag_writers skidloc_test_utils)
+  DEPS skidloc::recordings skidloc::dds skidloc::pipeline skidloc::mapping skidloc_bag_writers skidloc_test_utils)
 
 skidloc_add_test(import_test
   SOURCES integration/import_test.cpp
-  DEPS skidloc::recordings skidloc::pipeline skidloc_bag_writers nlohmann_json::nlohmann_json
+  DEPS skidloc::recordings skidloc::pipeline skidloc::mapping skidloc_bag_writers nlohmann_json::nlohmann_json
        skidloc_test_utils)
 target_compile_definitions(import_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(import_test skidloc)

@@ -14,6 +14,7 @@
 #include "stability_command.h"
 
 #include <skidloc/io/errors.h>
+#include <skidloc/mapping/register.h>
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -25,6 +26,7 @@
 int main(int argc, char** argv)
 {
 	using namespace skidloc;
+	mapping::registerClasses();  // the default `pipeline:`'s occupancy map stage
 	CLI::App app{
 	    "skidloc: localization, slip estimation and slide alerts for skid-steered robots\n"
 	    "(after Wang et al., \"Modeling and Motion Stability Analysis of Skid-Steered "

@@ -1,4 +1,6 @@
 # The only module that includes OctoMap headers (its public occupancy_mapper.h does not).
+# It links the pipeline for its stage (skidloc::OccupancyMapStage, registered in
+# register.cpp): the pipeline does not link it.
 skidloc_add_module(mapping
   SOURCES
     src/mapping_config.cpp
@@ -8,5 +10,7 @@ skidloc_add_module(mapping
     src/occupancy_mapper.cpp
     src/map_outputs.cpp
     src/map_quality.cpp
-  DEPS skidloc::io nlohmann_json::nlohmann_json ${SKIDLOC_MRPT_OBS} mrpt::maps Eigen3::Eigen
+    src/occupancy_map_stage.cpp
+    src/register.cpp
+  DEPS skidloc::io skidloc::pipeline nlohmann_json::nlohmann_json ${SKIDLOC_MRPT_OBS} mrpt::maps Eigen3::Eigen
        octomap Threads::Threads)

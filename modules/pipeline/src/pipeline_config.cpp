@@ -160,11 +160,12 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 		if (!c.monitor.isMap())
 			root.fail("monitor", "expected a map of the slide monitor's parameters");
 	}
+	// Read by the stage that owns it (the occupancy map's, modules/mapping) when the run
+	// starts, which names its keys `mapping.*` in its errors.
 	if (root.has("mapping"))
 	{
-		io::YamlSection m = root.section("mapping");
-		c.mapping_given = !m.empty();
-		c.mapping = mapping::MappingConfig::fromYaml(m);
+		c.mapping = root.node("mapping");
+		if (!c.mapping.isMap()) root.fail("mapping", "expected a map of key: value entries");
 	}
 	if (root.has("dds"))
 	{

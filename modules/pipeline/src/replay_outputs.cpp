@@ -1,6 +1,7 @@
 #include <skidloc/io/number_format.h>
 #include <skidloc/mrpt/CObservationSkidSteerState.h>
 #include <skidloc/pipeline/replay_outputs.h>
+#include <skidloc/pipeline/source.h>
 
 #include <Eigen/Geometry>
 #include <cmath>

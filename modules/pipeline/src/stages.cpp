@@ -1,12 +1,11 @@
 // Stages created by class name from a config's `pipeline:` and `stages:` lists, and the
-// built-in ones: the slide monitor, the estimate files, the alert file, the occupancy mapper
-// (the default `pipeline:`); the DDS publisher is modules/dds's (dds_stages.h).
+// built-in ones: the slide monitor, the estimate files, the alert file (with the occupancy
+// map, modules/mapping's, the default `pipeline:`); the DDS publisher is modules/dds's
+// (dds_stages.h).
 
 #include <skidloc/dynamics/stability.h>
 #include <skidloc/dynamics/steady_turn.h>
 #include <skidloc/io/errors.h>
-#include <skidloc/io/tum_writer.h>
-#include <skidloc/mapping/occupancy_mapper.h>
 #include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/pipeline_config.h>
@@ -35,15 +34,6 @@ void ConfigurableStage::setUp(const pipeline::StageContext& ctx, io::YamlSection
 
 namespace
 {
-/** A built-in stage's parameters given both in its list entry and in the section of their
- *  own at the config's top level (`monitor:`, `mapping:`): an error naming the entry. */
-[[noreturn]] void givenTwice(const io::YamlSection& params, const std::string& key)
-{
-	throw io::ConfigError(params.file() + ": key '" + params.path() +
-	                      "': the parameters are also given in `" + key +
-	                      ":`: give them in one place");
-}
-
 /** R_min of the slide monitor's stability margin, chosen by monitor.stability_model. */
 monitor::SlideMonitor::MinStableRadius minStableRadius(const io::RobotConfig& r,
                                                        const monitor::SlideMonitor::Parameters& p)
@@ -71,11 +61,8 @@ public:
 	void setUp(const pipeline::StageContext& ctx, io::YamlSection& params) override
 	{
 		// Its params, or else `monitor:` (the default list's entry has none).
-		const auto& section = ctx.config.monitor;
-		const bool in_section = section.isMap() && !section.asMap().empty();
-		if (!params.empty() && in_section) givenTwice(params, "monitor");
 		io::YamlSection y =
-		    params.empty() ? io::YamlSection(section, ctx.config.file, "monitor") : params;
+		    pipeline::builtinStageParams(params, ctx.config.monitor, ctx.config.file, "monitor");
 		monitor::SlideMonitor::Parameters p;
 		p.loadFrom(y);
 		notes_ = &ctx.notes;
@@ -167,73 +154,11 @@ private:
 	std::unique_ptr<monitor::AlertWriter> out_;
 };
 
-/** The OctoMap of the range observations along the estimates (`mapping:` or its params):
- *  map.ot, map.bt, occupancy.csv. Off with --no-map or `enabled: false`. summary.json:
- *  mapping, and its warnings. */
-class OccupancyMapStage : public ConfigurableStage
-{
-	DEFINE_MRPT_OBJECT(OccupancyMapStage, skidloc)
-public:
-	std::string name() const override { return "occupancy_map"; }
-	bool errorsNameTheirSource() const override { return true; }
-	void setUp(const pipeline::StageContext& ctx, io::YamlSection& params) override
-	{
-		const auto& o = ctx.options;
-		mapping::MappingConfig mc = ctx.config.mapping;
-		if (!params.empty())  // its params, or else `mapping:`
-		{
-			if (ctx.config.mapping_given) givenTwice(params, "mapping");
-			mc = mapping::MappingConfig::fromYaml(params);
-		}
-		if (!o.map || !mc.enabled) return;  // --no-map, `enabled: false`: a stage that does nothing
-		mapper_ = std::make_unique<mapping::OccupancyMapper>(
-		    mc, o.out_dir,
-		    ctx.live ? mapping::OccupancyMapper::WhenBehind::Drop
-		             : mapping::OccupancyMapper::WhenBehind::Wait);
-		mapper_->stopOn(o.stop);
-		if (o.static_pose)
-			mapper_->useStaticPose();
-		else if (!o.map_poses.empty())
-		{
-			mapping::PoseHistory h(-1);
-			for (const auto& p : io::readTum(o.map_poses)) h.push(p);
-			mapper_->usePoses(std::move(h));
-		}
-	}
-	bool idle() const override { return !mapper_; }
-	bool onObservation(const mrpt::obs::CObservation::Ptr& obs) override
-	{
-		return mapper_ && mapper_->observe(obs);
-	}
-	void onEstimate(const estimation::EstimatorState& st) override
-	{
-		if (mapper_) mapper_->onPose(pipeline::bodyPose(st));
-	}
-	void finish() override
-	{
-		if (mapper_) mapper_->finish();
-	}
-	void commit() override
-	{
-		if (mapper_) mapper_->commit();
-	}
-	void addToSummary(nlohmann::json& s) const override
-	{
-		if (!mapper_) return;
-		s["mapping"] = mapper_->summary();
-		for (const auto& w : mapper_->warnings()) s["warnings"].push_back(w);
-	}
-
-private:
-	std::unique_ptr<mapping::OccupancyMapper> mapper_;  ///< null: not mapping
-};
-
 }  // namespace skidloc
 
 IMPLEMENTS_MRPT_OBJECT(SlideMonitorStage, skidloc::ConfigurableStage, skidloc)
 IMPLEMENTS_MRPT_OBJECT(EstimateFilesStage, skidloc::ConfigurableStage, skidloc)
 IMPLEMENTS_MRPT_OBJECT(AlertFileStage, skidloc::ConfigurableStage, skidloc)
-IMPLEMENTS_MRPT_OBJECT(OccupancyMapStage, skidloc::ConfigurableStage, skidloc)
 
 MRPT_INITIALIZER(skidloc_register_stages)
 {
@@ -241,11 +166,22 @@ MRPT_INITIALIZER(skidloc_register_stages)
 	mrpt::rtti::registerClass(CLASS_ID(skidloc::SlideMonitorStage));
 	mrpt::rtti::registerClass(CLASS_ID(skidloc::EstimateFilesStage));
 	mrpt::rtti::registerClass(CLASS_ID(skidloc::AlertFileStage));
-	mrpt::rtti::registerClass(CLASS_ID(skidloc::OccupancyMapStage));
 }
 
 namespace skidloc::pipeline
 {
+io::YamlSection builtinStageParams(io::YamlSection& params, const mrpt::containers::yaml& section,
+                                   const std::string& file, const std::string& key)
+{
+	const bool in_section = section.isMap() && !section.asMap().empty();
+	if (params.empty()) return io::YamlSection(section, file, key);
+	if (in_section)
+		throw io::ConfigError(params.file() + ": key '" + params.path() +
+		                      "': the parameters are also given in `" + key +
+		                      ":`: give them in one place");
+	return params;
+}
+
 std::vector<std::string> registeredStages()
 {
 	std::vector<std::string> names;
@@ -262,11 +198,18 @@ std::shared_ptr<Stage> createStage(const StageContext& ctx, const StageConfig& s
 	{
 		std::string known;
 		for (const auto& n : registeredStages()) known += (known.empty() ? "" : ", ") + n;
+		// skidloc's own stages of other libraries: which one registers it.
+		const char* library = sc.class_name == "skidloc::OccupancyMapStage"
+		                          ? "link skidloc::mapping and call "
+		                            "skidloc::mapping::registerClasses() (skidloc/mapping/"
+		                            "register.h), or leave it out of `pipeline:`"
+		                      : sc.class_name == "skidloc::DdsPublisher"
+		                          ? "link skidloc::dds"
+		                          : "load the library that defines it with --plugins LIB.so";
 		throw io::ConfigError(ctx.config.file + ": key '" + sc.path + ".class_name': '" +
 		                      sc.class_name +
 		                      (id ? "' is not a concrete skidloc::ConfigurableStage"
-		                          : "' is not a registered stage (load the library that defines "
-		                            "it with --plugins LIB.so)") +
+		                          : "' is not a registered stage (" + std::string(library) + ")") +
 		                      "; registered stages: " + (known.empty() ? "none" : known));
 	}
 	auto st = std::dynamic_pointer_cast<skidloc::ConfigurableStage>(id->createObject());

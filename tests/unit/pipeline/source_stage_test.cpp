@@ -7,6 +7,7 @@
 
 #include <skidloc/dds/dds_stages.h>
 #include <skidloc/io/csv_table.h>
+#include <skidloc/mapping/register.h>
 #include <skidloc/pipeline/replay.h>
 
 #include <gtest/gtest.h>
@@ -26,6 +27,9 @@ namespace fs = std::filesystem;
 namespace
 {
 const std::string kSrc = SKIDLOC_SOURCE_DIR;
+/** The default `pipeline:` has the occupancy map: registered by libskidloc_mapping, which this
+ *  program (replay_test) calls nothing else of. */
+const bool kMappingRegistered = (skidloc::mapping::registerClasses(), true);
 
 /** A fresh output folder, removed at exit when every test passed (test_utils.h). */
 fs::path freshOut(const std::string& name)

@@ -2,7 +2,6 @@
 // The top-level YAML of a run (config/skidloc.yaml): robot, estimator and plugins.
 
 #include <skidloc/io/robot_config.h>
-#include <skidloc/mapping/mapping_config.h>
 #include <skidloc/pipeline/encoder_speed.h>
 
 #include <mrpt/containers/yaml.h>
@@ -40,8 +39,9 @@ struct PipelineConfig
 	std::string fallback_estimator = "skidloc::WheelOdometry";  ///< when there is no IMU
 	EncoderSpeed::Parameters wheel_speeds;  ///< `wheel_speeds:`: speeds from encoder ticks
 	mrpt::containers::yaml monitor = mrpt::containers::yaml::Map();  ///< SlideMonitor params
-	mapping::MappingConfig mapping;  ///< `mapping:`: OctoMap occupancy along the trajectory
-	bool mapping_given = false;      ///< the config has a `mapping:` section with keys
+	/** `mapping:`, the occupancy map stage's parameters (skidloc::OccupancyMapStage reads
+	 *  them: mapping::MappingConfig). */
+	mrpt::containers::yaml mapping = mrpt::containers::yaml::Map();
 	mrpt::containers::yaml dds;      ///< `dds:` (read by the DDS commands); null if absent
 	/** `pipeline:`, the run's own stages in order; absent: defaultPipeline(). */
 	std::optional<std::vector<StageConfig>> pipeline;

@@ -17,6 +17,7 @@
 // files at the end. A stage that throws stops the run with one line naming it.
 
 #include <skidloc/estimation/estimator_state.h>
+#include <skidloc/io/tum_writer.h>
 #include <skidloc/io/yaml_section.h>
 #include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/read_ahead.h>
@@ -160,6 +161,15 @@ public:
 
 namespace skidloc::pipeline
 {
+/** A built-in stage's parameters: its list entry's `params` or, when it has none, the config's
+ *  section of their own at the top level (`monitor:`, `mapping:`; `key`), whose errors then
+ *  name `key.*`. Both given is an io::ConfigError naming the entry. */
+io::YamlSection builtinStageParams(io::YamlSection& params, const mrpt::containers::yaml& section,
+                                   const std::string& file, const std::string& key);
+/** The pose of B in the world of an estimate (euler: roll, pitch, yaw, Z-Y-X), as
+ *  trajectory.tum has it and the map is built at. */
+io::StampedPose bodyPose(const estimation::EstimatorState& st);
+
 /** The registered stage classes. */
 std::vector<std::string> registeredStages();
 /** Creates and sets up the stage of `sc`. Throws io::ConfigError naming the list entry

@@ -21,9 +21,6 @@
 
 namespace skidloc::pipeline
 {
-/** The pose of B in the world of an estimate (euler: roll, pitch, yaw, Z-Y-X). */
-io::StampedPose bodyPose(const estimation::EstimatorState& st);
-
 class ReplayOutputs
 {
 public:
