@@ -143,6 +143,13 @@ skidloc_add_test(mapping_integration_test
 target_compile_definitions(mapping_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(mapping_integration_test skidloc)
 
+skidloc_add_test(run_test
+  SOURCES integration/run_test.cpp
+  DEPS nlohmann_json::nlohmann_json skidloc_test_utils
+  LABELS threads)
+target_compile_definitions(run_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(run_test skidloc)
+
 # The DDS tests run inside a loopback-only network namespace (tests/tools/loopback_netns.sh).
 set(SKIDLOC_NETNS ${PROJECT_SOURCE_DIR}/tests/tools/loopback_netns.sh)
 skidloc_add_test(dds_test

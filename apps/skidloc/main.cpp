@@ -9,6 +9,7 @@
 #include "import_command.h"
 #include "label_slides_command.h"
 #include "replay_command.h"
+#include "run_command.h"
 #include "signals.h"
 #include "sim_command.h"
 #include "stability_command.h"
@@ -34,6 +35,7 @@ int main(int argc, char** argv)
 	app.set_version_flag("--version", std::string("skidloc ") + SKIDLOC_VERSION);
 	app.require_subcommand(1);
 	app::addReplayCommand(app);
+	app::addRunCommand(app);
 	app::addSimCommand(app);
 	app::addStabilityCommand(app);
 	app::addFitCommand(app);

@@ -7,6 +7,7 @@ skidloc_add_module(pipeline
     src/progress.cpp
     src/read_ahead.cpp
     src/rawlog_source.cpp
+    src/configurable_source.cpp
     src/replay.cpp
     src/run_pipeline.cpp
     src/replay_outputs.cpp

@@ -5,6 +5,7 @@
 #include <skidloc/estimation/slip_aware_ekf.h>
 #include <skidloc/io/number_format.h>
 #include <skidloc/io/rawlog_reader.h>
+#include <skidloc/mapping/register.h>
 #include <skidloc/mrpt/register.h>
 #include <skidloc/pipeline/replay.h>
 #include <skidloc/pipeline/replay_outputs.h>
@@ -114,6 +115,7 @@ BENCHMARK(BM_MrptRawlogRead)->Unit(benchmark::kMillisecond);
 void BM_Replay(benchmark::State& state)
 {
 	registerAllClasses_skidloc_mrpt();
+	mapping::registerClasses();  // the default `pipeline:`'s map stage (idle: no map)
 	pipeline::ReplayOptions o;
 	o.rawlog = kRawlog;
 	o.config =

@@ -103,6 +103,38 @@ TEST(DdsEndToEnd, PlayIntoLiveGivesReplaysTrajectoryWithoutLoss)
 	}
 }
 
+TEST(DdsEndToEnd, RunWithADdsSourceIsLive)
+{
+	// `live` is `run` with a skidloc::DdsSource: the same config's `source:` entry, fed by
+	// `play`, gives replay's trajectory (reordering within 0.5 s of data time, as above).
+	const auto dir = freshDir("dds_run_source");
+	std::ofstream(dir / "c.yaml") << "robot: " << kSrc << "/config/robot.yaml\n"
+	                              << "estimator: {class_name: skidloc::SlipAwareEKF}\n"
+	                              << "live_reorder_window: 0.5\n"
+	                              << "mapping: {sensor_labels: [lidar]}\n"
+	                              << "source: {class_name: skidloc::DdsSource, params: "
+	                                 "{idle_exit: 2, quiet: true}}\n";
+	const std::string cfg = quote((dir / "c.yaml").string()),
+	                  rawlog = quote(kSrc + "/rawlogs/figure8.rawlog");
+	const auto r = run(kExe + " run --quiet --config " + cfg + " --out " +
+	                   quote((dir / "run").string()) + " & " + kExe +
+	                   " play --rate 2 --subscribers 1 --rawlog " + rawlog + " && wait");
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	ASSERT_EQ(run(kExe + " replay --quiet --config " + cfg + " --rawlog " + rawlog + " --out " +
+	              quote((dir / "replay").string()))
+	              .exit_code,
+	          0);
+	const auto replay = readTum(dir / "replay" / "trajectory.tum");
+	const auto tum = readTum(dir / "run" / "trajectory.tum");
+	const auto s = json::parse(slurp(dir / "run" / "summary.json"));
+	const auto rs = json::parse(slurp(dir / "replay" / "summary.json"));
+	EXPECT_EQ(s["source"], "dds");
+	EXPECT_EQ(s["samples"], rs["samples"]);
+	ASSERT_GT(replay.size(), 3000u);
+	ASSERT_EQ(tum.size(), replay.size());
+	EXPECT_LT(maxPositionDifference(tum, replay), 1e-9);
+}
+
 TEST(DdsEndToEnd, LateSubscriberGetsTheCurrentAlert)
 {
 	// circle_sand alerts while replaying; the subscriber starts only after the replay has

@@ -2,6 +2,7 @@
 #include <skidloc/dds/sensor_io.h>
 #include <skidloc/dds/state_publisher.h>
 #include <skidloc/io/errors.h>
+#include <skidloc/pipeline/configurable_source.h>
 #include <skidloc/pipeline/pipeline_config.h>
 #include <skidloc/pipeline/replay.h>
 
@@ -157,9 +158,46 @@ private:
 };
 }  // namespace skidloc
 
+namespace skidloc
+{
+/** `source: {class_name: skidloc::DdsSource, params: {idle_exit: 0, quiet: false}}`: what
+ *  `live` runs, with the config's `dds:` section (its topics, domain and profile). */
+class DdsSource : public ConfigurableSource
+{
+	DEFINE_MRPT_OBJECT(DdsSource, skidloc)
+public:
+	void setUp(const pipeline::PipelineConfig& c, const pipeline::PipelineOptions&,
+	           io::YamlSection& params) override
+	{
+		dds::DdsSourceOptions o;
+		o.idle_exit = params.number("idle_exit", 0.0, io::YamlSection::nonNegative());  // [s]
+		o.quiet = params.boolean("quiet", false);
+		params.rejectUnknownKeys();
+		o.dds = dds::DdsOptions::fromConfig(c.dds, c.file);
+		if (o.dds.profile_file.empty()) o.dds.profile_file = dds::defaultProfilePath();
+		o.encoder_ticks_per_rev = c.robot.encoder_ticks_per_rev;
+		impl_ = std::make_unique<dds::DdsSource>(o);
+	}
+	std::string summaryKey() const override { return impl_->summaryKey(); }
+	std::string name() const override { return impl_->name(); }
+	bool live() const override { return impl_->live(); }
+	bool complete() const override { return impl_->complete(); }
+	pipeline::SourceEnd feed(pipeline::PipelineRun& run, const std::atomic<bool>& stop) override
+	{
+		return impl_->feed(run, stop);
+	}
+	void addToSummary(nlohmann::json& s) const override { impl_->addToSummary(s); }
+
+private:
+	std::unique_ptr<dds::DdsSource> impl_;
+};
+}  // namespace skidloc
+
 IMPLEMENTS_MRPT_OBJECT(DdsPublisher, skidloc::ConfigurableStage, skidloc)
+IMPLEMENTS_MRPT_OBJECT(DdsSource, skidloc::ConfigurableSource, skidloc)
 
 MRPT_INITIALIZER(skidloc_register_dds_stages)
 {
 	mrpt::rtti::registerClass(CLASS_ID(skidloc::DdsPublisher));
+	mrpt::rtti::registerClass(CLASS_ID(skidloc::DdsSource));
 }

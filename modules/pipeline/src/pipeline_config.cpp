@@ -104,25 +104,31 @@ void loadEstimator(const mrpt::containers::yaml& est, const std::string& file, P
 	e.rejectUnknownKeys();
 }
 
+/** One {class_name, plugin, params} entry (a stage's or the source's), `path` in errors. */
+StageConfig classEntry(io::YamlSection& st, const std::string& path, const std::string& file,
+                       const char* what)
+{
+	StageConfig sc;
+	sc.path = path;
+	sc.class_name = st.string("class_name");
+	if (st.has("plugin")) sc.plugin = pluginPath(st, file);
+	if ((sc.has_params = st.has("params")))
+	{
+		sc.params = st.node("params");
+		if (!sc.params.isMap())
+			st.fail("params", std::string("expected a map of the ") + what + "'s parameters");
+	}
+	st.rejectUnknownKeys();
+	return sc;
+}
+
 /** `pipeline:` or `stages:`: a list of {class_name, params}. */
 std::vector<StageConfig> stageList(io::YamlSection& root, const std::string& key)
 {
 	std::vector<StageConfig> list;
-	std::size_t i = 0;
 	for (auto& st : root.sections(key))
-	{
-		StageConfig sc;
-		sc.path = key + "[" + std::to_string(i++) + "]";
-		sc.class_name = st.string("class_name");
-		if (st.has("plugin")) sc.plugin = pluginPath(st, root.file());
-		if ((sc.has_params = st.has("params")))
-		{
-			sc.params = st.node("params");
-			if (!sc.params.isMap()) st.fail("params", "expected a map of the stage's parameters");
-		}
-		st.rejectUnknownKeys();
-		list.push_back(std::move(sc));
-	}
+		list.push_back(
+		    classEntry(st, key + "[" + std::to_string(list.size()) + "]", root.file(), "stage"));
 	return list;
 }
 }  // namespace
@@ -178,6 +184,12 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 		c.plugins.insert(c.plugins.begin(), listed.begin(), listed.end());
 	}
 	// Classes are checked when the run starts: a plugin may register them.
+	if (root.has("source"))
+	{
+		io::YamlSection src = root.section("source");
+		c.source = classEntry(src, "source", file, "source");
+		if (!c.source->plugin.empty()) c.plugins.push_back(c.source->plugin);
+	}
 	if (root.has("pipeline")) c.pipeline = stageList(root, "pipeline");
 	if (root.has("stages")) c.stages = stageList(root, "stages");
 	// Each entry's plugin: loaded with the `plugins:` list (each library once).

@@ -43,6 +43,10 @@ struct PipelineConfig
 	 *  them: mapping::MappingConfig). */
 	mrpt::containers::yaml mapping = mrpt::containers::yaml::Map();
 	mrpt::containers::yaml dds;      ///< `dds:` (read by the DDS commands); null if absent
+	/** `source:`, where `skidloc run`'s data comes from: {class_name, plugin, params}, e.g.
+	 *  skidloc::RawlogSource with params {path: X.rawlog} (configurable_source.h). `replay`
+	 *  and `live` make theirs from their flags instead. */
+	std::optional<StageConfig> source;
 	/** `pipeline:`, the run's own stages in order; absent: defaultPipeline(). */
 	std::optional<std::vector<StageConfig>> pipeline;
 	/** `stages:`, fed every estimate and alert after the pipeline's (and code's), in order. */
