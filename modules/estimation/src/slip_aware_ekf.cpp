@@ -242,8 +242,8 @@ void SlipAwareEKF::driveParameters(Core& c, double dt) const
 		// step's conditions (slide_error_std while the gate reports a slide).
 		const double phi = std::exp(-dt / params_.model_error_time);
 		const bool widen = was_sliding_ && !params_.slide_widens_position;
-		const double sx = widen ? params_.slide_error_std : sd_x_;
-		const double sy = widen ? params_.slide_error_std : sd_y_;
+		const double sx = widen ? params_.slide_error_std : error_sd_.x();
+		const double sy = widen ? params_.slide_error_std : error_sd_.y();
 		for (const auto& [k, sd] : {std::pair{kEx, sx}, std::pair{kEy, sy}})
 		{
 			c.x[k] *= phi;
@@ -323,7 +323,7 @@ bool SlipAwareEKF::step(Core& c, const ImuSample& s)
 	yaw_rate_ = omega_.z();
 	t_ = s.t;
 
-	applyMeasurements(c, s.t);
+	report_ = applyMeasurements(c, s.t);
 	if (measurementSet().standstill && !alignment_.active()) applyStandstill(c, s.t, s, last_dt_);
 	// A cheap check every step (finite, positive variances; a parameter held fixed has
 	// zero), the full test of positive semi-definiteness every 32 steps.

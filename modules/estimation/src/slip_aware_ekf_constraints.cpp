@@ -81,8 +81,9 @@ struct SlipAwareEKF::WheelStep
 };
 
 template <class Core>
-void SlipAwareEKF::applyVerticalConstraint(Core& c, const Eigen::Vector3d& lever, bool turning,
-                                           const typename Core::Vec& mask, typename Core::Vec& K)
+double SlipAwareEKF::applyVerticalConstraint(Core& c, const Eigen::Vector3d& lever, bool turning,
+                                             const typename Core::Vec& mask,
+                                             typename Core::Vec& K)
 {
 	double vz = kinematics::imuVerticalVelocity() + lever.z();  // (5)
 	typename Core::Row g;
@@ -97,9 +98,7 @@ void SlipAwareEKF::applyVerticalConstraint(Core& c, const Eigen::Vector3d& lever
 		if (turning) g[kImuPitch] = vx;
 		dvz = &g;
 	}
-	innovation_.z() =
-	    c.apply(c.prepareBodyVelocity(2, vz, dvz), std::pow(params_.vz_std, 2), &K, 0, &mask);
-	W2_.col(2) = K.template segment<3>(kV);
+	return c.apply(c.prepareBodyVelocity(2, vz, dvz), std::pow(params_.vz_std, 2), &K, 0, &mask);
 }
 
 template <class Core>
@@ -143,36 +142,39 @@ SlipAwareEKF::ConstraintModel<Core> SlipAwareEKF::lateralModel(const Core& c, co
 }
 
 template <class Core>
-Eigen::Vector2d SlipAwareEKF::constraintVariances(const Core& c, const WheelStep& w, bool s_law)
+SlipAwareEKF::ConstraintNoise SlipAwareEKF::constraintNoise(const Core& c, const WheelStep& w,
+                                                           bool s_law) const
 {
 	// The errors' σ, and their transient part while the wheels speed up or turn harder: the
 	// body lags them by about response_time (a white error: it lasts that long).
 	const double T = params_.response_time;
-	sd_x_ = params_.vx_std + params_.vx_rel * std::abs(wheelScale(c) * w.v_wheels);
-	sd_y_ = s_law ? params_.vy_std + params_.s_std * std::abs(yaw_rate_) : params_.vy_std;
+	ConstraintNoise n;
+	n.sd_x = params_.vx_std + params_.vx_rel * std::abs(wheelScale(c) * w.v_wheels);
+	n.sd_y = s_law ? params_.vy_std + params_.s_std * std::abs(yaw_rate_) : params_.vy_std;
 	const double tx = T * accel_envelope_.x(),
 	             ty = s_law ? T * anchors(c)(w.gamma) * accel_envelope_.y() : 0.0;
 	// The variances the gate compares with (the errors' own σ, or with e_x, e_y as states
 	// their white part, since HPHᵀ then holds the rest), and the ones the update uses.
-	double Rx = sd_x_ * sd_x_, Ry = sd_y_ * sd_y_;
+	double Rx = n.sd_x * n.sd_x, Ry = n.sd_y * n.sd_y;
 	if constexpr (kRobust<Core>) Rx = Ry = std::pow(params_.constraint_white_std, 2);
-	return {Rx + tx * tx, Ry + ty * ty};
+	n.R = {Rx + tx * tx, Ry + ty * ty};
+	return n;
 }
 
 template <class Core>
 void SlipAwareEKF::updateGate(const Core& c, const MeasurementSet& m, bool vy,
                               const typename Core::Pending& px, const typename Core::Pending& py,
-                              const Eigen::Vector2d& R)
+                              const ConstraintNoise& n)
 {
 	// One gate for the pair: a slide moves the body velocity in a direction that turns with
 	// the robot, so it shows in one axis or the other.
-	double nis = (m.vx ? std::pow(px.normalised(R.x()), 2) : 0.0) +
-	             (vy ? std::pow(py.normalised(R.y()), 2) : 0.0);
+	double nis = (m.vx ? std::pow(px.normalised(n.R.x()), 2) : 0.0) +
+	             (vy ? std::pow(py.normalised(n.R.y()), 2) : 0.0);
 	// With e_x, e_y as states each update moves most of a slide into them before the next:
 	// their own normalised squares keep the slide in the NIS.
 	if constexpr (kRobust<Core>)
 		if (params_.gate_model_errors)
-			nis += std::pow(c.x[kEx] / sd_x_, 2) + (vy ? std::pow(c.x[kEy] / sd_y_, 2) : 0.0);
+			nis += std::pow(c.x[kEx] / n.sd_x, 2) + (vy ? std::pow(c.x[kEy] / n.sd_y, 2) : 0.0);
 	const bool sliding = gate_.sliding(nis, last_dt_);
 	if (sliding && !was_sliding_) ++events_.gate_slides;
 	if (sliding) ++events_.gate_sliding_samples;
@@ -183,6 +185,7 @@ template <class Core>
 void SlipAwareEKF::selectCalibrationSamples(const Core& c, const MeasurementSet& m, bool vy,
                                             const WheelStep& w, const typename Core::Pending& px,
                                             const typename Core::Pending& py,
+                                            const ConstraintNoise& n, const StepReport& r,
                                             typename Core::Vec& mask)
 {
 	// The robot parameters learn only from samples the model explains: a residual beyond
@@ -191,8 +194,8 @@ void SlipAwareEKF::selectCalibrationSamples(const Core& c, const MeasurementSet&
 	const auto z = [](double nu, double hph, double sd)
 	{ return std::abs(nu) / std::sqrt(hph + sd * sd); };
 	const double zmax = params_.calibration_max_z;
-	const bool explained = !((m.vx && z(innovation_.x(), px.HPH, sd_x_) > zmax) ||
-	                         (vy && z(innovation_.y(), py.HPH, sd_y_) > zmax));
+	const bool explained = !((m.vx && z(r.innovation.x(), px.HPH, n.sd_x) > zmax) ||
+	                         (vy && z(r.innovation.y(), py.HPH, n.sd_y) > zmax));
 	if (!explained) mask.template segment<3>(kS0).setZero();
 	if (!w.turning) mask[kWheelScale] = 0;
 	// What the calibration has learned from, for `skidloc calibrate` and summary.json.
@@ -211,12 +214,10 @@ void SlipAwareEKF::selectCalibrationSamples(const Core& c, const MeasurementSet&
 }
 
 template <class Core>
-void SlipAwareEKF::applyMeasurements(Core& c, double t)
+SlipAwareEKF::StepReport SlipAwareEKF::applyMeasurements(Core& c, double t)
 {
 	const MeasurementSet m = measurementSet();
-	innovation_.setConstant(EstimatorState::kNaN);
-	innovation_std_.setConstant(EstimatorState::kNaN);
-	W2_.setZero();
+	StepReport r;
 	typename Core::Vec K;
 	// A slide that widens only the position changes nothing the constraints correct.
 	typename Core::Vec mask =
@@ -230,11 +231,15 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	// The IMU point M moves with v_G + ω × r_M (docs/equations.md, "Body velocities at the
 	// IMU"): the lever-arm part of each body-velocity constraint.
 	w.lever = omega_.cross(robot_.imu_position);
-	if (m.vz) applyVerticalConstraint(c, w.lever, w.turning, mask, K);
+	if (m.vz)
+	{
+		r.innovation.z() = applyVerticalConstraint(c, w.lever, w.turning, mask, K);
+		r.velocity_gain.col(2) = K.template segment<3>(kV);
+	}
 	if (!wheelsFresh(t))
 	{
 		if (wheels_) ++events_.wheel_data_stale;
-		return;
+		return r;
 	}
 	const auto& wh = *wheels_;
 	// The model values. With the 20-state filter the wheel-radius scale k, Ŝ(0), Ŝ(±1) and
@@ -247,29 +252,31 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 	    kinematics::forwardSpeedFromWheels(robot_.wheel_radius, {wh.omega_l, wh.omega_r, ll, lr});
 	w.gamma = kinematics::gammaFromWheels(wh.omega_l, wh.omega_r, slip_l_, slip_r_);  // (9)
 	const bool vy = m.vy || m.vy_zero;
-	Eigen::Vector2d R = constraintVariances(c, w, m.vy);
+	const ConstraintNoise n = constraintNoise(c, w, m.vy);
+	error_sd_ = {n.sd_x, n.sd_y};
+	Eigen::Vector2d R = n.R;
 	const auto mx = forwardModel(c, w);
 	const auto my = lateralModel(c, w, m.vy);
 	const auto px = c.prepareBodyVelocity(0, mx.value, &mx.gradient);
 	const auto py = c.prepareBodyVelocity(1, my.value, &my.gradient);
 	// Published: the residual of the model itself (without e_x, e_y), which the slide
 	// monitor watches.
-	if (m.vx) innovation_.x() = px.innovation - mx.error;
-	if (vy) innovation_.y() = py.innovation - my.error;
+	if (m.vx) r.innovation.x() = px.innovation - mx.error;
+	if (vy) r.innovation.y() = py.innovation - my.error;
 	// Their σ: the filter's (HPHᵀ), the white part and, with e_x, e_y as states, the errors'
 	// own spread, which the published residual leaves in.
-	const double ex2 = kRobust<Core> ? sd_x_ * sd_x_ : 0.0,
-	             ey2 = kRobust<Core> ? sd_y_ * sd_y_ : 0.0;
-	if (m.vx) innovation_std_.x() = std::sqrt(px.HPH + R.x() + ex2);
-	if (vy) innovation_std_.y() = std::sqrt(py.HPH + R.y() + ey2);
-	if (m.gated) updateGate(c, m, vy, px, py, R);
+	const double ex2 = kRobust<Core> ? n.sd_x * n.sd_x : 0.0,
+	             ey2 = kRobust<Core> ? n.sd_y * n.sd_y : 0.0;
+	if (m.vx) r.innovation_std.x() = std::sqrt(px.HPH + R.x() + ex2);
+	if (vy) r.innovation_std.y() = std::sqrt(py.HPH + R.y() + ey2);
+	if (m.gated) updateGate(c, m, vy, px, py, n);
 	// Without e_x, e_y a slide widens the constraints themselves.
 	if (!kRobust<Core> && was_sliding_) R.setConstant(std::pow(params_.slide_error_std, 2));
-	if constexpr (kRobust<Core>) selectCalibrationSamples(c, m, vy, w, px, py, mask);
+	if constexpr (kRobust<Core>) selectCalibrationSamples(c, m, vy, w, px, py, n, r, mask);
 	if (m.vx)
 	{
 		c.apply(px, R.x(), &K, 0, &mask);
-		W2_.col(0) = K.template segment<3>(kV);
+		r.velocity_gain.col(0) = K.template segment<3>(kV);
 	}
 	if (vy)
 	{
@@ -277,12 +284,13 @@ void SlipAwareEKF::applyMeasurements(Core& c, double t)
 		const auto my2 = lateralModel(c, w, m.vy);
 		c.apply(c.prepareBodyVelocity(1, my2.value, &my2.gradient), R.y(), &K,
 		        m.vy ? params_.vy_huber : 0.0, &mask);
-		W2_.col(1) = K.template segment<3>(kV);
+		r.velocity_gain.col(1) = K.template segment<3>(kV);
 	}
+	return r;
 }
 
 #define SKIDLOC_INSTANTIATE(CORE)                                       \
-	template void SlipAwareEKF::applyMeasurements<CORE>(CORE&, double); \
+	template SlipAwareEKF::StepReport SlipAwareEKF::applyMeasurements<CORE>(CORE&, double); \
 	template double SlipAwareEKF::wheelScale<CORE>(const CORE&) const;  \
 	template SAnchors SlipAwareEKF::anchors<CORE>(const CORE&) const;
 SKIDLOC_SLIP_AWARE_EKF_INSTANTIATE(SKIDLOC_INSTANTIATE)

@@ -78,13 +78,13 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 	if (const auto S = longitudinalIcr({st.velocity_body.x(), st.velocity_body.y(), yaw_rate_},
 	                                   params_.s_min_yaw_rate))
 		st.s_measured = *S;
-	st.innovation = innovation_;
-	st.innovation_std = innovation_std_;
+	st.innovation = report_.innovation;
+	st.innovation_std = report_.innovation_std;
 	// G = C_B0ᵀ W2 of (24), with C_B0 the yaw-only rotation of (23).
 	const double cy = trig.cp, sy = trig.sp;
 	Eigen::Matrix3d C0;
 	C0 << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
-	st.velocity_gain = C0.transpose() * W2_;
+	st.velocity_gain = C0.transpose() * report_.velocity_gain;
 	st.accel_horizontal = last_acc_.head<2>() - c.accelBias().template head<2>();
 	st.dt = last_dt_;
 	if constexpr (Core::kBiases)

@@ -80,7 +80,6 @@ private:
 	bool initialized_ = false;
 	std::size_t steps_ = 0;
 	double last_dt_ = 0;
-	Eigen::Matrix3d W2_ = Eigen::Matrix3d::Zero();  ///< velocity block of this step's gains
 	double t_ = 0;
 	std::optional<estimation::WheelSpeedSample> wheels_;
 	estimation::StandstillDetector standstill_;
@@ -95,15 +94,31 @@ private:
 	Eigen::Vector3d last_acc_ = Eigen::Vector3d::Zero(), last_gyro_ = Eigen::Vector3d::Zero();
 	Eigen::Vector3d omega_ = Eigen::Vector3d::Zero();  ///< bias-corrected body rate [rad/s]
 	double slip_l_ = 0, slip_r_ = 0, yaw_rate_ = 0;
-	double sd_x_ = 0, sd_y_ = 0;  ///< this step's σ of the constraints' errors [m/s]
+	/** The σ of the constraints' errors e_x, e_y at the last step with fresh wheel data
+	 *  [m/s]: what the next driveParameters keeps them at. */
+	Eigen::Vector2d error_sd_ = Eigen::Vector2d::Zero();
 	/** The wheels' forward [m/s²] and yaw [rad/s²] accelerations, low-passed, and their
 	 *  envelope. */
 	Eigen::Vector2d wheel_accel_ = Eigen::Vector2d::Zero(),
 	                accel_envelope_ = Eigen::Vector2d::Zero();
 	Eigen::Vector2d accel_ref_ = Eigen::Vector2d::Zero();  ///< speeds at accel_ref_t_
 	double accel_ref_t_ = -1;
-	Eigen::Vector3d innovation_ = Eigen::Vector3d::Constant(estimation::EstimatorState::kNaN);
-	Eigen::Vector3d innovation_std_ = Eigen::Vector3d::Constant(estimation::EstimatorState::kNaN);
+	/** What one step's body-velocity constraints report (state() publishes the last one's):
+	 *  their innovations and predicted σ, NaN for those not applied, and the velocity block
+	 *  of their gains, zero for those not applied. */
+	struct StepReport
+	{
+		Eigen::Vector3d innovation = Eigen::Vector3d::Constant(estimation::EstimatorState::kNaN);
+		Eigen::Vector3d innovation_std =
+		    Eigen::Vector3d::Constant(estimation::EstimatorState::kNaN);
+		Eigen::Matrix3d velocity_gain = Eigen::Matrix3d::Zero();
+	} report_;
+	/** One step's σ of e_x, e_y [m/s] and the v_Bx, v_By updates' variances R. */
+	struct ConstraintNoise
+	{
+		double sd_x = 0, sd_y = 0;
+		Eigen::Vector2d R = Eigen::Vector2d::Zero();
+	};
 	/** What happened, counted per sample: plain counters (a string map in the per-sample path
 	 *  cost a lookup and an allocation per IMU step), named for summary.json by named(). */
 	struct Events
@@ -133,32 +148,35 @@ private:
 	void propagate(Core& c, const estimation::ImuSample& s, double dt);
 	template <class Core>
 	void driveParameters(Core& c, double dt) const;
+	/** The body-velocity constraints (5)–(10) of this step; what they report. */
 	template <class Core>
-	void applyMeasurements(Core& c, double t);
+	StepReport applyMeasurements(Core& c, double t);
 	// The pieces of applyMeasurements (src/slip_aware_ekf_constraints.cpp).
 	template <class Core>
 	struct ConstraintModel;
 	struct WheelStep;
+	/** (5); its innovation (K: its gain). */
 	template <class Core>
-	void applyVerticalConstraint(Core& c, const Eigen::Vector3d& lever, bool turning,
-	                             const typename Core::Vec& mask, typename Core::Vec& K);
+	double applyVerticalConstraint(Core& c, const Eigen::Vector3d& lever, bool turning,
+	                               const typename Core::Vec& mask, typename Core::Vec& K);
 	template <class Core>
 	ConstraintModel<Core> forwardModel(const Core& c, const WheelStep& w) const;
 	template <class Core>
 	ConstraintModel<Core> lateralModel(const Core& c, const WheelStep& w, bool s_law) const;
-	/** The v_Bx, v_By updates' R; also sets sd_x_, sd_y_ (this step's σ of e_x, e_y), which
-	 *  the gate, the calibration's sample test and the next driveParameters read. */
+	/** This step's σ of e_x, e_y and the updates' R, which the gate, the calibration's
+	 *  sample test and (error_sd_) the next driveParameters read. */
 	template <class Core>
-	Eigen::Vector2d constraintVariances(const Core& c, const WheelStep& w, bool s_law);
+	ConstraintNoise constraintNoise(const Core& c, const WheelStep& w, bool s_law) const;
 	template <class Core>
 	void updateGate(const Core& c, const MeasurementSet& m, bool vy,
 	                const typename Core::Pending& px, const typename Core::Pending& py,
-	                const Eigen::Vector2d& R);
+	                const ConstraintNoise& n);
 	/** Which robot parameters this sample may teach (mask) and the track width's update. */
 	template <class Core>
 	void selectCalibrationSamples(const Core& c, const MeasurementSet& m, bool vy,
 	                              const WheelStep& w, const typename Core::Pending& px,
-	                              const typename Core::Pending& py, typename Core::Vec& mask);
+	                              const typename Core::Pending& py, const ConstraintNoise& n,
+	                              const StepReport& r, typename Core::Vec& mask);
 	template <class Core>
 	void applyStandstill(Core& c, double t, const estimation::ImuSample& s, double dt);
 	template <class Core>
