@@ -85,8 +85,8 @@ int runReplayCommand(const ReplayArgs& a)
 		          << a.mrpt_simplemap << " is an empty map\n";
 	if (!a.mrpt_odometry.empty() && mrpt_apps->odometryStats().observations == 0 &&
 	    a.mrpt_simplemap.empty())
-		std::cerr << "skidloc: warning: " << a.rawlog << " has no range observations: "
-		          << a.mrpt_odometry
+		std::cerr << "skidloc: warning: " << a.rawlog
+		          << " has no range observations: " << a.mrpt_odometry
 		          << " holds the odometry alone (a frame every 0.2 s), with nothing for "
 		             "MRPT's mapping apps to match\n";
 	if (!a.quiet) reportRun("replay", res, a.out);

@@ -116,9 +116,9 @@ TEST(DdsEndToEnd, RunWithADdsSourceIsLive)
 	                                 "{idle_exit: 2, quiet: true}}\n";
 	const std::string cfg = quote((dir / "c.yaml").string()),
 	                  rawlog = quote(kSrc + "/rawlogs/figure8.rawlog");
-	const auto r = run(kExe + " run --quiet --config " + cfg + " --out " +
-	                   quote((dir / "run").string()) + " & " + kExe +
-	                   " play --rate 2 --subscribers 1 --rawlog " + rawlog + " && wait");
+	const auto r =
+	    run(kExe + " run --quiet --config " + cfg + " --out " + quote((dir / "run").string()) +
+	        " & " + kExe + " play --rate 2 --subscribers 1 --rawlog " + rawlog + " && wait");
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	ASSERT_EQ(run(kExe + " replay --quiet --config " + cfg + " --rawlog " + rawlog + " --out " +
 	              quote((dir / "replay").string()))

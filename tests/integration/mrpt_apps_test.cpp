@@ -219,10 +219,10 @@ TEST(MrptOdometry, APipelineWithoutTheEstimateFilesGivesTheSameOdometry)
 		    << "robot: " << kSrc << "/config/robot.yaml\n"
 		    << "pipeline: [{class_name: skidloc::SlideMonitorStage}"
 		    << (files ? ", {class_name: skidloc::EstimateFilesStage}" : "") << "]\n";
-		const auto r = run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) +
-		                   " --config " + quote((sub / "c.yaml").string()) + " --out " +
-		                   quote((sub / "run").string()) + " --mrpt-odometry " +
-		                   quote((sub / "odometry.rawlog").string()));
+		const auto r =
+		    run(kExe + " replay --quiet --no-map --rawlog " + quote(rawlog) + " --config " +
+		        quote((sub / "c.yaml").string()) + " --out " + quote((sub / "run").string()) +
+		        " --mrpt-odometry " + quote((sub / "odometry.rawlog").string()));
 		ASSERT_EQ(r.exit_code, 0) << r.output;
 		EXPECT_EQ(fs::exists(sub / "run" / "estimates.rawlog"), files == 1);
 		EXPECT_GT(readFrames((sub / "odometry.rawlog").string()).size(), 100u);

@@ -65,20 +65,21 @@ TEST(Run, ARawlogSourceIsReplayByteForByte)
 	EXPECT_GE(files, 7u);  // trajectory, states, estimates, alerts, the three map files, summary
 	const auto s = json::parse(slurp(dir / "run" / "summary.json"));
 	EXPECT_EQ(s["rawlog"], (dir / "x.rawlog").string());
-	EXPECT_EQ(withoutMachine(s), withoutMachine(json::parse(slurp(dir / "replay" / "summary.json"))));
+	EXPECT_EQ(withoutMachine(s),
+	          withoutMachine(json::parse(slurp(dir / "replay" / "summary.json"))));
 }
 
 TEST(Run, TheSourceIsCheckedLikeAStage)
 {
 	const auto dir = freshDir("run_errors");
-	const auto attempt = [&](const std::string& name, const std::string& source,
-	                         bool names_config = true)
+	const auto attempt =
+	    [&](const std::string& name, const std::string& source, bool names_config = true)
 	{
 		const auto sub = dir / name;
 		fs::create_directories(sub);
-		const auto r = run(kExe + " run --quiet --config " +
-		                   quote(configWith(sub, source).string()) + " --out " +
-		                   quote((sub / "out").string()));
+		const auto r =
+		    run(kExe + " run --quiet --config " + quote(configWith(sub, source).string()) +
+		        " --out " + quote((sub / "out").string()));
 		EXPECT_EQ(r.exit_code, 1) << name << ": " << r.output;
 		EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << name << ": one line: " << r.err;
 		if (names_config)
@@ -94,16 +95,18 @@ TEST(Run, TheSourceIsCheckedLikeAStage)
 	    << unknown;
 	EXPECT_NE(unknown.find("skidloc::RawlogSource"), std::string::npos) << unknown;
 	EXPECT_NE(unknown.find("skidloc::DdsSource"), std::string::npos) << unknown;
-	const auto key = attempt("key", "source: {class_name: skidloc::RawlogSource, params: "
-	                                "{path: x.rawlog, speed: 2}}\n");
+	const auto key = attempt("key",
+	                         "source: {class_name: skidloc::RawlogSource, params: "
+	                         "{path: x.rawlog, speed: 2}}\n");
 	EXPECT_NE(key.find("source.params.speed"), std::string::npos) << key;
 	// The input's own error: the file, found relative to the config's folder.
 	const auto missing = attempt("missing",
 	                             "source: {class_name: skidloc::RawlogSource, params: {path: "
 	                             "nothere.rawlog}}\n",
 	                             false);
-	EXPECT_NE(missing.find((dir / "missing" / "nothere.rawlog").string() + ": rawlog file not found"),
-	          std::string::npos)
+	EXPECT_NE(
+	    missing.find((dir / "missing" / "nothere.rawlog").string() + ": rawlog file not found"),
+	    std::string::npos)
 	    << missing;
 	const auto stage = attempt("stage", "source: {class_name: skidloc::AlertFileStage}\n");
 	EXPECT_NE(stage.find("is not a concrete skidloc::ConfigurableSource"), std::string::npos)

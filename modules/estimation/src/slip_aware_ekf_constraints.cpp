@@ -82,8 +82,7 @@ struct SlipAwareEKF::WheelStep
 
 template <class Core>
 double SlipAwareEKF::applyVerticalConstraint(Core& c, const Eigen::Vector3d& lever, bool turning,
-                                             const typename Core::Vec& mask,
-                                             typename Core::Vec& K)
+                                             const typename Core::Vec& mask, typename Core::Vec& K)
 {
 	double vz = kinematics::imuVerticalVelocity() + lever.z();  // (5)
 	typename Core::Row g;
@@ -143,7 +142,7 @@ SlipAwareEKF::ConstraintModel<Core> SlipAwareEKF::lateralModel(const Core& c, co
 
 template <class Core>
 SlipAwareEKF::ConstraintNoise SlipAwareEKF::constraintNoise(const Core& c, const WheelStep& w,
-                                                           bool s_law) const
+                                                            bool s_law) const
 {
 	// The errors' σ, and their transient part while the wheels speed up or turn harder: the
 	// body lags them by about response_time (a white error: it lasts that long).
@@ -289,9 +288,9 @@ SlipAwareEKF::StepReport SlipAwareEKF::applyMeasurements(Core& c, double t)
 	return r;
 }
 
-#define SKIDLOC_INSTANTIATE(CORE)                                       \
+#define SKIDLOC_INSTANTIATE(CORE)                                                           \
 	template SlipAwareEKF::StepReport SlipAwareEKF::applyMeasurements<CORE>(CORE&, double); \
-	template double SlipAwareEKF::wheelScale<CORE>(const CORE&) const;  \
+	template double SlipAwareEKF::wheelScale<CORE>(const CORE&) const;                      \
 	template SAnchors SlipAwareEKF::anchors<CORE>(const CORE&) const;
 SKIDLOC_SLIP_AWARE_EKF_INSTANTIATE(SKIDLOC_INSTANTIATE)
 #undef SKIDLOC_INSTANTIATE

@@ -12,8 +12,8 @@ namespace skidloc
 void OccupancyMapStage::setUp(const pipeline::StageContext& ctx, io::YamlSection& params)
 {
 	const auto& o = ctx.options;
-	io::YamlSection section = pipeline::builtinStageParams(params, ctx.config.mapping,
-	                                                       ctx.config.file, "mapping");
+	io::YamlSection section =
+	    pipeline::builtinStageParams(params, ctx.config.mapping, ctx.config.file, "mapping");
 	const mapping::MappingConfig mc = mapping::MappingConfig::fromYaml(section);
 	if (!o.map || !mc.enabled) return;  // --no-map, `enabled: false`: a stage that does nothing
 	mapper_ = std::make_unique<mapping::OccupancyMapper>(

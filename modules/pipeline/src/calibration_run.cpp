@@ -233,8 +233,8 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	    parameter(cal.wheel_scale, cal.wheel_scale_std, cal.wheel_scale_samples, 1.0, sd_k);
 	const double w0 = prior.yawTrackWidth();
 	r.track_width =
-	    parameter(cal.effective_track_width, cal.effective_track_width_std,
-	              cal.track_width_samples, w0, w0 * ep.trackWidthStd(prior.effective_track_width > 0));
+	    parameter(cal.effective_track_width, cal.effective_track_width_std, cal.track_width_samples,
+	              w0, w0 * ep.trackWidthStd(prior.effective_track_width > 0));
 	r.duration = res.duration;
 	rec->residual(r);
 	r.s_points = std::move(rec->points);

@@ -52,9 +52,10 @@ std::vector<std::string> registeredSources()
 std::shared_ptr<ConfigurableSource> createSource(const PipelineConfig& c, const PipelineOptions& o)
 {
 	if (!c.source)
-		throw io::ConfigError(c.file + ": key 'source': missing (where the run's data comes "
-		                               "from, e.g. {class_name: skidloc::RawlogSource, params: "
-		                               "{path: X.rawlog}})");
+		throw io::ConfigError(c.file +
+		                      ": key 'source': missing (where the run's data comes "
+		                      "from, e.g. {class_name: skidloc::RawlogSource, params: "
+		                      "{path: X.rawlog}})");
 	const auto& sc = *c.source;
 	const auto* id = mrpt::rtti::findRegisteredClass(sc.class_name);
 	if (!id || !id->derivedFrom(CLASS_ID(skidloc::ConfigurableSource)) || !id->ptrCreateObject)
@@ -64,10 +65,10 @@ std::shared_ptr<ConfigurableSource> createSource(const PipelineConfig& c, const 
 		throw io::ConfigError(
 		    c.file + ": key 'source.class_name': '" + sc.class_name +
 		    (id ? "' is not a concrete skidloc::ConfigurableSource"
-		        : sc.class_name == "skidloc::DdsSource"
-		            ? "' is not a registered source (libskidloc_dds registers it)"
-		            : "' is not a registered source (load the library that defines it with "
-		              "--plugins LIB.so or the entry's plugin:)") +
+		     : sc.class_name == "skidloc::DdsSource"
+		         ? "' is not a registered source (libskidloc_dds registers it)"
+		         : "' is not a registered source (load the library that defines it with "
+		           "--plugins LIB.so or the entry's plugin:)") +
 		    "; registered sources: " + (known.empty() ? "none" : known));
 	}
 	auto src = std::dynamic_pointer_cast<skidloc::ConfigurableSource>(id->createObject());

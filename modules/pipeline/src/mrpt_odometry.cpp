@@ -196,17 +196,16 @@ public:
 	}
 	void input(const mrpt::serialization::CSerializable::Ptr& obj)
 	{
-		rangeObservations(obj,
-		                  [&](const CObservation::Ptr& o)
-		                  {
-			                  // In time order (the reader's reordering window may deliver
-			                  // one late).
-			                  auto at = pending_.end();
-			                  while (at != pending_.begin() &&
-			                         (*std::prev(at))->timestamp > o->timestamp)
-				                  --at;
-			                  pending_.insert(at, o);
-		                  });
+		rangeObservations(
+		    obj,
+		    [&](const CObservation::Ptr& o)
+		    {
+			    // In time order (the reader's reordering window may deliver
+			    // one late).
+			    auto at = pending_.end();
+			    while (at != pending_.begin() && (*std::prev(at))->timestamp > o->timestamp) --at;
+			    pending_.insert(at, o);
+		    });
 	}
 	/** Writes what waits; throws naming `from` when no estimate came. */
 	void finish(const std::string& from)
@@ -235,7 +234,7 @@ private:
 			std::vector<CObservation::Ptr> same;
 			while (!pending_.empty() && mrpt::Clock::toDouble(pending_.front()->timestamp) == t)
 				same.push_back(pending_.front()), pending_.pop_front();
-			w_.frame(!next              ? *prev_
+			w_.frame(!next                    ? *prev_
 			         : prev_ && prev_->t <= t ? interpolate(*prev_, *next, t)
 			                                  : *next,
 			         same);

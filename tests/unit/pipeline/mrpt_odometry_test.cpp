@@ -38,8 +38,7 @@ TEST(MrptAppsStage, TheRunsFilesAreThoseMadeFromItsEstimatesRawlog)
 
 	const auto estimates = (dir / "run" / "estimates.rawlog").string();
 	const auto odo_file = writeMrptOdometry(estimates, (dir / "odometry2.rawlog").string());
-	const auto map_file =
-	    writeMrptSimpleMap(estimates, "", (dir / "scans2.simplemap").string());
+	const auto map_file = writeMrptSimpleMap(estimates, "", (dir / "scans2.simplemap").string());
 	EXPECT_EQ(odo_file.frames, odo.frames);
 	EXPECT_EQ(odo_file.observations, odo.observations);
 	EXPECT_EQ(map_file.frames, map.frames);

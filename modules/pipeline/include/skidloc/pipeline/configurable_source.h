@@ -67,6 +67,5 @@ namespace skidloc::pipeline
 std::vector<std::string> registeredSources();
 /** Creates and sets up c's `source:`. Throws io::ConfigError naming `source` when the config
  *  has none, `source.class_name` when it is not a registered source, or its key. */
-std::shared_ptr<ConfigurableSource> createSource(const PipelineConfig& c,
-                                                 const PipelineOptions& o);
+std::shared_ptr<ConfigurableSource> createSource(const PipelineConfig& c, const PipelineOptions& o);
 }  // namespace skidloc::pipeline

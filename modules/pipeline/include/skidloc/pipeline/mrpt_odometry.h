@@ -51,9 +51,9 @@ struct MrptAppsOutputs
 
 /** The files of writeMrptOdometry() and writeMrptSimpleMap() made as the run goes, from the
  *  estimates and input objects it is handed (the same bytes as from the run's
- *  estimates.rawlog, which it does not need): a stage of code (PipelineOptions::stages). They are written when the run is over, like its other outputs (after a stop or an
- *  error: from the data up to then; nothing when no estimate came). summary.json names it
- *  `mrpt_apps`. */
+ *  estimates.rawlog, which it does not need): a stage of code (PipelineOptions::stages). They are
+ * written when the run is over, like its other outputs (after a stop or an error: from the data up
+ * to then; nothing when no estimate came). summary.json names it `mrpt_apps`. */
 class MrptAppsStage : public Stage
 {
 public:

@@ -42,7 +42,7 @@ struct PipelineConfig
 	/** `mapping:`, the occupancy map stage's parameters (skidloc::OccupancyMapStage reads
 	 *  them: mapping::MappingConfig). */
 	mrpt::containers::yaml mapping = mrpt::containers::yaml::Map();
-	mrpt::containers::yaml dds;      ///< `dds:` (read by the DDS commands); null if absent
+	mrpt::containers::yaml dds;  ///< `dds:` (read by the DDS commands); null if absent
 	/** `source:`, where `skidloc run`'s data comes from: {class_name, plugin, params}, e.g.
 	 *  skidloc::RawlogSource with params {path: X.rawlog} (configurable_source.h). `replay`
 	 *  and `live` make theirs from their flags instead. */
