@@ -21,5 +21,5 @@ skidloc_add_module(pipeline
     src/mrpt_odometry.cpp
     src/motion_log.cpp
     src/stages.cpp
-  DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::dynamics skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
+  DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS})

@@ -3,8 +3,6 @@
 // map, modules/mapping's, the default `pipeline:`); the DDS publisher is modules/dds's
 // (dds_stages.h).
 
-#include <skidloc/dynamics/stability.h>
-#include <skidloc/dynamics/steady_turn.h>
 #include <skidloc/io/errors.h>
 #include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
@@ -32,24 +30,6 @@ void ConfigurableStage::setUp(const pipeline::StageContext& ctx, io::YamlSection
 	initialize(ctx.config, ctx.options.out_dir, params);
 }
 
-namespace
-{
-/** R_min of the slide monitor's stability margin, chosen by monitor.stability_model. */
-monitor::SlideMonitor::MinStableRadius minStableRadius(const io::RobotConfig& r,
-                                                       const monitor::SlideMonitor::Parameters& p)
-{
-	if (p.stability_model == "derived")
-	{
-		auto b = std::make_shared<dynamics::DerivedStabilityBoundary>(
-		    r.dynamicsParams(), dynamics::builtinMaterials().at(p.stability_terrain));
-		return [b](double wl, double wr) { return (*b)(wl, wr); };
-	}
-	const double r_min = dynamics::minStableTurningRadius(
-	    {r.wheel_radius, r.track_width, r.wheelbase, r.mass, r.yaw_inertia});  // eq. (31)
-	return [r_min](double, double) { return r_min; };
-}
-}  // namespace
-
 /** The slide monitor (`monitor:` or its params): sets the estimate's `sliding` note and hands
  *  its alerts to every stage. summary.json: alerts, alerts_by_cause, alerts_by_kind,
  *  monitor_skipped_states. */
@@ -67,7 +47,7 @@ public:
 		p.loadFrom(y);
 		notes_ = &ctx.notes;
 		robot_ = ctx.config.robot;
-		monitor_.emplace(p, minStableRadius(robot_, p), ctx.alert);
+		monitor_.emplace(p, monitor::SlideMonitor::minStableRadiusFor(robot_, p), ctx.alert);
 	}
 	void onWheels(const estimation::WheelSpeedSample& w) override
 	{

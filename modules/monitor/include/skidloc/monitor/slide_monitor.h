@@ -7,6 +7,7 @@
 
 #include <skidloc/estimation/estimator_state.h>
 #include <skidloc/estimation/samples.h>
+#include <skidloc/io/robot_config.h>
 #include <skidloc/io/yaml_section.h>
 #include <skidloc/monitor/cusum.h>
 #include <skidloc/monitor/hysteresis.h>
@@ -108,8 +109,8 @@ public:
 		double margin_raise = 0.1, margin_clear = 0.15;  ///< |R|/R_min − 1 [–]: warn below
 		/** Which R_min the margin uses: "paper", eq. (31) (one radius for the robot), or
 		 *  "derived", the smallest no-slip radius whose steady turn keeps every wheel within its
-		 *  friction peak at the commanded speed on stability_terrain (docs/equations.md). The
-		 *  pipeline turns it into the monitor's MinStableRadius. */
+		 *  friction peak at the commanded speed on stability_terrain (docs/equations.md):
+		 *  minStableRadiusFor(). */
 		std::string stability_model = "derived";
 		std::string stability_terrain = "concrete";  ///< a built-in material, for "derived"
 		double min_duration = 0.1;                   ///< evidence must last this long to raise [s]
@@ -149,6 +150,9 @@ public:
 	SlideMonitor(const Parameters& p, MinStableRadius min_stable_radius, Sink sink);
 	/** The same with one R_min [m] for every turn, as (31) gives. */
 	SlideMonitor(const Parameters& p, double min_stable_radius, Sink sink);
+	/** R_min of the stability margin for `robot`, as p.stability_model chooses: eq. (31), one
+	 *  radius, or the derived boundary on p.stability_terrain for each commanded turn. */
+	static MinStableRadius minStableRadiusFor(const io::RobotConfig& robot, const Parameters& p);
 
 	void onWheels(const estimation::WheelSpeedSample& s, double wheel_radius, double track_width);
 	/** Returns the slide flag for this state (an S_spike or slip event is active). */
