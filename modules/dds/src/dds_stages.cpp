@@ -176,20 +176,8 @@ public:
 		o.dds = dds::DdsOptions::fromConfig(c.dds, c.file);
 		if (o.dds.profile_file.empty()) o.dds.profile_file = dds::defaultProfilePath();
 		o.encoder_ticks_per_rev = c.robot.encoder_ticks_per_rev;
-		impl_ = std::make_unique<dds::DdsSource>(o);
+		source_ = std::make_unique<dds::DdsSource>(o);
 	}
-	std::string summaryKey() const override { return impl_->summaryKey(); }
-	std::string name() const override { return impl_->name(); }
-	bool live() const override { return impl_->live(); }
-	bool complete() const override { return impl_->complete(); }
-	pipeline::SourceEnd feed(pipeline::PipelineRun& run, const std::atomic<bool>& stop) override
-	{
-		return impl_->feed(run, stop);
-	}
-	void addToSummary(nlohmann::json& s) const override { impl_->addToSummary(s); }
-
-private:
-	std::unique_ptr<dds::DdsSource> impl_;
 };
 }  // namespace skidloc
 

@@ -28,7 +28,7 @@ void RawlogSource::setUp(const pipeline::PipelineConfig& config,
 	o.progress = params.boolean("progress", o.progress);
 	params.rejectUnknownKeys();
 	o.keep_raw = options.write_estimates_rawlog;  // estimates.rawlog repeats objects as stored
-	impl_ = std::make_unique<pipeline::RawlogSource>(o);
+	source_ = std::make_unique<pipeline::RawlogSource>(o);
 }
 }  // namespace skidloc
 

@@ -27,6 +27,9 @@ struct PipelineConfig;
 struct PipelineOptions;
 }  // namespace pipeline
 
+/** A source created by class name. setUp() reads its params and makes the source it stands
+ *  for (`source_`), to which the Source calls go; a class that is a source itself overrides
+ *  them instead. */
 class ConfigurableSource : public mrpt::rtti::CObject, public pipeline::Source
 {
 	DEFINE_VIRTUAL_MRPT_OBJECT(ConfigurableSource)
@@ -35,6 +38,19 @@ public:
 	 *  input. Throws io::ConfigError naming the key, or the input's own error. */
 	virtual void setUp(const pipeline::PipelineConfig& config,
 	                   const pipeline::PipelineOptions& options, io::YamlSection& params) = 0;
+
+	std::string summaryKey() const override { return source_->summaryKey(); }
+	std::string name() const override { return source_->name(); }
+	bool live() const override { return source_->live(); }
+	bool complete() const override { return source_->complete(); }
+	pipeline::SourceEnd feed(pipeline::PipelineRun& run, const std::atomic<bool>& stop) override
+	{
+		return source_->feed(run, stop);
+	}
+	void addToSummary(nlohmann::json& s) const override { source_->addToSummary(s); }
+
+protected:
+	std::unique_ptr<pipeline::Source> source_;  ///< made by setUp()
 };
 
 /** The rawlog source as a `source:` entry. params: path (required; relative to the config's
@@ -46,18 +62,6 @@ class RawlogSource : public ConfigurableSource
 public:
 	void setUp(const pipeline::PipelineConfig& config, const pipeline::PipelineOptions& options,
 	           io::YamlSection& params) override;
-	std::string summaryKey() const override { return impl_->summaryKey(); }
-	std::string name() const override { return impl_->name(); }
-	bool live() const override { return impl_->live(); }
-	bool complete() const override { return impl_->complete(); }
-	pipeline::SourceEnd feed(pipeline::PipelineRun& run, const std::atomic<bool>& stop) override
-	{
-		return impl_->feed(run, stop);
-	}
-	void addToSummary(nlohmann::json& s) const override { impl_->addToSummary(s); }
-
-private:
-	std::unique_ptr<pipeline::Source> impl_;
 };
 }  // namespace skidloc
 
