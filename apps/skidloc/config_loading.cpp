@@ -4,6 +4,8 @@
 
 #include <skidloc/estimation/estimator_factory.h>
 #include <skidloc/io/errors.h>
+#include <skidloc/io/yaml_section.h>
+#include <skidloc/mapping/mapping_config.h>
 #include <skidloc/pipeline/plugins.h>
 
 #include <algorithm>
@@ -14,6 +16,10 @@ pipeline::PipelineConfig loadPipelineConfig(const std::string& file)
 {
 	auto c = pipeline::PipelineConfig::loadOrDefault(file);
 	DdsArgs().resolve(c.dds, c.file);  // validates `dds:`
+	// and `mapping:`, which the occupancy map stage reads when a run starts: its keys are
+	// checked for every command, mapping or not.
+	io::YamlSection m(c.mapping, c.file, "mapping");
+	mapping::MappingConfig::fromYaml(m);
 	pipeline::loadPlugins(c.plugins);
 	const auto known = estimation::registeredEstimators();
 	const auto check = [&](const std::string& key, const std::string& cls)

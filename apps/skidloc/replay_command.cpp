@@ -36,6 +36,29 @@ struct ReplayArgs
 	DdsArgs dds_args;
 };
 
+/** What --mrpt-odometry/--mrpt-simplemap made: an error when nothing could be (no estimates,
+ *  unless the run was stopped first), a warning when there were no range observations. */
+void reportMrptApps(const ReplayArgs& a, const pipeline::MrptAppsStage& st, bool interrupted)
+{
+	if (!st.written())
+	{
+		if (interrupted) return;  // stopped before there was anything to write
+		throw std::runtime_error(a.rawlog + ": no skidloc estimates to make " +
+		                         (a.mrpt_odometry.empty() ? a.mrpt_simplemap : a.mrpt_odometry) +
+		                         " from");
+	}
+	if (!a.mrpt_simplemap.empty() && st.simplemapStats().frames == 0)
+		std::cerr << "skidloc: warning: " << a.rawlog << " has no range observations"
+		          << (a.map_poses.empty() ? "" : " within " + a.map_poses + "'s times") << ": "
+		          << a.mrpt_simplemap << " is an empty map\n";
+	if (!a.mrpt_odometry.empty() && st.odometryStats().observations == 0 &&
+	    a.mrpt_simplemap.empty())
+		std::cerr << "skidloc: warning: " << a.rawlog
+		          << " has no range observations: " << a.mrpt_odometry
+		          << " holds the odometry alone (a frame every 0.2 s), with nothing for "
+		             "MRPT's mapping apps to match\n";
+}
+
 int runReplayCommand(const ReplayArgs& a)
 {
 	pipeline::loadPlugins(pipeline::splitList(a.plugins));
@@ -65,8 +88,8 @@ int runReplayCommand(const ReplayArgs& a)
 	std::shared_ptr<pipeline::MrptAppsStage> mrpt_apps;
 	if (!a.mrpt_simplemap.empty() || !a.mrpt_odometry.empty())
 	{
-		mrpt_apps = std::make_shared<pipeline::MrptAppsStage>(
-		    pipeline::MrptAppsOutputs{a.rawlog, a.mrpt_odometry, a.mrpt_simplemap, a.map_poses});
+		mrpt_apps = std::make_shared<pipeline::MrptAppsStage>(pipeline::MrptAppsOutputs{
+		    a.rawlog, a.mrpt_odometry, a.mrpt_simplemap, a.map_poses, &stopRequested()});
 		opt.stages.push_back(mrpt_apps);
 	}
 	const auto res = pipeline::runReplay(opt, stopRequested());
@@ -79,16 +102,7 @@ int runReplayCommand(const ReplayArgs& a)
 			std::this_thread::sleep_for(std::chrono::milliseconds(20));
 	}
 	reportErrorOrWarnings(res);
-	if (!a.mrpt_simplemap.empty() && mrpt_apps->simplemapStats().frames == 0)
-		std::cerr << "skidloc: warning: " << a.rawlog << " has no range observations"
-		          << (a.map_poses.empty() ? "" : " within " + a.map_poses + "'s times") << ": "
-		          << a.mrpt_simplemap << " is an empty map\n";
-	if (!a.mrpt_odometry.empty() && mrpt_apps->odometryStats().observations == 0 &&
-	    a.mrpt_simplemap.empty())
-		std::cerr << "skidloc: warning: " << a.rawlog
-		          << " has no range observations: " << a.mrpt_odometry
-		          << " holds the odometry alone (a frame every 0.2 s), with nothing for "
-		             "MRPT's mapping apps to match\n";
+	if (mrpt_apps) reportMrptApps(a, *mrpt_apps, res.interrupted);
 	if (!a.quiet) reportRun("replay", res, a.out);
 	return 0;
 }

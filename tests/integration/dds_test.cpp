@@ -129,6 +129,8 @@ TEST(DdsEndToEnd, RunWithADdsSourceIsLive)
 	const auto s = json::parse(slurp(dir / "run" / "summary.json"));
 	const auto rs = json::parse(slurp(dir / "replay" / "summary.json"));
 	EXPECT_EQ(s["source"], "dds");
+	EXPECT_EQ(s["status"], "ok");  // `run` in the background: its exit is not r's
+	EXPECT_EQ(s["skipped_total"], 0);
 	EXPECT_EQ(s["samples"], rs["samples"]);
 	ASSERT_GT(replay.size(), 3000u);
 	ASSERT_EQ(tum.size(), replay.size());

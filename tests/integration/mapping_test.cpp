@@ -142,6 +142,14 @@ TEST(MappingReplay, NoMapAndBadMappingConfig)
 	EXPECT_NE(r.exit_code, 0);
 	EXPECT_NE(r.err.find("mapping.resolution"), std::string::npos) << r.err;
 	EXPECT_NE(r.err.find("bad.yaml"), std::string::npos) << r.err;
+	// Checked when the config is loaded, by a command that does not map too.
+	const auto c =
+	    run(quote(SKIDLOC_EXE) + " calibrate --rawlog " + quote(kSrc + "/rawlogs/straight.rawlog") +
+	        " --out " + quote((out / "robot.yaml").string()) + " --config " +
+	        quote((out / "bad.yaml").string()));
+	EXPECT_NE(c.exit_code, 0);
+	EXPECT_NE(c.err.find("bad.yaml: key 'mapping.resolution'"), std::string::npos) << c.err;
+	EXPECT_FALSE(fs::exists(out / "robot.yaml"));
 }
 }  // namespace
 

@@ -233,6 +233,37 @@ TEST(MrptOdometry, APipelineWithoutTheEstimateFilesGivesTheSameOdometry)
 	    << " with them";
 }
 
+TEST(MrptOdometry, AMapThatCannotBeMadeIsTheRunsErrorInItsSummary)
+{
+	// The files are made when the data ends, inside the run: a --map-poses trajectory of one
+	// pose is the run's one-line error, in its summary.json (written, status "error"), and
+	// no simple map is left under its name.
+	const auto dir = freshDir("mrpt_simplemap_one_pose");
+	const std::string base = kSrc + "/rawlogs/figure8";
+	{
+		std::ifstream gt(base + ".gt.tum");
+		std::ofstream one(dir / "one.tum");
+		for (std::string line; std::getline(gt, line);)
+			if (!line.empty() && line[0] != '#')
+			{
+				one << line << "\n";
+				break;
+			}
+	}
+	const auto r = run(kExe + " replay --quiet --no-map --rawlog " + quote(base + ".rawlog") +
+	                   " --map-poses " + quote((dir / "one.tum").string()) + " --out " +
+	                   quote((dir / "run").string()) + " --mrpt-simplemap " +
+	                   quote((dir / "x.simplemap").string()));
+	EXPECT_EQ(r.exit_code, 1) << r.output;
+	const std::string what = (dir / "one.tum").string() + ": fewer than 2 poses to map with";
+	EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+	EXPECT_FALSE(fs::exists(dir / "x.simplemap"));
+	const auto s = nlohmann::json::parse(slurp(dir / "run" / "summary.json"));
+	EXPECT_EQ(s["status"], "error");
+	EXPECT_NE(s["error"].get<std::string>().find(what), std::string::npos) << s["error"];
+	EXPECT_TRUE(fs::exists(dir / "run" / "trajectory.tum"));  // the other outputs are kept
+}
+
 TEST(MrptOdometry, SimpleMapAtTheGroundTruthPoses)
 {
 	const auto dir = freshDir("mrpt_simplemap");

@@ -259,12 +259,17 @@ public:
 	{
 		rangeObservations(obj, [&](const CObservation::Ptr& o) { obs_.push_back(o); });
 	}
-	/** Writes the map (atomically); `from`: what the estimates came from, for errors. */
+	/** Writes the map under a temporary name; `from`: what the estimates came from, for
+	 *  errors. Throws when there are fewer than 2 poses to map with. */
 	void finish(const std::string& from);
+	/** Renames it onto its name. */
+	void commit() { path_->commit(); }
+	bool mapsAtGivenPoses() const { return !poses_tum_.empty(); }
 	const MrptOdometryStats& stats() const { return stats_; }
 
 private:
 	const std::string poses_tum_, out_;
+	std::optional<io::AtomicPath> path_;
 	MrptOdometryStats stats_;
 	std::vector<Planar> poses_;
 	std::vector<CObservation::Ptr> obs_;
@@ -300,10 +305,9 @@ void SimpleMapFrames::finish(const std::string& from_estimates)
 		++stats_.frames;
 		stats_.observations += sf->size();
 	}
-	io::AtomicPath path(out_);
-	if (!map.saveToFile(path.tempPath()))
+	path_.emplace(out_);
+	if (!map.saveToFile(path_->tempPath()))
 		throw std::runtime_error(out_ + ": cannot write the simple map");
-	path.commit();
 }
 }  // namespace
 
@@ -322,6 +326,7 @@ MrptOdometryStats writeMrptSimpleMap(const std::string& estimates_rawlog,
 	SimpleMapFrames f(poses_tum, out);
 	replayFile(estimates_rawlog, f);
 	f.finish(estimates_rawlog);
+	f.commit();
 	return f.stats();
 }
 
@@ -332,11 +337,13 @@ public:
 	std::optional<OdometryFrames> odometry;
 	std::optional<SimpleMapFrames> simplemap;
 	std::string from;  ///< what the estimates are named by in errors
+	const std::atomic<bool>* stop = nullptr;
 };
 
 MrptAppsStage::MrptAppsStage(const MrptAppsOutputs& o) : impl_(std::make_unique<Impl>())
 {
 	impl_->from = o.rawlog;
+	impl_->stop = o.stop;
 	if (!o.odometry.empty()) impl_->odometry.emplace(o.odometry);
 	if (!o.simplemap.empty()) impl_->simplemap.emplace(o.map_poses, o.simplemap);
 }
@@ -353,19 +360,37 @@ void MrptAppsStage::onEstimate(const estimation::EstimatorState& st)
 }
 void MrptAppsStage::finish()
 {
-	finished_ = true;
+	// Made here, where an error is the run's (its summary.json says it), and renamed in
+	// commit(). Without estimates there is nothing to make: the run says why (no motion
+	// source), or the caller (written() false); stopped before two poses, likewise.
+	auto& m = *impl_;
+	const bool stopped = m.stop && m.stop->load();
+	if (m.simplemap && (m.simplemap->mapsAtGivenPoses() || m.simplemap->stats().states > 0))
+	{
+		try
+		{
+			m.simplemap->finish(m.from);
+			simplemap_made_ = true;
+		}
+		catch (const std::exception&)
+		{
+			if (!stopped) throw;
+		}
+	}
+	if (m.odometry && m.odometry->stats().states > 0)
+	{
+		m.odometry->finish(m.from);
+		odometry_made_ = true;
+	}
 }
 void MrptAppsStage::commit()
 {
-	// Written once the run is over, completed or not, like the run's other outputs; a run
-	// that never finished (it could not start) writes nothing.
-	if (!finished_ || (odometryStats().states == 0 && simplemapStats().states == 0)) return;
-	if (impl_->simplemap) impl_->simplemap->finish(impl_->from);
-	if (impl_->odometry)
-	{
-		impl_->odometry->finish(impl_->from);
-		impl_->odometry->commit();
-	}
+	if (simplemap_made_) impl_->simplemap->commit();
+	if (odometry_made_) impl_->odometry->commit();
+}
+bool MrptAppsStage::written() const
+{
+	return (!impl_->simplemap || simplemap_made_) && (!impl_->odometry || odometry_made_);
 }
 MrptOdometryStats MrptAppsStage::odometryStats() const
 {

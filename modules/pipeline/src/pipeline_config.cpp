@@ -188,7 +188,6 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 	{
 		io::YamlSection src = root.section("source");
 		c.source = classEntry(src, "source", file, "source");
-		if (!c.source->plugin.empty()) c.plugins.push_back(c.source->plugin);
 	}
 	if (root.has("pipeline")) c.pipeline = stageList(root, "pipeline");
 	if (root.has("stages")) c.stages = stageList(root, "stages");
@@ -200,6 +199,7 @@ PipelineConfig PipelineConfig::load(const std::string& file)
 			    std::find(c.plugins.begin(), c.plugins.end(), sc.plugin) == c.plugins.end())
 				c.plugins.push_back(sc.plugin);
 	};
+	if (c.source) addPlugins({*c.source});
 	if (c.pipeline) addPlugins(*c.pipeline);
 	addPlugins(c.stages);
 	root.rejectUnknownKeys();

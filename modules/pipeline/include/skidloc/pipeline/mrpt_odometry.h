@@ -5,6 +5,7 @@
 
 #include <skidloc/pipeline/source.h>
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -47,13 +48,18 @@ struct MrptAppsOutputs
 	std::string odometry;   ///< writeMrptOdometry()'s file
 	std::string simplemap;  ///< writeMrptSimpleMap()'s file
 	std::string map_poses;  ///< the simple map's poses (TUM); "": the estimates
+	/** The run's stop: stopped before there are 2 poses to map with, no map is made (and no
+	 *  error raised). */
+	const std::atomic<bool>* stop = nullptr;
 };
 
 /** The files of writeMrptOdometry() and writeMrptSimpleMap() made as the run goes, from the
  *  estimates and input objects it is handed (the same bytes as from the run's
- *  estimates.rawlog, which it does not need): a stage of code (PipelineOptions::stages). They are
- * written when the run is over, like its other outputs (after a stop or an error: from the data up
- * to then; nothing when no estimate came). summary.json names it `mrpt_apps`. */
+ *  estimates.rawlog, which it does not need): a stage of code (PipelineOptions::stages).
+ *  They are made when the data ends (finish(): an error there, e.g. too few poses, is the
+ *  run's error, in its summary.json) and renamed onto their names with the run's other
+ *  outputs, also after a stop or another stage's error (from the data up to then). Without
+ *  estimates nothing is made: written() says so. summary.json names it `mrpt_apps`. */
 class MrptAppsStage : public Stage
 {
 public:
@@ -67,10 +73,12 @@ public:
 	void commit() override;
 	MrptOdometryStats odometryStats() const;
 	MrptOdometryStats simplemapStats() const;
+	/** Every file asked for was made (false: no estimates, or stopped before 2 poses). */
+	bool written() const;
 
 private:
 	class Impl;
 	std::unique_ptr<Impl> impl_;
-	bool finished_ = false;
+	bool simplemap_made_ = false, odometry_made_ = false;
 };
 }  // namespace skidloc::pipeline

@@ -51,9 +51,10 @@ struct ReplayResult
 	bool interrupted = false;
 	std::string fallback;  ///< the estimator used instead of the requested one, if any
 	// What summary.json says of these, typed: what a caller reads instead of its keys.
-	double duration = 0;                ///< of the data [s] (`duration`)
-	std::size_t wheel_samples = 0;      ///< given to the estimator (`samples.wheel_speeds`)
-	std::vector<std::string> warnings;  ///< `warnings`
+	double duration = 0;            ///< of the data [s] (`duration`)
+	std::size_t wheel_samples = 0;  ///< given to the estimator (`samples.wheel_speeds`)
+	/** `warnings`, but those the stages add themselves (e.g. the mapper's) */
+	std::vector<std::string> warnings;
 };
 
 /** The pipeline without its source: objects in (rawlog objects, or the MRPT observations a
