@@ -1,4 +1,5 @@
 #include <skidloc/estimation/estimator_factory.h>
+#include <skidloc/io/class_cast.h>
 
 #include <mrpt/rtti/CObject.h>
 
@@ -10,25 +11,18 @@ namespace skidloc::estimation
 {
 std::vector<std::string> registeredEstimators()
 {
-	std::vector<std::string> names;
-	for (const auto* c : mrpt::rtti::getAllRegisteredClassesChildrenOf(CLASS_ID(Estimator)))
-		if (c->ptrCreateObject) names.emplace_back(c->className);
-	return names;
+	return io::registeredConcrete<Estimator>();
 }
 
 std::shared_ptr<Estimator> createEstimator(const std::string& class_name)
 {
 	const auto* id = mrpt::rtti::findRegisteredClass(class_name);
 	if (!id)
-	{
-		std::string known;
-		for (const auto& n : registeredEstimators()) known += (known.empty() ? "" : ", ") + n;
 		throw std::runtime_error(
 		    "estimator class '" + class_name +
 		    "' is not registered (load the library that defines it with --plugins LIB.so; "
 		    "registered estimators: " +
-		    (known.empty() ? "none" : known) + ")");
-	}
+		    io::registeredConcreteList<Estimator>() + ")");
 	if (!id->derivedFrom(CLASS_ID(Estimator)) || !id->ptrCreateObject)
 		throw std::runtime_error("class '" + class_name +
 		                         "' is registered but is not a concrete skidloc::Estimator");

@@ -1,3 +1,4 @@
+#include <skidloc/io/class_cast.h>
 #include <skidloc/io/errors.h>
 #include <skidloc/pipeline/configurable_source.h>
 #include <skidloc/pipeline/pipeline_config.h>
@@ -42,11 +43,7 @@ namespace skidloc::pipeline
 {
 std::vector<std::string> registeredSources()
 {
-	std::vector<std::string> names;
-	for (const auto* c :
-	     mrpt::rtti::getAllRegisteredClassesChildrenOf(CLASS_ID(skidloc::ConfigurableSource)))
-		if (c->ptrCreateObject) names.emplace_back(c->className);
-	return names;
+	return io::registeredConcrete<skidloc::ConfigurableSource>();
 }
 
 std::shared_ptr<ConfigurableSource> createSource(const PipelineConfig& c, const PipelineOptions& o)
@@ -60,8 +57,6 @@ std::shared_ptr<ConfigurableSource> createSource(const PipelineConfig& c, const 
 	const auto* id = mrpt::rtti::findRegisteredClass(sc.class_name);
 	if (!id || !id->derivedFrom(CLASS_ID(skidloc::ConfigurableSource)) || !id->ptrCreateObject)
 	{
-		std::string known;
-		for (const auto& n : registeredSources()) known += (known.empty() ? "" : ", ") + n;
 		throw io::ConfigError(
 		    c.file + ": key 'source.class_name': '" + sc.class_name +
 		    (id ? "' is not a concrete skidloc::ConfigurableSource"
@@ -69,7 +64,7 @@ std::shared_ptr<ConfigurableSource> createSource(const PipelineConfig& c, const 
 		         ? "' is not a registered source (libskidloc_dds registers it)"
 		         : "' is not a registered source (load the library that defines it with "
 		           "--plugins LIB.so or the entry's plugin:)") +
-		    "; registered sources: " + (known.empty() ? "none" : known));
+		    "; registered sources: " + io::registeredConcreteList<skidloc::ConfigurableSource>());
 	}
 	auto src = std::dynamic_pointer_cast<skidloc::ConfigurableSource>(id->createObject());
 	io::YamlSection p(sc.params, c.file, "source.params");

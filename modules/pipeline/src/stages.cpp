@@ -3,6 +3,7 @@
 // map, modules/mapping's, the default `pipeline:`); the DDS publisher is modules/dds's
 // (dds_stages.h).
 
+#include <skidloc/io/class_cast.h>
 #include <skidloc/io/errors.h>
 #include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
@@ -164,11 +165,7 @@ io::YamlSection builtinStageParams(io::YamlSection& params, const mrpt::containe
 
 std::vector<std::string> registeredStages()
 {
-	std::vector<std::string> names;
-	for (const auto* c :
-	     mrpt::rtti::getAllRegisteredClassesChildrenOf(CLASS_ID(skidloc::ConfigurableStage)))
-		if (c->ptrCreateObject) names.emplace_back(c->className);
-	return names;
+	return io::registeredConcrete<skidloc::ConfigurableStage>();
 }
 
 std::shared_ptr<Stage> createStage(const StageContext& ctx, const StageConfig& sc)
@@ -176,8 +173,6 @@ std::shared_ptr<Stage> createStage(const StageContext& ctx, const StageConfig& s
 	const auto* id = mrpt::rtti::findRegisteredClass(sc.class_name);
 	if (!id || !id->derivedFrom(CLASS_ID(skidloc::ConfigurableStage)) || !id->ptrCreateObject)
 	{
-		std::string known;
-		for (const auto& n : registeredStages()) known += (known.empty() ? "" : ", ") + n;
 		// skidloc's own stages of other libraries: which one registers it.
 		const char* library = sc.class_name == "skidloc::OccupancyMapStage"
 		                          ? "link skidloc::mapping and call "
@@ -186,11 +181,11 @@ std::shared_ptr<Stage> createStage(const StageContext& ctx, const StageConfig& s
 		                      : sc.class_name == "skidloc::DdsPublisher"
 		                          ? "link skidloc::dds"
 		                          : "load the library that defines it with --plugins LIB.so";
-		throw io::ConfigError(ctx.config.file + ": key '" + sc.path + ".class_name': '" +
-		                      sc.class_name +
-		                      (id ? "' is not a concrete skidloc::ConfigurableStage"
-		                          : "' is not a registered stage (" + std::string(library) + ")") +
-		                      "; registered stages: " + (known.empty() ? "none" : known));
+		throw io::ConfigError(
+		    ctx.config.file + ": key '" + sc.path + ".class_name': '" + sc.class_name +
+		    (id ? "' is not a concrete skidloc::ConfigurableStage"
+		        : "' is not a registered stage (" + std::string(library) + ")") +
+		    "; registered stages: " + io::registeredConcreteList<skidloc::ConfigurableStage>());
 	}
 	auto st = std::dynamic_pointer_cast<skidloc::ConfigurableStage>(id->createObject());
 	io::YamlSection p(sc.params, ctx.config.file, sc.path + ".params");

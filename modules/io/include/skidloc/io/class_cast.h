@@ -9,6 +9,8 @@
 #include <mrpt/rtti/CObject.h>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace skidloc::io
 {
@@ -35,5 +37,25 @@ template <class T, class U>
 std::shared_ptr<T> classPointerCast(const std::shared_ptr<U>& p)
 {
 	return p && isA<T>(*p) ? std::static_pointer_cast<T>(p) : nullptr;
+}
+
+/** The names of the classes registered with mrpt-rtti that derive from T and can be created
+ *  (estimators, stages, sources: what a config may name), in registration order. */
+template <class T>
+std::vector<std::string> registeredConcrete()
+{
+	std::vector<std::string> names;
+	for (const auto* c : mrpt::rtti::getAllRegisteredClassesChildrenOf(CLASS_ID(T)))
+		if (c->ptrCreateObject) names.emplace_back(c->className);
+	return names;
+}
+
+/** "a, b, c" of registeredConcrete<T>(), or "none": what an error lists as known. */
+template <class T>
+std::string registeredConcreteList()
+{
+	std::string known;
+	for (const auto& n : registeredConcrete<T>()) known += (known.empty() ? "" : ", ") + n;
+	return known.empty() ? "none" : known;
 }
 }  // namespace skidloc::io
