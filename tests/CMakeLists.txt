@@ -45,6 +45,7 @@ target_compile_definitions(plugin_test PRIVATE
 skidloc_add_test(replay_test
   SOURCES integration/replay_test.cpp unit/pipeline/read_ahead_test.cpp unit/pipeline/replay_outputs_test.cpp
     unit/pipeline/time_jump_filter_test.cpp unit/pipeline/source_stage_test.cpp
+    unit/pipeline/stage_roles_test.cpp
     unit/pipeline/calibration_run_test.cpp unit/pipeline/mrpt_odometry_test.cpp
     unit/pipeline/encoder_speed_test.cpp
   DEPS skidloc::pipeline skidloc::mapping skidloc::dds skidloc::skidloc_mrpt nlohmann_json::nlohmann_json skidloc_test_utils

@@ -12,24 +12,24 @@
 
 namespace acme
 {
-class EstimateCounter : public skidloc::ConfigurableStage
+class EstimateCounter : public skidloc::ConfigurableStage, public skidloc::pipeline::Sink
 {
 	DEFINE_MRPT_OBJECT(EstimateCounter, acme)
 
 public:
 	std::string name() const override { return "acme::EstimateCounter"; }
-	void initialize(const skidloc::pipeline::PipelineConfig&, const std::string& out_dir,
-	                skidloc::io::YamlSection& p) override
+	void setUp(const skidloc::pipeline::StageContext& ctx, skidloc::io::YamlSection& p) override
 	{
-		file_ = out_dir + "/" + p.string("file", "count.txt");
+		file_ = ctx.out_dir + "/" + p.string("file", "count.txt");
 		fail_at_ = static_cast<std::size_t>(p.integer("fail_at", 0, {}));
 		p.rejectUnknownKeys();
 	}
-	void onEstimate(const skidloc::estimation::EstimatorState&) override
+	void onEstimate(const skidloc::estimation::EstimatorState&,
+	                const skidloc::pipeline::EstimateNotes&) override
 	{
 		if (++estimates_ == fail_at_) throw std::runtime_error("the counter overflowed");
 	}
-	void onAlert(const skidloc::monitor::SlideEvent&, bool) override { ++alerts_; }
+	void onAlert(const skidloc::pipeline::AlertEvent&) override { ++alerts_; }
 	void finish() override { std::ofstream(file_) << estimates_ << " " << alerts_ << "\n"; }
 	void addToSummary(nlohmann::json& s) const override
 	{

@@ -108,13 +108,14 @@ DdsPublisherStage::DdsPublisherStage(const dds::DdsOptions& o, double flush_time
 }
 DdsPublisherStage::~DdsPublisherStage() = default;
 
-void DdsPublisherStage::onEstimate(const estimation::EstimatorState& st)
+void DdsPublisherStage::onEstimate(const estimation::EstimatorState& st,
+                                   const pipeline::EstimateNotes&)
 {
 	pub_->publish(st);
 }
-void DdsPublisherStage::onAlert(const monitor::SlideEvent& e, bool started)
+void DdsPublisherStage::onAlert(const pipeline::AlertEvent& a)
 {
-	pub_->publishAlert(e, started);
+	pub_->publishAlert(a.event, a.started);
 }
 void DdsPublisherStage::finish()
 {
@@ -130,14 +131,14 @@ namespace skidloc
 {
 /** `stages: [{class_name: skidloc::DdsPublisher, params: {flush_timeout: 2.0}}]`: what
  *  `replay --dds` adds, with the config's `dds:` section. */
-class DdsPublisher : public ConfigurableStage
+class DdsPublisher : public ConfigurableStage, public pipeline::Sink
 {
 	DEFINE_MRPT_OBJECT(DdsPublisher, skidloc)
 public:
 	std::string name() const override { return "dds_publisher"; }
-	void initialize(const pipeline::PipelineConfig& c, const std::string&,
-	                io::YamlSection& params) override
+	void setUp(const pipeline::StageContext& ctx, io::YamlSection& params) override
 	{
+		const pipeline::PipelineConfig& c = ctx.config;
 		const double timeout =
 		    params.number("flush_timeout", 2.0, io::YamlSection::between(0, 600));  // [s]
 		params.rejectUnknownKeys();
@@ -145,11 +146,12 @@ public:
 		if (o.profile_file.empty()) o.profile_file = dds::defaultProfilePath();
 		impl_ = std::make_unique<dds::DdsPublisherStage>(o, timeout);
 	}
-	void onEstimate(const estimation::EstimatorState& st) override { impl_->onEstimate(st); }
-	void onAlert(const monitor::SlideEvent& e, bool started) override
+	void onEstimate(const estimation::EstimatorState& st,
+	                const pipeline::EstimateNotes& notes) override
 	{
-		impl_->onAlert(e, started);
+		impl_->onEstimate(st, notes);
 	}
+	void onAlert(const pipeline::AlertEvent& a) override { impl_->onAlert(a); }
 	void finish() override { impl_->finish(); }
 	void addToSummary(nlohmann::json& s) const override { impl_->addToSummary(s); }
 

@@ -1,4 +1,5 @@
 #include <skidloc/io/atomic_file.h>
+#include <skidloc/io/errors.h>
 
 #include <unistd.h>
 
@@ -23,8 +24,8 @@ void AtomicPath::commit()
 {
 	if (committed_) return;
 	if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-		throw std::runtime_error("cannot rename '" + tmp_ + "' to '" + path_ +
-		                         "': " + std::strerror(errno));
+		throw OutputError("cannot rename '" + tmp_ + "' to '" + path_ +
+		                  "': " + std::strerror(errno));
 	committed_ = true;
 }
 
@@ -39,8 +40,7 @@ AtomicFile::AtomicFile(std::string path, bool binary, std::size_t buffer_bytes)
 	}
 	out_.open(tempPath(), binary ? std::ios::out | std::ios::binary | std::ios::trunc
 	                             : std::ios::out | std::ios::trunc);
-	if (!out_)
-		throw std::runtime_error("cannot write '" + this->path() + "': " + std::strerror(errno));
+	if (!out_) throw OutputError("cannot write '" + this->path() + "': " + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile()
@@ -53,7 +53,7 @@ void AtomicFile::close()
 	if (!out_.is_open()) return;
 	out_.flush();
 	out_.close();
-	if (out_.fail()) throw std::runtime_error("error writing '" + path() + "'");
+	if (out_.fail()) throw OutputError("error writing '" + path() + "'");
 }
 
 void AtomicFile::commit()

@@ -1,4 +1,5 @@
 #include <skidloc/io/atomic_file.h>
+#include <skidloc/io/errors.h>
 #include <skidloc/io/number_format.h>
 #include <skidloc/mapping/map_outputs.h>
 
@@ -57,7 +58,7 @@ std::unique_ptr<io::AtomicFile> writeTree(const octomap::OcTree& tree, const std
 		writeBinaryTree(tree, f->stream());
 	else
 		ok = tree.write(f->stream());
-	if (!ok || !f->stream()) throw std::runtime_error("cannot write map '" + path + "'");
+	if (!ok || !f->stream()) throw io::OutputError("cannot write map '" + path + "'");
 	f->close();
 	return f;
 }

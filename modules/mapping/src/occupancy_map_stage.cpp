@@ -31,12 +31,13 @@ void OccupancyMapStage::setUp(const pipeline::StageContext& ctx, io::YamlSection
 	}
 }
 
-bool OccupancyMapStage::onObservation(const mrpt::obs::CObservation::Ptr& obs)
+bool OccupancyMapStage::take(const mrpt::obs::CObservation::Ptr& obs)
 {
 	return mapper_ && mapper_->observe(obs);
 }
 
-void OccupancyMapStage::onEstimate(const estimation::EstimatorState& st)
+void OccupancyMapStage::onEstimate(const estimation::EstimatorState& st,
+                                   const pipeline::EstimateNotes&)
 {
 	if (mapper_) mapper_->onPose(pipeline::bodyPose(st));
 }

@@ -1,3 +1,4 @@
+#include <skidloc/io/errors.h>
 #include <skidloc/monitor/alert_writer.h>
 
 #include <nlohmann/json.hpp>
@@ -33,6 +34,6 @@ void AlertWriter::write(const SlideEvent& e, bool started)
 {
 	out_.stream() << toJson(e, started) << '\n';
 	out_.stream().flush();
-	if (!out_.stream()) throw std::runtime_error("error writing '" + out_.path() + "'");
+	if (!out_.stream()) throw io::OutputError("error writing '" + out_.path() + "'");
 }
 }  // namespace skidloc::monitor

@@ -46,11 +46,11 @@ PipelineConfig calibratingConfig(PipelineConfig c)
 
 /** The calibration's sink: the estimator's own online calibration at the last estimate, and
  *  S − Ŝ(γ) over the turning, non-sliding estimates, read as the run goes. */
-class CalibrationRecorder : public Stage
+class CalibrationRecorder : public Stage, public Sink
 {
 public:
 	std::string name() const override { return "calibration"; }
-	void onNotedEstimate(const estimation::EstimatorState& st, const EstimateNotes& notes) override
+	void onEstimate(const estimation::EstimatorState& st, const EstimateNotes& notes) override
 	{
 		last_ = st.calibration;
 		const bool row = index_++ % 3 == 0;  // the plot's points: every third estimate

@@ -1,4 +1,5 @@
 #include <skidloc/io/atomic_file.h>
+#include <skidloc/io/errors.h>
 #include <skidloc/io/tum_writer.h>
 #include <skidloc/pipeline/mrpt_frames.h>
 #include <skidloc/pipeline/mrpt_odometry.h>
@@ -85,7 +86,7 @@ private:
 		path_.emplace(out_);
 		file_.emplace(path_->tempPath());
 		if (!file_->fileOpenCorrectly())
-			throw std::runtime_error(out_ + ": cannot write the odometry rawlog");
+			throw io::OutputError(out_ + ": cannot write the odometry rawlog");
 		return *file_;
 	}
 	static Eigen::Matrix3d incrementCovariance(const Planar& last, const Planar& at)
@@ -135,7 +136,7 @@ public:
 	/** Writes what waits; throws naming `from` when no estimate came. */
 	void finish(const std::string& from)
 	{
-		if (!prev_) throw std::runtime_error(from + ": no skidloc estimates in it");
+		if (!prev_) throw io::OutputError(from + ": no skidloc estimates in it");
 		flush(nullptr);
 		if (w_.stats.frames == 0)
 			for (const auto& p : odometry_only_) w_.frame(p, {});
@@ -212,7 +213,7 @@ void SimpleMapFrames::finish(const std::string& from_estimates)
 			poses_.push_back(q);
 		}
 	const std::string& from = poses_tum_.empty() ? from_estimates : poses_tum_;
-	if (poses_.size() < 2) throw std::runtime_error(from + ": fewer than 2 poses to map with");
+	if (poses_.size() < 2) throw io::OutputError(from + ": fewer than 2 poses to map with");
 	std::stable_sort(obs_.begin(), obs_.end(),
 	                 [](const auto& a, const auto& b) { return a->timestamp < b->timestamp; });
 	mrpt::maps::CSimpleMap map;
@@ -232,7 +233,7 @@ void SimpleMapFrames::finish(const std::string& from_estimates)
 	}
 	path_.emplace(out_);
 	if (!map.saveToFile(path_->tempPath()))
-		throw std::runtime_error(out_ + ": cannot write the simple map");
+		throw io::OutputError(out_ + ": cannot write the simple map");
 }
 }  // namespace
 
@@ -278,7 +279,7 @@ void MrptAppsStage::onInput(const mrpt::serialization::CSerializable::Ptr& obj, 
 	if (impl_->odometry) impl_->odometry->input(obj);
 	if (impl_->simplemap) impl_->simplemap->input(obj);
 }
-void MrptAppsStage::onEstimate(const estimation::EstimatorState& st)
+void MrptAppsStage::onEstimate(const estimation::EstimatorState& st, const EstimateNotes&)
 {
 	if (impl_->odometry) impl_->odometry->estimate(st);
 	if (impl_->simplemap) impl_->simplemap->estimate(st);

@@ -24,7 +24,6 @@ SourceEnd RawlogSource::feed(PipelineRun& run, const std::atomic<bool>& stop)
 	const auto t0 = std::chrono::steady_clock::now();
 	Progress progress(opt_.progress, "replay");
 	SourceEnd end;
-	run.recycleInputsTo(ahead_->recycler());
 	std::size_t objects = 0;
 	double first_t = NAN;
 	for (;;)

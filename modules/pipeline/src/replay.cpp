@@ -1,5 +1,6 @@
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/class_cast.h>
+#include <skidloc/io/errors.h>
 #include <skidloc/io/rawlog_items.h>
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/monitor/slide_monitor.h>
@@ -23,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -75,20 +77,11 @@ public:
 	{
 		// The pipeline's stages (`pipeline:` or the default list), those of code (e.g. the
 		// DDS publishers), the config's `stages:`.
-		const StageContext ctx{o.config, o, live_, notes_,
-		                       [this](const monitor::SlideEvent& e, bool started)
-		                       {
-			                       for (const auto& st : stages_)
-				                       guarded(*st, [&] { st->onAlert(e, started); });
-		                       }};
+		const StageContext ctx{o.config, o, o.out_dir, live_, src.recycler()};
 		const auto own = o.config.pipelineStages();
 		auto all = own;
 		all.insert(all.end(), o.config.stages.begin(), o.config.stages.end());
 		rejectDuplicateBuiltins(o.config, all);
-		const auto add = [&](std::shared_ptr<Stage> st)
-		{
-			if (!st->idle()) stages_.push_back(std::move(st));
-		};
 		for (const auto& sc : own) add(createStage(ctx, sc));
 		for (const auto& st : o.stages) add(st);
 		for (const auto& sc : o.config.stages) add(createStage(ctx, sc));
@@ -97,7 +90,7 @@ public:
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
 	{
 		++objects_handled_;
-		for (const auto& st : stages_) guarded(*st, [&] { st->onInput(obj, raw); });
+		for (const auto& [st, sink] : sinks_) guarded(*st, [&] { sink->onInput(obj, raw); });
 		const bool known = io::forEachItem(
 		    obj, [&](const mrpt::obs::CObservation::Ptr& o) { handleObservation(o); },
 		    [&](const auto& a)
@@ -107,14 +100,37 @@ public:
 		if (!known) ++other_objects_;
 	}
 
-	/** Flushes the time orderer and the estimator, then finishes the stages in order (the
-	 *  monitor's last alerts reach the stages after it; the mapper writes the map files). */
+	/** Flushes the time orderer and the estimator, then finishes the monitors, hands their
+	 *  last alerts to the sinks and finishes the sinks, in order (the mapper writes the map
+	 *  files). Once: a second call (after an error) does nothing; each stage is finished even
+	 *  when one before it failed, and the first error is thrown after. */
 	void finish()
 	{
+		if (finished_) return;
+		finished_ = true;
 		flushPending(last_time_);
 		orderer_.flush(release());
 		gate_.finish(sink());
-		for (const auto& st : stages_) guarded(*st, [&] { st->finish(); });
+		std::exception_ptr first;
+		const auto each = [&](const Stage& st, auto&& f)
+		{
+			try
+			{
+				guarded(st, f);
+			}
+			catch (const StageError&)
+			{
+				if (!first) first = std::current_exception();
+			}
+		};
+		for (const auto& [st, m] : monitors_)
+			each(*st,
+			     [&, m = m]
+			     {
+				     for (const auto& a : m->finish()) handAlert(a);
+			     });
+		for (const auto& [st, sink] : sinks_) each(*st, [&, sink = sink] { sink->finish(); });
+		if (first) std::rethrow_exception(first);
 	}
 
 	json summary(double wall_time, const std::string& status, const std::string& error) const
@@ -186,20 +202,16 @@ public:
 		if (const auto e = adapter_.encoders().warning()) w.push_back(*e);
 		return w;
 	}
-	void recycleInputsTo(const std::shared_ptr<ObjectRecycler>& r)
-	{
-		for (const auto& st : stages_) st->recycleInputsTo(r);
-	}
-	/** In list order; the first error (e.g. of the estimate files' writing thread) is thrown
-	 *  after the other stages committed theirs. */
+	/** The sinks, in list order; the first error (e.g. of the estimate files' writing thread)
+	 *  is thrown after the other sinks committed theirs. */
 	void commitOutputs()
 	{
 		std::exception_ptr first;
-		for (const auto& st : stages_)
+		for (const auto& [st, sink] : sinks_)
 		{
 			try
 			{
-				st->commit();
+				sink->commit();
 			}
 			catch (...)
 			{
@@ -221,8 +233,15 @@ private:
 	TimeOrderer orderer_;
 	TimeJumpFilter jumps_;
 	EstimatorGate gate_;
-	EstimateNotes notes_;  ///< the current estimate's, written and read by the stages
+	/** The run's stages, in list order, and each role they play (the same order within it). */
+	template <class Role>
+	using Cast = std::pair<const Stage*, Role*>;
 	std::vector<std::shared_ptr<Stage>> stages_;
+	std::vector<Cast<ObservationFilter>> filters_;
+	std::vector<Cast<EstimateMonitor>> monitors_;
+	std::vector<Cast<Sink>> sinks_;
+	std::vector<AlertEvent> alerts_;  ///< the current estimate's (kept: no allocation each time)
+	bool finished_ = false;
 	std::vector<Sample> pending_;  ///< samples waiting for a timestamp
 	double first_time_ = INFINITY, last_time_ = -INFINITY;
 	std::size_t observations_ = 0, other_objects_ = 0, objects_handled_ = 0;
@@ -233,14 +252,27 @@ private:
 	const EstimatorGate::OnEstimate sink_ = [this](const estimation::EstimatorState& st)
 	{
 		if (failed_stage_) return;  // the run has stopped: nothing after the failed estimate
-		notes_ = {};
-		for (const auto& s : stages_) guarded(*s, [&] { s->onNotedEstimate(st, notes_); });
+		EstimateNotes notes;
+		alerts_.clear();
+		for (const auto& [s, m] : monitors_)
+			guarded(*s,
+			        [&, m = m]
+			        {
+				        MonitorReport r = m->onEstimate(st);
+				        notes.sliding = notes.sliding || r.sliding;
+				        alerts_.insert(alerts_.end(), r.alerts.begin(), r.alerts.end());
+			        });
+		for (const auto& a : alerts_) handAlert(a);
+		for (const auto& [s, sink] : sinks_)
+			guarded(*s, [&, sink = sink] { sink->onEstimate(st, notes); });
 	};
 	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
 	{
 		if (const auto* w = std::get_if<estimation::WheelSpeedSample>(&s))
 		{
-			for (const auto& st : stages_) guarded(*st, [&] { st->onWheels(*w); });
+			for (const auto& [st, m] : monitors_) guarded(*st, [&, m = m] { m->onWheels(*w); });
+			for (const auto& [st, sink] : sinks_)
+				guarded(*st, [&, sink = sink] { sink->onWheels(*w); });
 			checks_.onWheels(*w);
 		}
 		else if (const auto* i = std::get_if<estimation::ImuSample>(&s))
@@ -254,9 +286,33 @@ private:
 	const EstimatorGate::OnEstimate& sink() const { return sink_; }
 	const std::function<void(const Sample&)>& release() const { return release_; }
 
-	/** Runs `f` of a stage: what it throws stops the run with one line naming the stage
-	 *  (unless its errors name their file already), and the stage is not called again (the
-	 *  others are still flushed, finished and committed). */
+	/** Adds a stage that has something to do to the lists of the roles it plays. */
+	void add(std::shared_ptr<Stage> st)
+	{
+		if (st->idle()) return;
+		auto* f = dynamic_cast<ObservationFilter*>(st.get());
+		auto* m = dynamic_cast<EstimateMonitor*>(st.get());
+		auto* k = dynamic_cast<Sink*>(st.get());
+		if (!f && !m && !k)
+			throw std::invalid_argument("stage '" + st->name() +
+			                            "' is none of ObservationFilter, EstimateMonitor, Sink "
+			                            "(skidloc/pipeline/source.h)");
+		if (f) filters_.emplace_back(st.get(), f);
+		if (m) monitors_.emplace_back(st.get(), m);
+		if (k) sinks_.emplace_back(st.get(), k);
+		stages_.push_back(std::move(st));
+	}
+
+	/** A monitor's alert, to every sink in order. */
+	void handAlert(const AlertEvent& a)
+	{
+		for (const auto& [st, sink] : sinks_) guarded(*st, [&, sink = sink] { sink->onAlert(a); });
+	}
+
+	/** Runs `f` of a stage: what it throws stops the run with one line, and the stage is not
+	 *  called again (the others are still flushed, finished and committed). The line names the
+	 *  stage, unless the error names its file or key already: an io::OutputError, InputError
+	 *  or ConfigError (the built-in writers' and the mapper's). */
 	template <class F>
 	void guarded(const Stage& st, F&& f)
 	{
@@ -272,10 +328,14 @@ private:
 		catch (const std::exception& e)
 		{
 			if (!failed_stage_) failed_stage_ = &st;
-			throw StageError(st.errorsNameTheirSource()
-			                     ? io::oneLine(e)
-			                     : "stage '" + st.name() + "': " + io::oneLine(e));
+			throw StageError(namesItsSource(e) ? io::oneLine(e)
+			                                   : "stage '" + st.name() + "': " + io::oneLine(e));
 		}
+	}
+	static bool namesItsSource(const std::exception& e)
+	{
+		return dynamic_cast<const io::OutputError*>(&e) ||
+		       dynamic_cast<const io::InputError*>(&e) || dynamic_cast<const io::ConfigError*>(&e);
 	}
 	/** What guarded() throws for a stage: passed through by the stage calls around it. */
 	struct StageError : std::runtime_error
@@ -292,10 +352,10 @@ private:
 			if (!jumps_.accept(t)) return adapter_.skipTimeJump();
 			flushPending(t), noteTime(t);
 		}
-		for (const auto& st : stages_)
+		for (const auto& [st, f] : filters_)
 		{
 			bool taken = false;
-			guarded(*st, [&] { taken = st->onObservation(o); });
+			guarded(*st, [&, f = f] { taken = f->take(o); });
 			if (taken) return;
 		}
 		if (const auto* imu = io::classCast<mrpt::obs::CObservationIMU>(*o))
@@ -338,10 +398,6 @@ PipelineRun::~PipelineRun() = default;
 void PipelineRun::handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
 {
 	impl_->handle(obj, raw);
-}
-void PipelineRun::recycleInputsTo(std::shared_ptr<ObjectRecycler> r)
-{
-	impl_->recycleInputsTo(std::move(r));
 }
 void PipelineRun::finish()
 {

@@ -20,21 +20,15 @@ IMPLEMENTS_VIRTUAL_MRPT_OBJECT(ConfigurableStage, mrpt::rtti::CObject, skidloc)
 
 namespace skidloc
 {
-void ConfigurableStage::initialize(const pipeline::PipelineConfig&, const std::string&,
-                                   io::YamlSection& params)
+void ConfigurableStage::setUp(const pipeline::StageContext&, io::YamlSection& params)
 {
 	params.rejectUnknownKeys();
 }
 
-void ConfigurableStage::setUp(const pipeline::StageContext& ctx, io::YamlSection& params)
-{
-	initialize(ctx.config, ctx.options.out_dir, params);
-}
-
-/** The slide monitor (`monitor:` or its params): sets the estimate's `sliding` note and hands
- *  its alerts to every stage. summary.json: alerts, alerts_by_cause, alerts_by_kind,
- *  monitor_skipped_states. */
-class SlideMonitorStage : public ConfigurableStage
+/** The slide monitor (`monitor:` or its params): returns, with each estimate, whether a slide
+ *  alert is open (the `sliding` note) and the alerts that started or ended. summary.json:
+ *  alerts, alerts_by_cause, alerts_by_kind, monitor_skipped_states. */
+class SlideMonitorStage : public ConfigurableStage, public pipeline::EstimateMonitor
 {
 	DEFINE_MRPT_OBJECT(SlideMonitorStage, skidloc)
 public:
@@ -46,19 +40,28 @@ public:
 		    pipeline::builtinStageParams(params, ctx.config.monitor, ctx.config.file, "monitor");
 		monitor::SlideMonitor::Parameters p;
 		p.loadFrom(y);
-		notes_ = &ctx.notes;
 		robot_ = ctx.config.robot;
-		monitor_.emplace(p, monitor::SlideMonitor::minStableRadiusFor(robot_, p), ctx.alert);
+		monitor_.emplace(p, monitor::SlideMonitor::minStableRadiusFor(robot_, p),
+		                 [this](const monitor::SlideEvent& e, bool started) {
+			                 alerts_.push_back({e, started});
+		                 });
 	}
 	void onWheels(const estimation::WheelSpeedSample& w) override
 	{
 		monitor_->onWheels(w, robot_.wheel_radius, robot_.track_width);
 	}
-	void onEstimate(const estimation::EstimatorState& st) override
+	pipeline::MonitorReport onEstimate(const estimation::EstimatorState& st) override
 	{
-		notes_->sliding = monitor_->update(st);
+		pipeline::MonitorReport r;
+		r.sliding = monitor_->update(st);
+		r.alerts.swap(alerts_);
+		return r;
 	}
-	void finish() override { monitor_->finish(); }
+	std::vector<pipeline::AlertEvent> finish() override
+	{
+		monitor_->finish();
+		return std::move(alerts_);
+	}
 	void addToSummary(nlohmann::json& s) const override
 	{
 		nlohmann::json alerts = nlohmann::json::object(), kinds = nlohmann::json::object();
@@ -77,58 +80,53 @@ public:
 
 private:
 	std::optional<monitor::SlideMonitor> monitor_;
-	pipeline::EstimateNotes* notes_ = nullptr;
+	std::vector<pipeline::AlertEvent> alerts_;  ///< handed over by the monitor, not yet returned
 	io::RobotConfig robot_;
 };
 
 /** trajectory.tum, states.csv (with the `sliding` note as `slide`) and, unless the run is set
  *  up without it, estimates.rawlog. summary.json: poses_written. */
-class EstimateFilesStage : public ConfigurableStage
+class EstimateFilesStage : public ConfigurableStage, public pipeline::Sink
 {
 	DEFINE_MRPT_OBJECT(EstimateFilesStage, skidloc)
 public:
 	std::string name() const override { return "estimate_files"; }
-	bool errorsNameTheirSource() const override { return true; }
 	void setUp(const pipeline::StageContext& ctx, io::YamlSection& params) override
 	{
 		params.rejectUnknownKeys();
 		out_ = std::make_unique<pipeline::ReplayOutputs>(ctx.options.out_dir,
 		                                                 ctx.options.write_estimates_rawlog);
+		if (ctx.recycler) out_->recycleInputsTo(ctx.recycler);
 	}
 	void onInput(const mrpt::serialization::CSerializable::Ptr& obj,
 	             const pipeline::RawBytes& raw) override
 	{
 		out_->input(obj, raw);
 	}
-	void onNotedEstimate(const estimation::EstimatorState& st,
-	                     const pipeline::EstimateNotes& notes) override
+	void onEstimate(const estimation::EstimatorState& st,
+	                const pipeline::EstimateNotes& notes) override
 	{
 		out_->estimate(st, notes.sliding);
 	}
 	void commit() override { out_->commit(); }
 	void addToSummary(nlohmann::json& s) const override { s["poses_written"] = out_->estimates(); }
-	void recycleInputsTo(std::shared_ptr<pipeline::ObjectRecycler> r) override
-	{
-		out_->recycleInputsTo(std::move(r));
-	}
 
 private:
 	std::unique_ptr<pipeline::ReplayOutputs> out_;
 };
 
 /** alerts.jsonl: a line per alert start and end. */
-class AlertFileStage : public ConfigurableStage
+class AlertFileStage : public ConfigurableStage, public pipeline::Sink
 {
 	DEFINE_MRPT_OBJECT(AlertFileStage, skidloc)
 public:
 	std::string name() const override { return "alert_file"; }
-	bool errorsNameTheirSource() const override { return true; }
 	void setUp(const pipeline::StageContext& ctx, io::YamlSection& params) override
 	{
 		params.rejectUnknownKeys();
 		out_ = std::make_unique<monitor::AlertWriter>(ctx.options.out_dir + "/alerts.jsonl");
 	}
-	void onAlert(const monitor::SlideEvent& e, bool started) override { out_->write(e, started); }
+	void onAlert(const pipeline::AlertEvent& a) override { out_->write(a.event, a.started); }
 	void commit() override { out_->commit(); }
 
 private:

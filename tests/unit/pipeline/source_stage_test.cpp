@@ -53,12 +53,12 @@ std::size_t linesOf(const fs::path& p)
 }
 
 /** Counts what it is fed; throws at estimate `throw_at` (0: never). */
-class CountingStage : public Stage
+class CountingStage : public Stage, public Sink
 {
 public:
 	explicit CountingStage(std::size_t throw_at = 0) : throw_at_(throw_at) {}
 	std::string name() const override { return "counting"; }
-	void onEstimate(const estimation::EstimatorState&) override
+	void onEstimate(const estimation::EstimatorState&, const EstimateNotes&) override
 	{
 		if (++estimates == throw_at_) throw std::runtime_error("disk quota exceeded");
 	}
@@ -89,11 +89,11 @@ TEST(PipelineStages, AStageSeesEveryEstimateAndReportsIntoTheSummary)
 }
 
 /** Keeps the `sliding` note of every estimate it is handed. */
-class NotesStage : public Stage
+class NotesStage : public Stage, public Sink
 {
 public:
 	std::string name() const override { return "notes"; }
-	void onNotedEstimate(const estimation::EstimatorState&, const EstimateNotes& n) override
+	void onEstimate(const estimation::EstimatorState&, const EstimateNotes& n) override
 	{
 		sliding.push_back(n.sliding);
 	}
@@ -249,7 +249,7 @@ ReplayOptions circleSand(const fs::path& out)
 }
 
 /** Counts every call of each kind. */
-class CallCounter : public Stage
+class CallCounter : public Stage, public ObservationFilter, public Sink
 {
 public:
 	std::string name() const override { return "call_counter"; }
@@ -257,14 +257,17 @@ public:
 	{
 		++inputs;
 	}
-	bool onObservation(const mrpt::obs::CObservation::Ptr&) override
+	bool take(const mrpt::obs::CObservation::Ptr&) override
 	{
 		++observations;
 		return false;
 	}
 	void onWheels(const estimation::WheelSpeedSample&) override { ++wheels; }
-	void onEstimate(const estimation::EstimatorState&) override { ++estimates; }
-	void onAlert(const monitor::SlideEvent&, bool) override { ++alerts; }
+	void onEstimate(const estimation::EstimatorState&, const EstimateNotes&) override
+	{
+		++estimates;
+	}
+	void onAlert(const AlertEvent&) override { ++alerts; }
 	std::size_t inputs = 0, observations = 0, wheels = 0, estimates = 0, alerts = 0;
 };
 }  // namespace
@@ -473,14 +476,11 @@ TEST(PipelineList, TheMonitorsParamsInItsEntryActLikeTheMonitorSection)
 namespace
 {
 /** Throws when it is handed an alert. */
-class AlertRefuser : public Stage
+class AlertRefuser : public Stage, public Sink
 {
 public:
 	std::string name() const override { return "alert_refuser"; }
-	void onAlert(const monitor::SlideEvent&, bool) override
-	{
-		throw std::runtime_error("no room for alerts");
-	}
+	void onAlert(const AlertEvent&) override { throw std::runtime_error("no room for alerts"); }
 };
 }  // namespace
 

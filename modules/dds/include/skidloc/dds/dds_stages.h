@@ -69,14 +69,14 @@ private:
 
 /** Publishes every estimate and alert; at the end waits up to `flush_timeout` seconds for
  *  the readers' acknowledgements. summary.json: "dds": {"published_estimates"}. */
-class DdsPublisherStage : public pipeline::Stage
+class DdsPublisherStage : public pipeline::Stage, public pipeline::Sink
 {
 public:
 	DdsPublisherStage(const dds::DdsOptions& o, double flush_timeout);
 	~DdsPublisherStage() override;
 	std::string name() const override { return "dds_publisher"; }
-	void onEstimate(const estimation::EstimatorState& st) override;
-	void onAlert(const monitor::SlideEvent& e, bool started) override;
+	void onEstimate(const estimation::EstimatorState& st, const pipeline::EstimateNotes&) override;
+	void onAlert(const pipeline::AlertEvent& a) override;
 	void finish() override;
 	void addToSummary(nlohmann::json& s) const override;
 

@@ -20,6 +20,13 @@ public:
 	using std::runtime_error::runtime_error;
 };
 
+/** An output file cannot be written or renamed. Message: "cannot write 'FILE': why". */
+class OutputError : public std::runtime_error
+{
+public:
+	using std::runtime_error::runtime_error;
+};
+
 /** A file ends before its data does (a gzip stream without its end, an object cut short). */
 class TruncatedInput : public InputError
 {

@@ -48,6 +48,10 @@ public:
 		return source_->feed(run, stop);
 	}
 	void addToSummary(nlohmann::json& s) const override { source_->addToSummary(s); }
+	std::shared_ptr<pipeline::ObjectRecycler> recycler() const override
+	{
+		return source_->recycler();
+	}
 
 protected:
 	std::unique_ptr<pipeline::Source> source_;  ///< made by setUp()

@@ -60,15 +60,14 @@ struct MrptAppsOutputs
  *  run's error, in its summary.json) and renamed onto their names with the run's other
  *  outputs, also after a stop or another stage's error (from the data up to then). Without
  *  estimates nothing is made: written() says so. summary.json names it `mrpt_apps`. */
-class MrptAppsStage : public Stage
+class MrptAppsStage : public Stage, public Sink
 {
 public:
 	explicit MrptAppsStage(const MrptAppsOutputs& o);
 	~MrptAppsStage() override;
 	std::string name() const override { return "mrpt_apps"; }
-	bool errorsNameTheirSource() const override { return true; }
 	void onInput(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes&) override;
-	void onEstimate(const estimation::EstimatorState& st) override;
+	void onEstimate(const estimation::EstimatorState& st, const EstimateNotes&) override;
 	void finish() override;
 	void commit() override;
 	MrptOdometryStats odometryStats() const;

@@ -33,6 +33,7 @@ public:
 	bool live() const override { return false; }
 	bool complete() const override { return true; }
 	SourceEnd feed(PipelineRun& run, const std::atomic<bool>& stop) override;
+	std::shared_ptr<ObjectRecycler> recycler() const override { return ahead_->recycler(); }
 
 private:
 	const RawlogSourceOptions opt_;

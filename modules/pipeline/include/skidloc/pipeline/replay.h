@@ -58,7 +58,7 @@ struct ReplayResult
 };
 
 /** The pipeline without its source: objects in (rawlog objects, or the MRPT observations a
- *  live source makes), estimator → monitor → mapper → outputs → stages. Throws like
+ *  live source makes), filters → estimator → monitors → sinks (source.h). Throws like
  *  runPipeline() when the run cannot start. */
 class PipelineRun
 {
@@ -68,8 +68,6 @@ public:
 	/** One input object; `raw`, when given, is its bytes as stored in the rawlog, which
 	 *  estimates.rawlog then repeats instead of serialising the object again. */
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw = {});
-	/** Input objects copied to estimates.rawlog are handed back there once written. */
-	void recycleInputsTo(std::shared_ptr<ObjectRecycler> r);
 	/** Flushes the time orderer, the estimator and the monitor, then writes the map files
 	 *  (throws naming a map file that cannot be written), then finishes the stages. */
 	void finish();

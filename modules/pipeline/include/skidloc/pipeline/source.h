@@ -11,10 +11,12 @@
 // Everything after the estimator is a Stage, in a list: by default the slide monitor, the
 // estimate files, the alert file and the occupancy mapper (the config's `pipeline:` list
 // replaces that list, to drop or reorder them), then the stages of code (the DDS publishers of
-// `replay --dds` and `live`), then the config's `stages:`. Each stage sees every input object,
-// may take observations (the mapper takes range scans), sees the wheel samples, every estimate
-// and every slide alert, in list order, adds its own part to summary.json, and commits its
-// files at the end. A stage that throws stops the run with one line naming it.
+// `replay --dds` and `live`), then the config's `stages:`. A stage plays roles, each with one
+// data callback (MOLA's and mp2p_icp's shape): an observation filter may take observations
+// (the mapper takes range scans), a monitor returns typed events with each estimate (the
+// slide monitor's alerts), a sink is handed inputs, wheel samples, estimates and events and
+// commits its files at the end. The run calls them, hands events on, and names a stage that
+// throws in the one line that stops the run.
 
 #include <skidloc/estimation/estimator_state.h>
 #include <skidloc/io/tum_writer.h>
@@ -28,7 +30,6 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,74 +66,117 @@ public:
 
 	/** The source's own part of summary.json, after the run (e.g. live's DDS statistics). */
 	virtual void addToSummary(nlohmann::json&) const {}
+	/** Where objects it handed over go back, to be destroyed on the thread that made them
+	 *  (the rawlog's reading thread); null: nowhere (they are simply released). */
+	virtual std::shared_ptr<ObjectRecycler> recycler() const { return nullptr; }
 };
 
-/** What the stages before one found about the current estimate, for the stages after it
- *  (reset before each estimate). */
+/** A slide alert starting or ending: what a monitor returns and every sink is handed. */
+struct AlertEvent
+{
+	monitor::SlideEvent event;
+	bool started = false;  ///< true when it starts; it is handed again, complete, when it ends
+};
+
+/** What the monitors found about one estimate. */
+struct MonitorReport
+{
+	bool sliding = false;            ///< a slide alert is open (states.csv's `slide`)
+	std::vector<AlertEvent> alerts;  ///< started or ended with this estimate, in order
+};
+
+/** What the sinks are told about each estimate besides the estimate: the monitors' findings
+ *  (every monitor runs before any sink sees the estimate). */
 struct EstimateNotes
 {
-	bool sliding = false;  ///< the slide monitor: a slide alert is open (states.csv's `slide`)
+	bool sliding = false;  ///< some monitor's slide alert is open
 };
 
+/** An entry of the run's stage list: a name, its part of summary.json, and one or more of
+ *  the roles below, which the run finds by dynamic_cast when the stage is added:
+ *
+ *    ObservationFilter  sees each observation first and may take it (the mapper's scans)
+ *    EstimateMonitor    returns typed events with each estimate (the slide monitor)
+ *    Sink               is handed inputs, wheel samples, estimates and events; writes
+ *
+ *  The run owns the plumbing: it calls the roles in list order within each role, hands the
+ *  monitors' events to the sinks, names a stage in its errors, and gives stages that keep
+ *  input objects the source's recycler (StageContext::recycler). */
 class Stage
 {
 public:
 	virtual ~Stage() = default;
 	/** What errors and summary.json call it. */
 	virtual std::string name() const = 0;
-	/** Every input object as the source handed it over; `raw`, when not empty, is its bytes as
-	 *  stored in the rawlog (estimates.rawlog repeats them). */
-	virtual void onInput(const mrpt::serialization::CSerializable::Ptr&, const RawBytes&) {}
-	/** Every observation (those of sensory frames too) whose time the run accepted (not a
-	 *  time jump), before the estimator's adapter.
-	 *  Returning true takes it: the stages after this one and the estimator do not see it (the
-	 *  mapper takes the range scans it maps). */
-	virtual bool onObservation(const mrpt::obs::CObservation::Ptr&) { return false; }
-	/** Every wheel-speed sample, in time order, just before the estimator gets it. */
-	virtual void onWheels(const estimation::WheelSpeedSample&) {}
-	virtual void onEstimate(const estimation::EstimatorState&) {}
-	/** What the run calls for every estimate: with what the stages before this one found
-	 *  about it (the slide monitor's `sliding`). By default onEstimate(st); a stage that
-	 *  reads the notes (the estimate files, a stage of code) overrides this one instead. */
-	virtual void onNotedEstimate(const estimation::EstimatorState& st, const EstimateNotes&)
-	{
-		onEstimate(st);
-	}
-	virtual void onAlert(const monitor::SlideEvent&, bool /*started*/) {}
-	/** At the end of the run, before summary.json is written (e.g. wait for delivery, write
-	 *  a map). */
-	virtual void finish() {}
-	/** After summary.json's content is known: renames the stage's files onto their names. */
-	virtual void commit() {}
+	/** Its report: its part of summary.json, after the run. */
 	virtual void addToSummary(nlohmann::json&) const {}
-	/** Its errors name the file or key they are about already: the run reports them as
-	 *  they are, without "stage 'name': " (the built-in writers and the mapper). */
-	virtual bool errorsNameTheirSource() const { return false; }
 	/** After set-up: it has nothing to do in this run (the mapper with --no-map), and the run
 	 *  leaves it out (summary.json's `stages` lists the others). */
 	virtual bool idle() const { return false; }
-	/** Input objects it keeps (onInput) go back to `r` once it is done with them, to be
-	 *  destroyed on the reading thread (the estimate files; stages that keep none ignore it). */
-	virtual void recycleInputsTo(std::shared_ptr<ObjectRecycler>) {}
 };
+
+/** Sees every observation (those of sensory frames too) whose time the run accepted (not a
+ *  time jump), before the estimator's adapter. */
+class ObservationFilter
+{
+public:
+	virtual ~ObservationFilter() = default;
+	/** True takes it: the filters after this one and the estimator do not see it. */
+	virtual bool take(const mrpt::obs::CObservation::Ptr&) = 0;
+};
+
+/** Watches the estimates and returns what it finds, instead of handing it sideways. */
+class EstimateMonitor
+{
+public:
+	virtual ~EstimateMonitor() = default;
+	/** Every wheel-speed sample, in time order, just before the estimator gets it. */
+	virtual void onWheels(const estimation::WheelSpeedSample&) {}
+	virtual MonitorReport onEstimate(const estimation::EstimatorState&) = 0;
+	/** At the end of the data: the alerts it closes (handed to the sinks before they finish). */
+	virtual std::vector<AlertEvent> finish() { return {}; }
+};
+
+/** Where the run's data ends up: files, publishers, statistics. */
+class Sink
+{
+public:
+	virtual ~Sink() = default;
+	/** Every input object as the source handed it over; `raw`, when not empty, is its bytes as
+	 *  stored in the rawlog (estimates.rawlog repeats them). */
+	virtual void onInput(const mrpt::serialization::CSerializable::Ptr&, const RawBytes&) {}
+	/** Every wheel-speed sample, in time order, just before the estimator gets it. */
+	virtual void onWheels(const estimation::WheelSpeedSample&) {}
+	/** Every estimate, after the monitors' alerts of it (onAlert) and with their notes. */
+	virtual void onEstimate(const estimation::EstimatorState&, const EstimateNotes&) {}
+	virtual void onAlert(const AlertEvent&) {}
+	/** At the end of the run, after the monitors' last alerts and before summary.json is
+	 *  written (e.g. wait for delivery, write a map). */
+	virtual void finish() {}
+	/** After summary.json's content is known: renames the sink's files onto their names. It is
+	 *  called for every sink, also after an error. */
+	virtual void commit() {}
+};
+
 struct PipelineConfig;
 struct PipelineOptions;
 struct StageConfig;
 
 /** What a stage created by class name is set up with; valid during setUp() only, but the
- *  references it holds (config, options, notes) live as long as the run. Everything a stage
- *  is called with, `alert` included, happens on the pipeline's thread: one call at a time.
- *  Adding a virtual function to Stage changes its layout: a stage library is rebuilt
+ *  references it holds (config, options) live as long as the run. Everything a stage is
+ *  called with happens on the pipeline's thread: one call at a time.
+ *  Adding a virtual function to a role changes its layout: a stage library is rebuilt
  *  against the skidloc it is loaded into. */
 struct StageContext
 {
 	const PipelineConfig& config;
-	const PipelineOptions& options;  ///< out_dir, map, static_pose, map_poses, stop, ...
+	const PipelineOptions& options;  ///< map, static_pose, map_poses, stop, ... (replay.h)
+	std::string out_dir;             ///< the run's output folder (options.out_dir)
 	bool live = false;               ///< the source is live (samples may arrive late)
-	/** The current estimate's notes: the stages before one write them, it reads them. */
-	EstimateNotes& notes;
-	/** Hands a slide alert to every stage of the run (the slide monitor's output). */
-	std::function<void(const monitor::SlideEvent&, bool started)> alert;
+	/** Where input objects a stage keeps (Sink::onInput) go once it is done with them, to be
+	 *  destroyed on the reading thread; null when the source has none (they are then simply
+	 *  released). */
+	std::shared_ptr<ObjectRecycler> recycler;
 };
 }  // namespace skidloc::pipeline
 
@@ -149,12 +193,8 @@ class ConfigurableStage : public mrpt::rtti::CObject, public pipeline::Stage
 {
 	DEFINE_VIRTUAL_MRPT_OBJECT(ConfigurableStage)
 public:
-	/** Reads `params` (unknown keys are errors: params.rejectUnknownKeys()); `out_dir` is the
-	 *  run's output folder. Throws io::ConfigError naming the key. By default: no params. */
-	virtual void initialize(const pipeline::PipelineConfig& config, const std::string& out_dir,
-	                        io::YamlSection& params);
-	/** What the run calls: initialize(config, out_dir, params) unless a stage needs more of
-	 *  the run (its options, the estimate notes, the alert hand-over). */
+	/** Reads `params` (unknown keys are errors: params.rejectUnknownKeys()); the output folder
+	 *  is ctx.out_dir. Throws io::ConfigError naming the key. By default: no params. */
 	virtual void setUp(const pipeline::StageContext& ctx, io::YamlSection& params);
 };
 }  // namespace skidloc
