@@ -21,5 +21,6 @@ skidloc_add_module(pipeline
     src/mrpt_odometry.cpp
     src/motion_log.cpp
     src/stages.cpp
+    src/stage_list.cpp
   DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS})

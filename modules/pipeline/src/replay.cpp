@@ -1,6 +1,5 @@
 #include <skidloc/io/atomic_file.h>
 #include <skidloc/io/class_cast.h>
-#include <skidloc/io/errors.h>
 #include <skidloc/io/rawlog_items.h>
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/monitor/slide_monitor.h>
@@ -12,6 +11,7 @@
 #include <skidloc/pipeline/replay.h>
 #include <skidloc/pipeline/replay_outputs.h>
 #include <skidloc/pipeline/run_summary.h>
+#include <skidloc/pipeline/stage_list.h>
 #include <skidloc/pipeline/time_jump_filter.h>
 #include <skidloc/pipeline/time_orderer.h>
 
@@ -24,7 +24,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -82,15 +81,15 @@ public:
 		auto all = own;
 		all.insert(all.end(), o.config.stages.begin(), o.config.stages.end());
 		rejectDuplicateBuiltins(o.config, all);
-		for (const auto& sc : own) add(createStage(ctx, sc));
-		for (const auto& st : o.stages) add(st);
-		for (const auto& sc : o.config.stages) add(createStage(ctx, sc));
+		for (const auto& sc : own) stages_.add(createStage(ctx, sc));
+		for (const auto& st : o.stages) stages_.add(st);
+		for (const auto& sc : o.config.stages) stages_.add(createStage(ctx, sc));
 	}
 
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw)
 	{
 		++objects_handled_;
-		for (const auto& [st, sink] : sinks_) guarded(*st, [&] { sink->onInput(obj, raw); });
+		stages_.input(obj, raw);
 		const bool known = io::forEachItem(
 		    obj, [&](const mrpt::obs::CObservation::Ptr& o) { handleObservation(o); },
 		    [&](const auto& a)
@@ -100,37 +99,13 @@ public:
 		if (!known) ++other_objects_;
 	}
 
-	/** Flushes the time orderer and the estimator, then finishes the monitors, hands their
-	 *  last alerts to the sinks and finishes the sinks, in order (the mapper writes the map
-	 *  files). Once: a second call (after an error) does nothing; each stage is finished even
-	 *  when one before it failed, and the first error is thrown after. */
+	/** Flushes the time orderer and the estimator, then finishes the stages (StageList). */
 	void finish()
 	{
-		if (finished_) return;
-		finished_ = true;
 		flushPending(last_time_);
 		orderer_.flush(release());
 		gate_.finish(sink());
-		std::exception_ptr first;
-		const auto each = [&](const Stage& st, auto&& f)
-		{
-			try
-			{
-				guarded(st, f);
-			}
-			catch (const StageError&)
-			{
-				if (!first) first = std::current_exception();
-			}
-		};
-		for (const auto& [st, m] : monitors_)
-			each(*st,
-			     [&, m = m]
-			     {
-				     for (const auto& a : m->finish()) handAlert(a);
-			     });
-		for (const auto& [st, sink] : sinks_) each(*st, [&, sink = sink] { sink->finish(); });
-		if (first) std::rethrow_exception(first);
+		stages_.finish();
 	}
 
 	json summary(double wall_time, const std::string& status, const std::string& error) const
@@ -184,10 +159,7 @@ public:
 			                     {"readings_windowed", e.windowedReadings()}};
 		if (const auto q = checks_.yawRateRatio()) s["wheel_to_gyro_yaw_rate"] = *q;
 		if (!warnings.empty()) s["warnings"] = warnings;
-		// What ran after the estimator, in order: a `pipeline:` list may leave stages out.
-		s["stages"] = json::array();
-		for (const auto& stage : stages_) s["stages"].push_back(stage->name());
-		for (const auto& stage : stages_) stage->addToSummary(s);
+		stages_.report(s);
 		return s;
 	}
 
@@ -202,24 +174,9 @@ public:
 		if (const auto e = adapter_.encoders().warning()) w.push_back(*e);
 		return w;
 	}
-	/** The sinks, in list order; the first error (e.g. of the estimate files' writing thread)
-	 *  is thrown after the other sinks committed theirs. */
-	void commitOutputs()
-	{
-		std::exception_ptr first;
-		for (const auto& [st, sink] : sinks_)
-		{
-			try
-			{
-				sink->commit();
-			}
-			catch (...)
-			{
-				if (!first) first = std::current_exception();
-			}
-		}
-		if (first) std::rethrow_exception(first);
-	}
+	/** The sinks' commit(); the first error (e.g. of the estimate files' writing thread) is
+	 *  thrown after the other sinks committed theirs. */
+	void commitOutputs() { stages_.commit(); }
 	double lastTime() const { return last_time_; }
 	const std::string& fellBackTo() const { return gate_.fellBackTo(); }
 
@@ -233,46 +190,20 @@ private:
 	TimeOrderer orderer_;
 	TimeJumpFilter jumps_;
 	EstimatorGate gate_;
-	/** The run's stages, in list order, and each role they play (the same order within it). */
-	template <class Role>
-	using Cast = std::pair<const Stage*, Role*>;
-	std::vector<std::shared_ptr<Stage>> stages_;
-	std::vector<Cast<ObservationFilter>> filters_;
-	std::vector<Cast<EstimateMonitor>> monitors_;
-	std::vector<Cast<Sink>> sinks_;
-	std::vector<AlertEvent> alerts_;  ///< the current estimate's (kept: no allocation each time)
-	bool finished_ = false;
+	StageList stages_;
 	std::vector<Sample> pending_;  ///< samples waiting for a timestamp
 	double first_time_ = INFINITY, last_time_ = -INFINITY;
 	std::size_t observations_ = 0, other_objects_ = 0, objects_handled_ = 0;
 	std::string warning_;
-	const Stage* failed_stage_ = nullptr;  ///< the stage that stopped the run, if one did
 
 	// Built once: a std::function per sample would allocate in the per-sample path.
 	const EstimatorGate::OnEstimate sink_ = [this](const estimation::EstimatorState& st)
-	{
-		if (failed_stage_) return;  // the run has stopped: nothing after the failed estimate
-		EstimateNotes notes;
-		alerts_.clear();
-		for (const auto& [s, m] : monitors_)
-			guarded(*s,
-			        [&, m = m]
-			        {
-				        MonitorReport r = m->onEstimate(st);
-				        notes.sliding = notes.sliding || r.sliding;
-				        alerts_.insert(alerts_.end(), r.alerts.begin(), r.alerts.end());
-			        });
-		for (const auto& a : alerts_) handAlert(a);
-		for (const auto& [s, sink] : sinks_)
-			guarded(*s, [&, sink = sink] { sink->onEstimate(st, notes); });
-	};
+	{ stages_.estimate(st); };
 	const std::function<void(const Sample&)> release_ = [this](const Sample& s)
 	{
 		if (const auto* w = std::get_if<estimation::WheelSpeedSample>(&s))
 		{
-			for (const auto& [st, m] : monitors_) guarded(*st, [&, m = m] { m->onWheels(*w); });
-			for (const auto& [st, sink] : sinks_)
-				guarded(*st, [&, sink = sink] { sink->onWheels(*w); });
+			stages_.wheels(*w);
 			checks_.onWheels(*w);
 		}
 		else if (const auto* i = std::get_if<estimation::ImuSample>(&s))
@@ -286,63 +217,6 @@ private:
 	const EstimatorGate::OnEstimate& sink() const { return sink_; }
 	const std::function<void(const Sample&)>& release() const { return release_; }
 
-	/** Adds a stage that has something to do to the lists of the roles it plays. */
-	void add(std::shared_ptr<Stage> st)
-	{
-		if (st->idle()) return;
-		auto* f = dynamic_cast<ObservationFilter*>(st.get());
-		auto* m = dynamic_cast<EstimateMonitor*>(st.get());
-		auto* k = dynamic_cast<Sink*>(st.get());
-		if (!f && !m && !k)
-			throw std::invalid_argument("stage '" + st->name() +
-			                            "' is none of ObservationFilter, EstimateMonitor, Sink "
-			                            "(skidloc/pipeline/source.h)");
-		if (f) filters_.emplace_back(st.get(), f);
-		if (m) monitors_.emplace_back(st.get(), m);
-		if (k) sinks_.emplace_back(st.get(), k);
-		stages_.push_back(std::move(st));
-	}
-
-	/** A monitor's alert, to every sink in order. */
-	void handAlert(const AlertEvent& a)
-	{
-		for (const auto& [st, sink] : sinks_) guarded(*st, [&, sink = sink] { sink->onAlert(a); });
-	}
-
-	/** Runs `f` of a stage: what it throws stops the run with one line, and the stage is not
-	 *  called again (the others are still flushed, finished and committed). The line names the
-	 *  stage, unless the error names its file or key already: an io::OutputError, InputError
-	 *  or ConfigError (the built-in writers' and the mapper's). */
-	template <class F>
-	void guarded(const Stage& st, F&& f)
-	{
-		if (failed_stage_ == &st) return;
-		try
-		{
-			f();
-		}
-		catch (const StageError&)
-		{
-			throw;  // of a stage that `f` called (an alert handed on): it names that one
-		}
-		catch (const std::exception& e)
-		{
-			if (!failed_stage_) failed_stage_ = &st;
-			throw StageError(namesItsSource(e) ? io::oneLine(e)
-			                                   : "stage '" + st.name() + "': " + io::oneLine(e));
-		}
-	}
-	static bool namesItsSource(const std::exception& e)
-	{
-		return dynamic_cast<const io::OutputError*>(&e) ||
-		       dynamic_cast<const io::InputError*>(&e) || dynamic_cast<const io::ConfigError*>(&e);
-	}
-	/** What guarded() throws for a stage: passed through by the stage calls around it. */
-	struct StageError : std::runtime_error
-	{
-		using std::runtime_error::runtime_error;
-	};
-
 	void handleObservation(const mrpt::obs::CObservation::Ptr& o)
 	{
 		++observations_;
@@ -352,12 +226,7 @@ private:
 			if (!jumps_.accept(t)) return adapter_.skipTimeJump();
 			flushPending(t), noteTime(t);
 		}
-		for (const auto& [st, f] : filters_)
-		{
-			bool taken = false;
-			guarded(*st, [&, f = f] { taken = f->take(o); });
-			if (taken) return;
-		}
+		if (stages_.observation(o)) return;
 		if (const auto* imu = io::classCast<mrpt::obs::CObservationIMU>(*o))
 			checks_.onImuMounting(imu->sensorPose);
 		if (auto s = adapter_.fromObservation(*o)) route(*s);
