@@ -84,8 +84,15 @@ private:
 	{
 		if (file_) return *file_;
 		path_.emplace(out_);
-		file_.emplace(path_->tempPath());
-		if (!file_->fileOpenCorrectly())
+		try
+		{
+			file_.emplace(path_->tempPath());  // MRPT throws when it cannot open it
+		}
+		catch (const std::exception&)
+		{
+			file_.reset();
+		}
+		if (!file_ || !file_->fileOpenCorrectly())
 			throw io::OutputError(out_ + ": cannot write the odometry rawlog");
 		return *file_;
 	}
@@ -136,7 +143,7 @@ public:
 	/** Writes what waits; throws naming `from` when no estimate came. */
 	void finish(const std::string& from)
 	{
-		if (!prev_) throw io::OutputError(from + ": no skidloc estimates in it");
+		if (!prev_) throw io::InputError(from + ": no skidloc estimates in it");
 		flush(nullptr);
 		if (w_.stats.frames == 0)
 			for (const auto& p : odometry_only_) w_.frame(p, {});
@@ -213,7 +220,7 @@ void SimpleMapFrames::finish(const std::string& from_estimates)
 			poses_.push_back(q);
 		}
 	const std::string& from = poses_tum_.empty() ? from_estimates : poses_tum_;
-	if (poses_.size() < 2) throw io::OutputError(from + ": fewer than 2 poses to map with");
+	if (poses_.size() < 2) throw io::InputError(from + ": fewer than 2 poses to map with");
 	std::stable_sort(obs_.begin(), obs_.end(),
 	                 [](const auto& a, const auto& b) { return a->timestamp < b->timestamp; });
 	mrpt::maps::CSimpleMap map;

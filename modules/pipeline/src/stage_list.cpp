@@ -2,15 +2,19 @@
 #include <skidloc/pipeline/stage_list.h>
 
 #include <exception>
+#include <filesystem>
 
 namespace skidloc::pipeline
 {
 namespace
 {
+/** Errors whose message names their file or key already: skidloc's own, and the standard
+ *  library's file system errors (which carry the path). */
 bool namesItsSource(const std::exception& e)
 {
 	return dynamic_cast<const io::OutputError*>(&e) || dynamic_cast<const io::InputError*>(&e) ||
-	       dynamic_cast<const io::ConfigError*>(&e);
+	       dynamic_cast<const io::ConfigError*>(&e) ||
+	       dynamic_cast<const std::filesystem::filesystem_error*>(&e);
 }
 }  // namespace
 
@@ -32,6 +36,12 @@ void StageList::guarded(const Stage& st, F&& f)
 		throw StageError(namesItsSource(e) ? io::oneLine(e)
 		                                   : "stage '" + st.name() + "': " + io::oneLine(e));
 	}
+}
+
+bool StageList::playsARole(const Stage& st)
+{
+	return dynamic_cast<const ObservationFilter*>(&st) ||
+	       dynamic_cast<const EstimateMonitor*>(&st) || dynamic_cast<const Sink*>(&st);
 }
 
 void StageList::add(std::shared_ptr<Stage> st)
@@ -69,7 +79,7 @@ bool StageList::observation(const mrpt::obs::CObservation::Ptr& o)
 
 void StageList::wheels(const estimation::WheelSpeedSample& w)
 {
-	for (const auto& [st, m] : monitors_) guarded(*st, [&, m = m] { m->onWheels(w); });
+	for (const auto& [st, m] : monitors_) guarded(*st, [&, m = m] { m->checkWheels(w); });
 	for (const auto& [st, sink] : sinks_) guarded(*st, [&, sink = sink] { sink->onWheels(w); });
 }
 
@@ -82,7 +92,7 @@ void StageList::estimate(const estimation::EstimatorState& state)
 		guarded(*st,
 		        [&, m = m]
 		        {
-			        MonitorReport r = m->onEstimate(state);
+			        MonitorReport r = m->check(state);
 			        notes.sliding = notes.sliding || r.sliding;
 			        alerts_.insert(alerts_.end(), r.alerts.begin(), r.alerts.end());
 		        });
@@ -116,7 +126,7 @@ void StageList::finish()
 		each(*st,
 		     [&, m = m]
 		     {
-			     for (const auto& a : m->finish()) handAlert(a);
+			     for (const auto& a : m->closeAll()) handAlert(a);
 		     });
 	for (const auto& [st, sink] : sinks_) each(*st, [&, sink = sink] { sink->finish(); });
 	if (first) std::rethrow_exception(first);

@@ -11,6 +11,7 @@
 #include <skidloc/pipeline/replay.h>
 #include <skidloc/pipeline/replay_outputs.h>
 #include <skidloc/pipeline/source.h>
+#include <skidloc/pipeline/stage_list.h>
 
 #include <mrpt/core/initializer.h>
 
@@ -46,18 +47,18 @@ public:
 			                 alerts_.push_back({e, started});
 		                 });
 	}
-	void onWheels(const estimation::WheelSpeedSample& w) override
+	void checkWheels(const estimation::WheelSpeedSample& w) override
 	{
 		monitor_->onWheels(w, robot_.wheel_radius, robot_.track_width);
 	}
-	pipeline::MonitorReport onEstimate(const estimation::EstimatorState& st) override
+	pipeline::MonitorReport check(const estimation::EstimatorState& st) override
 	{
 		pipeline::MonitorReport r;
 		r.sliding = monitor_->update(st);
 		r.alerts.swap(alerts_);
 		return r;
 	}
-	std::vector<pipeline::AlertEvent> finish() override
+	std::vector<pipeline::AlertEvent> closeAll() override
 	{
 		monitor_->finish();
 		return std::move(alerts_);
@@ -186,6 +187,10 @@ std::shared_ptr<Stage> createStage(const StageContext& ctx, const StageConfig& s
 		    "; registered stages: " + io::registeredConcreteList<skidloc::ConfigurableStage>());
 	}
 	auto st = std::dynamic_pointer_cast<skidloc::ConfigurableStage>(id->createObject());
+	if (!StageList::playsARole(*st))
+		throw io::ConfigError(ctx.config.file + ": key '" + sc.path + ".class_name': '" +
+		                      sc.class_name +
+		                      "' is none of pipeline::ObservationFilter, EstimateMonitor, Sink");
 	io::YamlSection p(sc.params, ctx.config.file, sc.path + ".params");
 	st->setUp(ctx, p);
 	return st;

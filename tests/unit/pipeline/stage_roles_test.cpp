@@ -54,7 +54,7 @@ class WindowMonitor : public Stage, public EstimateMonitor
 public:
 	WindowMonitor(std::size_t from, std::size_t to) : from_(from), to_(to) {}
 	std::string name() const override { return "window_monitor"; }
-	MonitorReport onEstimate(const estimation::EstimatorState& st) override
+	MonitorReport check(const estimation::EstimatorState& st) override
 	{
 		MonitorReport r;
 		const std::size_t i = n_++;
@@ -103,32 +103,39 @@ TEST(StageRoles, AMonitorsEventsAndNoteReachEverySinkAlsoOneListedBeforeIt)
 	auto without = figure8("monitor_without");
 	auto o = figure8("monitor_with");
 	auto early = std::make_shared<RecordingSink>();
-	// The sink comes first in the list: it still gets the monitor's findings of each estimate
-	// with that estimate, as every sink does (the built-in estimate and alert files too).
-	o.stages = {early, std::make_shared<WindowMonitor>(200, 260)};
+	// The sink comes first in the list: it still gets the monitors' findings of each estimate
+	// with that estimate, as every sink does (the built-in estimate and alert files too), and
+	// `sliding` when any monitor says so.
+	o.stages = {early, std::make_shared<WindowMonitor>(200, 260),
+	            std::make_shared<WindowMonitor>(300, 330)};
 	std::atomic<bool> stop{false};
 	const auto ra = runReplay(without, stop);
 	const auto rb = runReplay(o, stop);
 	ASSERT_TRUE(ra.error.empty()) << ra.error;
 	ASSERT_TRUE(rb.error.empty()) << rb.error;
 
-	ASSERT_GT(early->sliding.size(), 260u);
-	for (std::size_t i = 200; i < 260; ++i) ASSERT_TRUE(early->sliding[i]) << "estimate " << i;
-	ASSERT_EQ(early->alerts.size(), 2u);
+	const auto window = [](std::size_t i)
+	{ return (i >= 200 && i < 260) || (i >= 300 && i < 330); };
+	ASSERT_GT(early->sliding.size(), 330u);
+	for (std::size_t i = 0; i < 400; ++i)
+		ASSERT_TRUE(!window(i) || early->sliding[i]) << "estimate " << i;
+	ASSERT_EQ(early->alerts.size(), 4u);
 	EXPECT_TRUE(early->alerts[0].started);
 	EXPECT_FALSE(early->alerts[1].started);
 	EXPECT_EQ(early->at_estimate[0], 200u);  // handed before the estimate they came with
 	EXPECT_EQ(early->at_estimate[1], 260u);
+	EXPECT_EQ(early->at_estimate[2], 300u);
+	EXPECT_EQ(early->at_estimate[3], 330u);
 	EXPECT_LT(early->alerts[0].event.start, early->alerts[1].event.end);
 
-	// The built-in sinks: alerts.jsonl has both lines more; states.csv's `slide` is 1 for the
-	// window too (wherever the slide monitor said so, or this one).
-	EXPECT_EQ(linesOf(o.out_dir + "/alerts.jsonl"), linesOf(without.out_dir + "/alerts.jsonl") + 2);
+	// The built-in sinks: alerts.jsonl has the four lines more; states.csv's `slide` is 1 in
+	// the windows too (wherever the slide monitor said so, or these).
+	EXPECT_EQ(linesOf(o.out_dir + "/alerts.jsonl"), linesOf(without.out_dir + "/alerts.jsonl") + 4);
 	const auto sa = io::CsvTable::read(without.out_dir + "/states.csv").numbers("slide");
 	const auto sb = io::CsvTable::read(o.out_dir + "/states.csv").numbers("slide");
 	ASSERT_EQ(sa.size(), sb.size());
 	for (std::size_t i = 0; i < sb.size(); ++i)
-		ASSERT_EQ(sb[i], (i >= 200 && i < 260) ? 1.0 : sa[i]) << "estimate " << i;
+		ASSERT_EQ(sb[i], window(i) ? 1.0 : sa[i]) << "estimate " << i;
 }
 
 namespace
@@ -217,28 +224,39 @@ private:
 };
 }  // namespace
 
-TEST(StageRoles, TheRunNamesTheStageUnlessTheErrorNamesItsFile)
+template <class E>
+std::string errorOf(const std::string& name)
 {
 	std::atomic<bool> stop{false};
-	auto a = figure8("error_output");
-	a.stages = {std::make_shared<Thrower<io::OutputError>>("cannot write 'x.csv': full", 50)};
-	EXPECT_EQ(runReplay(a, stop).error, "cannot write 'x.csv': full");
-	auto b = figure8("error_runtime");
-	b.stages = {std::make_shared<Thrower<std::runtime_error>>("cannot write 'x.csv': full", 50)};
-	EXPECT_EQ(runReplay(b, stop).error, "stage 'thrower': cannot write 'x.csv': full");
+	auto o = figure8("error_" + name);
+	o.stages = {std::make_shared<Thrower<E>>("x.csv: no room", 50)};
+	return runReplay(o, stop).error;
+}
+
+TEST(StageRoles, TheRunNamesTheStageUnlessTheErrorNamesItsFile)
+{
+	EXPECT_EQ(errorOf<io::OutputError>("output"), "x.csv: no room");
+	EXPECT_EQ(errorOf<io::InputError>("input"), "x.csv: no room");
+	EXPECT_EQ(errorOf<io::ConfigError>("config"), "x.csv: no room");
+	EXPECT_EQ(errorOf<std::runtime_error>("runtime"), "stage 'thrower': x.csv: no room");
+	EXPECT_EQ(errorOf<std::logic_error>("logic"), "stage 'thrower': x.csv: no room");
 }
 
 TEST(StageRoles, EverySinkIsFinishedAndCommittedOnceWhenOneFailsToFinish)
 {
 	auto o = figure8("finish_fails");
+	auto before = std::make_shared<RecordingSink>("before");
 	auto failing = std::make_shared<Thrower<std::runtime_error>>("flush failed", 0);
 	auto after = std::make_shared<RecordingSink>("after");
-	o.stages = {failing, after};
+	o.stages = {before, failing, after};
 	std::atomic<bool> stop{false};
 	const auto r = runReplay(o, stop);
 	EXPECT_EQ(r.error, "stage 'thrower': flush failed");
+	// Each once: not again when the run, after the error, finishes what is left.
+	EXPECT_EQ(before->finished, 1);
 	EXPECT_EQ(failing->finished, 1);
-	EXPECT_EQ(after->finished, 1);  // finished although the one before it failed, and once
+	EXPECT_EQ(after->finished, 1);  // although the one before it failed
+	EXPECT_EQ(before->committed, 1);
 	EXPECT_EQ(failing->committed, 1);
 	EXPECT_EQ(after->committed, 1);
 	EXPECT_TRUE(fs::exists(o.out_dir + "/trajectory.tum"));  // the built-in files are kept
@@ -278,4 +296,48 @@ TEST(StageRoles, TheInputObjectsTheEstimateFilesKeepGoBackToTheSourcesRecycler)
 	source.bin->takeAll(back);
 	ASSERT_GT(source.fed, 1000u);
 	EXPECT_EQ(back.size(), source.fed);  // each written to estimates.rawlog, then handed back
+}
+
+namespace
+{
+/** A monitor and a sink in one class: each role's calls reach it once. */
+class MonitorAndSink : public Stage, public EstimateMonitor, public Sink
+{
+public:
+	std::string name() const override { return "monitor_and_sink"; }
+	void checkWheels(const estimation::WheelSpeedSample&) override { ++checked_wheels; }
+	MonitorReport check(const estimation::EstimatorState&) override
+	{
+		++checked;
+		return {};
+	}
+	std::vector<AlertEvent> closeAll() override
+	{
+		++closed;
+		return {};
+	}
+	void onWheels(const estimation::WheelSpeedSample&) override { ++sunk_wheels; }
+	void onEstimate(const estimation::EstimatorState&, const EstimateNotes&) override { ++sunk; }
+	void finish() override { ++finished; }
+	std::size_t checked_wheels = 0, checked = 0, closed = 0, sunk_wheels = 0, sunk = 0,
+	            finished = 0;
+};
+}  // namespace
+
+TEST(StageRoles, OneClassCanBeAMonitorAndASinkAndGetsEachCallOnce)
+{
+	auto o = figure8("monitor_and_sink");
+	auto both = std::make_shared<MonitorAndSink>();
+	o.stages = {both};
+	std::atomic<bool> stop{false};
+	const auto r = runReplay(o, stop);
+	ASSERT_TRUE(r.error.empty()) << r.error;
+	EXPECT_EQ(both->checked_wheels, r.wheel_samples);
+	EXPECT_EQ(both->sunk_wheels, r.wheel_samples);
+	EXPECT_EQ(both->checked, r.summary["poses_written"].get<std::size_t>());
+	EXPECT_EQ(both->sunk, both->checked);
+	EXPECT_EQ(both->closed, 1u);
+	EXPECT_EQ(both->finished, 1u);
+	EXPECT_EQ(r.summary["stages"].back(), "monitor_and_sink");  // listed once
+	EXPECT_EQ(r.summary["stages"].size(), 4u);  // after the monitor, the two files (no map)
 }

@@ -50,7 +50,7 @@ public:
 	void addToSummary(nlohmann::json& s) const override { source_->addToSummary(s); }
 	std::shared_ptr<pipeline::ObjectRecycler> recycler() const override
 	{
-		return source_->recycler();
+		return source_ ? source_->recycler() : nullptr;
 	}
 
 protected:

@@ -68,8 +68,9 @@ public:
 	/** One input object; `raw`, when given, is its bytes as stored in the rawlog, which
 	 *  estimates.rawlog then repeats instead of serialising the object again. */
 	void handle(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw = {});
-	/** Flushes the time orderer, the estimator and the monitor, then writes the map files
-	 *  (throws naming a map file that cannot be written), then finishes the stages. */
+	/** Flushes the time orderer and the estimator, then finishes the monitors (their last
+	 *  alerts go to the sinks) and the sinks (the mapper writes its map files), each once;
+	 *  throws the first error (StageList). */
 	void finish();
 	nlohmann::json summary(double wall_time, const std::string& status,
 	                       const std::string& error) const;

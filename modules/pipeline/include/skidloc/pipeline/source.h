@@ -125,16 +125,17 @@ public:
 	virtual bool take(const mrpt::obs::CObservation::Ptr&) = 0;
 };
 
-/** Watches the estimates and returns what it finds, instead of handing it sideways. */
+/** Checks the estimates and returns what it finds, instead of handing it sideways. Its
+ *  calls are named apart from a Sink's, so that one class can be both. */
 class EstimateMonitor
 {
 public:
 	virtual ~EstimateMonitor() = default;
 	/** Every wheel-speed sample, in time order, just before the estimator gets it. */
-	virtual void onWheels(const estimation::WheelSpeedSample&) {}
-	virtual MonitorReport onEstimate(const estimation::EstimatorState&) = 0;
+	virtual void checkWheels(const estimation::WheelSpeedSample&) {}
+	virtual MonitorReport check(const estimation::EstimatorState&) = 0;
 	/** At the end of the data: the alerts it closes (handed to the sinks before they finish). */
-	virtual std::vector<AlertEvent> finish() { return {}; }
+	virtual std::vector<AlertEvent> closeAll() { return {}; }
 };
 
 /** Where the run's data ends up: files, publishers, statistics. */

@@ -20,6 +20,8 @@ public:
 	/** Adds a stage with something to do (not idle()) to the lists of the roles it plays.
 	 *  Throws std::invalid_argument for a stage of no role. */
 	void add(std::shared_ptr<Stage> st);
+	/** It is an ObservationFilter, an EstimateMonitor or a Sink. */
+	static bool playsARole(const Stage& st);
 
 	void input(const mrpt::serialization::CSerializable::Ptr& obj, const RawBytes& raw);
 	/** The filters in order: true when one took it. */
