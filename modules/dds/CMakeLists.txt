@@ -41,6 +41,7 @@ skidloc_add_module(dds
     src/bare_relay.cpp
     src/ros2_bag.cpp
     src/dds_stages.cpp
+    src/register.cpp
   DEPS skidloc::pipeline skidloc::io skidloc::recordings skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS}
   PRIVATE_DEPS skidloc_dds_types SQLite::SQLite3)

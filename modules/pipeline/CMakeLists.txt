@@ -22,5 +22,6 @@ skidloc_add_module(pipeline
     src/motion_log.cpp
     src/stages.cpp
     src/stage_list.cpp
+    src/register.cpp
   DEPS Threads::Threads mrpt::maps skidloc::io skidloc::estimation skidloc::monitor skidloc::skidloc_mrpt nlohmann_json::nlohmann_json
        ${SKIDLOC_MRPT_OBS})

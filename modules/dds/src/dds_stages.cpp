@@ -1,3 +1,4 @@
+#include <skidloc/dds/configurable_dds.h>
 #include <skidloc/dds/dds_stages.h>
 #include <skidloc/dds/sensor_io.h>
 #include <skidloc/dds/state_publisher.h>
@@ -5,8 +6,6 @@
 #include <skidloc/pipeline/configurable_source.h>
 #include <skidloc/pipeline/pipeline_config.h>
 #include <skidloc/pipeline/replay.h>
-
-#include <mrpt/core/initializer.h>
 
 #include <algorithm>
 #include <chrono>
@@ -127,67 +126,5 @@ void DdsPublisherStage::addToSummary(nlohmann::json& s) const
 }
 }  // namespace skidloc::dds
 
-namespace skidloc
-{
-/** `stages: [{class_name: skidloc::DdsPublisher, params: {flush_timeout: 2.0}}]`: what
- *  `replay --dds` adds, with the config's `dds:` section. */
-class DdsPublisher : public ConfigurableStage, public pipeline::Sink
-{
-	DEFINE_MRPT_OBJECT(DdsPublisher, skidloc)
-public:
-	std::string name() const override { return "dds_publisher"; }
-	void setUp(const pipeline::StageContext& ctx, io::YamlSection& params) override
-	{
-		const pipeline::PipelineConfig& c = ctx.config;
-		const double timeout =
-		    params.number("flush_timeout", 2.0, io::YamlSection::between(0, 600));  // [s]
-		params.rejectUnknownKeys();
-		auto o = dds::DdsOptions::fromConfig(c.dds, c.file);
-		if (o.profile_file.empty()) o.profile_file = dds::defaultProfilePath();
-		impl_ = std::make_unique<dds::DdsPublisherStage>(o, timeout);
-	}
-	void onEstimate(const estimation::EstimatorState& st,
-	                const pipeline::EstimateNotes& notes) override
-	{
-		impl_->onEstimate(st, notes);
-	}
-	void onAlert(const pipeline::AlertEvent& a) override { impl_->onAlert(a); }
-	void finish() override { impl_->finish(); }
-	void addToSummary(nlohmann::json& s) const override { impl_->addToSummary(s); }
-
-private:
-	std::unique_ptr<dds::DdsPublisherStage> impl_;
-};
-}  // namespace skidloc
-
-namespace skidloc
-{
-/** `source: {class_name: skidloc::DdsSource, params: {idle_exit: 0, quiet: false}}`: what
- *  `live` runs, with the config's `dds:` section (its topics, domain and profile). */
-class DdsSource : public ConfigurableSource
-{
-	DEFINE_MRPT_OBJECT(DdsSource, skidloc)
-public:
-	void setUp(const pipeline::PipelineConfig& c, const pipeline::PipelineOptions&,
-	           io::YamlSection& params) override
-	{
-		dds::DdsSourceOptions o;
-		o.idle_exit = params.number("idle_exit", 0.0, io::YamlSection::nonNegative());  // [s]
-		o.quiet = params.boolean("quiet", false);
-		params.rejectUnknownKeys();
-		o.dds = dds::DdsOptions::fromConfig(c.dds, c.file);
-		if (o.dds.profile_file.empty()) o.dds.profile_file = dds::defaultProfilePath();
-		o.encoder_ticks_per_rev = c.robot.encoder_ticks_per_rev;
-		source_ = std::make_unique<dds::DdsSource>(o);
-	}
-};
-}  // namespace skidloc
-
 IMPLEMENTS_MRPT_OBJECT(DdsPublisher, skidloc::ConfigurableStage, skidloc)
 IMPLEMENTS_MRPT_OBJECT(DdsSource, skidloc::ConfigurableSource, skidloc)
-
-MRPT_INITIALIZER(skidloc_register_dds_stages)
-{
-	mrpt::rtti::registerClass(CLASS_ID(skidloc::DdsPublisher));
-	mrpt::rtti::registerClass(CLASS_ID(skidloc::DdsSource));
-}

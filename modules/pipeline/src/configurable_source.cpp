@@ -5,8 +5,6 @@
 #include <skidloc/pipeline/rawlog_source.h>
 #include <skidloc/pipeline/replay.h>
 
-#include <mrpt/core/initializer.h>
-
 #include <filesystem>
 
 IMPLEMENTS_VIRTUAL_MRPT_OBJECT(ConfigurableSource, mrpt::rtti::CObject, skidloc)
@@ -32,12 +30,6 @@ void RawlogSource::setUp(const pipeline::PipelineConfig& config,
 	source_ = std::make_unique<pipeline::RawlogSource>(o);
 }
 }  // namespace skidloc
-
-MRPT_INITIALIZER(skidloc_register_sources)
-{
-	mrpt::rtti::registerClass(CLASS_ID(skidloc::ConfigurableSource));
-	mrpt::rtti::registerClass(CLASS_ID(skidloc::RawlogSource));
-}
 
 namespace skidloc::pipeline
 {
