@@ -17,7 +17,7 @@
 #include <skidloc/io/robot_config.h>
 #include <skidloc/io/yaml_section.h>
 #include <skidloc/pipeline/plugins.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <mrpt/obs/CObservation.h>
 

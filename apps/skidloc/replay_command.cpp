@@ -12,7 +12,7 @@
 #include <skidloc/io/robot_config.h>
 #include <skidloc/pipeline/mrpt_odometry.h>
 #include <skidloc/pipeline/plugins.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <algorithm>
 #include <chrono>

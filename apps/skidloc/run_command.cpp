@@ -9,7 +9,7 @@
 
 #include <skidloc/pipeline/configurable_source.h>
 #include <skidloc/pipeline/plugins.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <memory>
 

@@ -5,7 +5,7 @@
 
 namespace skidloc::app
 {
-void reportErrorOrWarnings(const pipeline::ReplayResult& res)
+void reportErrorOrWarnings(const pipeline::RunResult& res)
 {
 	if (!res.error.empty()) throw std::runtime_error(res.error);
 	if (res.summary.contains("warnings"))
@@ -13,7 +13,7 @@ void reportErrorOrWarnings(const pipeline::ReplayResult& res)
 			std::cerr << "skidloc: warning: " << w.get<std::string>() << "\n";
 }
 
-void reportRun(const std::string& tag, const pipeline::ReplayResult& res, const std::string& out)
+void reportRun(const std::string& tag, const pipeline::RunResult& res, const std::string& out)
 {
 	// What the run's stages reported: a `pipeline:` list may leave some out.
 	const auto& s = res.summary;

@@ -8,7 +8,7 @@ skidloc_add_module(pipeline
     src/read_ahead.cpp
     src/rawlog_source.cpp
     src/configurable_source.cpp
-    src/replay.cpp
+    src/pipeline_run.cpp
     src/run_pipeline.cpp
     src/replay_outputs.cpp
     src/output_folder.cpp

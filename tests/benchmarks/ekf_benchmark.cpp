@@ -7,7 +7,7 @@
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/mapping/register.h>
 #include <skidloc/mrpt/register.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 #include <skidloc/pipeline/replay_outputs.h>
 
 #include <mrpt/obs/CObservationIMU.h>

@@ -3,7 +3,7 @@
 // `--plugins`. It writes the number of estimates and alerts it was fed into `file` (in the
 // output folder) when the run finishes, and throws at estimate `fail_at` (0: never).
 
-#include <skidloc/pipeline/source.h>
+#include <skidloc/pipeline/stage.h>
 
 #include <mrpt/core/initializer.h>
 

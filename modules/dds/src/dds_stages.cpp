@@ -5,7 +5,7 @@
 #include <skidloc/io/errors.h>
 #include <skidloc/pipeline/configurable_source.h>
 #include <skidloc/pipeline/pipeline_config.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <algorithm>
 #include <chrono>

@@ -133,7 +133,7 @@ std::pair<typename Core::ParameterVec, typename Core::ParameterMat> SlipAwareEKF
 	constexpr int np = Core::kParameters;
 	typename Core::ParameterVec px;
 	typename Core::ParameterMat pP;
-	if constexpr (kRobust<Core>)
+	if constexpr (kCalibrating<Core>)
 	{
 		if (initialized_)
 			px = c.x.template tail<np>(), pP = c.P.template bottomRightCorner<np, np>();
@@ -214,7 +214,7 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 	}
 	else if (aligned)
 		gyro_offset_ = alignment_.meanGyro();
-	if constexpr (kRobust<Core>)
+	if constexpr (kCalibrating<Core>)
 	{
 		constexpr int np = Core::kParameters;
 		c.x.template tail<np>() = px;
@@ -227,7 +227,7 @@ void SlipAwareEKF::start(Core& c, const ImuSample& s, bool aligned)
 template <class Core>
 void SlipAwareEKF::driveParameters(Core& c, double dt) const
 {
-	if constexpr (kRobust<Core>)
+	if constexpr (kCalibrating<Core>)
 	{
 		// The robot's parameters drift slowly (ground, load, tyre wear): random walks.
 		if (calibrating_s_)
@@ -270,7 +270,7 @@ void SlipAwareEKF::propagate(Core& c, const ImuSample& s, double dt)
 	// length: its position error grows as slide_error_std times the slide's age. Nothing
 	// measures the position, so its variance is all this changes (docs/equations.md,
 	// "The slide gate").
-	if constexpr (kRobust<Core>)
+	if constexpr (kCalibrating<Core>)
 		if (was_sliding_ && params_.slide_widens_position)
 		{
 			const double s2 = std::pow(params_.slide_error_std, 2),

@@ -19,7 +19,7 @@ using kinematics::SAnchors;
 template <class Core>
 double SlipAwareEKF::wheelScale(const Core& c) const
 {
-	if constexpr (kRobust<Core>) return c.x[kWheelScale];
+	if constexpr (kCalibrating<Core>) return c.x[kWheelScale];
 	return 1.0;
 }
 
@@ -29,7 +29,7 @@ SAnchors SlipAwareEKF::anchors(const Core& c) const
 	// The states are ln S0, ln S1: (10) keeps one sign (a1, a2|γ| + a3 > 0), and a robot's S
 	// may be a factor of 30 from the paper's law, a relative error that the logarithm makes
 	// additive (and the EKF's linearisation mild).
-	if constexpr (kRobust<Core>) return {std::exp(c.x[kS0]), std::exp(c.x[kS1])};
+	if constexpr (kCalibrating<Core>) return {std::exp(c.x[kS0]), std::exp(c.x[kS1])};
 	return SAnchors::of(robot_.s_model);
 }
 
@@ -50,7 +50,7 @@ typename Core::Vec SlipAwareEKF::constraintMask(bool sliding) const
 		mask.template segment<3>(kBa).setConstant(p.correct_accel_bias && !sliding);
 		mask.template segment<3>(kBg).setConstant(p.correct_gyro_bias);
 	}
-	if constexpr (kRobust<Core>)
+	if constexpr (kCalibrating<Core>)
 	{
 		mask.template segment<2>(kS0).setConstant(calibrating_s_ && !sliding);
 		mask[kWheelScale] = calibrating_wheels_ && !sliding;
@@ -107,7 +107,7 @@ SlipAwareEKF::ConstraintModel<Core> SlipAwareEKF::forwardModel(const Core& c,
 	ConstraintModel<Core> o;
 	const double v_Gx = wheelScale(c) * w.v_wheels;  // (6), (7)
 	o.value = v_Gx + w.lever.x();                    // (6) derived
-	if constexpr (kRobust<Core>)
+	if constexpr (kCalibrating<Core>)
 	{
 		// The wheel-radius scale is a state only while turning, when the centripetal acceleration
 		// ψ̇ v_x measures v_x apart from the wheels (docs/equations.md, "Online calibration").
@@ -129,7 +129,7 @@ SlipAwareEKF::ConstraintModel<Core> SlipAwareEKF::lateralModel(const Core& c, co
 	const auto an = anchors(c);
 	const double S = s_law ? an(w.gamma, &dS0, &dS1) : 0.0;  // (10); 0 for vy_zero
 	o.value = -S * yaw_rate_ + w.lever.y();                  // (8) derived, with (3)
-	if constexpr (kRobust<Core>)
+	if constexpr (kCalibrating<Core>)
 	{
 		// ∂/∂ln S = S ∂/∂S
 		o.gradient[kS0] = -yaw_rate_ * dS0 * an.s0;
@@ -155,7 +155,7 @@ SlipAwareEKF::ConstraintNoise SlipAwareEKF::constraintNoise(const Core& c, const
 	// The variances the gate compares with (the errors' own σ, or with e_x, e_y as states
 	// their white part, since HPHᵀ then holds the rest), and the ones the update uses.
 	double Rx = n.sd_x * n.sd_x, Ry = n.sd_y * n.sd_y;
-	if constexpr (kRobust<Core>) Rx = Ry = std::pow(params_.constraint_white_std, 2);
+	if constexpr (kCalibrating<Core>) Rx = Ry = std::pow(params_.constraint_white_std, 2);
 	n.R = {Rx + tx * tx, Ry + ty * ty};
 	return n;
 }
@@ -171,7 +171,7 @@ void SlipAwareEKF::updateGate(const Core& c, const MeasurementSet& m, bool vy,
 	             (vy ? std::pow(py.normalised(n.R.y()), 2) : 0.0);
 	// With e_x, e_y as states each update moves most of a slide into them before the next:
 	// their own normalised squares keep the slide in the NIS.
-	if constexpr (kRobust<Core>)
+	if constexpr (kCalibrating<Core>)
 		if (params_.gate_model_errors)
 			nis += std::pow(c.x[kEx] / n.sd_x, 2) + (vy ? std::pow(c.x[kEy] / n.sd_y, 2) : 0.0);
 	const bool sliding = gate_.sliding(nis, last_dt_);
@@ -220,7 +220,7 @@ SlipAwareEKF::StepReport SlipAwareEKF::applyMeasurements(Core& c, double t)
 	typename Core::Vec K;
 	// A slide that widens only the position changes nothing the constraints correct.
 	typename Core::Vec mask =
-	    constraintMask<Core>(was_sliding_ && !(kRobust<Core> && params_.slide_widens_position));
+	    constraintMask<Core>(was_sliding_ && !(kCalibrating<Core> && params_.slide_widens_position));
 	// β is told apart from the tilt only by turning: a consider state otherwise, so that the
 	// straights move it neither directly nor through its correlations.
 	WheelStep w;
@@ -264,14 +264,14 @@ SlipAwareEKF::StepReport SlipAwareEKF::applyMeasurements(Core& c, double t)
 	if (vy) r.innovation.y() = py.innovation - my.error;
 	// Their σ: the filter's (HPHᵀ), the white part and, with e_x, e_y as states, the errors'
 	// own spread, which the published residual leaves in.
-	const double ex2 = kRobust<Core> ? n.sd_x * n.sd_x : 0.0,
-	             ey2 = kRobust<Core> ? n.sd_y * n.sd_y : 0.0;
+	const double ex2 = kCalibrating<Core> ? n.sd_x * n.sd_x : 0.0,
+	             ey2 = kCalibrating<Core> ? n.sd_y * n.sd_y : 0.0;
 	if (m.vx) r.innovation_std.x() = std::sqrt(px.HPH + R.x() + ex2);
 	if (vy) r.innovation_std.y() = std::sqrt(py.HPH + R.y() + ey2);
 	if (m.gated) updateGate(c, m, vy, px, py, n);
 	// Without e_x, e_y a slide widens the constraints themselves.
-	if (!kRobust<Core> && was_sliding_) R.setConstant(std::pow(params_.slide_error_std, 2));
-	if constexpr (kRobust<Core>) selectCalibrationSamples(c, m, vy, w, px, py, n, r, mask);
+	if (!kCalibrating<Core> && was_sliding_) R.setConstant(std::pow(params_.slide_error_std, 2));
+	if constexpr (kCalibrating<Core>) selectCalibrationSamples(c, m, vy, w, px, py, n, r, mask);
 	if (m.vx)
 	{
 		c.apply(px, R.x(), &K, 0, &mask);

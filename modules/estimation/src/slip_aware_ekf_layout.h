@@ -10,13 +10,14 @@ namespace skidloc::estimation
 {
 constexpr int kS0 = kX, kS1 = kX + 1, kWheelScale = kX + 2;  ///< online calibration
 constexpr int kEx = kX + 3, kEy = kX + 4;                    ///< constraints' errors
-constexpr int kStatesRobust = kX + 5;
+constexpr int kStatesCalibrating = kX + 5;
 constexpr int kImuPitch = kX + 5;  ///< the IMU's mounting pitch β, 21-state layout only
 constexpr int kStatesMounting = kX + 6;
 
-/** The 20- and 21-state layouts: model errors and online calibration. */
+/** The 20- and 21-state layouts: the online calibration (S₀, S₁, wheel scale) and the
+ *  constraints' model errors. */
 template <class Core>
-constexpr bool kRobust = Core::kParameters >= kStatesRobust - kX;
+constexpr bool kCalibrating = Core::kParameters >= kStatesCalibrating - kX;
 /** The 21-state layout: also the IMU's mounting pitch. */
 template <class Core>
 constexpr bool kMounting = Core::kParameters == kStatesMounting - kX;
@@ -25,5 +26,5 @@ constexpr bool kMounting = Core::kParameters == kStatesMounting - kX;
 #define SKIDLOC_SLIP_AWARE_EKF_INSTANTIATE(F)         \
 	F(estimation::EkfCore<9>)                         \
 	F(estimation::EkfCore<15>)                        \
-	F(estimation::EkfCore<estimation::kStatesRobust>) \
+	F(estimation::EkfCore<estimation::kStatesCalibrating>) \
 	F(estimation::EkfCore<estimation::kStatesMounting>)

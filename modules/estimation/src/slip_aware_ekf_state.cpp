@@ -92,7 +92,7 @@ EstimatorState SlipAwareEKF::stateOf(const Core& c) const
 		st.accel_bias = c.accelBias();
 		st.gyro_bias = c.gyroBias();
 	}
-	if constexpr (kRobust<Core>)
+	if constexpr (kCalibrating<Core>)
 	{
 		auto& cal = st.calibration;
 		const SAnchors an = anchors(c);

@@ -3,7 +3,7 @@
 #include <skidloc/mapping/occupancy_map_stage.h>
 #include <skidloc/mapping/pose_history.h>
 #include <skidloc/pipeline/pipeline_config.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 IMPLEMENTS_MRPT_OBJECT(OccupancyMapStage, skidloc::ConfigurableStage, skidloc)
 

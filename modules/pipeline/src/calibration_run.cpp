@@ -3,7 +3,7 @@
 #include <skidloc/io/yaml_section.h>
 #include <skidloc/kinematics/s_model.h>
 #include <skidloc/pipeline/calibration_run.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <algorithm>
 #include <cmath>
@@ -210,7 +210,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::atomic<bool>
 	opt.write_estimates_rawlog = false;
 	const auto rec = std::make_shared<CalibrationRecorder>();
 	opt.stages.push_back(rec);
-	const ReplayResult res = runReplay(opt, stop);
+	const RunResult res = runReplay(opt, stop);
 	if (!res.error.empty()) throw std::runtime_error(res.error);
 	if (!res.fallback.empty())
 		throw std::runtime_error(o.rawlog + ": no IMU data: calibration needs an IMU and wheels");

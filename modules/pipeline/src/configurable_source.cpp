@@ -3,7 +3,7 @@
 #include <skidloc/pipeline/configurable_source.h>
 #include <skidloc/pipeline/pipeline_config.h>
 #include <skidloc/pipeline/rawlog_source.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <filesystem>
 

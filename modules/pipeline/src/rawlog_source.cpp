@@ -1,7 +1,7 @@
 #include <skidloc/io/errors.h>
 #include <skidloc/pipeline/progress.h>
 #include <skidloc/pipeline/rawlog_source.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <chrono>
 #include <cmath>

@@ -4,14 +4,13 @@
 #include <skidloc/io/errors.h>
 #include <skidloc/pipeline/output_folder.h>
 #include <skidloc/pipeline/rawlog_source.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <chrono>
 
 namespace skidloc::pipeline
 {
-ReplayResult runPipeline(Source& source, const PipelineOptions& options,
-                         const std::atomic<bool>& stop)
+RunResult runPipeline(Source& source, const PipelineOptions& options, const std::atomic<bool>& stop)
 {
 	const auto t0 = std::chrono::steady_clock::now();
 	const EarlierOutputs earlier(options.out_dir);
@@ -19,7 +18,7 @@ ReplayResult runPipeline(Source& source, const PipelineOptions& options,
 	opt.stop = &stop;  // also ends the mapper's backlog
 	PipelineRun run(opt, source);
 
-	ReplayResult res;
+	RunResult res;
 	SourceEnd end;
 	try
 	{
@@ -71,7 +70,7 @@ ReplayResult runPipeline(Source& source, const PipelineOptions& options,
 	return res;
 }
 
-ReplayResult runReplay(const ReplayOptions& options, const std::atomic<bool>& stop)
+RunResult runReplay(const ReplayOptions& options, const std::atomic<bool>& stop)
 {
 	RawlogSourceOptions ro;
 	ro.path = options.rawlog;

@@ -53,7 +53,7 @@ void StageList::add(std::shared_ptr<Stage> st)
 	if (!f && !m && !k)
 		throw std::invalid_argument("stage '" + st->name() +
 		                            "' is none of ObservationFilter, EstimateMonitor, Sink "
-		                            "(skidloc/pipeline/source.h)");
+		                            "(skidloc/pipeline/stage.h)");
 	if (f) filters_.emplace_back(st.get(), f);
 	if (m) monitors_.emplace_back(st.get(), m);
 	if (k) sinks_.emplace_back(st.get(), k);

@@ -5,7 +5,7 @@
 #include "../../common/test_utils.h"
 
 #include <skidloc/pipeline/mrpt_odometry.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <gtest/gtest.h>
 

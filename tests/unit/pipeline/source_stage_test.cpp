@@ -8,7 +8,7 @@
 #include <skidloc/dds/dds_stages.h>
 #include <skidloc/io/csv_table.h>
 #include <skidloc/mapping/register.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

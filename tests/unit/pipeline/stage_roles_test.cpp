@@ -1,4 +1,4 @@
-// The run's stages by role (skidloc/pipeline/source.h): an observation filter may take
+// The run's stages by role (skidloc/pipeline/stage.h): an observation filter may take
 // observations before the filters after it and the estimator; a monitor returns typed events
 // that the run hands to every sink, wherever the sink is in the list; a stage of no role is
 // an error at the start; the run, not the stage, decides how an error is named; every sink
@@ -11,7 +11,8 @@
 #include <skidloc/io/errors.h>
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/pipeline/read_ahead.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/replay.h>  // the earlier name of run.h: still there
+#include <skidloc/pipeline/run.h>
 
 #include <mrpt/obs/CObservationIMU.h>
 
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <type_traits>
 
 using namespace skidloc;
 using namespace skidloc::pipeline;
@@ -194,7 +196,7 @@ TEST(StageRoles, AStageThatPlaysNoRoleIsAnErrorBeforeTheRunStarts)
 	{
 		EXPECT_STREQ(e.what(),
 		             "stage 'no_role' is none of ObservationFilter, EstimateMonitor, Sink "
-		             "(skidloc/pipeline/source.h)");
+		             "(skidloc/pipeline/stage.h)");
 	}
 	EXPECT_FALSE(fs::exists(o.out_dir + "/summary.json"));
 }
@@ -341,3 +343,6 @@ TEST(StageRoles, OneClassCanBeAMonitorAndASinkAndGetsEachCallOnce)
 	EXPECT_EQ(r.summary["stages"].back(), "monitor_and_sink");  // listed once
 	EXPECT_EQ(r.summary["stages"].size(), 4u);  // after the monitor, the two files (no map)
 }
+
+// Code written against the earlier names still builds.
+static_assert(std::is_same_v<ReplayResult, RunResult>);

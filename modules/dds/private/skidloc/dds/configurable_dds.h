@@ -6,7 +6,7 @@
 #include <skidloc/dds/dds_stages.h>
 #include <skidloc/pipeline/configurable_source.h>
 #include <skidloc/pipeline/pipeline_config.h>
-#include <skidloc/pipeline/replay.h>
+#include <skidloc/pipeline/run.h>
 
 #include <memory>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The run's stages by role (source.h), and the plumbing that is the run's, not theirs: the
+// The run's stages by role (stage.h), and the plumbing that is the run's, not theirs: the
 // order of the calls (every monitor before any sink, each role in list order), the hand-over
 // of the monitors' alerts to the sinks, the naming of a stage's error, and the rule that a
 // stage that failed is not called again but for commit().

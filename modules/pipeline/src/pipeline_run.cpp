@@ -8,8 +8,8 @@
 #include <skidloc/pipeline/observation_adapter.h>
 #include <skidloc/pipeline/output_folder.h>
 #include <skidloc/pipeline/read_ahead.h>
-#include <skidloc/pipeline/replay.h>
 #include <skidloc/pipeline/replay_outputs.h>
+#include <skidloc/pipeline/run.h>
 #include <skidloc/pipeline/run_summary.h>
 #include <skidloc/pipeline/stage_list.h>
 #include <skidloc/pipeline/time_jump_filter.h>
