@@ -7,8 +7,8 @@
 #include <skidloc/io/rawlog_reader.h>
 #include <skidloc/mapping/register.h>
 #include <skidloc/mrpt/register.h>
-#include <skidloc/pipeline/run.h>
 #include <skidloc/pipeline/replay_outputs.h>
+#include <skidloc/pipeline/run.h>
 
 #include <mrpt/obs/CObservationIMU.h>
 

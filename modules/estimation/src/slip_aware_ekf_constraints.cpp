@@ -219,8 +219,8 @@ SlipAwareEKF::StepReport SlipAwareEKF::applyMeasurements(Core& c, double t)
 	StepReport r;
 	typename Core::Vec K;
 	// A slide that widens only the position changes nothing the constraints correct.
-	typename Core::Vec mask =
-	    constraintMask<Core>(was_sliding_ && !(kCalibrating<Core> && params_.slide_widens_position));
+	typename Core::Vec mask = constraintMask<Core>(
+	    was_sliding_ && !(kCalibrating<Core> && params_.slide_widens_position));
 	// β is told apart from the tilt only by turning: a consider state otherwise, so that the
 	// straights move it neither directly nor through its correlations.
 	WheelStep w;

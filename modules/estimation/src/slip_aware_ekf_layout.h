@@ -23,8 +23,8 @@ template <class Core>
 constexpr bool kMounting = Core::kParameters == kStatesMounting - kX;
 }  // namespace skidloc::estimation
 
-#define SKIDLOC_SLIP_AWARE_EKF_INSTANTIATE(F)         \
-	F(estimation::EkfCore<9>)                         \
-	F(estimation::EkfCore<15>)                        \
+#define SKIDLOC_SLIP_AWARE_EKF_INSTANTIATE(F)              \
+	F(estimation::EkfCore<9>)                              \
+	F(estimation::EkfCore<15>)                             \
 	F(estimation::EkfCore<estimation::kStatesCalibrating>) \
 	F(estimation::EkfCore<estimation::kStatesMounting>)

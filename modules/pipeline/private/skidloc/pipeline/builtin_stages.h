@@ -6,8 +6,8 @@
 #include <skidloc/monitor/alert_writer.h>
 #include <skidloc/monitor/slide_monitor.h>
 #include <skidloc/pipeline/pipeline_config.h>
-#include <skidloc/pipeline/run.h>
 #include <skidloc/pipeline/replay_outputs.h>
+#include <skidloc/pipeline/run.h>
 #include <skidloc/pipeline/source.h>
 
 #include <memory>
