@@ -20,7 +20,7 @@ public:
 	std::string name() const override { return "acme::EstimateCounter"; }
 	void setUp(const skidloc::pipeline::StageContext& ctx, skidloc::io::YamlSection& p) override
 	{
-		file_ = ctx.out_dir + "/" + p.string("file", "count.txt");
+		file_ = ctx.outDir() + "/" + p.string("file", "count.txt");
 		fail_at_ = static_cast<std::size_t>(p.integer("fail_at", 0, {}));
 		p.rejectUnknownKeys();
 	}

@@ -76,7 +76,7 @@ public:
 	{
 		// The pipeline's stages (`pipeline:` or the default list), those of code (e.g. the
 		// DDS publishers), the config's `stages:`.
-		const StageContext ctx{o.config, o, o.out_dir, live_, src.recycler()};
+		const StageContext ctx{o.config, o, live_, src.recycler()};
 		const auto own = o.config.pipelineStages();
 		auto all = own;
 		all.insert(all.end(), o.config.stages.begin(), o.config.stages.end());

@@ -16,6 +16,30 @@ bool namesItsSource(const std::exception& e)
 	       dynamic_cast<const io::ConfigError*>(&e) ||
 	       dynamic_cast<const std::filesystem::filesystem_error*>(&e);
 }
+/** Runs each call, keeping the first exception to throw once all have run. */
+class FirstError
+{
+public:
+	template <class F>
+	void run(F&& f)
+	{
+		try
+		{
+			f();
+		}
+		catch (...)
+		{
+			if (!first_) first_ = std::current_exception();
+		}
+	}
+	void rethrow() const
+	{
+		if (first_) std::rethrow_exception(first_);
+	}
+
+private:
+	std::exception_ptr first_;
+};
 }  // namespace
 
 template <class F>
@@ -110,43 +134,27 @@ void StageList::finish()
 {
 	if (finished_) return;
 	finished_ = true;
-	std::exception_ptr first;
-	const auto each = [&](const Stage& st, auto&& f)
-	{
-		try
-		{
-			guarded(st, f);
-		}
-		catch (const StageError&)
-		{
-			if (!first) first = std::current_exception();
-		}
-	};
+	FirstError first;
 	for (const auto& [st, m] : monitors_)
-		each(*st,
-		     [&, m = m]
-		     {
-			     for (const auto& a : m->closeAll()) handAlert(a);
-		     });
-	for (const auto& [st, sink] : sinks_) each(*st, [&, sink = sink] { sink->finish(); });
-	if (first) std::rethrow_exception(first);
+		first.run(
+		    [&, st = st, m = m]
+		    {
+			    guarded(*st,
+			            [&]
+			            {
+				            for (const auto& a : m->closeAll()) handAlert(a);
+			            });
+		    });
+	for (const auto& [st, sink] : sinks_)
+		first.run([&, st = st, sink = sink] { guarded(*st, [&] { sink->finish(); }); });
+	first.rethrow();
 }
 
 void StageList::commit()
 {
-	std::exception_ptr first;
-	for (const auto& [st, sink] : sinks_)
-	{
-		try
-		{
-			sink->commit();
-		}
-		catch (...)
-		{
-			if (!first) first = std::current_exception();
-		}
-	}
-	if (first) std::rethrow_exception(first);
+	FirstError first;
+	for (const auto& [st, sink] : sinks_) first.run([&, sink = sink] { sink->commit(); });
+	first.rethrow();
 }
 
 void StageList::report(nlohmann::json& s) const

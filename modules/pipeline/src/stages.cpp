@@ -11,6 +11,11 @@ IMPLEMENTS_VIRTUAL_MRPT_OBJECT(ConfigurableStage, mrpt::rtti::CObject, skidloc)
 
 namespace skidloc
 {
+const std::string& pipeline::StageContext::outDir() const
+{
+	return options.out_dir;
+}
+
 void ConfigurableStage::setUp(const pipeline::StageContext&, io::YamlSection& params)
 {
 	params.rejectUnknownKeys();

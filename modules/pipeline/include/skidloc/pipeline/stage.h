@@ -125,12 +125,13 @@ struct StageContext
 {
 	const PipelineConfig& config;
 	const PipelineOptions& options;  ///< map, static_pose, map_poses, stop, ... (run.h)
-	std::string out_dir;             ///< the run's output folder (options.out_dir)
 	bool live = false;               ///< the source is live (samples may arrive late)
 	/** Where input objects a stage keeps (Sink::onInput) go once it is done with them, to be
 	 *  destroyed on the reading thread; null when the source has none (they are then simply
 	 *  released). */
 	std::shared_ptr<ObjectRecycler> recycler;
+	/** The run's output folder (options.out_dir; here so that a stage needs no run.h). */
+	const std::string& outDir() const;
 };
 }  // namespace skidloc::pipeline
 
@@ -148,7 +149,7 @@ class ConfigurableStage : public mrpt::rtti::CObject, public pipeline::Stage
 	DEFINE_VIRTUAL_MRPT_OBJECT(ConfigurableStage)
 public:
 	/** Reads `params` (unknown keys are errors: params.rejectUnknownKeys()); the output folder
-	 *  is ctx.out_dir. Throws io::ConfigError naming the key. By default: no params. */
+	 *  is ctx.outDir(). Throws io::ConfigError naming the key. By default: no params. */
 	virtual void setUp(const pipeline::StageContext& ctx, io::YamlSection& params);
 };
 }  // namespace skidloc

@@ -85,7 +85,7 @@ public:
 	void setUp(const pipeline::StageContext& ctx, io::YamlSection& params) override
 	{
 		params.rejectUnknownKeys();
-		out_ = std::make_unique<pipeline::ReplayOutputs>(ctx.options.out_dir,
+		out_ = std::make_unique<pipeline::ReplayOutputs>(ctx.outDir(),
 		                                                 ctx.options.write_estimates_rawlog);
 		if (ctx.recycler) out_->recycleInputsTo(ctx.recycler);
 	}
@@ -115,7 +115,7 @@ public:
 	void setUp(const pipeline::StageContext& ctx, io::YamlSection& params) override
 	{
 		params.rejectUnknownKeys();
-		out_ = std::make_unique<monitor::AlertWriter>(ctx.options.out_dir + "/alerts.jsonl");
+		out_ = std::make_unique<monitor::AlertWriter>(ctx.outDir() + "/alerts.jsonl");
 	}
 	void onAlert(const pipeline::AlertEvent& a) override { out_->write(a.event, a.started); }
 	void commit() override { out_->commit(); }
