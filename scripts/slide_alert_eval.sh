@@ -6,7 +6,8 @@
 #     `skidloc label-slides`, replayed and scored the same way; runs without one (the Husky's)
 #     give the slide alerts per minute of driving.
 # Prints per family and robot, for the `slide` kind alone (and for every alert): slides, pooled
-# precision and recall, median and 90th-percentile latency of the detected ones, false alarms
+# precision and recall, the recall of the true slides a label-slides label overlaps (the ones the
+# body's motion shows), median and 90th-percentile latency of the detected ones, false alarms
 # per minute; for each real run with a reference, how much its IMU sees of the reference's
 # lateral velocity changes (scripts/slide_observability.py). Needs a build and python3.
 # Usage: scripts/slide_alert_eval.sh [--monitor "KEY: VALUE, ..."] [--seeds "401 402 ..."]
@@ -113,7 +114,7 @@ elif [ "$real" = 1 ]; then
 fi
 
 python3 - "$tmp/runs.txt" <<'PY'
-import collections, json, sys
+import collections, json, os, sys
 
 def quantile(v, q):
     v = sorted(v)
@@ -126,6 +127,7 @@ def quantile(v, q):
 groups = collections.OrderedDict()
 quiet = collections.OrderedDict()
 agree = collections.OrderedDict()
+visible = {}
 def overlap(a, b):
     return a["start"] <= b["end"] and b["start"] <= a["end"]
 for line in open(sys.argv[1]):
@@ -142,6 +144,19 @@ for line in open(sys.argv[1]):
         quiet.setdefault(robot, []).append((n, j.get("duration", 0.0)))
         continue
     groups.setdefault((fam, robot), []).append((sc, seed, j))
+    if labels:
+        # The true slides the body shows (a label of the reference's motion overlaps them),
+        # and which of those an alert of each kind overlaps: a detector that watches the
+        # body's motion can only find these.
+        alerts = [json.loads(l) for l in open(os.path.join(os.path.dirname(path), "out",
+                                                            "alerts.jsonl"))]
+        alerts = [a for a in alerts if a["event"] == "end"]
+        shown = [t for t in truth if any(overlap(t, l) for l in lab)]
+        for key in ("slide", "all"):
+            v = visible.setdefault((fam, robot, key), [0, 0])
+            v[0] += len(shown)
+            v[1] += sum(any(overlap(t, a) for a in alerts if key == "all" or a.get("kind") == key)
+                        for t in shown)
 
 def pooled(runs, key):
     t = d = a = m = 0
@@ -159,8 +174,8 @@ def pooled(runs, key):
             quiet_min += 0  # a run without false alarms adds its quiet time below
     return t, d, a, m, lat, fa_alerts
 
-print("| family | robot | kind | runs | slides | precision | recall | latency median / p90 [s] | false alarms / min |")
-print("|---|---|---|---|---|---|---|---|---|")
+print("| family | robot | kind | runs | slides | precision | recall | recall of the slides the body shows | latency median / p90 [s] | false alarms / min |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 for (fam, robot), runs in groups.items():
     for key in ("slide", "all"):
         t, d, a, m, lat, _ = pooled(runs, key)
@@ -172,14 +187,16 @@ for (fam, robot), runs in groups.items():
             fa += f
             fam_minutes += (f / s["false_alarms_per_minute"]) if s["false_alarms_per_minute"] > 0 else 0.0
         rate = [s["false_alarms_per_minute"] for s in ((j["slides_by_kind"][key] if key != "all" else j["slides"]) for _, _, j in runs)]
-        print("| %s | %s | %s | %d | %d | %s | %s | %s / %s | %.2f (median %.2f) |" % (
+        v = visible.get((fam, robot, key))
+        print("| %s | %s | %s | %d | %d | %s | %s | %s | %s / %s | %.2f (median %.2f) |" % (
             fam, robot, key, len(runs), t,
             "%.2f" % (m / a) if a else "—", "%.2f" % (d / t) if t else "—",
+            "%.2f (%d of %d)" % (v[1] / v[0], v[1], v[0]) if v and v[0] else "—",
             "%.2f" % quantile(lat, 0.5) if lat else "—", "%.2f" % quantile(lat, 0.9) if lat else "—",
             sum(rate) / len(rate), quantile(rate, 0.5)))
 for robot, v in quiet.items():
     n = sum(x for x, _ in v); minutes = sum(dd for _, dd in v) / 60
-    print("| real, no reference | %s | slide | %d | — | — | — | — | %.2f (%d alerts in %.1f min) |" % (
+    print("| real, no reference | %s | slide | %d | — | — | — | — | — | %.2f (%d alerts in %.1f min) |" % (
         robot, len(v), n / minutes if minutes else 0, n, minutes))
 print()
 print("Labeller (`skidloc label-slides`) against the simulator's true slides:")
