@@ -10,9 +10,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <set>
+#include <sstream>
 
 using namespace skidloc::test;
 using nlohmann::json;
@@ -312,4 +314,50 @@ TEST(SlideObservability, TheScriptSeesLateralVelocityChangesThatTheImuMeasuresAn
 			EXPECT_GT(j["imu_std"].get<double>(), 2 * j["ref_std"].get<double>());
 		}
 	}
+}
+
+TEST(SlideAlertEval, TheBodyVisibleRecallCountsTheTrueSlidesALabelOverlaps)
+{
+	// scripts/slide_alert_eval.sh (docs/results.md, "Slide alerts by kind") on one seed of the
+	// tyre-force family: its column "recall of the slides the body shows" counts the true
+	// slides a label-slides label overlaps, which its labeller table counts as "found by a
+	// label", and of those the ones an alert of the row's kind overlaps.
+	const auto r = run("cd " + quote(kSrc) + " && SKIDLOC_BIN=" + quote(SKIDLOC_EXE) +
+	                   " bash scripts/slide_alert_eval.sh --seeds 601 --families tyre"
+	                   " --robots config/robot.yaml --no-real");
+	ASSERT_EQ(r.exit_code, 0) << r.output;
+	const auto cells = [&](const std::string& prefix, std::size_t from = 0)
+	{
+		const auto at = r.output.find(prefix, from);
+		EXPECT_NE(at, std::string::npos) << prefix << "\n" << r.output;
+		std::vector<std::string> c;
+		std::stringstream line(r.output.substr(at, r.output.find('\n', at) - at));
+		for (std::string x; std::getline(line, x, '|');) c.push_back(x);
+		return c;  // c[0] is empty: the line starts with '|'
+	};
+	const auto header = cells("| family | robot | kind |");
+	ASSERT_GE(header.size(), 9u);
+	EXPECT_EQ(header[8], " recall of the slides the body shows ");
+	// "| tyre | robot | true slides | found by a label (share) | labels | on a true slide |"
+	const auto labeller =
+	    cells("| tyre | robot |", r.output.find("| family | robot | true slides | found by"));
+	ASSERT_GE(labeller.size(), 5u);
+	const int found = std::stoi(labeller[4]);
+	// Some of this seed's slides move no label (the spiral's on concrete): the column must not
+	// count them.
+	ASSERT_GT(found, 0) << r.output;
+	ASSERT_LT(found, std::stoi(labeller[3])) << r.output;
+	int detected[2] = {0, 0};
+	for (int k = 0; k < 2; ++k)
+	{
+		const auto row = cells(k == 0 ? "| tyre | robot | slide |" : "| tyre | robot | all |");
+		ASSERT_GE(row.size(), 9u);
+		int d = -1, n = -1;
+		ASSERT_EQ(std::sscanf(row[8].c_str(), " %*f (%d of %d)", &d, &n), 2) << row[8];
+		EXPECT_EQ(n, found) << r.output;
+		EXPECT_LE(d, n);
+		detected[k] = d;
+	}
+	EXPECT_GE(detected[1], detected[0]);  // every alert finds at least what the slide kind does
+	EXPECT_GT(detected[0], 0) << r.output;
 }
