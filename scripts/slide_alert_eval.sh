@@ -216,10 +216,10 @@ rows = [json.loads(l) for l in open(sys.argv[1])]
 print("What the IMU says of the reference's lateral velocity changes over %.1f s"
       " (scripts/slide_observability.py):" % rows[0]["window_s"])
 print()
-print("| run | IMU [Hz] | windows | corr | IMU integral std [m/s] | reference dv std [m/s] | dv in slides, median [m/s] |")
-print("|---|---|---|---|---|---|---|")
+print("| run | IMU [Hz] | reference stamps moved by [s] | windows | corr | IMU integral std [m/s] | reference dv std [m/s] | dv in slides, median [m/s] |")
+print("|---|---|---|---|---|---|---|---|")
 for r in rows:
-    print("| %s | %.0f | %d | %.2f | %.3f | %.3f | %s |" % (r["run"], r["imu_hz"], r["windows"], r["corr"],
+    print("| %s | %.0f | %+.2f | %d | %.2f | %.3f | %.3f | %s |" % (r["run"], r["imu_hz"], r.get("time_offset", 0.0), r["windows"], r["corr"],
           r["imu_std"], r["ref_std"], "%.3f" % r["slide_dv_median"] if r["slide_dv_median"] is not None else "—"))
 print()
 PY

@@ -20,7 +20,8 @@ mounting tilt) is taken out with a centred 5 s mean first.
 
 Usage: slide_observability.py IMU.csv X.gt.tum X.slides.json [--window S] [--name NAME]
   IMU.csv in the columns of ../shared/realdata/README.md (t, gx, gy, gz, ax, ay, az; s, rad/s,
-  m/s^2, FLU). Prints one JSON line. Pure Python, no numpy.
+  m/s^2, FLU). The reference's stamps are moved by the slides file's `time_offset` (the
+  labeller's estimate of its latency) first. Prints one JSON line. Pure Python, no numpy.
 """
 import argparse
 import bisect
@@ -130,8 +131,11 @@ def main():
         with open(a.slides) as f:
             labels = json.load(f)
         intervals = [(float(iv["start"]), float(iv["end"])) for iv in labels.get("intervals", [])]
+        offset = float(labels.get("time_offset") or 0.0)
     except (ValueError, KeyError, TypeError, AttributeError) as e:
         fail(f"{a.slides}: not a slides file of skidloc label-slides ({e!r})")
+    # The reference on the IMU's clock, as the labeller put it (its latency taken out).
+    gt = [q + offset for q in gt]
     # The reference's body velocities (3-sample smoothing, central differences).
     sx, sy, syaw = moving_mean(gx, 3), moving_mean(gy, 3), moving_mean(gyaw, 3)
     vx_w, vy_w = gradient(sx, gt), gradient(sy, gt)
@@ -172,6 +176,7 @@ def main():
     c = corr(imu_dv, ref_dv)
     print(json.dumps({
         "run": a.name or a.imu, "window_s": a.window, "imu_hz": round(1 / dt, 1),
+        "time_offset": round(offset, 3),
         "windows": len(imu_dv), "corr": round(c, 3) if math.isfinite(c) else None,
         "imu_std": round(statistics.pstdev(imu_dv), 4),
         "ref_std": round(statistics.pstdev(ref_dv), 4),

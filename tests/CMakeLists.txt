@@ -120,6 +120,7 @@ endif()
 skidloc_add_test(eval_test
   SOURCES unit/eval/velocity_error_test.cpp unit/eval/chi_square_test.cpp
     unit/eval/sample_summary_test.cpp unit/eval/consistency_test.cpp unit/eval/slide_labeller_test.cpp
+    unit/eval/time_offset_test.cpp
   DEPS skidloc::eval)
 
 skidloc_add_test(monitor_test
@@ -131,6 +132,14 @@ skidloc_add_test(monitor_integration_test
   DEPS skidloc::io nlohmann_json::nlohmann_json skidloc_test_utils)
 target_compile_definitions(monitor_integration_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
 add_dependencies(monitor_integration_test skidloc)
+
+# `skidloc label-slides` black box against its specification (issue 33): labels, skipped
+# reference stretches, and bad input.
+skidloc_add_test(label_slides_test
+  SOURCES integration/label_slides_test.cpp
+  DEPS skidloc::io nlohmann_json::nlohmann_json skidloc_test_utils)
+target_compile_definitions(label_slides_test PRIVATE SKIDLOC_EXE="$<TARGET_FILE:skidloc>")
+add_dependencies(label_slides_test skidloc)
 
 skidloc_add_test(mapping_test
   SOURCES unit/mapping/scan_inserter_test.cpp unit/mapping/mapper_test.cpp

@@ -7,8 +7,10 @@
 
 #include <skidloc/eval/slide_labeller.h>
 #include <skidloc/io/atomic_file.h>
+#include <skidloc/io/errors.h>
 #include <skidloc/pipeline/motion_log.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -22,24 +24,47 @@ struct LabelArgs
 	RobotChoice robot;
 	std::string gt, rawlog, out;
 	eval::SlideLabelOptions o;
+	std::string time_offset = "auto";
 	bool quiet = false;
 };
+
+/** --time-offset: auto (NaN: estimated) or seconds. */
+double parseTimeOffset(const std::string& v)
+{
+	if (v == "auto") return NAN;
+	std::size_t used = 0;
+	double x = NAN;
+	try
+	{
+		x = std::stod(v, &used);
+	}
+	catch (const std::exception&)
+	{
+	}
+	if (used != v.size() || !std::isfinite(x))
+		throw io::ConfigError("--time-offset: expected auto or seconds, got '" + v + "'");
+	return x;
+}
 
 int runLabel(const LabelArgs& a)
 {
 	const auto robot = a.robot.load();
 	const auto log = pipeline::readMotionLog(a.rawlog, robot);
 	const auto ref = io::readTum(a.gt);
-	const auto l = eval::labelSlides(ref, log.imu, log.wheels, robot, a.o, a.gt);
-	io::writeFileAtomically(a.out, l.toJson(a.o).dump(2) + "\n");
+	auto o = a.o;
+	o.time_offset = parseTimeOffset(a.time_offset);
+	const auto l = eval::labelSlides(ref, log.imu, log.wheels, robot, o, a.gt);
+	io::writeFileAtomically(a.out, l.toJson(o).dump(2) + "\n");
 	if (!a.quiet)
 		std::fprintf(stderr,
 		             "[label-slides] %zu slides (%.1f s) over %.0f s labelled; %zu gaps and %zu "
-		             "jumps of the reference skipped (%.1f s); reference noise %.3f m/s, margin "
-		             "%.3f m/s; S_hat %.3f m at gamma 0, %.3f m at 1 (%s); wrote %s\n",
+		             "jumps of the reference skipped (%.1f s); its stamps moved by %+.3f s (%s); "
+		             "reference noise %.3f m/s, margin %.3f m/s; S_hat %.3f m at gamma 0, %.3f m "
+		             "at 1 (%s); wrote %s\n",
 		             l.slides.size(), l.sliding_time, l.labelled_time, l.gaps, l.jumps,
-		             l.skipped_time, l.noise_std, l.margin_used, l.model(0.0), l.model(1.0),
-		             l.model.source.c_str(), a.out.c_str());
+		             l.skipped_time, l.time_offset, l.time_offset_source.c_str(), l.noise_std,
+		             l.margin_used, l.model(0.0), l.model(1.0), l.model.source.c_str(),
+		             a.out.c_str());
 	return 0;
 }
 }  // namespace
@@ -75,6 +100,15 @@ void addLabelSlidesCommand(CLI::App& app)
 	                "Faster between two reference poses is a jump, skipped [m/s] ...")
 	    ->capture_default_str();
 	cmd->add_option("--max-jump", a->o.max_jump, "... if it also moves further than this [m]")
+	    ->capture_default_str();
+	cmd->add_option(
+	       "--time-offset", a->time_offset,
+	       "Added to the reference's stamps to put them on the rawlog's clock [s], or auto: "
+	       "the shift that best aligns its yaw rate with the gyro's (a reference's "
+	       "latency)")
+	    ->capture_default_str();
+	cmd->add_option("--max-time-offset", a->o.max_time_offset,
+	                "An estimated shift beyond this is another time base: an error [s]")
 	    ->capture_default_str();
 	cmd->add_flag("!--robot-kinematics", a->o.fit_kinematics,
 	              "Compare with the robot file's s_model, not (10) fitted to the reference's own "

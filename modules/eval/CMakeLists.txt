@@ -16,4 +16,5 @@ skidloc_add_module(eval
     src/run_report.cpp
     src/effective_geometry.cpp
     src/slide_labeller.cpp
+    src/time_offset.cpp
   DEPS skidloc::io skidloc::dynamics skidloc::estimation Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -17,8 +17,12 @@
 //   - gaps longer than `max_gap` and jumps further than `max_jump` faster than `max_speed`
 //     (ICP relocalisation: 0.3–1 m in 0.2 s) are skipped, counted and widened by `smoothing` on
 //     both sides, never labelled slides.
-// A reference on another time base than the wheels (no overlap), or in another frame (its yaw
-// rate does not follow the gyro's, its heading is not the direction of travel), is an error.
+// The reference's stamps are first moved to the rawlog's clock: by the offset that best aligns
+// its yaw rate with the gyro's (a lidar-ICP reference's latency, 0.28–0.38 s on the Warthog),
+// so that the labels are on the clock of the alerts they score. A reference on another time
+// base than the wheels (no overlap, or an offset beyond `max_time_offset`), or in another frame
+// (its yaw rate does not follow the gyro's, its heading is not the direction of travel), is an
+// error.
 
 #include <skidloc/estimation/samples.h>
 #include <skidloc/eval/slide_scoring.h>
@@ -50,6 +54,11 @@ struct SlideLabelOptions
 	 *  robot.yaml's s_model (false): a calibrated Ŝ(γ) learned through the filter carries its
 	 *  errors (the Warthog's: 0.25–0.31 m where its reference says 0.02–0.16 m). */
 	bool fit_kinematics = true;
+	/** Added to the reference's stamps to put them on the rawlog's clock [s]; NaN: estimated
+	 *  from the yaw rates (time_offset.h), which corrects a reference's latency. */
+	double time_offset = std::numeric_limits<double>::quiet_NaN();
+	/** An estimated offset beyond this is another time base: an error [s]. */
+	double max_time_offset = 1.0;
 };
 
 /** The lateral kinematics a label compares with: Ŝ(γ) of (10), or a constant S. */
@@ -74,7 +83,10 @@ struct SlideLabels
 	double noise_std = 0;       ///< median σ of the reference's fitted velocity [m/s]
 	double margin_used = 0;     ///< the margin in effect [m/s]
 	double yaw_rate_slope = 0;  ///< reference yaw rate against the gyro's (1: the same frame)
-	Kinematics model;           ///< what the lateral velocity was compared with
+	double time_offset = 0;     ///< added to the reference's stamps [s]
+	double time_offset_correlation = std::numeric_limits<double>::quiet_NaN();  ///< at it
+	std::string time_offset_source;  ///< estimated, given, or none (too little turning)
+	Kinematics model;                ///< what the lateral velocity was compared with
 	nlohmann::ordered_json toJson(const SlideLabelOptions& o) const;
 };
 
