@@ -50,6 +50,8 @@ int runGeometry(const GeometryArgs& a)
 			j["effective_track_width_reference"] = toJson(g.track_width_reference);
 			j["effective_wheel_radius_reference"] = toJson(g.wheel_radius_reference);
 			j["skipped_windows"] = g.skipped_windows;
+			j["reference_time_offset"] = g.reference_time_offset;
+			j["reference_time_offset_estimated"] = g.reference_time_offset_estimated;
 		}
 		std::cout << j.dump(2) << "\n";
 		return 0;
@@ -66,7 +68,11 @@ int runGeometry(const GeometryArgs& a)
 	{
 		line("effective track width, reference:", g.track_width_reference, robot.track_width);
 		line("effective wheel radius, reference:", g.wheel_radius_reference, robot.wheel_radius);
-		std::printf("(%zu windows left out: reference gaps or jumps)\n", g.skipped_windows);
+		std::printf(
+		    "(%zu windows left out: reference gaps or jumps; the reference's stamps moved "
+		    "by %+.3f s to the gyro's clock%s)\n",
+		    g.skipped_windows, g.reference_time_offset,
+		    g.reference_time_offset_estimated ? "" : ": too little turning to tell");
 	}
 	return 0;
 }

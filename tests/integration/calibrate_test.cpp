@@ -508,3 +508,49 @@ TEST(Calibrate, LearnsTheWarthogsEffectiveTrackWidthFromARealDrive)
 	const auto cal = io::RobotConfig::load((dir / "cal.yaml").string());
 	EXPECT_NEAR(cal.effective_track_width, j["effective_track_width"]["value"].get<double>(), 1e-6);
 }
+
+TEST(Geometry, TheReferencesLatencyIsTakenOutBeforeItsWindows)
+{
+	// figure8's reference with its stamps 0.3 s after the motion (a lidar-ICP reference's
+	// latency): `geometry` moves them back by what aligns its yaw rate with the gyro's, and W_e
+	// and r_e from the reference are those of the reference without the latency.
+	const auto dir = freshDir("geometry_latency");
+	const std::string base = kSrc + "/rawlogs/figure8";
+	{
+		std::ifstream in(base + ".gt.tum");
+		std::ofstream out(dir / "late.gt.tum");
+		out.precision(15);
+		for (std::string line; std::getline(in, line);)
+		{
+			if (line.empty() || line[0] == '#') continue;
+			std::istringstream s(line);
+			double t = 0;
+			std::string rest;
+			s >> t;
+			std::getline(s, rest);
+			out << t + 0.3 << rest << '\n';
+		}
+	}
+	const auto geometry = [&](const std::string& gt)
+	{
+		const auto r = run(kExe + " geometry --json --rawlog " + quote(base + ".rawlog") +
+		                   " --gt " + quote(gt));
+		EXPECT_EQ(r.exit_code, 0) << r.output;
+		return json::parse(r.output.substr(0, r.output.rfind('}') + 1));
+	};
+	const auto original = geometry(base + ".gt.tum"),
+	           late = geometry((dir / "late.gt.tum").string());
+	EXPECT_TRUE(late["reference_time_offset_estimated"].get<bool>());
+	EXPECT_NEAR(late["reference_time_offset"].get<double>(),
+	            original["reference_time_offset"].get<double>() - 0.3, 0.03)
+	    << late.dump(2);
+	EXPECT_NEAR(original["reference_time_offset"].get<double>(), 0.0, 0.03) << original.dump(2);
+	// (with the stamps as they are, W_e moves by 0.3 % and no straight window is left for r_e)
+	for (const char* k : {"effective_track_width_reference", "effective_wheel_radius_reference"})
+	{
+		ASSERT_GT(late[k]["windows"].get<int>(), 0) << k << late.dump(2);
+		EXPECT_NEAR(late[k]["value"].get<double>(), original[k]["value"].get<double>(),
+		            0.001 * original[k]["value"].get<double>())
+		    << k;
+	}
+}

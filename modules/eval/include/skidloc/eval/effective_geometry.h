@@ -8,7 +8,8 @@
 // Over windows of `window` seconds: D = ∫ r (ω_R − ω_L) dt and Y = the yaw change (∫ ω_z dt,
 // or the reference's), W_e = Σ D Y / Σ Y² over the windows that turn (|Y| ≥ min_turn); the
 // radius r_e = Σ s A / Σ A² over the straight ones (the reference's forward displacement s
-// against A = ∫ (ω_L + ω_R)/2 dt). Windows with a reference gap or jump are left out.
+// against A = ∫ (ω_L + ω_R)/2 dt). Windows with a reference gap or jump are left out. The
+// reference is put on the IMU's clock first (its latency taken out, as label-slides does).
 
 #include <skidloc/estimation/samples.h>
 #include <skidloc/io/robot_config.h>
@@ -32,6 +33,10 @@ struct EffectiveGeometry
 	GeometryEstimate track_width_reference;   ///< W_e from the reference's yaw
 	GeometryEstimate wheel_radius_reference;  ///< r_e from the reference's displacement
 	std::size_t skipped_windows = 0;          ///< reference gaps and jumps
+	/** Added to the reference's stamps first: the shift that best aligns its yaw rate with the
+	 *  gyro's (a reference's latency; 0 when too little turning to tell) [s]. */
+	double reference_time_offset = 0;
+	bool reference_time_offset_estimated = false;
 };
 
 struct GeometryOptions
