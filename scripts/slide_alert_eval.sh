@@ -148,9 +148,13 @@ for line in open(sys.argv[1]):
         # The true slides the body shows (a label of the reference's motion overlaps them),
         # and which of those an alert of each kind overlaps: a detector that watches the
         # body's motion can only find these.
-        alerts = [json.loads(l) for l in open(os.path.join(os.path.dirname(path), "out",
+        events = [json.loads(l) for l in open(os.path.join(os.path.dirname(path), "out",
                                                             "alerts.jsonl"))]
-        alerts = [a for a in alerts if a["event"] == "end"]
+        # as eval reads them: the ended events, and one that never ended ends at its start
+        alerts = [a for a in events if a["event"] == "end"]
+        ended = {(a["cause"], a["start"]) for a in alerts}
+        alerts += [dict(a, end=a["start"]) for a in events
+                   if a["event"] == "start" and (a["cause"], a["start"]) not in ended]
         shown = [t for t in truth if any(overlap(t, l) for l in lab)]
         for key in ("slide", "all"):
             v = visible.setdefault((fam, robot, key), [0, 0])

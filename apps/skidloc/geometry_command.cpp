@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -50,8 +51,12 @@ int runGeometry(const GeometryArgs& a)
 			j["effective_track_width_reference"] = toJson(g.track_width_reference);
 			j["effective_wheel_radius_reference"] = toJson(g.wheel_radius_reference);
 			j["skipped_windows"] = g.skipped_windows;
-			j["reference_time_offset"] = g.reference_time_offset;
-			j["reference_time_offset_estimated"] = g.reference_time_offset_estimated;
+			const auto& c = g.reference_clock;
+			j["reference_time_offset"] = c.offset;
+			j["reference_time_offset_correlation"] = std::isfinite(c.correlation)
+			                                             ? nlohmann::ordered_json(c.correlation)
+			                                             : nlohmann::ordered_json(nullptr);
+			j["reference_time_offset_source"] = c.source();
 		}
 		std::cout << j.dump(2) << "\n";
 		return 0;
@@ -71,8 +76,8 @@ int runGeometry(const GeometryArgs& a)
 		std::printf(
 		    "(%zu windows left out: reference gaps or jumps; the reference's stamps moved "
 		    "by %+.3f s to the gyro's clock%s)\n",
-		    g.skipped_windows, g.reference_time_offset,
-		    g.reference_time_offset_estimated ? "" : ": too little turning to tell");
+		    g.skipped_windows, g.reference_clock.offset,
+		    g.reference_clock.estimated ? "" : ": not estimated, too little turning");
 	}
 	return 0;
 }

@@ -48,11 +48,11 @@ double parseTimeOffset(const std::string& v)
 
 int runLabel(const LabelArgs& a)
 {
+	auto o = a.o;
+	o.time_offset = parseTimeOffset(a.time_offset);  // before the rawlog is read
 	const auto robot = a.robot.load();
 	const auto log = pipeline::readMotionLog(a.rawlog, robot);
 	const auto ref = io::readTum(a.gt);
-	auto o = a.o;
-	o.time_offset = parseTimeOffset(a.time_offset);
 	const auto l = eval::labelSlides(ref, log.imu, log.wheels, robot, o, a.gt);
 	io::writeFileAtomically(a.out, l.toJson(o).dump(2) + "\n");
 	if (!a.quiet)
@@ -108,7 +108,9 @@ void addLabelSlidesCommand(CLI::App& app)
 	       "latency)")
 	    ->capture_default_str();
 	cmd->add_option("--max-time-offset", a->o.max_time_offset,
-	                "An estimated shift beyond this is another time base: an error [s]")
+	                "A shift beyond this (looked for up to twice as far, at least 10 s) is "
+	                "another time base: an error [s]")
+	    ->check(CLI::Range(0.01, 30.0))
 	    ->capture_default_str();
 	cmd->add_flag("!--robot-kinematics", a->o.fit_kinematics,
 	              "Compare with the robot file's s_model, not (10) fitted to the reference's own "

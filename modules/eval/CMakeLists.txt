@@ -16,5 +16,6 @@ skidloc_add_module(eval
     src/run_report.cpp
     src/effective_geometry.cpp
     src/slide_labeller.cpp
+    src/slide_labels_json.cpp
     src/time_offset.cpp
   DEPS skidloc::io skidloc::dynamics skidloc::estimation Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -540,7 +540,7 @@ TEST(Geometry, TheReferencesLatencyIsTakenOutBeforeItsWindows)
 	};
 	const auto original = geometry(base + ".gt.tum"),
 	           late = geometry((dir / "late.gt.tum").string());
-	EXPECT_TRUE(late["reference_time_offset_estimated"].get<bool>());
+	EXPECT_EQ(late["reference_time_offset_source"], "estimated");
 	EXPECT_NEAR(late["reference_time_offset"].get<double>(),
 	            original["reference_time_offset"].get<double>() - 0.3, 0.03)
 	    << late.dump(2);

@@ -182,6 +182,22 @@ void expectFailsCleanly(const std::string& name, const std::string& gt, const st
 	EXPECT_EQ(slurp(existing), before);
 	EXPECT_EQ(listing(full), std::vector<std::string>{"x.slides.json"});
 }
+
+/** `gt` labelled against kin_strip's rawlog into `out`, and the file read; fails the test
+ *  (and gives null) when the command does not succeed. */
+json labelKinStrip(const fs::path& gt, const fs::path& out, const std::string& extra = "")
+{
+	const auto r = labelSlides(gt.string(), rawlogs("kin_strip.rawlog"), out, extra);
+	EXPECT_EQ(r.exit_code, 0) << r.output;
+	return r.exit_code == 0 ? readJson(out) : json();
+}
+
+/** The gap and jump counts of a slides file. */
+void expectCounts(const json& j, int gaps, int jumps)
+{
+	EXPECT_EQ(j.at("reference_gaps"), gaps) << j.dump(2);
+	EXPECT_EQ(j.at("reference_jumps"), jumps) << j.dump(2);
+}
 }  // namespace
 
 TEST(LabelSlides, KinStripLabelsAreTheTrueSlidesAndEvalReadsThem)
@@ -264,11 +280,9 @@ TEST(LabelSlides, AReferenceGapIsSkippedAndCountedNeverLabelled)
 	writeTum(gt, poses);
 
 	const auto out = dir / "gap.slides.json";
-	const auto r = labelSlides(gt.string(), rawlogs("kin_strip.rawlog"), out);
-	ASSERT_EQ(r.exit_code, 0) << r.output;
-	const auto j = readJson(out);
-	EXPECT_EQ(j.at("reference_gaps"), 1) << j.dump(2);
-	EXPECT_EQ(j.at("reference_jumps"), 0) << j.dump(2);
+	const auto j = labelKinStrip(gt, out);
+	ASSERT_FALSE(j.is_null());
+	expectCounts(j, 1, 0);
 	const auto skipped = intervals(j, "skipped");
 	ASSERT_EQ(skipped.size(), 1u) << j.dump(2);
 	EXPECT_EQ(j.at("skipped")[0].value("reason", ""), "gap") << j.dump(2);
@@ -320,11 +334,9 @@ TEST(LabelSlides, AReferenceJumpIsSkippedAndCountedNeverLabelled)
 		const auto gt = jumpedReference(dir, at, over, by);
 		const Interval jump{at, at + over};
 		const auto out = dir / "jump.slides.json";
-		const auto r = labelSlides(gt.string(), rawlogs("kin_strip.rawlog"), out);
-		ASSERT_EQ(r.exit_code, 0) << r.output;
-		const auto j = readJson(out);
-		EXPECT_EQ(j.at("reference_jumps"), 1) << j.dump(2);
-		EXPECT_EQ(j.at("reference_gaps"), 0) << j.dump(2);
+		const auto j = labelKinStrip(gt, out);
+		ASSERT_FALSE(j.is_null());
+		expectCounts(j, 0, 1);
 		const auto skipped = intervals(j, "skipped");
 		ASSERT_EQ(skipped.size(), 1u) << j.dump(2);
 		EXPECT_EQ(j.at("skipped")[0].value("reason", ""), "jump") << j.dump(2);
@@ -362,11 +374,9 @@ TEST(LabelSlides, AReferenceAtAnotherRateIsLabelledToo)
 	const auto gt = dir / "rate.gt.tum";
 	writeTum(gt, poses);
 	const auto out = dir / "rate.slides.json";
-	const auto r = labelSlides(gt.string(), rawlogs("kin_strip.rawlog"), out);
-	ASSERT_EQ(r.exit_code, 0) << r.output;
-	const auto j = readJson(out);
-	EXPECT_EQ(j.at("reference_gaps"), 0) << j.dump(2);
-	EXPECT_EQ(j.at("reference_jumps"), 0) << j.dump(2);
+	const auto j = labelKinStrip(gt, out);
+	ASSERT_FALSE(j.is_null());
+	expectCounts(j, 0, 0);
 	const auto truth = intervals(readJson(rawlogs("kin_strip.slides.json")));
 	EXPECT_GE(shareOverlapped(truth, intervals(j)), 0.8) << j.dump(2);
 	EXPECT_GE(shareOverlapped(intervals(j), truth), 0.8) << j.dump(2);
@@ -379,7 +389,7 @@ TEST(LabelSlides, AReferenceOnAnotherTimeBaseIsOneErrorAndWritesNothing)
 	for (auto& p : poses) p.t += 1e6;
 	const auto gt = dir / "shifted.gt.tum";
 	writeTum(gt, poses);
-	expectFailsCleanly("time_base", gt.string(), "");
+	expectFailsCleanly("time_base", gt.string(), "do not overlap");
 }
 
 TEST(LabelSlides, AMissingOrMalformedInputFileIsOneErrorNamingIt)
@@ -485,7 +495,7 @@ TEST(LabelSlides, AReferencesLatencyIsTakenOutAndItsLabelsAreOnTheRawlogsClock)
 	EXPECT_NEAR(j.at("time_offset").get<double>(), k.at("time_offset").get<double>() - 0.3, 0.02)
 	    << j.dump(2);
 	EXPECT_GT(j.at("time_offset_correlation").get<double>(), 0.9);
-	EXPECT_EQ(j.at("time_offset_source"), "estimated from the yaw rates");
+	EXPECT_EQ(j.at("time_offset_source"), "estimated");
 	const auto a = intervals(j), b = intervals(k);
 	ASSERT_EQ(a.size(), b.size()) << j.dump(2);
 	for (std::size_t i = 0; i < a.size(); ++i)
@@ -511,16 +521,24 @@ TEST(LabelSlides, AReferenceSecondsOffTheRawlogsClockIsAnotherTimeBase)
 {
 	// 3 s off (the time ranges still overlap): one error line, naming the shift it found.
 	const auto dir = freshDir("label_slides_time_base_seconds");
-	expectFailsCleanly("seconds_off", lateReference(dir, 3.0).string(), "another time base");
+	expectFailsCleanly("seconds_off", lateReference(dir, 3.0).string(), "--max-time-offset");
 	// ... unless --max-time-offset admits it.
 	const auto out = dir / "admitted.slides.json";
 	const auto r = labelSlides(lateReference(dir, 3.0).string(), rawlogs("kin_strip.rawlog"), out,
 	                           " --max-time-offset 4");
 	ASSERT_EQ(r.exit_code, 0) << r.output;
 	EXPECT_NEAR(readJson(out).at("time_offset").get<double>(), -3.0, 0.05);
-	// A --time-offset that is no number is one error naming the option.
+	// A --time-offset that is no number is one error naming the option, and a
+	// --max-time-offset out of its range is refused.
 	expectFailsCleanly("bad_time_offset", rawlogs("kin_strip.gt.tum"), "--time-offset",
 	                   rawlogs("kin_strip.rawlog"), " --time-offset soon");
+	// (a usage error, as every command's: CLI11's message and "Run with --help")
+	const auto range = dir / "range.slides.json";
+	const auto u = labelSlides(rawlogs("kin_strip.gt.tum"), rawlogs("kin_strip.rawlog"), range,
+	                           " --max-time-offset 1e6", false);
+	EXPECT_GT(u.exit_code, 0) << u.output;
+	EXPECT_NE(u.err.find("--max-time-offset"), std::string::npos) << u.err;
+	EXPECT_FALSE(fs::exists(range));
 }
 
 TEST(LabelSlides, AReferenceInASensorsOrATurnedBodyFrameIsOneError)
@@ -540,12 +558,12 @@ TEST(LabelSlides, AReferenceInASensorsOrATurnedBodyFrameIsOneError)
 	}
 	const auto zdown_gt = dir / "zdown.gt.tum";
 	writeTum(zdown_gt, zdown);
-	expectFailsCleanly("z_down", zdown_gt.string(), "");
+	expectFailsCleanly("z_down", zdown_gt.string(), "yaw rate is");
 
 	auto turned = poses;  // the body's frame turned 90 deg about its z
 	const double s = std::sin(M_PI / 4), c = std::cos(M_PI / 4);
 	for (auto& p : turned) multiply(p.qx, p.qy, p.qz, p.qw, 0, 0, s, c, p);
 	const auto turned_gt = dir / "turned.gt.tum";
 	writeTum(turned_gt, turned);
-	expectFailsCleanly("turned_body", turned_gt.string(), "");
+	expectFailsCleanly("turned_body", turned_gt.string(), "heading is");
 }

@@ -356,6 +356,8 @@ TEST(SlideAlertEval, TheBodyVisibleRecallCountsTheTrueSlidesALabelOverlaps)
 		ASSERT_EQ(std::sscanf(row[8].c_str(), " %*f (%d of %d)", &d, &n), 2) << row[8];
 		EXPECT_EQ(n, found) << r.output;
 		EXPECT_LE(d, n);
+		// no more than the row's own recall finds of all its slides (the kind's alerts)
+		EXPECT_LE(d, std::lround(std::stod(row[7]) * std::stod(row[5]))) << r.output;
 		detected[k] = d;
 	}
 	EXPECT_GE(detected[1], detected[0]);  // every alert finds at least what the slide kind does

@@ -77,28 +77,6 @@ struct Ratio
 		return g;
 	}
 };
-/** The reference's stamps moved to the IMU's clock by the shift that aligns its yaw rate
- *  (over ±0.3 s, as the slide labeller's fit) with the gyro's (time_offset.h). */
-std::vector<io::StampedPose> onImuClock(const std::vector<io::StampedPose>& reference,
-                                        const std::vector<estimation::ImuSample>& imu,
-                                        const GeometryOptions& o, TimeOffset& offset)
-{
-	const ReferenceTrack ref(reference);
-	std::vector<double> ts, wz;
-	const double h = 0.3;
-	for (double t = std::max(ref.t.front(), imu.front().t) + h;
-	     t + h <= std::min(ref.t.back(), imu.back().t); t += 0.05)
-	{
-		double a[3], b[3];
-		if (ref.at(t - h, o.max_gap, a) && ref.at(t + h, o.max_gap, b) &&
-		    ref.maxSpeed(t - h, t + h) <= o.max_speed)
-			ts.push_back(t), wz.push_back((b[2] - a[2]) / (2 * h));
-	}
-	offset = estimateTimeOffset(ts, wz, imu, 10.0);
-	auto moved = reference;
-	for (auto& p : moved) p.t += offset.offset;
-	return moved;
-}
 }  // namespace
 
 EffectiveGeometry effectiveGeometry(const std::vector<estimation::ImuSample>& imu,
@@ -112,11 +90,12 @@ EffectiveGeometry effectiveGeometry(const std::vector<estimation::ImuSample>& im
 	std::vector<Timed> rate;
 	for (std::size_t i = 1; i < imu.size(); ++i)
 		rate.push_back({imu[i].t, imu[i].t - imu[i - 1].t, imu[i].gyro_body.z()});
-	TimeOffset clock;
-	const ReferenceTrack ref(reference.size() >= 2 ? onImuClock(reference, imu, o, clock)
-	                                               : reference);
-	g.reference_time_offset = clock.offset;
-	g.reference_time_offset_estimated = clock.estimated;
+	// The reference on the IMU's clock (a latency of up to max_time_offset taken out).
+	g.reference_clock =
+	    estimateReferenceClock(reference, imu, o.max_time_offset, o.max_time_offset, o.max_gap);
+	auto moved = reference;
+	for (auto& p : moved) p.t += g.reference_clock.offset;
+	const ReferenceTrack ref(moved);
 	const double r = robot.wheel_radius;
 	Ratio gyro, ref_w, ref_r;
 	const double start = std::max(imu.front().t, wheels.front().t - wheels.front().dt);

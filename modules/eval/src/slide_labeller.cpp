@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <tuple>
 #include <utility>
 
 namespace skidloc::eval
@@ -202,30 +201,35 @@ void checkFrame(const std::vector<double>& wz_ref, const std::vector<double>& wz
 	}
 }
 
-/** The offset that puts the reference on the rawlog's clock: o.time_offset, or estimated from
- *  the yaw rates over [t0, t1]; beyond o.max_time_offset an error. */
-TimeOffset referenceClock(const std::vector<io::StampedPose>& reference,
-                          const std::vector<estimation::ImuSample>& imu, double t0, double t1,
-                          const SlideLabelOptions& o, const std::string& name)
+/** The span the reference and the wheels share; none is another time base. */
+std::pair<double, double> overlapOf(const std::vector<io::StampedPose>& ref,
+                                    const std::vector<estimation::WheelSpeedSample>& wheels,
+                                    const std::string& name)
 {
-	if (std::isfinite(o.time_offset)) return {o.time_offset, NAN, false};
-	SlideLabels scratch;
-	const Track probe(reference, o, scratch);
-	std::vector<double> ts, wz;
-	double f[7];
-	for (double t = t0; t <= t1; t += o.step)
-		if (!probe.isBad(t) && probe.fit(t, o.smoothing, f)) ts.push_back(t), wz.push_back(f[5]);
-	const auto off = estimateTimeOffset(ts, wz, imu, std::max(10.0, 2 * o.max_time_offset));
-	if (off.estimated && std::abs(off.offset) > o.max_time_offset)
+	const double a = std::max(ref.front().t, wheels.front().t),
+	             b = std::min(ref.back().t, wheels.back().t);
+	if (b <= a)
 		throw io::InputError(
 		    name +
-		    fmt(": its yaw rate follows the gyro's best with its stamps moved by %+.2f s "
-		        "(correlation %.2f): ",
-		        off.offset, off.correlation) +
-		    fmt("another time base than the rawlog's (beyond --max-time-offset %.2f s; "
-		        "--time-offset sets the shift)",
-		        o.max_time_offset));
-	return off;
+		    fmt(": its times (%.3f to %.3f s) do not overlap the ", ref.front().t, ref.back().t) +
+		    fmt("rawlog's (%.3f to %.3f s): another time base", wheels.front().t, wheels.back().t));
+	return {a, b};
+}
+
+/** The reference with its stamps on the rawlog's clock (time_offset.h), the shift in l. */
+std::vector<io::StampedPose> onRawlogClock(const std::vector<io::StampedPose>& reference,
+                                           const std::vector<estimation::ImuSample>& imu,
+                                           const SlideLabelOptions& o, const std::string& name,
+                                           SlideLabels& l)
+{
+	const TimeOffset clock =
+	    referenceClock(reference, imu, o.time_offset, o.max_time_offset, o.max_gap, name);
+	l.time_offset = clock.offset;
+	l.time_offset_correlation = clock.correlation;
+	l.time_offset_source = clock.source();
+	auto ref = reference;
+	for (auto& p : ref) p.t += clock.offset;
+	return ref;
 }
 
 /** One time step of the labeller: the reference's body velocities against the wheels' γ. */
@@ -309,29 +313,9 @@ SlideLabels labelSlides(const std::vector<io::StampedPose>& reference,
 	SlideLabels l;
 	if (reference.size() < 4) throw io::InputError(name + ": fewer than 4 reference poses");
 	if (wheels.empty()) throw io::InputError(name + ": no wheel data to compare it with");
-	const auto overlap = [&](const std::vector<io::StampedPose>& ref)
-	{
-		const double a = std::max(ref.front().t, wheels.front().t),
-		             b = std::min(ref.back().t, wheels.back().t);
-		if (b <= a)
-			throw io::InputError(name +
-			                     fmt(": its times (%.3f to %.3f s) do not overlap the ",
-			                         ref.front().t, ref.back().t) +
-			                     fmt("rawlog's (%.3f to %.3f s): another time base",
-			                         wheels.front().t, wheels.back().t));
-		return std::pair{a, b};
-	};
-	auto [t0, t1] = overlap(reference);
-	// The reference on the rawlog's clock (its latency taken out).
-	const TimeOffset clock = referenceClock(reference, imu, t0, t1, o, name);
-	l.time_offset = clock.offset;
-	l.time_offset_correlation = clock.correlation;
-	l.time_offset_source = std::isfinite(o.time_offset) ? "given"
-	                       : clock.estimated            ? "estimated from the yaw rates"
-	                                                    : "none: too little turning to estimate";
-	std::vector<io::StampedPose> ref = reference;
-	for (auto& p : ref) p.t += clock.offset;
-	std::tie(t0, t1) = overlap(ref);
+	overlapOf(reference, wheels, name);  // no overlap at all: an error before anything else
+	const auto ref = onRawlogClock(reference, imu, o, name, l);
+	const auto [t0, t1] = overlapOf(ref, wheels, name);
 	Track tr(ref, o, l);
 	tr.checkHeading(name);  // before the jumps: a turned frame would make every window one
 	tr.markSlowJumps(wheels, robot.wheel_radius, o, l);
@@ -381,52 +365,6 @@ SlideLabels labelSlides(const std::vector<io::StampedPose>& reference,
 			l.skipped.push_back(clipped), l.skipped_time += clipped.end - clipped.start;
 	}
 	return l;
-}
-
-nlohmann::ordered_json SlideLabels::toJson(const SlideLabelOptions& o) const
-{
-	nlohmann::ordered_json j;
-	j["source"] = "skidloc label-slides";
-	j["criterion"] =
-	    "body-frame lateral velocity at G from the reference beyond -S_hat(gamma) yaw_rate (eq. 3, "
-	    "8-10) by more than the margin, for min_duration, while moving";
-	j["parameters"] = {{"smoothing", o.smoothing},
-	                   {"margin", o.margin},
-	                   {"max_time_offset", o.max_time_offset},
-	                   {"noise_factor", o.noise_factor},
-	                   {"min_duration", o.min_duration},
-	                   {"merge_gap", o.merge_gap},
-	                   {"min_speed", o.min_speed},
-	                   {"max_gap", o.max_gap},
-	                   {"max_speed", o.max_speed},
-	                   {"max_jump", o.max_jump},
-	                   {"fit_kinematics", o.fit_kinematics}};
-	j["kinematics"] = {{"source", model.source},
-	                   {"S_hat_0", model(0.0)},
-	                   {"S_hat_1", model(1.0)},
-	                   {"constant", std::isfinite(model.constant_s)}};
-	j["reference_noise_std"] = noise_std;
-	j["margin_used"] = margin_used;
-	j["yaw_rate_slope"] = yaw_rate_slope;
-	j["time_offset"] = time_offset;
-	j["time_offset_correlation"] = std::isfinite(time_offset_correlation)
-	                                   ? nlohmann::ordered_json(time_offset_correlation)
-	                                   : nlohmann::ordered_json(nullptr);
-	j["time_offset_source"] = time_offset_source;
-	j["merge_gap"] = o.merge_gap;
-	j["intervals"] = nlohmann::ordered_json::array();
-	for (const auto& s : slides)
-		j["intervals"].push_back(
-		    {{"start", s.start}, {"end", s.end}, {"duration", s.end - s.start}});
-	j["sliding_time"] = sliding_time;
-	j["labelled_time"] = labelled_time;
-	j["skipped"] = nlohmann::ordered_json::array();
-	for (const auto& s : skipped)
-		j["skipped"].push_back({{"start", s.start}, {"end", s.end}, {"reason", s.cause}});
-	j["skipped_time"] = skipped_time;
-	j["reference_gaps"] = gaps;
-	j["reference_jumps"] = jumps;
-	return j;
 }
 
 }  // namespace skidloc::eval

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 using namespace skidloc;
 using namespace skidloc::eval;
@@ -55,24 +56,56 @@ TEST(TimeOffset, AReferencesLatencyIsFoundTo20Milliseconds)
 	for (const double late : {0.0, 0.13, 0.32, -0.45, 2.7})
 	{
 		const auto s = signals(late, 0.02);
-		const auto o = estimateTimeOffset(s.t, s.wz, s.imu, 5.0);
+		const auto o = estimateTimeOffset(s.t, s.wz, s.imu, 5.0, 5.0);
 		ASSERT_TRUE(o.estimated) << late;
 		EXPECT_NEAR(o.offset, -late, 0.02) << late;  // add −late to its stamps
 		EXPECT_GT(o.correlation, 0.95);
 	}
 }
 
+TEST(TimeOffset, TheParabolaFindsAnOffsetBetweenTheGridsSteps)
+{
+	const auto s = signals(0.137, 0.0);
+	const auto o = estimateTimeOffset(s.t, s.wz, s.imu, 5.0, 5.0);
+	ASSERT_TRUE(o.estimated);
+	EXPECT_NEAR(o.offset, -0.137, 0.005);
+}
+
+TEST(TimeOffset, AnAlignmentBeyondTheLatencyLookedForIsReportedApart)
+{
+	// 2.7 s late, a latency of at most 1 s looked for over ±5 s: the one beyond is the clear
+	// best (another time base), and what lies within is no alignment.
+	const auto s = signals(2.7, 0.02);
+	const auto o = estimateTimeOffset(s.t, s.wz, s.imu, 1.0, 5.0);
+	EXPECT_NEAR(o.beyond_offset, -2.7, 0.02);
+	EXPECT_GT(o.beyond_correlation, 0.95);
+	EXPECT_GT(o.beyond_correlation, (o.estimated ? o.correlation : 0.0) + 0.1);
+	// and with the latency within, nothing beyond beats it
+	const auto p = estimateTimeOffset(signals(0.3, 0.02).t, signals(0.3, 0.02).wz,
+	                                  signals(0.3, 0.02).imu, 1.0, 5.0);
+	ASSERT_TRUE(p.estimated);
+	EXPECT_FALSE(p.beyond_correlation > p.correlation);
+}
+
 TEST(TimeOffset, WithoutTurnsOrAgainstTheGyroItIsNotClaimed)
 {
 	// A constant yaw rate (a circle) has no feature to align.
 	auto s = signals(0.3, 0.01, [](double) { return 0.5; });
-	EXPECT_FALSE(estimateTimeOffset(s.t, s.wz, s.imu, 5.0).estimated);
+	EXPECT_FALSE(estimateTimeOffset(s.t, s.wz, s.imu, 5.0, 5.0).estimated);
 	// The reference's yaw rate the opposite of the gyro's (z down): no positive peak.
 	s = signals(0.3, 0.02);
 	for (auto& w : s.wz) w = -w;
-	EXPECT_FALSE(estimateTimeOffset(s.t, s.wz, s.imu, 5.0).estimated);
+	EXPECT_FALSE(estimateTimeOffset(s.t, s.wz, s.imu, 5.0, 5.0).estimated);
 	// Too few samples.
 	s = signals(0.3, 0.02);
 	s.t.resize(50), s.wz.resize(50);
-	EXPECT_FALSE(estimateTimeOffset(s.t, s.wz, s.imu, 5.0).estimated);
+	EXPECT_FALSE(estimateTimeOffset(s.t, s.wz, s.imu, 5.0, 5.0).estimated);
+	// IMU stamps that do not span a sane interval (a stray 0 among 1.7e9 s).
+	s = signals(0.3, 0.02);
+	s.imu.front().t = 0;
+	EXPECT_FALSE(estimateTimeOffset(s.t, s.wz, s.imu, 5.0, 5.0).estimated);
+	// Times and rates of different lengths are a programming error.
+	s = signals(0.3, 0.02);
+	s.wz.pop_back();
+	EXPECT_THROW(estimateTimeOffset(s.t, s.wz, s.imu, 5.0, 5.0), std::invalid_argument);
 }

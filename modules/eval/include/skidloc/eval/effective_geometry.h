@@ -12,6 +12,7 @@
 // reference is put on the IMU's clock first (its latency taken out, as label-slides does).
 
 #include <skidloc/estimation/samples.h>
+#include <skidloc/eval/time_offset.h>
 #include <skidloc/io/robot_config.h>
 #include <skidloc/io/tum_writer.h>
 
@@ -34,19 +35,19 @@ struct EffectiveGeometry
 	GeometryEstimate wheel_radius_reference;  ///< r_e from the reference's displacement
 	std::size_t skipped_windows = 0;          ///< reference gaps and jumps
 	/** Added to the reference's stamps first: the shift that best aligns its yaw rate with the
-	 *  gyro's (a reference's latency; 0 when too little turning to tell) [s]. */
-	double reference_time_offset = 0;
-	bool reference_time_offset_estimated = false;
+	 *  gyro's within ±max_time_offset (a reference's latency; 0 when not estimated). */
+	TimeOffset reference_clock;
 };
 
 struct GeometryOptions
 {
-	double window = 1.0;         ///< [s]
-	double min_turn = 0.2;       ///< |yaw change| of a turning window [rad]
-	double max_straight = 0.05;  ///< |yaw change| of a straight window [rad]
-	double min_roll = 0.5;       ///< |A| of a moving straight window [rad of wheel]
-	double max_gap = 0.5;        ///< a reference sample within this of each end [s]
-	double max_speed = 5.0;      ///< faster is a reference jump [m/s]
+	double window = 1.0;           ///< [s]
+	double min_turn = 0.2;         ///< |yaw change| of a turning window [rad]
+	double max_straight = 0.05;    ///< |yaw change| of a straight window [rad]
+	double min_roll = 0.5;         ///< |A| of a moving straight window [rad of wheel]
+	double max_gap = 0.5;          ///< a reference sample within this of each end [s]
+	double max_speed = 5.0;        ///< faster is a reference jump [m/s]
+	double max_time_offset = 1.0;  ///< the reference's latency looked for, at most [s]
 };
 
 EffectiveGeometry effectiveGeometry(const std::vector<estimation::ImuSample>& imu,

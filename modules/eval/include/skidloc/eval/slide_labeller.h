@@ -85,8 +85,10 @@ struct SlideLabels
 	double yaw_rate_slope = 0;  ///< reference yaw rate against the gyro's (1: the same frame)
 	double time_offset = 0;     ///< added to the reference's stamps [s]
 	double time_offset_correlation = std::numeric_limits<double>::quiet_NaN();  ///< at it
-	std::string time_offset_source;  ///< estimated, given, or none (too little turning)
-	Kinematics model;                ///< what the lateral velocity was compared with
+	/** "estimated", "given", or "none" (too little turning, no gyro, or no clear peak:
+	 *  time_offset.h) */
+	std::string time_offset_source;
+	Kinematics model;  ///< what the lateral velocity was compared with
 	nlohmann::ordered_json toJson(const SlideLabelOptions& o) const;
 };
 
