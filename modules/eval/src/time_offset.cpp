@@ -132,20 +132,14 @@ TimeOffset estimateReferenceClock(const std::vector<io::StampedPose>& reference,
 	for (double t = std::max(ref.t.front(), imu.front().t);
 	     t <= std::min(ref.t.back(), imu.back().t); t += step)
 	{
+		// no gap inside the window, then the local fit the slide labeller uses
 		const auto lo = std::lower_bound(ref.t.begin(), ref.t.end(), t - h) - ref.t.begin();
 		const auto hi = std::upper_bound(ref.t.begin(), ref.t.end(), t + h) - ref.t.begin();
-		if (hi - lo < 4 || ref.t[lo] > t || ref.t[hi - 1] < t) continue;
-		double st = 0, stt = 0, sy = 0, sty = 0, n = 0;
 		bool gap = false;
-		for (auto i = lo; i < hi; ++i)
-		{
-			const double dt = ref.t[i] - t;
-			st += dt, stt += dt * dt, sy += ref.yaw[i], sty += dt * ref.yaw[i], ++n;
-			gap = gap || (i > lo && ref.t[i] - ref.t[i - 1] > max_gap);
-		}
-		const double det = n * stt - st * st;
-		if (gap || det <= 1e-12) continue;
-		ts.push_back(t), wz.push_back((n * sty - st * sy) / det);
+		for (auto i = lo + 1; i < hi; ++i) gap = gap || ref.t[i] - ref.t[i - 1] > max_gap;
+		double f[7];
+		if (gap || !ref.fit(t, h, f)) continue;
+		ts.push_back(t), wz.push_back(f[5]);
 	}
 	return estimateTimeOffset(ts, wz, imu, max_offset, search);
 }
